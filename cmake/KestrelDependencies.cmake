@@ -1,0 +1,34 @@
+# Every third-party dependency is found here, once, from Debian packages
+# (tools/setup installs them). Components link the imported targets.
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+if(KESTREL_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  find_program(KESTREL_NODE node)
+  if(NOT KESTREL_NODE)
+    message(FATAL_ERROR "node (Node.js) not found: the independent-decoder tests need it; run tools/setup")
+  endif()
+endif()
+if(KESTREL_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# The librealsense backend of kestrel-capture is optional: Debian does not package it.
+if(NOT KESTREL_WITH_REALSENSE STREQUAL "OFF")
+  find_package(realsense2 QUIET)
+  if(realsense2_FOUND)
+    message(STATUS "Kestrel: librealsense2 ${realsense2_VERSION} found; building the RealSense capture backend")
+  elseif(KESTREL_WITH_REALSENSE STREQUAL "ON")
+    message(FATAL_ERROR "KESTREL_WITH_REALSENSE=ON but librealsense2 was not found")
+  else()
+    message(STATUS "Kestrel: librealsense2 not found; the RealSense capture backend is not built (replay only)")
+  endif()
+endif()
