@@ -1,0 +1,1 @@
+kestrel_gtest(NAME test_mapping_local_grid SOURCES test_local_grid.cpp LIBS kestrel_mapping)
