@@ -1,5 +1,13 @@
 # kestrel_mapping: the map server's library (no DDS). The planner-facing LocalGrid, the dense
 # local occupancy map with ray casting and Re-Free, and the global OctoMap with .bt persistence.
+# OctoMap is private: no public header includes it.
+find_package(octomap REQUIRED)
+
 kestrel_library(NAME kestrel_mapping
-  SOURCES src/local_grid.cpp src/bit_rows.cpp
-  PUBLIC_LIBS kestrel_common Eigen3::Eigen)
+  SOURCES
+    src/local_grid.cpp src/bit_rows.cpp src/params.cpp src/scan_rays.cpp src/local_map.cpp
+    src/bt_format.cpp src/global_map.cpp
+  PUBLIC_LIBS kestrel_common Eigen3::Eigen
+  PRIVATE_LIBS ${OCTOMAP_LIBRARIES})
+target_include_directories(kestrel_mapping SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_include_directories(kestrel_mapping PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
