@@ -5,3 +5,4 @@ kestrel_gtest(NAME test_mapping_refree SOURCES test_refree.cpp LIBS kestrel_mapp
 find_package(octomap REQUIRED)
 kestrel_gtest(NAME test_mapping_global_map SOURCES test_global_map.cpp LIBS kestrel_mapping ${OCTOMAP_LIBRARIES})
 target_include_directories(test_mapping_global_map SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+kestrel_gtest(NAME test_mapping_map_server SOURCES test_map_server.cpp LIBS kestrel_mapping)
