@@ -56,33 +56,135 @@ void GlobalMapConfig::validate() const {
   occupancy.validate();
 }
 
+namespace {
+
+// The box of keys one scan can reach, a bit per cell for "an end point is in it" and "a ray
+// crosses it" (with a 5 m range about 130 KB each, so the many revisits near the sensor stay in
+// cache). Phase 1 marks, phase 2 updates every marked cell once, in key order.
+class ScanWindow {
+ public:
+  // False if the box holds more than max_bits cells (then the caller uses a hash set).
+  bool reset(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi, std::size_t max_bits) {
+    size_ = hi - lo + Eigen::Vector3i::Ones();
+    const double n = static_cast<double>(size_.x()) * size_.y() * size_.z();
+    if (n > static_cast<double>(max_bits)) return false;
+    lo_ = lo;
+    sxy_ = static_cast<std::size_t>(size_.x()) * static_cast<std::size_t>(size_.y());
+    hits_.assign((static_cast<std::size_t>(n) + 63) / 64, 0);
+    rays_.assign(hits_.size(), 0);
+    return true;
+  }
+  std::size_t index(const Eigen::Vector3i& key) const {
+    const Eigen::Vector3i d = key - lo_;
+    return static_cast<std::size_t>(d.x()) + static_cast<std::size_t>(size_.x()) * static_cast<std::size_t>(d.y()) +
+           sxy_ * static_cast<std::size_t>(d.z());
+  }
+  void mark_hit(const Eigen::Vector3i& key) { set(&hits_, index(key)); }
+  // visit(key, is_hit) for every marked cell.
+  template <class Visit>
+  void for_each_marked(Visit&& visit) const {
+    for (std::size_t w = 0; w < hits_.size(); ++w) {
+      const std::uint64_t hits = hits_[w];
+      std::uint64_t any = hits | rays_[w];
+      while (any != 0) {
+        const int b = __builtin_ctzll(any);
+        any &= any - 1;
+        const std::size_t i = (w << 6) + static_cast<std::size_t>(b);
+        const std::size_t z = i / sxy_, rest = i % sxy_;
+        const Eigen::Vector3i key = lo_ + Eigen::Vector3i(static_cast<int>(rest % static_cast<std::size_t>(size_.x())),
+                                                          static_cast<int>(rest / static_cast<std::size_t>(size_.x())),
+                                                          static_cast<int>(z));
+        visit(key, static_cast<bool>((hits >> b) & 1u));
+      }
+    }
+  }
+
+  // walk_ray's walker: marks the cells a ray crosses; the window holds all of them.
+  struct Marker {
+    ScanWindow* window;
+    std::size_t idx = 0;
+    std::ptrdiff_t stride[3];
+    bool begin(const Eigen::Vector3i& key) {
+      idx = window->index(key);
+      set(&window->rays_, idx);
+      return true;
+    }
+    bool advance(int axis, int step) {
+      idx = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(idx) + step * stride[axis]);
+      set(&window->rays_, idx);
+      return true;
+    }
+  };
+  Marker marker() {
+    return Marker{this, 0, {1, size_.x(), static_cast<std::ptrdiff_t>(sxy_)}};
+  }
+
+ private:
+  static void set(std::vector<std::uint64_t>* bits, std::size_t i) { (*bits)[i >> 6] |= std::uint64_t{1} << (i & 63); }
+  Eigen::Vector3i lo_, size_;
+  std::size_t sxy_ = 0;
+  std::vector<std::uint64_t> hits_, rays_;
+};
+
+struct HashSeen {
+  KeySet* set;
+  bool insert(const Eigen::Vector3i& key) { return set->insert(pack(key)); }
+};
+
+constexpr std::size_t kMaxWindowBits = std::size_t{64} << 20;  // 8 MiB of bits
+
+}  // namespace
+
 struct GlobalMap::Impl {
   GlobalMapConfig config;
   LogOddsModel model;
   double inv_res;
   std::unique_ptr<octomap::OcTree> tree;
-  KeySet seen;
+  ScanWindow window;
+  KeySet hashed;
   std::vector<Ray> rays;
 
   explicit Impl(const GlobalMapConfig& c)
       : config((c.validate(), c)), model(c.occupancy), inv_res(1.0 / c.resolution_m), tree(make_tree(c)) {}
 
-  // Updates a cell not yet updated in this scan. OctoMap's updateNodeLogOdds is the same
-  // add-then-clamp in float as LogOddsModel::updated; lazy: inner nodes are not needed by
+  // One cell's update, as OcTree::updateNode(key, delta, lazy_eval = true) does it: OctoMap's
+  // updateNodeLogOdds is the same add-then-clamp in float as LogOddsModel::updated. An existing
+  // full-depth leaf is found with one descent and changed in place; a missing or pruned node
+  // goes through updateNode, which creates or expands it. Lazy: inner nodes are not needed by
   // the leaf queries or the binary writer, and prune() before writing restores compactness.
-  bool update_once(const Eigen::Vector3i& key, float delta) {
-    if (!seen.insert(pack(key))) return false;
-    tree->updateNode(to_octree_key(key), delta, /*lazy_eval=*/true);
-    return true;
+  void update(const Eigen::Vector3i& key, float delta) {
+    const octomap::OcTreeKey k = to_octree_key(key);
+    octomap::OcTreeNode* node = tree->getRoot();
+    if (node != nullptr) {
+      const int depth = static_cast<int>(tree->getTreeDepth());
+      for (int i = depth - 1; i >= 0; --i) {
+        const unsigned pos = octomap::computeChildIdx(k, i);
+        if (!tree->nodeChildExists(node, pos)) {
+          node = nullptr;
+          break;
+        }
+        node = tree->getNodeChild(node, pos);
+      }
+    }
+    if (node != nullptr) {
+      node->setLogOdds(model.updated(node->getLogOdds(), delta));
+    } else {
+      tree->updateNode(k, delta, /*lazy_eval=*/true);
+    }
   }
 
   // walk_ray's walker: marks each cell free once per scan, stops at the edge of the key range.
+  template <class Seen>
   struct Walker {
     Impl* map;
+    Seen* seen;
     Eigen::Vector3i key;
     std::size_t missed = 0;
     void visit() {
-      if (map->update_once(key, map->model.miss())) ++missed;
+      if (seen->insert(key)) {
+        map->update(key, map->model.miss());
+        ++missed;
+      }
     }
     bool begin(const Eigen::Vector3i& k) {
       if (!key_in_range(k)) return false;
@@ -97,8 +199,61 @@ struct GlobalMap::Impl {
       return true;
     }
   };
-};
 
+  // Rays within the key range: the walk stops at its edge, like the range check below.
+  void integrate_window(const Eigen::Vector3d& o, ScanResult* result) {
+    for (const Ray& ray : rays) {
+      if (!ray.hit) continue;
+      if (!key_in_range(ray.end_key)) {
+        ++result->hits_outside;
+        continue;
+      }
+      window.mark_hit(ray.end_key);
+    }
+    const Eigen::Vector3i key_origin = mapping::key_of(o, inv_res);
+    RangeClipped clipped{window.marker(), key_origin};
+    for (const Ray& ray : rays) walk_ray(o, ray.end, key_origin, ray.end_key, inv_res, clipped);
+    const float hit = model.hit(), miss = model.miss();
+    window.for_each_marked([&](const Eigen::Vector3i& key, bool is_hit) {
+      update(key, is_hit ? hit : miss);
+      ++(is_hit ? result->cells_hit : result->cells_missed);
+    });
+  }
+  // Stops a walk at the edge of the octree's key range (the window is clipped to it).
+  struct RangeClipped {
+    ScanWindow::Marker marker;
+    Eigen::Vector3i key;
+    bool begin(const Eigen::Vector3i& k) {
+      if (!key_in_range(k)) return false;
+      key = k;
+      return marker.begin(k);
+    }
+    bool advance(int axis, int step) {
+      key[axis] += step;
+      if (key[axis] < kMinKey || key[axis] > kMaxKey) return false;
+      return marker.advance(axis, step);
+    }
+  };
+
+  template <class Seen>
+  void integrate_rays(const Eigen::Vector3d& o, Seen& seen, ScanResult* result) {
+    for (const Ray& ray : rays) {
+      if (!ray.hit) continue;
+      if (!key_in_range(ray.end_key)) {
+        ++result->hits_outside;
+        continue;
+      }
+      if (seen.insert(ray.end_key)) {
+        update(ray.end_key, model.hit());
+        ++result->cells_hit;
+      }
+    }
+    Walker<Seen> walker{this, &seen, Eigen::Vector3i::Zero()};
+    const Eigen::Vector3i key_origin = mapping::key_of(o, inv_res);
+    for (const Ray& ray : rays) walk_ray(o, ray.end, key_origin, ray.end_key, inv_res, walker);
+    result->cells_missed = walker.missed;
+  }
+};
 
 GlobalMap::GlobalMap(const GlobalMapConfig& config) : impl_(std::make_unique<Impl>(config)) {}
 GlobalMap::~GlobalMap() = default;
@@ -125,19 +280,21 @@ ScanResult GlobalMap::integrate(const Scan& scan) {
   }
   result.accepted = true;
   prepare_rays(scan, impl_->inv_res, &impl_->rays, &result);
-  impl_->seen.clear();
+  // Every cell a ray visits lies in the key box of its origin and end, clipped to the key range.
+  Eigen::Vector3i lo = key_of(o), hi = lo;
   for (const Ray& ray : impl_->rays) {
-    if (!ray.hit) continue;
-    if (!key_in_range(ray.end_key)) {
-      ++result.hits_outside;
-      continue;
-    }
-    if (impl_->update_once(ray.end_key, impl_->model.hit())) ++result.cells_hit;
+    lo = lo.cwiseMin(ray.end_key);
+    hi = hi.cwiseMax(ray.end_key);
   }
-  Impl::Walker walker{impl_.get(), Eigen::Vector3i::Zero()};
-  const Eigen::Vector3i key_origin = key_of(o);
-  for (const Ray& ray : impl_->rays) walk_ray(o, ray.end, key_origin, ray.end_key, impl_->inv_res, walker);
-  result.cells_missed = walker.missed;
+  lo = lo.cwiseMax(Eigen::Vector3i::Constant(kMinKey));
+  hi = hi.cwiseMin(Eigen::Vector3i::Constant(kMaxKey));
+  if (impl_->window.reset(lo, hi, kMaxWindowBits)) {
+    impl_->integrate_window(o, &result);
+  } else {
+    impl_->hashed.clear();
+    HashSeen seen{&impl_->hashed};
+    impl_->integrate_rays(o, seen, &result);
+  }
   return result;
 }
 

@@ -53,41 +53,32 @@ Eigen::Vector3i origin_for(const Eigen::Vector3i& center_key, const Eigen::Vecto
   return center_key - size / 2;
 }
 
-// Scan-local walker: updates each cell the ray crosses once per scan, stops on leaving the grid.
-struct MissWalker {
-  float* log_odds;
-  std::uint32_t* stamp;
-  std::uint32_t scan;
-  const LogOddsModel* model;
+// Marks, in a bit per cell, every cell a ray crosses (phase 1 of a scan); stops on leaving the
+// grid. Marking only, with no test and no log-odds access, keeps the per-step work minimal:
+// most steps revisit cells near the sensor, and the 50 KB bitset answers them from cache.
+struct MarkWalker {
+  std::uint64_t* marked;
   Eigen::Vector3i origin_key;
   Eigen::Vector3i size;
   std::ptrdiff_t stride[3];
   Eigen::Vector3i local;
   std::ptrdiff_t idx = 0;
-  std::size_t missed = 0;
 
-  void visit() {
-    if (stamp[idx] == scan) return;
-    stamp[idx] = scan;
-    float v = log_odds[idx];
-    if (v == LocalOccupancyMap::kUnknown) v = 0.0f;
-    log_odds[idx] = model->updated(v, model->miss());
-    ++missed;
-  }
+  void mark() { marked[idx >> 6] |= std::uint64_t{1} << (idx & 63); }
   bool begin(const Eigen::Vector3i& key) {
     local = key - origin_key;
     for (int k = 0; k < 3; ++k) {
       if (static_cast<unsigned>(local[k]) >= static_cast<unsigned>(size[k])) return false;
     }
     idx = local.x() + stride[1] * local.y() + stride[2] * local.z();
-    visit();
+    mark();
     return true;
   }
   bool advance(int axis, int step) {
     local[axis] += step;
     if (static_cast<unsigned>(local[axis]) >= static_cast<unsigned>(size[axis])) return false;
     idx += step * stride[axis];
-    visit();
+    mark();
     return true;
   }
 };
@@ -103,10 +94,11 @@ LocalOccupancyMap::LocalOccupancyMap(const LocalMapConfig& config, const Eigen::
   try {
     log_odds_.assign(n, kUnknown);
     scratch_.assign(n, kUnknown);
-    stamp_.assign(n, 0);
+    hit_bits_.assign((n + 63) / 64, 0);
+    ray_bits_.assign((n + 63) / 64, 0);
   } catch (const std::bad_alloc&) {
     std::ostringstream os;
-    os << "local map: cannot allocate " << (n * 12) / (1024 * 1024) << " MiB for " << n << " voxels";
+    os << "local map: cannot allocate " << (n * 8) / (1024 * 1024) << " MiB for " << n << " voxels";
     throw std::runtime_error(os.str());
   }
   if (!center_m.allFinite() || (center_m.array().abs() * inv_res_ > kMaxKeyMagnitude / 2).any()) {
@@ -181,7 +173,6 @@ void LocalOccupancyMap::scroll_to(const Eigen::Vector3i& new_origin_key) {
   }
   log_odds_.swap(scratch_);
   origin_key_ = new_origin_key;
-  // Stamps need no moving: every stored stamp is older than the next scan's.
 }
 
 ScanResult LocalOccupancyMap::integrate(const Scan& scan) {
@@ -202,13 +193,10 @@ ScanResult LocalOccupancyMap::integrate(const Scan& scan) {
   result.accepted = true;
   prepare_rays(scan, inv_res_, &rays_, &result);
 
-  if (++scan_stamp_ == 0) {  // wrapped after 2^32 scans: forget all stamps once
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    scan_stamp_ = 1;
-  }
-  const std::uint32_t s = scan_stamp_;
-
-  // End points first, so that the rays below never free a cell this scan marks.
+  // Phase 1: mark end cells and crossed cells. Phase 2: update each marked cell once, in memory
+  // order: hit if an end point is in it (occupied wins, as in OctoMap), else miss.
+  std::fill(hit_bits_.begin(), hit_bits_.end(), 0);
+  std::fill(ray_bits_.begin(), ray_bits_.end(), 0);
   for (const Ray& ray : rays_) {
     if (!ray.hit) continue;
     const Eigen::Vector3i local = ray.end_key - origin_key_;
@@ -217,20 +205,29 @@ ScanResult LocalOccupancyMap::integrate(const Scan& scan) {
       continue;
     }
     const std::size_t i = index(local);
-    if (stamp_[i] == s) continue;
-    stamp_[i] = s;
-    float v = log_odds_[i];
-    if (v == kUnknown) v = 0.0f;
-    log_odds_[i] = model_.updated(v, model_.hit());
-    ++result.cells_hit;
+    hit_bits_[i >> 6] |= std::uint64_t{1} << (i & 63);
   }
-
-  MissWalker walker{log_odds_.data(), stamp_.data(), s, &model_, origin_key_, size_,
+  MarkWalker walker{ray_bits_.data(), origin_key_, size_,
                     {1, static_cast<std::ptrdiff_t>(stride_y_), static_cast<std::ptrdiff_t>(stride_z_)},
                     Eigen::Vector3i::Zero()};
   const Eigen::Vector3i key_origin = key_of(o);
   for (const Ray& ray : rays_) walk_ray(o, ray.end, key_origin, ray.end_key, inv_res_, walker);
-  result.cells_missed = walker.missed;
+
+  const float hit = model_.hit(), miss = model_.miss();
+  for (std::size_t w = 0; w < hit_bits_.size(); ++w) {
+    const std::uint64_t hits = hit_bits_[w];
+    std::uint64_t any = hits | ray_bits_[w];
+    while (any != 0) {
+      const int b = __builtin_ctzll(any);
+      any &= any - 1;
+      const std::size_t i = (w << 6) + static_cast<std::size_t>(b);
+      float v = log_odds_[i];
+      if (v == kUnknown) v = 0.0f;
+      const bool is_hit = (hits >> b) & 1u;
+      log_odds_[i] = model_.updated(v, is_hit ? hit : miss);
+      ++(is_hit ? result.cells_hit : result.cells_missed);
+    }
+  }
   return result;
 }
 

@@ -85,6 +85,22 @@ TEST(GlobalMap, SingleRayKnownAnswer) {
   EXPECT_TRUE(m.occupied(Vector3d(-0.35, -0.05, -0.05)));
 }
 
+TEST(GlobalMap, ScanTooWideForTheBitWindowGivesTheSameAnswerThroughTheHashSet) {
+  // A point 430 m away makes the scan's key box 2500^3 cells, beyond the bit window.
+  GlobalMap m(GlobalMapConfig{});
+  const ScanResult r = m.integrate(scan_from(Vector3d(0.05, 0.05, 0.05),
+                                             {Vector3d(1.05, 0.05, 0.05), Vector3d(-249.95, 250.05, 250.05)}, 1000.0));
+  ASSERT_TRUE(r.accepted);
+  EXPECT_EQ(r.cells_hit, 2u);
+  for (int x = 0; x < 10; ++x) EXPECT_NEAR(*m.log_odds(Vector3i(x, 0, 0)), lo(0.4), 1e-6);
+  EXPECT_NEAR(*m.log_odds(Vector3i(10, 0, 0)), lo(0.7), 1e-6);
+  EXPECT_NEAR(*m.log_odds(Vector3i(-2500, 2500, 2500)), lo(0.7), 1e-6);
+  // Each cell once: the long ray crosses 3 * 2500 cells besides its end; it shares only the
+  // sensor's cell with the short one (it runs towards -x).
+  EXPECT_EQ(r.cells_missed, 10u + 3u * 2500u - 1u);
+  EXPECT_EQ(m.leaf_count(), r.cells_hit + r.cells_missed);
+}
+
 TEST(GlobalMap, AgreesWithTheLocalMapCellForCell) {
   LocalMapConfig lc;
   lc.size_m = Vector3d(6.0, 6.0, 4.0);

@@ -94,8 +94,8 @@ class LocalOccupancyMap {
   Eigen::Vector3i origin_key_;
   std::vector<float> log_odds_;
   std::vector<float> scratch_;         // the other buffer while scrolling
-  std::vector<std::uint32_t> stamp_;   // scan in which a cell was last updated (once per scan)
-  std::uint32_t scan_stamp_ = 0;
+  std::vector<std::uint64_t> hit_bits_;  // a bit per cell: an end point of the current scan is in it
+  std::vector<std::uint64_t> ray_bits_;  // a bit per cell: a ray of the current scan crosses it
   std::vector<Ray> rays_;       // reused
 };
 
