@@ -4,6 +4,7 @@
 // Also: agreement with the baseline, false-occupied voxels with and without Re-Free against
 // the scene's truth, and the cost of a map/octomap snapshot and a .bt save.
 //   bench_mapping [--frames 150] [--pixel-step 2] [--seed 1] [--json mapping_bench.json]
+//                 [--frames-cache FILE] [--local-size 10 10 4]
 #include <octomap/OcTree.h>
 
 #include <CLI/CLI.hpp>
@@ -93,11 +94,14 @@ int main(int argc, char** argv) {
   int pixel_step = 2;
   std::string json_path = "mapping_bench.json";
   std::string cache_path;
+  std::vector<double> local_size{10.0, 10.0, 4.0};
   app.add_option("--frames", frames, "frames at 30 Hz")->check(CLI::Range(10, 10000));
   app.add_option("--seed", seed, "scene seed");
   app.add_option("--pixel-step", pixel_step, "cast every n-th pixel of 848x480")->check(CLI::Range(1, 8));
   app.add_option("--json", json_path, "where to write the JSON results");
   app.add_option("--frames-cache", cache_path, "reuse generated frames from this file (written if missing)");
+  app.add_option("--local-size", local_size, "local grid extent x y z, m (a grid larger than the room never forgets)")
+      ->expected(3);
   CLI11_PARSE(app, argc, argv);
 
   bench::SceneConfig sc;
@@ -122,6 +126,7 @@ int main(int argc, char** argv) {
 
   LocalMapConfig lc;  // the defaults of config/map.yaml
   lc.inflation_m = 0.4;
+  lc.size_m = Eigen::Vector3d(local_size[0], local_size[1], local_size[2]);
   LocalOccupancyMap local(lc, input.front().vehicle_m);
   LocalOccupancyMap local_no_refree(lc, input.front().vehicle_m);
   GlobalMap global(GlobalMapConfig{});
