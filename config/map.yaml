@@ -29,6 +29,7 @@ local:
   inflation_margin_m: 0.15   # added to the radius; obstacles are inflated by radius + margin, m [0, 2]
   recenter_margin_m: 1.0     # re-centre on the vehicle when it is this far from the grid centre along an axis, m [0, size/2]
   max_voxels: 16000000       # a larger local grid is refused at start-up, voxels [1, 67108864]
+  threads: 1                 # threads casting one scan's rays into the local grid (same result for any count), [1, 16]
 
 # Re-Free (paper §III-C): once perception confirms an obstacle dynamic, every known voxel inside
 # its current ellipsoid and every voxel its history footprint boxes touch is set free.

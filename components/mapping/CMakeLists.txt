@@ -6,7 +6,7 @@ find_package(octomap REQUIRED)
 kestrel_library(NAME kestrel_mapping
   SOURCES
     src/local_grid.cpp src/bit_rows.cpp src/params.cpp src/scan_rays.cpp src/local_map.cpp
-    src/bt_format.cpp src/global_map.cpp src/async_global_map.cpp src/map_server_config.cpp src/map_server.cpp
+    src/worker_pool.cpp src/bt_format.cpp src/global_map.cpp src/async_global_map.cpp src/map_server_config.cpp src/map_server.cpp
   PUBLIC_LIBS kestrel_common Eigen3::Eigen Threads::Threads
   PRIVATE_LIBS ${OCTOMAP_LIBRARIES})
 target_include_directories(kestrel_mapping SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

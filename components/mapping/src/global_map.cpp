@@ -100,23 +100,26 @@ class ScanWindow {
   }
 
   // walk_ray's walker: marks the cells a ray crosses; the window holds all of them.
+  // 32-bit index and strides (the window holds at most 64 M cells): a store to the bit words
+  // (unsigned long) cannot alias them, so they stay in registers.
   struct Marker {
-    ScanWindow* window;
-    std::size_t idx = 0;
-    std::ptrdiff_t stride[3];
+    std::uint64_t* bits;
+    std::uint32_t idx = 0;
+    std::int32_t stride[3];
+    const ScanWindow* window;
     bool begin(const Eigen::Vector3i& key) {
-      idx = window->index(key);
-      set(&window->rays_, idx);
+      idx = static_cast<std::uint32_t>(window->index(key));
+      bits[idx >> 6] |= std::uint64_t{1} << (idx & 63);
       return true;
     }
     bool advance(int axis, int step) {
-      idx = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(idx) + step * stride[axis]);
-      set(&window->rays_, idx);
+      idx = static_cast<std::uint32_t>(static_cast<std::int32_t>(idx) + step * stride[axis]);
+      bits[idx >> 6] |= std::uint64_t{1} << (idx & 63);
       return true;
     }
   };
   Marker marker() {
-    return Marker{this, 0, {1, size_.x(), static_cast<std::ptrdiff_t>(sxy_)}};
+    return Marker{rays_.data(), 0, {1, size_.x(), static_cast<std::int32_t>(sxy_)}, this};
   }
 
  private:

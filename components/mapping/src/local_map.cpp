@@ -11,6 +11,7 @@
 #include "ray_walk.hpp"
 #include "refree_cells.hpp"
 #include "scan_rays.hpp"
+#include "worker_pool.hpp"
 
 namespace kestrel::mapping {
 
@@ -24,6 +25,7 @@ void LocalMapConfig::validate() const {
   if (!(std::isfinite(resolution_m) && resolution_m > 0.0)) fail("resolution_m must be positive and finite");
   if (!size_m.allFinite() || (size_m.array() <= 0.0).any()) fail("size_m must be positive and finite");
   if (!(std::isfinite(inflation_m) && inflation_m >= 0.0)) fail("inflation_m must be non-negative and finite");
+  if (threads < 1 || threads > 16) fail("threads must be in [1, 16], got " + std::to_string(threads));
   if (!(std::isfinite(recenter_margin_m) && recenter_margin_m >= 0.0)) {
     fail("recenter_margin_m must be non-negative and finite");
   }
@@ -53,32 +55,32 @@ Eigen::Vector3i origin_for(const Eigen::Vector3i& center_key, const Eigen::Vecto
   return center_key - size / 2;
 }
 
-// Marks, in a bit per cell, every cell a ray crosses (phase 1 of a scan); stops on leaving the
-// grid. Marking only, with no test and no log-odds access, keeps the per-step work minimal:
-// most steps revisit cells near the sensor, and the 50 KB bitset answers them from cache.
+// Marks, with a byte per cell, every cell a ray crosses (phase 1 of a scan); stops on leaving
+// the grid. A plain store of 1, with no test, no read-modify-write and no log-odds access, is the
+// least a step can do: most steps revisit cells near the sensor, and a bit set would chain each
+// step's store to the next step's load of the same word.
 struct MarkWalker {
-  std::uint64_t* marked;
+  std::uint8_t* marked;
   Eigen::Vector3i origin_key;
   Eigen::Vector3i size;
-  std::ptrdiff_t stride[3];
+  int stride[3];
   Eigen::Vector3i local;
-  std::ptrdiff_t idx = 0;
+  int idx = 0;
 
-  void mark() { marked[idx >> 6] |= std::uint64_t{1} << (idx & 63); }
   bool begin(const Eigen::Vector3i& key) {
     local = key - origin_key;
     for (int k = 0; k < 3; ++k) {
       if (static_cast<unsigned>(local[k]) >= static_cast<unsigned>(size[k])) return false;
     }
     idx = local.x() + stride[1] * local.y() + stride[2] * local.z();
-    mark();
+    marked[idx] = 1;
     return true;
   }
   bool advance(int axis, int step) {
     local[axis] += step;
     if (static_cast<unsigned>(local[axis]) >= static_cast<unsigned>(size[axis])) return false;
     idx += step * stride[axis];
-    mark();
+    marked[idx] = 1;
     return true;
   }
 };
@@ -95,7 +97,8 @@ LocalOccupancyMap::LocalOccupancyMap(const LocalMapConfig& config, const Eigen::
     log_odds_.assign(n, kUnknown);
     scratch_.assign(n, kUnknown);
     hit_bits_.assign((n + 63) / 64, 0);
-    ray_bits_.assign((n + 63) / 64, 0);
+    ray_marks_.assign(((n + 63) / 64) * 64, 0);  // whole words, so phase 2 reads 8 at a time
+    more_marks_.assign(static_cast<std::size_t>(config_.threads - 1), ray_marks_);
   } catch (const std::bad_alloc&) {
     std::ostringstream os;
     os << "local map: cannot allocate " << (n * 8) / (1024 * 1024) << " MiB for " << n << " voxels";
@@ -104,6 +107,7 @@ LocalOccupancyMap::LocalOccupancyMap(const LocalMapConfig& config, const Eigen::
   if (!center_m.allFinite() || (center_m.array().abs() * inv_res_ > kMaxKeyMagnitude / 2).any()) {
     throw std::invalid_argument("local map: centre must be finite and within the key range");
   }
+  if (config_.threads > 1) pool_ = std::make_unique<WorkerPool>(config_.threads);
   origin_key_ = origin_for(mapping::key_of(center_m, inv_res_), size_);
 }
 
@@ -193,10 +197,9 @@ ScanResult LocalOccupancyMap::integrate(const Scan& scan) {
   result.accepted = true;
   prepare_rays(scan, inv_res_, &rays_, &result);
 
-  // Phase 1: mark end cells and crossed cells. Phase 2: update each marked cell once, in memory
-  // order: hit if an end point is in it (occupied wins, as in OctoMap), else miss.
+  // Phase 1: mark end cells (bits) and crossed cells (bytes). Phase 2: update each marked cell
+  // once, in memory order: hit if an end point is in it (occupied wins, as in OctoMap), else miss.
   std::fill(hit_bits_.begin(), hit_bits_.end(), 0);
-  std::fill(ray_bits_.begin(), ray_bits_.end(), 0);
   for (const Ray& ray : rays_) {
     if (!ray.hit) continue;
     const Eigen::Vector3i local = ray.end_key - origin_key_;
@@ -207,25 +210,51 @@ ScanResult LocalOccupancyMap::integrate(const Scan& scan) {
     const std::size_t i = index(local);
     hit_bits_[i >> 6] |= std::uint64_t{1} << (i & 63);
   }
-  MarkWalker walker{ray_bits_.data(), origin_key_, size_,
-                    {1, static_cast<std::ptrdiff_t>(stride_y_), static_cast<std::ptrdiff_t>(stride_z_)},
-                    Eigen::Vector3i::Zero()};
   const Eigen::Vector3i key_origin = key_of(o);
-  for (const Ray& ray : rays_) walk_ray(o, ray.end, key_origin, ray.end_key, inv_res_, walker);
+  const auto mark_part = [&](int part) {
+    std::vector<std::uint8_t>& marks = part == 0 ? ray_marks_ : more_marks_[static_cast<std::size_t>(part - 1)];
+    std::fill(marks.begin(), marks.end(), 0);
+    MarkWalker walker{marks.data(), origin_key_, size_, {1, static_cast<int>(stride_y_), static_cast<int>(stride_z_)},
+                      Eigen::Vector3i::Zero()};
+    const std::size_t parts = more_marks_.size() + 1;
+    const std::size_t begin = rays_.size() * static_cast<std::size_t>(part) / parts;
+    const std::size_t end = rays_.size() * static_cast<std::size_t>(part + 1) / parts;
+    for (std::size_t r = begin; r < end; ++r) walk_ray(o, rays_[r].end, key_origin, rays_[r].end_key, inv_res_, walker);
+  };
+  if (pool_) {
+    pool_->run(mark_part);
+  } else {
+    mark_part(0);
+  }
 
   const float hit = model_.hit(), miss = model_.miss();
+  const std::size_t n = log_odds_.size();
+  const auto update = [&](std::size_t i, bool is_hit) {
+    float v = log_odds_[i];
+    if (v == kUnknown) v = 0.0f;
+    log_odds_[i] = model_.updated(v, is_hit ? hit : miss);
+    ++(is_hit ? result.cells_hit : result.cells_missed);
+  };
   for (std::size_t w = 0; w < hit_bits_.size(); ++w) {
     const std::uint64_t hits = hit_bits_[w];
-    std::uint64_t any = hits | ray_bits_[w];
+    std::uint64_t rays = 0;  // the 64 mark bytes of this word's cells as bits
+    const std::size_t base = w << 6;
+    for (std::size_t j = 0; j < 64 && base + j < n; j += 8) {
+      std::uint64_t eight;
+      std::memcpy(&eight, &ray_marks_[base + j], sizeof(eight));
+      for (const auto& more : more_marks_) {
+        std::uint64_t other;
+        std::memcpy(&other, &more[base + j], sizeof(other));
+        eight |= other;
+      }
+      if (eight == 0) continue;
+      for (int b = 0; b < 8; ++b) rays |= static_cast<std::uint64_t>((eight >> (8 * b)) & 1u) << (j + b);
+    }
+    std::uint64_t any = hits | rays;
     while (any != 0) {
       const int b = __builtin_ctzll(any);
       any &= any - 1;
-      const std::size_t i = (w << 6) + static_cast<std::size_t>(b);
-      float v = log_odds_[i];
-      if (v == kUnknown) v = 0.0f;
-      const bool is_hit = (hits >> b) & 1u;
-      log_odds_[i] = model_.updated(v, is_hit ? hit : miss);
-      ++(is_hit ? result.cells_hit : result.cells_missed);
+      update(base + static_cast<std::size_t>(b), (hits >> b) & 1u);
     }
   }
   return result;

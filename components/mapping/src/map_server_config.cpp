@@ -31,6 +31,7 @@ MapServerConfig read_map_server_config(const Config& cfg) {
   c.local.recenter_margin_m = cfg.get_double("local.recenter_margin_m", 0.0, 50.0);
   c.local.max_voxels = static_cast<std::size_t>(
       cfg.get_int("local.max_voxels", 1, static_cast<int>(LocalGrid::kDefaultMaxVoxels)));
+  c.local.threads = cfg.get_int("local.threads", 1, 16);
   c.local.occupancy = occ;
   try {
     c.local.validate();

@@ -311,6 +311,28 @@ TEST(LocalMap, ExportMatchesCellStatesAndLocalGridInflation) {
   EXPECT_EQ(g.inflated_bits(), reference.inflated_bits());
 }
 
+TEST(LocalMap, ThreadCountDoesNotChangeTheResult) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> ux(-0.5, 4.5), uy(-0.5, 2.5), uz(-0.5, 2.5);
+  std::vector<Scan> scans;
+  for (int f = 0; f < 6; ++f) {
+    std::vector<Vector3d> pts;
+    for (int i = 0; i < 700; ++i) pts.emplace_back(ux(rng), uy(rng), uz(rng));  // some end outside the grid
+    scans.push_back(scan_from(Vector3d(0.3 + 0.5 * f, 1.0, 1.0), pts, 3.0));
+  }
+  std::vector<std::map<std::tuple<int, int, int>, float>> results;
+  for (int threads : {1, 2, 3, 5}) {
+    LocalMapConfig c = small_config();
+    c.threads = threads;
+    LocalOccupancyMap m(c, Vector3d(2.0, 1.0, 1.0));
+    std::size_t missed = 0;
+    for (const Scan& s : scans) missed += m.integrate(s).cells_missed;
+    EXPECT_GT(missed, 5000u);
+    results.push_back(known_cells(m));
+  }
+  for (std::size_t i = 1; i < results.size(); ++i) EXPECT_EQ(results[i], results[0]) << "thread setting " << i;
+}
+
 TEST(LocalMap, ConfigErrorsNameTheField) {
   const auto message = [](LocalMapConfig c) {
     try {
@@ -337,6 +359,9 @@ TEST(LocalMap, ConfigErrorsNameTheField) {
   c = small_config();
   c.recenter_margin_m = 1.5;
   EXPECT_THAT(message(c), HasSubstr("recenter_margin_m"));
+  c = small_config();
+  c.threads = 0;
+  EXPECT_THAT(message(c), HasSubstr("threads"));
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 // Also: agreement with the baseline, false-occupied voxels with and without Re-Free against
 // the scene's truth, and the cost of a map/octomap snapshot and a .bt save.
 //   bench_mapping [--frames 150] [--pixel-step 2] [--seed 1] [--json mapping_bench.json]
-//                 [--frames-cache FILE] [--local-size 10 10 4]
+//                 [--frames-cache FILE] [--local-size 10 10 4] [--threads 1]
 #include <octomap/OcTree.h>
 
 #include <CLI/CLI.hpp>
@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
   std::string json_path = "mapping_bench.json";
   std::string cache_path;
   std::vector<double> local_size{10.0, 10.0, 4.0};
+  int threads = 1;
   app.add_option("--frames", frames, "frames at 30 Hz")->check(CLI::Range(10, 10000));
   app.add_option("--seed", seed, "scene seed");
   app.add_option("--pixel-step", pixel_step, "cast every n-th pixel of 848x480")->check(CLI::Range(1, 8));
@@ -102,6 +103,7 @@ int main(int argc, char** argv) {
   app.add_option("--frames-cache", cache_path, "reuse generated frames from this file (written if missing)");
   app.add_option("--local-size", local_size, "local grid extent x y z, m (a grid larger than the room never forgets)")
       ->expected(3);
+  app.add_option("--threads", threads, "threads casting rays into the local grid")->check(CLI::Range(1, 16));
   CLI11_PARSE(app, argc, argv);
 
   bench::SceneConfig sc;
@@ -127,8 +129,11 @@ int main(int argc, char** argv) {
   LocalMapConfig lc;  // the defaults of config/map.yaml
   lc.inflation_m = 0.4;
   lc.size_m = Eigen::Vector3d(local_size[0], local_size[1], local_size[2]);
+  lc.threads = threads;
   LocalOccupancyMap local(lc, input.front().vehicle_m);
-  LocalOccupancyMap local_no_refree(lc, input.front().vehicle_m);
+  LocalMapConfig lc_plain = lc;
+  lc_plain.threads = 1;
+  LocalOccupancyMap local_no_refree(lc_plain, input.front().vehicle_m);
   GlobalMap global(GlobalMapConfig{});
   octomap::OcTree baseline(0.1);  // OctoMap's defaults = ours
   const RefreeConfig refree;
@@ -273,6 +278,7 @@ int main(int argc, char** argv) {
       << sc.voxel_filter_m << " m, max range " << sc.max_range_m << " m\",\n";
   out << "  \"frames\": " << frames << ",\n  \"points_per_scan\": {\"median\": " << pts.p50 << ", \"max\": " << pts.max
       << ", \"raw_median\": " << raws.p50 << "},\n";
+  out << "  \"local_threads\": " << threads << ",\n";
   out << "  \"local_grid\": {\"size_voxels\": [" << local.size().x() << ", " << local.size().y() << ", "
       << local.size().z() << "], \"resolution_m\": " << lc.resolution_m << ", \"inflation_m\": " << lc.inflation_m
       << "},\n";

@@ -7,12 +7,14 @@
 // Cells are lattice keys floor(x / resolution) shared with the global OctoMap, so both maps
 // update the very same cells with the same rule (occupancy_model.hpp). The grid covers keys
 // origin_key .. origin_key + size - 1. Not thread safe: one thread integrates, scrolls and
-// exports (the map server's local thread); to_local_grid() returns an independent copy.
+// exports (the map server's local thread); to_local_grid() returns an independent copy. With
+// config.threads > 1, integrate() casts rays on that many threads and returns when all are done.
 #pragma once
 
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "kestrel/mapping/inputs.hpp"
@@ -22,7 +24,8 @@
 
 namespace kestrel::mapping {
 
-struct Ray;  // src/scan_rays.hpp
+struct Ray;         // src/scan_rays.hpp
+class WorkerPool;   // src/worker_pool.hpp
 
 struct LocalMapConfig {
   double resolution_m = 0.1;                           // voxel edge, m
@@ -31,6 +34,7 @@ struct LocalMapConfig {
   double recenter_margin_m = 1.0;                      // scroll when the vehicle is this far off centre
   OccupancyParams occupancy;
   std::size_t max_voxels = 16u * 1000u * 1000u;  // refuse a grid larger than this
+  int threads = 1;  // threads casting one scan's rays (the result does not depend on it), [1, 16]
   // Throws std::invalid_argument naming the field (a grid over max_voxels included).
   void validate() const;
   Eigen::Vector3i size_voxels() const;
@@ -95,7 +99,9 @@ class LocalOccupancyMap {
   std::vector<float> log_odds_;
   std::vector<float> scratch_;         // the other buffer while scrolling
   std::vector<std::uint64_t> hit_bits_;  // a bit per cell: an end point of the current scan is in it
-  std::vector<std::uint64_t> ray_bits_;  // a bit per cell: a ray of the current scan crosses it
+  std::vector<std::uint8_t> ray_marks_;  // a byte per cell: a ray of the current scan crosses it
+  std::vector<std::vector<std::uint8_t>> more_marks_;  // the same for each further thread
+  std::unique_ptr<WorkerPool> pool_;                    // threads > 1
   std::vector<Ray> rays_;       // reused
 };
 
