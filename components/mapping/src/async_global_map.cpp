@@ -41,6 +41,7 @@ void AsyncGlobalMap::push(bool is_scan, std::function<void(GlobalMap&)> fn) {
 }
 
 void AsyncGlobalMap::submit(std::shared_ptr<const Scan> scan) {
+  if (!scan) return;
   push(true, [this, scan = std::move(scan)](GlobalMap& m) {
     const auto t0 = std::chrono::steady_clock::now();
     const ScanResult r = m.integrate(*scan);
@@ -52,6 +53,7 @@ void AsyncGlobalMap::submit(std::shared_ptr<const Scan> scan) {
 }
 
 void AsyncGlobalMap::submit(std::shared_ptr<const ObstacleList> obstacles) {
+  if (!obstacles) return;
   push(false, [this, obstacles = std::move(obstacles)](GlobalMap& m) {
     m.refree(*obstacles, refree_);
     ++refree_lists_;

@@ -386,6 +386,14 @@ OctomapSnapshot GlobalMap::snapshot() {
 }
 
 IoResult GlobalMap::save_bt(const std::string& path) {
+  try {
+    return write_bt_file(path);
+  } catch (const std::exception& e) {
+    return {false, "cannot write map to '" + path + "': " + e.what()};
+  }
+}
+
+IoResult GlobalMap::write_bt_file(const std::string& path) {
   IoResult r;
   if (path.empty()) {
     r.message = "cannot write map: no path given";
@@ -421,6 +429,14 @@ IoResult GlobalMap::save_bt(const std::string& path) {
 }
 
 IoResult GlobalMap::load_bt(const std::string& path) {
+  try {
+    return read_bt_file(path);
+  } catch (const std::exception& e) {  // e.g. std::bad_alloc for a file larger than memory
+    return {false, "cannot read map '" + path + "': " + e.what()};
+  }
+}
+
+IoResult GlobalMap::read_bt_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) return {false, "cannot read map '" + path + "': is a directory"};
   std::ifstream in(path, std::ios::binary);
@@ -432,6 +448,14 @@ IoResult GlobalMap::load_bt(const std::string& path) {
 }
 
 IoResult GlobalMap::load_bt_bytes(const std::string& bytes, const std::string& source_name) {
+  try {
+    return parse_bt(bytes, source_name);
+  } catch (const std::exception& e) {
+    return {false, "cannot load map '" + source_name + "': " + e.what()};
+  }
+}
+
+IoResult GlobalMap::parse_bt(const std::string& bytes, const std::string& source_name) {
   BtHeader header;
   const std::string problem = check_bt(bytes, &header);
   if (!problem.empty()) return {false, "cannot load map '" + source_name + "': " + problem};

@@ -91,6 +91,12 @@ void MapServer::on_odometry(const Eigen::Vector3d& position_m) {
 
 ScanResult MapServer::on_scan(std::shared_ptr<const Scan> scan) {
   ++counters_.scans;
+  if (!scan) {
+    ++counters_.scans_refused;
+    ScanResult r;
+    r.refusal = "no scan (null pointer)";
+    return r;
+  }
   const ScanResult r = local_.integrate(*scan);
   if (!r.accepted) ++counters_.scans_refused;
   counters_.points_invalid += r.invalid;
@@ -104,6 +110,7 @@ ScanResult MapServer::on_scan(std::shared_ptr<const Scan> scan) {
 }
 
 std::optional<RefreeResult> MapServer::on_obstacles(std::shared_ptr<const ObstacleList> obstacles) {
+  if (!obstacles) return std::nullopt;
   ++counters_.obstacle_lists;
   if (last_scan_frame_ && obstacles->frame_index <= *last_scan_frame_) return apply_refree(obstacles);
   if (pending_) ++counters_.obstacle_lists_superseded;

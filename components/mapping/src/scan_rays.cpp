@@ -14,6 +14,9 @@ std::string scan_refusal(const Scan& scan) {
   } else if (!(std::isfinite(scan.max_range_m) && scan.max_range_m > 0.0 && scan.max_range_m <= kMaxSensorRange_m)) {
     os << "scan " << scan.frame_index << ": max_range_m " << scan.max_range_m << " is not in (0, " << kMaxSensorRange_m
        << "]";
+  } else if (scan.points_m.size() > kMaxScanPoints) {
+    os << "scan " << scan.frame_index << ": " << scan.points_m.size() << " points, more than the " << kMaxScanPoints
+       << " a scan may hold";
   } else if (!scan.classes.empty() && scan.classes.size() != scan.points_m.size()) {
     os << "scan " << scan.frame_index << ": " << scan.classes.size() << " classes for " << scan.points_m.size()
        << " points";

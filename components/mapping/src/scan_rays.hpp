@@ -13,6 +13,8 @@ namespace kestrel::mapping {
 
 // Longest max_range_m accepted (m): a depth camera sees ~10 m; anything near this is corrupt.
 constexpr double kMaxSensorRange_m = 1000.0;
+// Most points accepted in one scan: ten full 848 x 480 frames; more is a corrupt message.
+constexpr std::size_t kMaxScanPoints = std::size_t{1} << 22;
 
 struct Ray {
   Eigen::Vector3d end;      // the point, or the point on the ray at max range

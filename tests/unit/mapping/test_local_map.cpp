@@ -238,6 +238,11 @@ TEST(LocalMap, MalformedScansAreRefusedAndTheMapIsKept) {
   Scan mismatched = scan_from(Vector3d(0.5, 0.5, 0.5), {Vector3d(1.0, 0.5, 0.5), Vector3d(1.0, 0.7, 0.5)});
   mismatched.classes = {PointClass::kStatic};
   EXPECT_THAT(refusal(mismatched), HasSubstr("1 classes for 2 points"));
+  Scan huge;  // a corrupt message claiming 5 M points
+  huge.sensor_origin_m = Vector3d(0.5, 0.5, 0.5);
+  huge.max_range_m = 5.0;
+  huge.points_m.assign(5u << 20, Vector3f(1.0f, 0.5f, 0.5f));
+  EXPECT_THAT(refusal(huge), HasSubstr("more than the"));
   EXPECT_EQ(known_cells(m), before);
 }
 

@@ -229,6 +229,9 @@ TEST(MapServer, ClearAndShutdownSave) {
   const ScanResult far = server.on_scan(scan_from(2, Vector3d(50.0, 0.0, 0.0), {Vector3d(51.0, 0.0, 0.0)}));
   EXPECT_FALSE(far.accepted);
   EXPECT_EQ(server.counters().scans_refused, 1u);
+  EXPECT_FALSE(server.on_scan(nullptr).accepted);
+  EXPECT_FALSE(server.on_obstacles(nullptr).has_value());
+  EXPECT_EQ(server.counters().scans_refused, 2u);
 }
 
 }  // namespace

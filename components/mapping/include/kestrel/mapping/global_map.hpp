@@ -81,6 +81,9 @@ class GlobalMap {
   const LogOddsModel& model() const;
 
  private:
+  IoResult read_bt_file(const std::string& path);
+  IoResult parse_bt(const std::string& bytes, const std::string& source_name);
+  IoResult write_bt_file(const std::string& path);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
