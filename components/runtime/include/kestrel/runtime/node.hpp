@@ -1,0 +1,85 @@
+// A Kestrel process's presence on DDS: one participant, an event loop, timers and health.
+//
+// Threads: Fast DDS delivers samples on its own threads; by default Subscriber hands them to
+// this node's event loop, so a component's callbacks and timers all run on the one thread
+// that calls spin(), one at a time, and need no locks. Health is published from a thread of
+// its own, so a stuck loop still reports (its loop latency shows it).
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "kestrel/runtime/health.hpp"
+
+namespace kestrel::runtime {
+
+namespace detail {
+class Participant;
+}
+
+struct NodeOptions {
+  std::string component;         // "perception"; the binary is kestrel-<component>
+  std::string instance;          // health key; defaults to component
+  std::string vehicle = "uav1";  // topic namespace rt/<vehicle>/...
+  int domain_id = 0;
+  std::string dds_profile = "shm";  // "shm", "udp" or a path to a Fast DDS XML profile
+  std::string config_dir;           // where config/dds/<profile>.xml is looked up
+  bool publish_health = true;       // false for CLI tools
+  bool exclusive = true;            // one instance per name: lock file + health check
+  bool track_discovery = false;     // keep a table of discovered endpoints (CLI)
+};
+
+// Thrown for start-up failures that are not configuration errors (a second instance,
+// an unreadable DDS profile, a participant that cannot be created): one line.
+class StartupError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Node {
+ public:
+  explicit Node(NodeOptions options);
+  ~Node();
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+
+  const NodeOptions& options() const { return options_; }
+  const std::string& instance() const { return options_.instance; }
+  Health& health() { return *health_; }
+
+  // Runs fn on the loop thread, in order. Safe from any thread.
+  void post(std::function<void()> fn);
+  // Runs fn on the loop thread every period (fixed rate; a late tick is not made up twice).
+  void every(std::chrono::nanoseconds period, std::function<void()> fn);
+  template <class Rep, class Period>
+  void every(std::chrono::duration<Rep, Period> period, std::function<void()> fn) {
+    every(std::chrono::duration_cast<std::chrono::nanoseconds>(period), std::move(fn));
+  }
+  // Runs the event loop until request_stop() (SIGINT/SIGTERM in run_component); returns its code.
+  int spin();
+  // Safe from any thread and from the signal-handling thread.
+  void request_stop(int exit_code = 0);
+  bool stop_requested() const;
+
+  detail::Participant& participant();
+
+ private:
+  struct Loop;
+  NodeOptions options_;
+  std::unique_ptr<Health> health_;
+  std::unique_ptr<Loop> loop_;
+  std::unique_ptr<detail::Participant> participant_;
+  struct HealthPublisher;
+  std::unique_ptr<HealthPublisher> health_publisher_;
+  int lock_fd_ = -1;
+};
+
+// Seconds since the Unix epoch, system clock (DESIGN.md §4: stamps come from it).
+double now_s();
+int64_t now_ns();
+
+}  // namespace kestrel::runtime

@@ -1,0 +1,138 @@
+#include "kestrel/runtime/component.hpp"
+
+#include <CLI/CLI.hpp>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "kestrel/common/log.hpp"
+
+namespace kestrel::runtime {
+
+namespace fs = std::filesystem;
+
+std::string find_config_dir() {
+  if (const char* env = std::getenv("KESTREL_CONFIG_DIR"); env != nullptr && *env) return env;
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (const fs::path& candidate : {exe.parent_path().parent_path() / "share" / "kestrel" / "config",
+                                      exe.parent_path().parent_path().parent_path() / "config"}) {
+      if (fs::is_directory(candidate / "dds")) return candidate.string();
+    }
+  }
+  return "config";
+}
+
+namespace {
+
+std::string env_or(const char* name, const std::string& fallback) {
+  const char* v = std::getenv(name);
+  return (v != nullptr && *v) ? std::string(v) : fallback;
+}
+
+// SIGINT/SIGTERM are blocked in every thread (Fast DDS's included, since they inherit the
+// mask) and taken here with sigwait, so stopping is ordinary code, not a signal handler.
+// A second signal while stopping exits at once.
+void start_signal_thread(Node* node) {
+  std::thread([node] {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    int count = 0;
+    while (true) {
+      int sig = 0;
+      if (sigwait(&set, &sig) != 0) continue;
+      if (++count > 1) _exit(128 + sig);
+      spdlog::info("{} received, stopping", sig == SIGINT ? "SIGINT" : "SIGTERM");
+      node->request_stop(0);
+    }
+  }).detach();
+}
+
+}  // namespace
+
+int run_component(int argc, char** argv, const ComponentSpec& spec) {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+
+  const std::string binary = "kestrel-" + spec.name;
+  CLI::App app{spec.summary, binary};
+  std::string config_file;
+  std::vector<std::string> overrides;
+  NodeOptions options;
+  options.component = spec.name;
+  options.vehicle = env_or("KESTREL_VEHICLE", "uav1");
+  options.dds_profile = env_or("KESTREL_DDS_PROFILE", "shm");
+  std::string domain = env_or("ROS_DOMAIN_ID", "0");
+  std::string log_level = "info";
+  if (spec.has_config) {
+    app.add_option("--config", config_file, "parameter file (default <config dir>/" + spec.name + ".yaml)");
+    app.add_option("--set", overrides, "override a parameter: key=value (repeatable)");
+  }
+  app.add_option("--vehicle", options.vehicle, "vehicle namespace: topics are rt/<vehicle>/... (env KESTREL_VEHICLE)");
+  app.add_option("--domain", domain, "DDS domain id (env ROS_DOMAIN_ID)");
+  app.add_option("--dds-profile", options.dds_profile, "shm, udp or a Fast DDS XML file (env KESTREL_DDS_PROFILE)");
+  app.add_option("--name", options.instance, "instance name in system/health (default " + spec.name + ")");
+  app.add_option("--log-level", log_level, "trace, debug, info, warning, error");
+  for (const auto& f : spec.extra_flags) app.add_option(f.name, *f.value, f.help);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << binary << ": " << e.what() << " (see --help)\n";
+    return 2;
+  }
+
+  init_logging(options.instance.empty() ? spec.name : options.instance, log_level);
+  try {
+    std::size_t used = 0;
+    options.domain_id = std::stoi(domain, &used);
+    if (used != domain.size() || options.domain_id < 0 || options.domain_id > 232) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    std::cerr << binary << ": domain id '" << domain << "' is not an integer in [0, 232]\n";
+    return 2;
+  }
+  options.config_dir = find_config_dir();
+
+  try {
+    Config config = Config::from_string("{}", "(no parameters)");
+    if (spec.has_config) {
+      if (config_file.empty()) config_file = (fs::path(options.config_dir) / (spec.name + ".yaml")).string();
+      config = Config::from_file(config_file);
+      for (const auto& o : overrides) config.apply_override(o);
+    }
+    Node node(options);
+    start_signal_thread(&node);
+    std::shared_ptr<void> component = spec.start(node, config);
+    config.finish();
+    spdlog::info("started (vehicle {}, domain {}, dds profile {})", options.vehicle, options.domain_id,
+                 options.dds_profile);
+    int code = node.spin();
+    component.reset();
+    spdlog::info("stopped");
+    return code;
+  } catch (const ConfigError& e) {
+    std::cerr << binary << ": " << e.what() << "\n";
+    return 2;
+  } catch (const StartupError& e) {
+    std::cerr << binary << ": " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << binary << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace kestrel::runtime

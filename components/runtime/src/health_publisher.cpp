@@ -1,0 +1,113 @@
+#include "health_publisher.hpp"
+
+#include <unistd.h>
+
+#include <spdlog/spdlog.h>
+
+#include "kestrel/runtime/convert.hpp"
+#include "kestrel_msgs/msg/Health.h"
+
+namespace kestrel::runtime {
+
+namespace {
+std::string this_host() {
+  char buf[256] = {0};
+  if (gethostname(buf, sizeof(buf) - 1) != 0) return "unknown";
+  return buf;
+}
+}  // namespace
+
+Node::HealthPublisher::HealthPublisher(Node& node) : node_(node), host_(this_host()), start_s_(now_s()) {
+  writer_ = detail::make_writer(node, topics::health.info);
+  if (node.options().exclusive) {
+    // Another host may run a process under this name: its health names it.
+    const std::string me = node.instance();
+    const std::string host = host_;
+    const uint32_t pid = static_cast<uint32_t>(getpid());
+    Node* n = &node;
+    watcher_ = detail::make_reader(node, topics::health.info, [me, host, pid, n](std::shared_ptr<void> s, const SampleMeta&) {
+      auto* h = static_cast<kestrel_msgs::msg::Health*>(s.get());
+      if (h->component_name() != me || (h->host() == host && h->pid() == pid)) return;
+      if (h->state() == kestrel_msgs::msg::Health_Constants::STATE_STOPPING) return;
+      spdlog::error("another '{}' is running on {} (pid {}) for this vehicle and domain; stopping", me, h->host(),
+                    h->pid());
+      n->request_stop(3);
+    });
+  }
+  thread_ = std::thread([this] { run(); });
+}
+
+Node::HealthPublisher::~HealthPublisher() { stop(); }
+
+void Node::HealthPublisher::stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stopping_) return;
+    stopping_ = true;
+  }
+  cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+  node_.health().set_state(HealthState::Stopping);
+  publish_once(1.0);
+  watcher_.reset();
+}
+
+void Node::HealthPublisher::run() {
+  auto last = std::chrono::steady_clock::now();
+  publish_once(1.0);
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!stopping_) {
+    cv_.wait_for(lock, std::chrono::seconds(1));
+    if (stopping_) break;
+    lock.unlock();
+    auto now = std::chrono::steady_clock::now();
+    publish_once(std::chrono::duration<double>(now - last).count());
+    last = now;
+    lock.lock();
+  }
+}
+
+void Node::HealthPublisher::publish_once(double period_s) {
+  auto report = node_.health().take_report(period_s);
+  kestrel_msgs::msg::Health msg;
+  msg.header().stamp(to_time_msg(now_ns()));
+  msg.header().frame_id("");
+  msg.component_name(node_.instance());
+  msg.host(host_);
+  msg.pid(static_cast<uint32_t>(getpid()));
+  msg.state(static_cast<uint8_t>(report.state));
+  msg.uptime_s(now_s() - start_s_);
+  msg.loop_latency_p50_ms(report.loop_ms.p50);
+  msg.loop_latency_p99_ms(report.loop_ms.p99);
+  msg.cpu_percent(static_cast<float>(process_.cpu_percent()));
+  msg.rss_mb(static_cast<float>(ProcessStats::rss_mb()));
+  for (const auto& t : report.topics) {
+    kestrel_msgs::msg::TopicStat ts;
+    ts.topic(t.topic);
+    ts.direction(t.publish ? kestrel_msgs::msg::TopicStat_Constants::PUBLISH
+                           : kestrel_msgs::msg::TopicStat_Constants::SUBSCRIBE);
+    ts.rate_hz(t.rate_hz);
+    ts.count(t.count);
+    ts.dropped(t.dropped);
+    msg.topics().push_back(ts);
+  }
+  for (const auto& c : report.counters) {
+    kestrel_msgs::msg::Counter counter;
+    counter.name(c.first);
+    counter.value(c.second);
+    msg.counters().push_back(counter);
+  }
+  for (const auto& t : report.timings) {
+    kestrel_msgs::msg::Timing timing;
+    timing.name(t.name);
+    timing.p50_ms(t.ms.p50);
+    timing.p99_ms(t.ms.p99);
+    timing.max_ms(t.ms.max);
+    timing.samples(static_cast<uint32_t>(t.ms.count));
+    msg.timings().push_back(timing);
+  }
+  msg.last_error(report.last_error);
+  detail::write(*writer_, &msg);
+}
+
+}  // namespace kestrel::runtime

@@ -1,0 +1,50 @@
+// One Fast DDS participant per process, with its publisher, subscriber and topics. Internal.
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "kestrel/runtime/discovery.hpp"
+#include "kestrel/runtime/node.hpp"
+#include "kestrel/runtime/topics.hpp"
+
+namespace kestrel::runtime::detail {
+
+class Participant {
+ public:
+  explicit Participant(const NodeOptions& options);
+  ~Participant();
+
+  eprosima::fastdds::dds::DomainParticipant* dds() { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+  // The topic on the wire (rt/<vehicle>/<name>), its type registered on first use.
+  eprosima::fastdds::dds::Topic* topic(const TopicInfo& info);
+  eprosima::fastdds::dds::TypeSupport type(const TopicInfo& info);
+  const std::string& vehicle() const { return vehicle_; }
+
+  std::vector<DiscoveredEndpoint> endpoints() const;
+  std::vector<DiscoveredParticipant> participants() const;
+
+ private:
+  class Listener;
+  std::unique_ptr<Listener> listener_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::map<std::string, eprosima::fastdds::dds::TypeSupport> types_;
+  std::string vehicle_;
+};
+
+}  // namespace kestrel::runtime::detail

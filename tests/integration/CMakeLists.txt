@@ -1,0 +1,2 @@
+# Integration tests: real processes started through `kestrel launch`, reading real topics.
+add_subdirectory(programs)
