@@ -1,0 +1,2 @@
+kestrel_gtest(NAME test_runtime SOURCES registry_test.cpp health_test.cpp pubsub_test.cpp node_test.cpp convert_test.cpp
+  LIBS kestrel_runtime)

@@ -1,0 +1,133 @@
+// Publishers and subscribers between two nodes in one process, over real DDS (shared memory).
+#include "kestrel/runtime/pubsub.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include "geometry_msgs/msg/PoseStamped.h"
+#include "kestrel/runtime/component.hpp"
+#include "kestrel_msgs/msg/Health.h"
+#include "nav_msgs/msg/Odometry.h"
+
+using namespace kestrel::runtime;
+
+namespace {
+
+NodeOptions options(const std::string& name) {
+  NodeOptions o;
+  o.component = name;
+  o.domain_id = 101;
+  o.vehicle = "test" + std::to_string(getpid());
+  o.config_dir = KESTREL_SOURCE_DIR "/config";
+  return o;
+}
+
+template <class Pred>
+bool wait_for(Pred p, double seconds = 10.0) {
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (p()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST(PubSub, LoopDeliveryRunsCallbacksOnTheSpinningThread) {
+  Node a(options("pub_a")), b(options("sub_b"));
+  Publisher<nav_msgs::msg::Odometry> pub(a, kestrel::topics::odometry);
+  std::vector<double> xs;
+  std::thread::id callback_thread;
+  Subscriber<nav_msgs::msg::Odometry> sub(b, kestrel::topics::odometry, [&](const nav_msgs::msg::Odometry& m) {
+    xs.push_back(m.pose().pose().position().x());
+    callback_thread = std::this_thread::get_id();
+    if (xs.size() == 3) b.request_stop(0);
+  });
+  ASSERT_TRUE(wait_for([&] { return pub.matched_subscribers() == 1 && sub.matched_publishers() == 1; }));
+  std::thread sender([&] {
+    for (int i = 1; i <= 3; ++i) {
+      nav_msgs::msg::Odometry m;
+      m.pose().pose().position().x(i);
+      pub.publish(m);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  b.every(std::chrono::seconds(10), [&] { b.request_stop(1); });  // guard against a hang
+  EXPECT_EQ(b.spin(), 0);
+  sender.join();
+  EXPECT_EQ(xs, (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(callback_thread, std::this_thread::get_id());
+}
+
+TEST(PubSub, LatchedTopicReachesALateSubscriberAndLatestKeepsTheNewest) {
+  Node a(options("goal_pub"));
+  Publisher<geometry_msgs::msg::PoseStamped> pub(a, kestrel::topics::planner_goal);
+  geometry_msgs::msg::PoseStamped g;
+  g.pose().position().x(5.0);
+  pub.publish(g);
+  g.pose().position().x(7.0);
+  pub.publish(g);  // keep last 1: only this one is kept for late joiners
+  Node b(options("goal_sub"));
+  Latest<geometry_msgs::msg::PoseStamped> latest(b, kestrel::topics::planner_goal);
+  ASSERT_TRUE(wait_for([&] { return latest.get() != nullptr; }));
+  EXPECT_DOUBLE_EQ(latest.get()->pose().position().x(), 7.0);
+  EXPECT_LT(latest.age_s(), 10.0);
+}
+
+TEST(PubSub, OverflowingTheLoopQueueDropsTheOldestAndCountsIt) {
+  Node a(options("fast_pub")), b(options("slow_sub"));
+  Publisher<nav_msgs::msg::Odometry> pub(a, kestrel::topics::odometry);
+  std::vector<double> got;
+  SubscriberOptions so;
+  so.queue_depth = 2;
+  Subscriber<nav_msgs::msg::Odometry> sub(
+      b, kestrel::topics::odometry, [&](const nav_msgs::msg::Odometry& m) { got.push_back(m.pose().pose().position().x()); },
+      so);
+  ASSERT_TRUE(wait_for([&] { return pub.matched_subscribers() == 1 && sub.matched_publishers() == 1; }));
+  for (int i = 1; i <= 5; ++i) {
+    nav_msgs::msg::Odometry m;
+    m.pose().pose().position().x(i);
+    pub.publish(m);
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));  // all arrive before anyone spins
+  }
+  b.post([&] { b.request_stop(0); });
+  b.spin();
+  // The loop never ran while they arrived: only the newest two were waiting.
+  EXPECT_EQ(got, (std::vector<double>{4, 5}));
+  auto report = b.health().take_report(1.0);
+  bool found = false;
+  for (const auto& t : report.topics) {
+    if (t.topic == "vehicle/odometry" && !t.publish) {
+      found = true;
+      EXPECT_EQ(t.dropped, 3u);
+    }
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(PubSub, HealthIsPublishedKeyedByInstance) {
+  Node a(options("healthy"));
+  a.health().count("frames", 42);
+  NodeOptions o = options("watcher");
+  o.publish_health = false;
+  o.exclusive = false;
+  Node w(o);
+  std::mutex m;
+  std::map<std::string, uint64_t> frames;
+  Subscriber<kestrel_msgs::msg::Health> sub(
+      w, kestrel::topics::health,
+      Subscriber<kestrel_msgs::msg::Health>::Callback([&](const kestrel_msgs::msg::Health& h, const SampleMeta&) {
+        std::lock_guard<std::mutex> lock(m);
+        for (const auto& c : h.counters())
+          if (c.name() == "frames") frames[h.component_name()] = c.value();
+      }),
+      SubscriberOptions{Delivery::Immediate, 0});
+  ASSERT_TRUE(wait_for([&] {
+    std::lock_guard<std::mutex> lock(m);
+    return frames.count("healthy") == 1;
+  }));
+  EXPECT_EQ(frames["healthy"], 42u);
+}
