@@ -150,6 +150,10 @@ std::vector<uint8_t> serialize(const TopicInfo& topic, const void* sample) {
   return std::vector<uint8_t>(payload.data, payload.data + payload.length);
 }
 
+std::string generated_type_name(const std::string& dds_type_name) {
+  return make_type_support(dds_type_name).get_type_name();
+}
+
 std::shared_ptr<void> deserialize(const TopicInfo& topic, const std::vector<uint8_t>& cdr) {
   TypeSupport ts = make_type_support(topic.dds_type_name);
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(cdr.size()));

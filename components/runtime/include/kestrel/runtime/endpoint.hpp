@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "kestrel/runtime/topics.hpp"
@@ -41,7 +42,9 @@ int matched_writers(const Reader& reader);
 
 // CDR bytes (with the 4-byte encapsulation header) of a sample of the topic's type.
 std::vector<uint8_t> serialize(const TopicInfo& topic, const void* sample);
-// The inverse; returns nullptr if the bytes do not decode.
+// The name the generated type support registers for a type (what goes on the wire).
+std::string generated_type_name(const std::string& dds_type_name);
+// The inverse of serialize; returns nullptr if the bytes do not decode.
 std::shared_ptr<void> deserialize(const TopicInfo& topic, const std::vector<uint8_t>& cdr);
 
 }  // namespace detail
