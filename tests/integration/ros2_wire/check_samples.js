@@ -14,8 +14,8 @@ if (!dir || !modules) {
 }
 let common, ser;
 try {
-  common = require(path.join(modules, '@foxglove/rosmsg-msgs-common'));
-  ser = require(path.join(modules, '@foxglove/rosmsg2-serialization'));
+  common = require(path.resolve(modules, '@foxglove/rosmsg-msgs-common'));
+  ser = require(path.resolve(modules, '@foxglove/rosmsg2-serialization'));
 } catch (e) {
   console.error(`cannot load the Foxglove packages from ${modules}: run "npm ci --prefix tests/js" (tools/setup does)`);
   process.exit(2);
