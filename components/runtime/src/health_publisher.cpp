@@ -24,11 +24,19 @@ Node::HealthPublisher::HealthPublisher(Node& node) : node_(node), host_(this_hos
     const std::string me = node.instance();
     const std::string host = host_;
     const uint32_t pid = static_cast<uint32_t>(getpid());
+    const double start_s = start_s_;
     Node* n = &node;
-    watcher_ = detail::make_reader(node, topics::health.info, [me, host, pid, n](std::shared_ptr<void> s, const SampleMeta&) {
+    watcher_ = detail::make_reader(node, topics::health.info, [=](std::shared_ptr<void> s, const SampleMeta&) {
       auto* h = static_cast<kestrel_msgs::msg::Health*>(s.get());
       if (h->component_name() != me || (h->host() == host && h->pid() == pid)) return;
       if (h->state() == kestrel_msgs::msg::Health_Constants::STATE_STOPPING) return;
+      // Both see each other; the one that started later yields (uptimes, not clocks, are
+      // compared, so hosts need not agree on the time).
+      const double my_uptime = now_s() - start_s;
+      if (h->uptime_s() < my_uptime ||
+          (h->uptime_s() == my_uptime && std::make_pair(h->host(), h->pid()) < std::make_pair(host, pid))) {
+        return;
+      }
       spdlog::error("another '{}' is running on {} (pid {}) for this vehicle and domain; stopping", me, h->host(),
                     h->pid());
       n->request_stop(3);

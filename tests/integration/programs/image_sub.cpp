@@ -1,6 +1,9 @@
 // kestrel-test-image-sub: receives the frames kestrel-test-image-pub sends, rebuilds each one
 // from its index and compares every byte and the checksum, measures latency (receive time
 // minus the stamp), and exits 0 only if all expected frames arrived intact.
+// Verification (rebuilding 814 KB per frame) runs on the loop thread, not on Fast DDS's
+// listener thread, with a queue deep enough for every frame: what is measured is the
+// transport, not this program's own slowness on a loaded machine.
 // Optionally writes a JSON summary (the transport benchmark reads it).
 #include <fstream>
 #include <mutex>
@@ -25,8 +28,8 @@ struct ImageSubscriber {
       : node(node), expected(expected), json_path(std::move(json_path)),
         sub(node, kestrel::topics::depth_image,
             Subscriber<sensor_msgs::msg::Image>::Callback(
-                [this](const sensor_msgs::msg::Image& img, const SampleMeta&) { on_image(img); }),
-            SubscriberOptions{Delivery::Immediate, 0}) {
+                [this](const sensor_msgs::msg::Image& img, const SampleMeta& meta) { on_image(img, meta); }),
+            SubscriberOptions{Delivery::Loop, 100000}) {
     last_activity = now_s();
     start = last_activity;
     node.every(std::chrono::milliseconds(200), [this, idle_timeout_s] {
@@ -39,8 +42,9 @@ struct ImageSubscriber {
     });
   }
 
-  void on_image(const sensor_msgs::msg::Image& img) {
-    double latency_ms = 1e3 * (now_s() - to_seconds(img.header().stamp()));
+  void on_image(const sensor_msgs::msg::Image& img, const SampleMeta& meta) {
+    // Fast DDS stamps the sample when it reaches this reader: transport latency only.
+    double latency_ms = 1e-6 * static_cast<double>(meta.reception_stamp_ns - to_ns(img.header().stamp()));
     std::lock_guard<std::mutex> lock(mutex);
     last_activity = now_s();
     unsigned index = 0;
