@@ -1,0 +1,10 @@
+# kestrel_mavlink tests: codec and parser (test_mavlink), links over loopback UDP and a
+# pseudo-terminal pair (test_mavlink_links), and the independent check against node-mavlink
+# (mavlink_node_interop: interop_test.js drives kestrel_mavlink_interop both ways).
+kestrel_gtest(NAME test_mavlink
+  SOURCES crc_test.cpp frame_test.cpp messages_test.cpp parser_test.cpp
+  LIBS kestrel_mavlink)
+
+kestrel_gtest(NAME test_mavlink_links
+  SOURCES udp_link_test.cpp serial_link_test.cpp
+  LIBS kestrel_mavlink)
