@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "kestrel/mavlink/enums.hpp"
 #include "kestrel/mavlink/parser.hpp"
@@ -39,6 +40,30 @@ TEST(Messages, RoundTripEveryMessage) {
       ASSERT_TRUE(decoded.has_value()) << M::kName;
       ASSERT_EQ(testing::fields_text(*decoded), testing::fields_text(m)) << M::kName << " seed " << seed;
     }
+  });
+}
+
+// visit() binds each wire name to a member; members are declared in wire order, so a visit
+// that binds a name to the wrong member (v("vx", m.vy)) shows as addresses out of order.
+struct AddressRecorder {
+  std::vector<const void*> addresses;
+  std::size_t bytes = 0;
+  template <class T>
+  void operator()(const char*, const T& field) {
+    addresses.push_back(&field);
+    bytes += sizeof(T);
+  }
+};
+
+TEST(Messages, VisitFollowsTheDeclarationOrderAndCoversEveryByte) {
+  testing::for_each_message_type([](auto m) {
+    using M = decltype(m);
+    AddressRecorder r;
+    M::visit(m, r);
+    for (std::size_t i = 1; i < r.addresses.size(); ++i) {
+      EXPECT_LT(r.addresses[i - 1], r.addresses[i]) << M::kName << " field " << i;
+    }
+    EXPECT_EQ(r.bytes, M::kLength) << M::kName;
   });
 }
 
