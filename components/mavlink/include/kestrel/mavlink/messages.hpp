@@ -1,4 +1,6 @@
-// Every MAVLink message Kestrel uses, and the table the Parser checks frames against.
+// Every MAVLink message Kestrel uses, and the table the Parser checks frames against: the link
+// between the companion computer and the flight controller of the paper's quadrotor platform
+// (§V-A, implementation details; DESIGN.md §1: fc_bridge, and the simulator's endpoint).
 //
 //   Sender sender(kSystemId, kComponentId);
 //   link.send(sender.encode(heartbeat));               // frame.hpp
