@@ -1,0 +1,306 @@
+#include "kestrel/sim/depth_camera.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include "gaussian_table.hpp"
+#include "rng.hpp"
+#include "world_impl.hpp"
+
+namespace kestrel::sim {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kNearClipM = 1e-6;  // projection clips primitives at this optical depth
+constexpr double kCutoffSigmas = 5.0;
+
+// The world direction of the ray through a pixel, R (a, b, 1), written out so every render
+// method computes bit-identical rays.
+inline Eigen::Vector3d pixel_direction(const Eigen::Matrix3d& R, double a, double b) {
+  return Eigen::Vector3d(R(0, 0) * a + R(0, 1) * b + R(0, 2), R(1, 0) * a + R(1, 1) * b + R(1, 2),
+                         R(2, 0) * a + R(2, 1) * b + R(2, 2));
+}
+
+struct Candidate {
+  ShapeKernel kernel;
+  double z_min = 0.0;  // no surface point of it is nearer (optical z)
+  int x0 = 0, x1 = -1, y0 = 0, y1 = -1;
+};
+
+// The pixel rectangle covering the projection of a convex hull of 8 corners (bit 0: x, bit 1:
+// y, bit 2: z, as a box's corners), clipped at the near plane; false if nothing of it is
+// between the near plane and the cutoff or it misses the image.
+bool project_corners(const std::array<Eigen::Vector3d, 8>& world_corners, const Eigen::Matrix3d& R_cw,
+                     const Eigen::Vector3d& o, const PinholeCamera& cam, double cutoff, Candidate* c) {
+  std::array<Eigen::Vector3d, 8> p;
+  double z_lo = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 8; ++i) {
+    p[i] = R_cw * (world_corners[i] - o);
+    z_lo = std::min(z_lo, p[i].z());
+  }
+  if (z_lo > cutoff) return false;
+  double u_lo = 1e300, u_hi = -1e300, v_lo = 1e300, v_hi = -1e300;
+  bool any = false;
+  auto add = [&](const Eigen::Vector3d& q) {
+    const double u = cam.fx * q.x() / q.z() + cam.cx, v = cam.fy * q.y() / q.z() + cam.cy;
+    u_lo = std::min(u_lo, u);
+    u_hi = std::max(u_hi, u);
+    v_lo = std::min(v_lo, v);
+    v_hi = std::max(v_hi, v);
+    any = true;
+  };
+  for (int i = 0; i < 8; ++i) {
+    if (p[i].z() >= kNearClipM) add(p[i]);
+    for (int bit = 1; bit < 8; bit <<= 1) {  // each edge once, from its lower-index corner
+      const int j = i | bit;
+      if (j == i) continue;
+      const bool in_i = p[i].z() >= kNearClipM, in_j = p[j].z() >= kNearClipM;
+      if (in_i == in_j) continue;
+      const double s = (kNearClipM - p[i].z()) / (p[j].z() - p[i].z());
+      Eigen::Vector3d q = p[i] + s * (p[j] - p[i]);
+      q.z() = kNearClipM;
+      add(q);
+    }
+  }
+  if (!any) return false;
+  c->z_min = z_lo < kNearClipM ? 0.0 : z_lo;
+  // One pixel of margin for rounding; pixel centres are at integer coordinates.
+  const double big = 1e9;
+  c->x0 = static_cast<int>(std::max(0.0, std::floor(std::max(u_lo, -big)) - 1.0));
+  c->x1 = static_cast<int>(std::min(cam.width - 1.0, std::ceil(std::min(u_hi, big)) + 1.0));
+  c->y0 = static_cast<int>(std::max(0.0, std::floor(std::max(v_lo, -big)) - 1.0));
+  c->y1 = static_cast<int>(std::min(cam.height - 1.0, std::ceil(std::min(v_hi, big)) + 1.0));
+  return c->x0 <= c->x1 && c->y0 <= c->y1;
+}
+
+std::array<Eigen::Vector3d, 8> corners_of(const Aabb& b) {
+  std::array<Eigen::Vector3d, 8> out;
+  for (int i = 0; i < 8; ++i)
+    out[i] = Eigen::Vector3d((i & 1) ? b.max.x() : b.min.x(), (i & 2) ? b.max.y() : b.min.y(),
+                             (i & 4) ? b.max.z() : b.min.z());
+  return out;
+}
+
+std::array<Eigen::Vector3d, 8> corners_of(const StaticObstacle& o) {
+  if (o.kind != StaticObstacle::Kind::kBox) return corners_of(o.bounds());
+  const double c = std::cos(o.box.yaw_rad), s = std::sin(o.box.yaw_rad);
+  std::array<Eigen::Vector3d, 8> out;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d l((i & 1) ? o.box.half_extents.x() : -o.box.half_extents.x(),
+                            (i & 2) ? o.box.half_extents.y() : -o.box.half_extents.y(),
+                            (i & 4) ? o.box.half_extents.z() : -o.box.half_extents.z());
+    out[i] = o.box.center + Eigen::Vector3d(c * l.x() - s * l.y(), s * l.x() + c * l.y(), l.z());
+  }
+  return out;
+}
+
+// The view frustum as inward planes (n, d), n.x + d >= 0 inside: four sides through the
+// camera centre (one pixel wider than the image), the camera plane and the cutoff.
+std::vector<Eigen::Vector4d> frustum_planes(const Eigen::Matrix3d& R, const Eigen::Vector3d& o, const PinholeCamera& cam,
+                                            double cutoff) {
+  const double a_lo = (-1.0 - cam.cx) / cam.fx, a_hi = (cam.width - cam.cx) / cam.fx;
+  const double b_lo = (-1.0 - cam.cy) / cam.fy, b_hi = (cam.height - cam.cy) / cam.fy;
+  const Eigen::Vector3d normals_c[5] = {{1, 0, -a_lo}, {-1, 0, a_hi}, {0, 1, -b_lo}, {0, -1, b_hi}, {0, 0, 1}};
+  std::vector<Eigen::Vector4d> planes;
+  for (const auto& nc : normals_c) {
+    const Eigen::Vector3d n = R * nc;
+    planes.emplace_back(n.x(), n.y(), n.z(), -n.dot(o));
+  }
+  const Eigen::Vector3d forward = R.col(2);
+  planes.emplace_back(-forward.x(), -forward.y(), -forward.z(), cutoff + forward.dot(o));
+  return planes;
+}
+
+bool aabb_outside(const Aabb& b, const std::vector<Eigen::Vector4d>& planes) {
+  for (const auto& pl : planes) {
+    const Eigen::Vector3d c((pl.x() >= 0 ? b.max.x() : b.min.x()), (pl.y() >= 0 ? b.max.y() : b.min.y()),
+                            (pl.z() >= 0 ? b.max.z() : b.min.z()));
+    if (pl.head<3>().dot(c) + pl.w() < 0.0) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+DepthCameraConfig DepthCameraConfig::from_config(const Config& c) {
+  DepthCameraConfig k;
+  k.intrinsics.width = c.get_int("width", 1, 10000);
+  k.intrinsics.height = c.get_int("height", 1, 10000);
+  k.intrinsics.fx = c.get_double("fx_px", 1e-3);
+  k.intrinsics.fy = c.get_double("fy_px", 1e-3);
+  k.intrinsics.cx = c.get<double>("cx_px");
+  k.intrinsics.cy = c.get<double>("cy_px");
+  k.min_range_m = c.get_double("min_range_m", 0.0, 65.0);
+  k.max_range_m = c.get_double("max_range_m", 0.0, 65.0);
+  if (!(k.max_range_m > k.min_range_m)) c.fail("max_range_m", "must be greater than min_range_m");
+  k.rate_hz = c.get_double("rate_hz", 1e-3, 1000.0);
+  k.noise.enabled = c.get<bool>("noise.enabled");
+  k.noise.subpixel_disparity_px = c.get_double("noise.subpixel_disparity_px", 0.0, 10.0);
+  k.noise.baseline_m = c.get_double("noise.baseline_m", 1e-3, 10.0);
+  k.noise.dropout_rate = c.get_double("noise.dropout_rate", 0.0, 0.999);
+  k.noise.seed = c.get<uint32_t>("noise.seed");
+  const auto t = c.get_doubles("extrinsic.translation_m", 3);
+  k.T_body_camera = camera_extrinsic(Eigen::Vector3d(t[0], t[1], t[2]), c.get<double>("extrinsic.roll_deg") * kDeg,
+                                     c.get<double>("extrinsic.pitch_deg") * kDeg, c.get<double>("extrinsic.yaw_deg") * kDeg);
+  return k;
+}
+
+DepthCameraConfig DepthCameraConfig::load(const std::string& path) {
+  const Config c = Config::from_file(path);
+  DepthCameraConfig k = from_config(c);
+  c.finish();
+  return k;
+}
+
+void DepthCameraConfig::validate() const {
+  auto bad = [](const std::string& what) { throw std::invalid_argument("DepthCameraConfig: " + what); };
+  if (intrinsics.width <= 0 || intrinsics.height <= 0) bad("intrinsics width and height must be > 0");
+  if (!(intrinsics.fx > 0.0) || !(intrinsics.fy > 0.0)) bad("intrinsics fx and fy must be > 0");
+  if (!(min_range_m >= 0.0) || !(max_range_m > min_range_m)) bad("need 0 <= min_range_m < max_range_m");
+  if (max_range_m > 65.0) bad("max_range_m must fit 16-bit millimetres (<= 65 m)");
+  if (!(noise.subpixel_disparity_px >= 0.0) || !(noise.baseline_m > 0.0)) bad("noise needs disparity >= 0, baseline > 0");
+  if (!(noise.dropout_rate >= 0.0 && noise.dropout_rate < 1.0)) bad("noise.dropout_rate must be in [0, 1)");
+}
+
+DepthCamera::DepthCamera(const World& world, DepthCameraConfig config) : world_(&world), config_(std::move(config)) {
+  config_.validate();
+  cutoff_m_ = config_.max_range_m;
+  if (config_.noise.enabled) cutoff_m_ += kCutoffSigmas * config_.noise.sigma_m(config_.max_range_m, config_.intrinsics.fx);
+  gaussian_table();  // build it now rather than inside the first frame
+}
+
+void DepthCamera::render_true(const Eigen::Isometry3d& T_world_camera, double t, RenderMethod method,
+                              DepthFrame* frame) const {
+  const PinholeCamera& cam = config_.intrinsics;
+  const int W = cam.width, H = cam.height;
+  const Eigen::Matrix3d R = T_world_camera.linear();
+  const Eigen::Vector3d o = T_world_camera.translation();
+  const double cutoff = cutoff_m_;
+  std::vector<double>& z = frame->scratch;
+  z.assign(static_cast<std::size_t>(W) * H, cutoff);
+  std::vector<double> a(W), b(H);
+  for (int u = 0; u < W; ++u) a[u] = (u - cam.cx) / cam.fx;
+  for (int v = 0; v < H; ++v) b[v] = (v - cam.cy) / cam.fy;
+  const std::vector<AgentState> agents = world_->agent_states(t);
+  frame->static_candidates = frame->agent_candidates = 0;
+
+  if (method != RenderMethod::kRasterize) {
+    const bool brute = method == RenderMethod::kBruteForce;
+    for (int v = 0; v < H; ++v)
+      for (int u = 0; u < W; ++u) {
+        const Ray ray{o, pixel_direction(R, a[u], b[v])};
+        const RayHit hit = brute ? world_->raycast_brute_force(ray, cutoff, agents) : world_->raycast(ray, cutoff, agents);
+        if (hit.what != RayHit::What::kNone) z[static_cast<std::size_t>(v) * W + u] = hit.t;
+      }
+    return;
+  }
+
+  // The floor first: it fills much of the image and is the cheapest test.
+  if (world_->floor()) {
+    for (int v = 0; v < H; ++v)
+      for (int u = 0; u < W; ++u) {
+        double th;
+        if (detail::hit_floor(o, pixel_direction(R, a[u], b[v]), cutoff, &th)) z[static_cast<std::size_t>(v) * W + u] = th;
+      }
+  }
+  // Candidates: static obstacles through the BVH frustum query, agents by their boxes.
+  const Eigen::Matrix3d R_cw = R.transpose();
+  const auto planes = frustum_planes(R, o, cam, cutoff);
+  std::vector<Candidate> candidates;
+  const auto& obstacles = world_->static_obstacles();
+  const auto& kernels = world_->impl().kernels;
+  world_->static_bvh().inside_planes(planes, [&](int i) {
+    Candidate c;
+    if (!project_corners(corners_of(obstacles[i]), R_cw, o, cam, cutoff, &c)) return;
+    c.kernel = kernels[i];
+    candidates.push_back(c);
+    ++frame->static_candidates;
+  });
+  for (const AgentState& s : agents) {
+    Aabb box;
+    box.min = s.position - s.semi_axes;
+    box.max = s.position + s.semi_axes;
+    if (aabb_outside(box, planes)) continue;
+    Candidate c;
+    if (!project_corners(corners_of(box), R_cw, o, cam, cutoff, &c)) continue;
+    c.kernel = ShapeKernel::of(s);
+    candidates.push_back(c);
+    ++frame->agent_candidates;
+  }
+  // Front to back, so a pixel already nearer than a primitive's nearest point skips it.
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) { return x.z_min < y.z_min; });
+  for (const Candidate& c : candidates) {
+    for (int v = c.y0; v <= c.y1; ++v) {
+      double* row = z.data() + static_cast<std::size_t>(v) * W;
+      for (int u = c.x0; u <= c.x1; ++u) {
+        if (row[u] <= c.z_min) continue;
+        double th;
+        if (c.kernel.hit(o, pixel_direction(R, a[u], b[v]), row[u], &th) && th < row[u]) row[u] = th;
+      }
+    }
+  }
+}
+
+void DepthCamera::render(const Eigen::Isometry3d& T_world_camera, double t, DepthFrame* frame, bool keep_true_depth,
+                         RenderMethod method) const {
+  const PinholeCamera& cam = config_.intrinsics;
+  const std::size_t n = static_cast<std::size_t>(cam.width) * cam.height;
+  frame->width = cam.width;
+  frame->height = cam.height;
+  render_true(T_world_camera, t, method, frame);
+  const std::vector<double>& z = frame->scratch;
+  if (keep_true_depth) {
+    frame->true_depth_m.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      frame->true_depth_m[i] = z[i] >= cutoff_m_ ? std::numeric_limits<float>::infinity() : static_cast<float>(z[i]);
+  }
+  frame->depth_mm.resize(n);
+  uint16_t* out = frame->depth_mm.data();
+  const StereoNoise& nz = config_.noise;
+  const float* gauss = gaussian_table();
+  uint64_t t_bits;
+  std::memcpy(&t_bits, &t, sizeof t_bits);
+  const uint64_t frame_key = mix64(nz.seed ^ mix64(t_bits));
+  const double sigma_scale = nz.subpixel_disparity_px / (cam.fx * nz.baseline_m);  // sigma = scale z^2
+  const uint32_t dropout_threshold =
+      static_cast<uint32_t>(std::min(nz.dropout_rate * 4294967296.0, 4294967295.0));  // of 2^32
+  const double lo = config_.min_range_m, hi = config_.max_range_m;
+  for (std::size_t i = 0; i < n; ++i) {
+    double d = z[i];
+    if (d >= cutoff_m_ || d <= 0.0) {
+      out[i] = 0;
+      continue;
+    }
+    if (nz.enabled) {
+      const uint64_t h = mix64(frame_key + (i + 1) * 0x9E3779B97F4A7C15ULL);
+      d += sigma_scale * d * d * gauss[h >> (64 - kGaussianTableBits)];
+      if (static_cast<uint32_t>(h) < dropout_threshold) {
+        out[i] = 0;
+        continue;
+      }
+    }
+    if (d < lo || d > hi) {
+      out[i] = 0;
+      continue;
+    }
+    out[i] = static_cast<uint16_t>(std::min(65535.0, std::max(1.0, std::nearbyint(d * 1000.0))));
+  }
+}
+
+void DepthCamera::render_from_body(const Eigen::Isometry3d& T_world_body, double t, DepthFrame* frame,
+                                   bool keep_true_depth) const {
+  render(T_world_body * config_.T_body_camera, t, frame, keep_true_depth);
+}
+
+std::vector<uint16_t> DepthCamera::render(const Eigen::Isometry3d& T_world_camera, double t) const {
+  DepthFrame frame;
+  render(T_world_camera, t, &frame);
+  return std::move(frame.depth_mm);
+}
+
+}  // namespace kestrel::sim
