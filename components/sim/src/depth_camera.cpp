@@ -7,9 +7,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "frame_kernels.hpp"
 #include "gaussian_table.hpp"
 #include "rng.hpp"
-#include "world_impl.hpp"
 
 namespace kestrel::sim {
 
@@ -27,7 +27,7 @@ inline Eigen::Vector3d pixel_direction(const Eigen::Matrix3d& R, double a, doubl
 }
 
 struct Candidate {
-  ShapeKernel kernel;
+  FrameKernel kernel;
   double z_min = 0.0;  // no surface point of it is nearer (optical z)
   int x0 = 0, x1 = -1, y0 = 0, y1 = -1;
 };
@@ -174,6 +174,47 @@ DepthCamera::DepthCamera(const World& world, DepthCameraConfig config) : world_(
   gaussian_table();  // build it now rather than inside the first frame
 }
 
+namespace {
+
+// The floor's depth in every pixel (the half-space z <= 0; t = 0 when the camera is below it).
+void draw_floor(const Eigen::Matrix3d& R, const Eigen::Vector3d& o, const std::vector<double>& a,
+                const std::vector<double>& b, std::vector<double>* z) {
+  const int W = static_cast<int>(a.size()), H = static_cast<int>(b.size());
+  for (int v = 0; v < H; ++v) {
+    double* row = z->data() + static_cast<std::size_t>(v) * W;
+    const double rz = R(2, 1) * b[v] + R(2, 2);
+    for (int u = 0; u < W; ++u) {
+      if (o.z() <= 0.0) {
+        row[u] = 0.0;
+        continue;
+      }
+      const double dz = R(2, 0) * a[u] + rz;
+      if (dz < 0.0) {
+        const double th = -o.z() / dz;
+        if (th < row[u]) row[u] = th;
+      }
+    }
+  }
+}
+
+// One primitive into the depth buffer over a pixel rectangle, skipping pixels already nearer
+// than z_min (its nearest possible depth).
+void draw(const FrameKernel& k, int x0, int x1, int y0, int y1, double z_min, const std::vector<double>& a,
+          const std::vector<double>& b, std::vector<double>* z) {
+  const int W = static_cast<int>(a.size());
+  for (int v = y0; v <= y1; ++v) {
+    double* row = z->data() + static_cast<std::size_t>(v) * W;
+    const FrameKernel::Row r = k.row(b[v]);
+    for (int u = x0; u <= x1; ++u) {
+      if (row[u] <= z_min) continue;
+      double th;
+      if (k.depth(a[u], r, &th) && th < row[u]) row[u] = th;
+    }
+  }
+}
+
+}  // namespace
+
 void DepthCamera::render_true(const Eigen::Isometry3d& T_world_camera, double t, RenderMethod method,
                               DepthFrame* frame) const {
   const PinholeCamera& cam = config_.intrinsics;
@@ -187,37 +228,33 @@ void DepthCamera::render_true(const Eigen::Isometry3d& T_world_camera, double t,
   for (int u = 0; u < W; ++u) a[u] = (u - cam.cx) / cam.fx;
   for (int v = 0; v < H; ++v) b[v] = (v - cam.cy) / cam.fy;
   const std::vector<AgentState> agents = world_->agent_states(t);
+  const auto& obstacles = world_->static_obstacles();
   frame->static_candidates = frame->agent_candidates = 0;
 
-  if (method != RenderMethod::kRasterize) {
-    const bool brute = method == RenderMethod::kBruteForce;
+  if (method == RenderMethod::kRayCast) {  // World::raycast per pixel: BVH traversal per ray
     for (int v = 0; v < H; ++v)
       for (int u = 0; u < W; ++u) {
-        const Ray ray{o, pixel_direction(R, a[u], b[v])};
-        const RayHit hit = brute ? world_->raycast_brute_force(ray, cutoff, agents) : world_->raycast(ray, cutoff, agents);
+        const RayHit hit = world_->raycast(Ray{o, pixel_direction(R, a[u], b[v])}, cutoff, agents);
         if (hit.what != RayHit::What::kNone) z[static_cast<std::size_t>(v) * W + u] = hit.t;
       }
     return;
   }
-
   // The floor first: it fills much of the image and is the cheapest test.
-  if (world_->floor()) {
-    for (int v = 0; v < H; ++v)
-      for (int u = 0; u < W; ++u) {
-        double th;
-        if (detail::hit_floor(o, pixel_direction(R, a[u], b[v]), cutoff, &th)) z[static_cast<std::size_t>(v) * W + u] = th;
-      }
+  if (world_->floor()) draw_floor(R, o, a, b, &z);
+  if (method == RenderMethod::kBruteForce) {  // every primitive over every pixel, same kernels
+    const double none = -std::numeric_limits<double>::infinity();
+    for (const auto& obstacle : obstacles) draw(FrameKernel::of(obstacle, R, o), 0, W - 1, 0, H - 1, none, a, b, &z);
+    for (const auto& s : agents) draw(FrameKernel::of(s, R, o), 0, W - 1, 0, H - 1, none, a, b, &z);
+    return;
   }
   // Candidates: static obstacles through the BVH frustum query, agents by their boxes.
   const Eigen::Matrix3d R_cw = R.transpose();
   const auto planes = frustum_planes(R, o, cam, cutoff);
   std::vector<Candidate> candidates;
-  const auto& obstacles = world_->static_obstacles();
-  const auto& kernels = world_->impl().kernels;
   world_->static_bvh().inside_planes(planes, [&](int i) {
     Candidate c;
     if (!project_corners(corners_of(obstacles[i]), R_cw, o, cam, cutoff, &c)) return;
-    c.kernel = kernels[i];
+    c.kernel = FrameKernel::of(obstacles[i], R, o);
     candidates.push_back(c);
     ++frame->static_candidates;
   });
@@ -228,22 +265,14 @@ void DepthCamera::render_true(const Eigen::Isometry3d& T_world_camera, double t,
     if (aabb_outside(box, planes)) continue;
     Candidate c;
     if (!project_corners(corners_of(box), R_cw, o, cam, cutoff, &c)) continue;
-    c.kernel = ShapeKernel::of(s);
+    c.kernel = FrameKernel::of(s, R, o);
     candidates.push_back(c);
     ++frame->agent_candidates;
   }
-  // Front to back, so a pixel already nearer than a primitive's nearest point skips it.
+  // Front to back, so a pixel already nearer than a primitive's nearest point skips it. The
+  // bound is lowered by a relative 1e-9 so rounding in the kernels can never beat it.
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) { return x.z_min < y.z_min; });
-  for (const Candidate& c : candidates) {
-    for (int v = c.y0; v <= c.y1; ++v) {
-      double* row = z.data() + static_cast<std::size_t>(v) * W;
-      for (int u = c.x0; u <= c.x1; ++u) {
-        if (row[u] <= c.z_min) continue;
-        double th;
-        if (c.kernel.hit(o, pixel_direction(R, a[u], b[v]), row[u], &th) && th < row[u]) row[u] = th;
-      }
-    }
-  }
+  for (const Candidate& c : candidates) draw(c.kernel, c.x0, c.x1, c.y0, c.y1, c.z_min * (1.0 - 1e-9) - 1e-12, a, b, &z);
 }
 
 void DepthCamera::render(const Eigen::Isometry3d& T_world_camera, double t, DepthFrame* frame, bool keep_true_depth,
@@ -288,7 +317,8 @@ void DepthCamera::render(const Eigen::Isometry3d& T_world_camera, double t, Dept
       out[i] = 0;
       continue;
     }
-    out[i] = static_cast<uint16_t>(std::min(65535.0, std::max(1.0, std::nearbyint(d * 1000.0))));
+    // d is in [min, max] range (<= 65 m): round half up to whole millimetres, at least 1.
+    out[i] = static_cast<uint16_t>(std::max(1, static_cast<int>(d * 1000.0 + 0.5)));
   }
 }
 

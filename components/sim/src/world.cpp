@@ -111,8 +111,8 @@ RayHit World::raycast_brute_force(const Ray& ray, double t_max, const std::vecto
   RayHit best{RayHit::What::kNone, -1, t_max};
   double t;
   if (floor() && detail::hit_floor(ray.origin, ray.direction, best.t, &t)) best = {RayHit::What::kFloor, -1, t};
-  for (std::size_t i = 0; i < impl_->obstacles.size(); ++i) {
-    if (impl_->obstacles[i].intersect(ray, best.t, &t) && t < best.t)
+  for (std::size_t i = 0; i < impl_->kernels.size(); ++i) {
+    if (impl_->kernels[i].hit(ray.origin, ray.direction, best.t, &t) && t < best.t)
       best = {RayHit::What::kStatic, static_cast<int>(i), t};
   }
   cast_agents(ray, agents, false, &best);

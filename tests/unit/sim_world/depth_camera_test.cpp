@@ -120,7 +120,14 @@ TEST(DepthCamera, EllipsoidAndCylinderAgentsAtTheirTruePositionAtTimeT) {
   EXPECT_TRUE(std::isinf(at(f, 424, 100)));  // above its top
 }
 
-TEST(DepthCamera, RasterizedEqualsRayCastEqualsBruteForceBitForBit) {
+void expect_same_depth(float ray, float fast, int pose, std::size_t pixel) {
+  ASSERT_EQ(std::isinf(ray), std::isinf(fast)) << "pose " << pose << " pixel " << pixel;
+  if (std::isfinite(ray)) {  // both are floats of doubles that agree to ~1e-15: one float ulp apart at most
+    ASSERT_NEAR(ray, fast, 1e-6 * (1.0 + fast)) << "pose " << pose << " pixel " << pixel;
+  }
+}
+
+TEST(DepthCamera, RasterizedEqualsBruteForceBitForBitAndRayCastToRounding) {
   // Quarter resolution keeps the brute force (every primitive for every pixel) affordable.
   DepthCameraConfig small;
   small.intrinsics.width = 212;
@@ -147,8 +154,10 @@ TEST(DepthCamera, RasterizedEqualsRayCastEqualsBruteForceBitForBit) {
     cam.render(T_wc, t, &ray, true, RenderMethod::kRayCast);
     cam.render(T_wc, t, &brute, true, RenderMethod::kBruteForce);
     for (std::size_t i = 0; i < fast.true_depth_m.size(); ++i) {
+      // Culling must not change a single bit: the brute force runs the same kernels everywhere.
       ASSERT_EQ(fast.true_depth_m[i], brute.true_depth_m[i]) << "pose " << k << " pixel " << i;
-      ASSERT_EQ(ray.true_depth_m[i], brute.true_depth_m[i]) << "pose " << k << " pixel " << i;
+      // The generic kernels of World::raycast compute the same hits with other rounding.
+      expect_same_depth(ray.true_depth_m[i], brute.true_depth_m[i], k, i);
       finite += std::isfinite(brute.true_depth_m[i]);
       ++compared;
     }
@@ -157,7 +166,7 @@ TEST(DepthCamera, RasterizedEqualsRayCastEqualsBruteForceBitForBit) {
   EXPECT_GT(finite, compared / 4);
 }
 
-TEST(DepthCamera, FullResolutionRasterizedEqualsRayCastInTheDenseWorld) {
+TEST(DepthCamera, FullResolutionRasterizedMatchesRayCastInTheDenseWorld) {
   const World world = load_world("dense_env1");
   const DepthCamera cam(world, DepthCameraConfig{});
   for (const auto& p : {Vector3d(-23, 0, 1.2), Vector3d(0, 0, 1.5), Vector3d(10, -10, 0.5)}) {
@@ -167,7 +176,7 @@ TEST(DepthCamera, FullResolutionRasterizedEqualsRayCastInTheDenseWorld) {
     DepthFrame fast, ray;
     cam.render(T_wb * cam.config().T_body_camera, 5.0, &fast, true, RenderMethod::kRasterize);
     cam.render(T_wb * cam.config().T_body_camera, 5.0, &ray, true, RenderMethod::kRayCast);
-    ASSERT_EQ(fast.true_depth_m, ray.true_depth_m);
+    for (std::size_t i = 0; i < fast.true_depth_m.size(); ++i) expect_same_depth(ray.true_depth_m[i], fast.true_depth_m[i], 0, i);
     EXPECT_GT(fast.static_candidates, 0);
     EXPECT_LT(fast.static_candidates, 100);  // frustum and range culling leave a fraction of 200
   }

@@ -14,8 +14,9 @@
 //
 // Speed: static obstacles are culled through the world's BVH against the view frustum (cut
 // at max range), agents by their bounding boxes; each survivor is projected to a pixel
-// rectangle and drawn front to back into a depth buffer. Results equal per-pixel ray casting
-// through World::raycast and the brute force over all primitives exactly (same kernels).
+// rectangle and drawn front to back into a depth buffer with kernels prepared for the pose
+// (one division per pixel for a box). The result equals the brute force over all primitives
+// bit for bit, and per-pixel World::raycast to rounding (~1e-15 relative).
 //
 // Thread safety: render() is const and may run concurrently on distinct DepthFrames. The World
 // must outlive the camera.
@@ -64,7 +65,7 @@ struct DepthCameraConfig {
 enum class RenderMethod {
   kRasterize,   // BVH frustum culling + per-primitive pixel rectangles (the fast path)
   kRayCast,     // World::raycast per pixel (BVH traversal per ray)
-  kBruteForce,  // every primitive for every pixel: the reference
+  kBruteForce,  // every primitive for every pixel, the same kernels: the reference
 };
 
 struct DepthFrame {
