@@ -197,10 +197,9 @@ void draw_floor(const Eigen::Matrix3d& R, const Eigen::Vector3d& o, const std::v
   }
 }
 
-// One primitive into the depth buffer over a pixel rectangle, skipping pixels already nearer
-// than z_min (its nearest possible depth).
-void draw(const FrameKernel& k, int x0, int x1, int y0, int y1, double z_min, const std::vector<double>& a,
-          const std::vector<double>& b, std::vector<double>* z) {
+template <FrameKernel::Kind K>
+void draw_as(const FrameKernel& k, int x0, int x1, int y0, int y1, double z_min, const std::vector<double>& a,
+             const std::vector<double>& b, std::vector<double>* z) {
   const int W = static_cast<int>(a.size());
   for (int v = y0; v <= y1; ++v) {
     double* row = z->data() + static_cast<std::size_t>(v) * W;
@@ -208,8 +207,21 @@ void draw(const FrameKernel& k, int x0, int x1, int y0, int y1, double z_min, co
     for (int u = x0; u <= x1; ++u) {
       if (row[u] <= z_min) continue;
       double th;
-      if (k.depth(a[u], r, &th) && th < row[u]) row[u] = th;
+      if (k.depth<K>(a[u], r, &th) && th < row[u]) row[u] = th;
     }
+  }
+}
+
+// One primitive into the depth buffer over a pixel rectangle, skipping pixels already nearer
+// than z_min (its nearest possible depth).
+void draw(const FrameKernel& k, int x0, int x1, int y0, int y1, double z_min, const std::vector<double>& a,
+          const std::vector<double>& b, std::vector<double>* z) {
+  using Kind = FrameKernel::Kind;
+  switch (k.kind()) {
+    case Kind::kBox: return draw_as<Kind::kBox>(k, x0, x1, y0, y1, z_min, a, b, z);
+    case Kind::kCylinder: return draw_as<Kind::kCylinder>(k, x0, x1, y0, y1, z_min, a, b, z);
+    case Kind::kEllipsoid: return draw_as<Kind::kEllipsoid>(k, x0, x1, y0, y1, z_min, a, b, z);
+    default: return draw_as<Kind::kContainsCamera>(k, x0, x1, y0, y1, z_min, a, b, z);
   }
 }
 

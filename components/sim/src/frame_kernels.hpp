@@ -41,49 +41,47 @@ class FrameKernel {
   };
   Row row(double b) const { return {m1_.x() * b + m2_.x(), m1_.y() * b + m2_.y(), m1_.z() * b + m2_.z()}; }
 
-  // Depth of the hit of pixel column a on row r, if any.
+  // Depth of the hit of pixel column a on row r, if any; K must be kind() (the caller
+  // dispatches once per primitive, not per pixel).
+  template <Kind K>
   bool depth(double a, const Row& r, double* t) const {
     const double dx = m0_.x() * a + r.x, dy = m0_.y() * a + r.y, dz = m0_.z() * a + r.z;
-    switch (kind_) {
-      case Kind::kBox: {
-        double entry = kInf, exit = 0.0;
-        axis(0, dx, &entry, &exit);
-        axis(1, dy, &entry, &exit);
-        axis(2, dz, &entry, &exit);
-        if (!(entry > 0.0) || entry < exit) return false;
-        *t = 1.0 / entry;
-        return true;
-      }
-      case Kind::kCylinder: {
-        double entry = kInf, exit = 0.0;
-        const double A = dx * dx + dy * dy, B = ol_.x() * dx + ol_.y() * dy;
-        if (c_ > 0.0) {  // outside the infinite cylinder: must come toward it
-          if (B >= 0.0) return false;
-          const double disc = B * B - A * c_;
-          if (disc < 0.0) return false;
-          const double q = -B + std::sqrt(disc);
-          entry = q * inv_c_;
-          exit = A / q;
-        } else {
-          const double q = -B + std::sqrt(B * B - A * c_);
-          if (q > 0.0) exit = A / q;
-        }
-        axis(2, dz, &entry, &exit);
-        if (!(entry > 0.0) || entry < exit) return false;
-        *t = 1.0 / entry;
-        return true;
-      }
-      case Kind::kEllipsoid: {
-        const double B = ol_.x() * dx + ol_.y() * dy + ol_.z() * dz;
+    if constexpr (K == Kind::kBox) {
+      double entry = kInf, exit = 0.0;
+      axis(0, dx, &entry, &exit);
+      axis(1, dy, &entry, &exit);
+      axis(2, dz, &entry, &exit);
+      if (!(entry > 0.0) || entry < exit) return false;
+      *t = 1.0 / entry;
+      return true;
+    } else if constexpr (K == Kind::kCylinder) {
+      double entry = kInf, exit = 0.0;
+      const double A = dx * dx + dy * dy, B = ol_.x() * dx + ol_.y() * dy;
+      if (c_ > 0.0) {  // outside the infinite cylinder: must come toward it
         if (B >= 0.0) return false;
-        const double disc = B * B - (dx * dx + dy * dy + dz * dz) * c_;
+        const double disc = B * B - A * c_;
         if (disc < 0.0) return false;
-        *t = c_ / (-B + std::sqrt(disc));
-        return true;
+        const double q = -B + std::sqrt(disc);
+        entry = q * inv_c_;
+        exit = A / q;
+      } else {
+        const double q = -B + std::sqrt(B * B - A * c_);
+        if (q > 0.0) exit = A / q;
       }
-      default:
-        *t = 0.0;
-        return true;
+      axis(2, dz, &entry, &exit);
+      if (!(entry > 0.0) || entry < exit) return false;
+      *t = 1.0 / entry;
+      return true;
+    } else if constexpr (K == Kind::kEllipsoid) {
+      const double B = ol_.x() * dx + ol_.y() * dy + ol_.z() * dz;
+      if (B >= 0.0) return false;
+      const double disc = B * B - (dx * dx + dy * dy + dz * dz) * c_;
+      if (disc < 0.0) return false;
+      *t = c_ / (-B + std::sqrt(disc));
+      return true;
+    } else {
+      *t = 0.0;
+      return true;
     }
   }
 

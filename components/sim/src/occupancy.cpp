@@ -4,7 +4,7 @@
 #include <cmath>
 #include <deque>
 
-#include "world_impl.hpp"
+#include "kestrel/sim/world.hpp"
 
 namespace kestrel::sim {
 

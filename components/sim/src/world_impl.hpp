@@ -1,4 +1,4 @@
-// Internal: World's data, shared with the depth renderer and the occupancy code.
+// Internal: World's data and the steps of its construction.
 #pragma once
 
 #include <memory>

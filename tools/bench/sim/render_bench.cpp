@@ -81,7 +81,7 @@ Result time_frames(const std::string& name, const World& w, const DepthCamera& c
   Result r;
   r.name = name;
   for (int k = -warmup; k < frames; ++k) {
-    const int i = std::max(k, 0) * (k >= 0 ? 1 : 0) + (k < 0 ? -k : 0);
+    const int i = k >= 0 ? k : -k;  // warm-up frames reuse the first poses
     const auto t0 = Clock::now();
     const double c0 = thread_cpu_ms();
     cam.render(pose_at(w, i, cam), i / 30.0, &f, false, method);

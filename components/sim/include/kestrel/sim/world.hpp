@@ -63,7 +63,6 @@ class World {
   bool static_occupied_box(const Aabb& box) const;
 
   struct Impl;
-  const Impl& impl() const { return *impl_; }
 
  private:
   std::unique_ptr<Impl> impl_;
