@@ -229,7 +229,7 @@ std::uint8_t FcEndpoint::set_message_interval(float message_id, float interval_u
     } else {
       return mav::mav_result::kDenied;
     }
-    s.next_us = autopilot_.time_us();
+    if (s.interval_us > 0) s.next_us = autopilot_.time_us() + static_cast<std::uint64_t>(s.interval_us);
     return mav::mav_result::kAccepted;
   }
   return mav::mav_result::kFailed;  // no such stream (PX4's answer too)

@@ -213,6 +213,17 @@ TrajectorySetpoint VehicleAutopilot::mode_setpoint() const {
   return sp;
 }
 
+bool VehicleAutopilot::wants_takeoff(const TrajectorySetpoint& sp) const {
+  // PX4 (mc_pos_control, offboard): a setpoint above the vehicle, or a climb rate or upward
+  // acceleration, asks to take off; anything else leaves a landed vehicle at idle.
+  if (mode_ == FlightMode::kAutoTakeoff) return true;
+  if (mode_ != FlightMode::kOffboard) return false;
+  const double z = quadrotor_.state().position_m.z();
+  if (std::isfinite(sp.position_m.z())) return sp.position_m.z() > z;
+  if (std::isfinite(sp.velocity_mps.z())) return sp.velocity_mps.z() > 0.0;
+  return std::isfinite(sp.acceleration_mps2.z()) && sp.acceleration_mps2.z() > 0.0;
+}
+
 void VehicleAutopilot::update_landed(double dt_s) {
   if (!quadrotor_.state().on_ground) {
     ground_contact_s_ = 0.0;
@@ -248,12 +259,13 @@ void VehicleAutopilot::step(double dt_s) {
   const QuadrotorState& s = quadrotor_.state();
   QuadrotorCommand command;
   command.yaw_rad = s.yaw_rad;
-  const bool idle_on_ground = landed_ && mode_ != FlightMode::kAutoTakeoff && mode_ != FlightMode::kOffboard;
-  if (!armed_ || idle_on_ground) {
+  active_setpoint_ = mode_setpoint();
+  if (!armed_ || (landed_ && !wants_takeoff(active_setpoint_))) {
     controller_.reset();  // motors off (disarmed) or at idle on the ground
-    active_setpoint_ = mode_setpoint();
   } else {
-    active_setpoint_ = mode_setpoint();
+    // On the ground the vehicle cannot follow: integrating that error would make it jump at
+    // lift-off (PX4 resets its integrators while landed for the same reason).
+    if (s.on_ground) controller_.reset();
     const PositionControllerParams& c = params_.controller;
     controller_.set_speed_limits(c.max_speed_xy_mps,
                                  mode_ == FlightMode::kAutoTakeoff ? p.takeoff_speed_mps : c.max_speed_up_mps,

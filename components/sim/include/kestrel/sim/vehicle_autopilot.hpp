@@ -7,7 +7,8 @@
 // Modes: AUTO.LOITER (boot mode, "Hold"), POSCTL (no sticks: holds like Hold), AUTO.TAKEOFF
 // (climb to the target, then Hold), AUTO.LAND (descend, auto-disarm after touchdown), OFFBOARD
 // (track the latest setpoint; needs a stream before the switch; a gap > offboard_loss_timeout_s
-// falls back to Hold, as PX4's offboard-loss failsafe does). Mode changes are always accepted
+// falls back to Hold, as PX4's offboard-loss failsafe does; landed, it takes off only for a
+// setpoint above it or climbing, as PX4). Mode changes are always accepted
 // while disarmed, as in PX4 (arming then checks the offboard stream).
 #pragma once
 
@@ -78,6 +79,7 @@ class VehicleAutopilot {
 
  private:
   bool stream_fresh() const;
+  bool wants_takeoff(const TrajectorySetpoint& sp) const;
   void enter_hold(FlightMode mode);
   void disarm_now(const char* reason);
   TrajectorySetpoint mode_setpoint() const;
