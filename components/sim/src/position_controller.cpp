@@ -6,6 +6,7 @@
 #include <string>
 
 #include "kestrel/sim/quadrotor.hpp"
+
 #include "vehicle_param_ranges.hpp"
 
 namespace kestrel::sim {

@@ -1,6 +1,7 @@
 #include "kestrel/sim/vehicle_autopilot.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -161,7 +162,9 @@ CommandResult VehicleAutopilot::takeoff(double altitude_above_home_m) {
   mode_ = FlightMode::kAutoTakeoff;
   target_m_ = target;
   target_yaw_rad_ = quadrotor_.state().yaw_rad;
-  event(Severity::kInfo, "Takeoff to " + std::to_string(altitude).substr(0, 4) + " m");
+  char text[48];
+  std::snprintf(text, sizeof text, "Takeoff to %.1f m", altitude);
+  event(Severity::kInfo, text);
   return CommandResult::kAccepted;
 }
 
@@ -287,6 +290,14 @@ void VehicleAutopilot::step(double dt_s) {
   quadrotor_.set_command(command);
   quadrotor_.step(dt_s);
   battery_.step(dt_s, armed_, quadrotor_.state().thrust / params_.quadrotor.hover_thrust());
+  if (!battery_low_warned_ && battery_.remaining() < params_.battery.low_remaining) {
+    battery_low_warned_ = true;
+    event(Severity::kWarning, "Low battery");
+  }
+  if (!battery_critical_warned_ && battery_.remaining() < params_.battery.critical_remaining) {
+    battery_critical_warned_ = true;
+    event(Severity::kCritical, "Critical battery, land now");
+  }
   update_landed(dt_s);
 
   if (mode_ == FlightMode::kAutoTakeoff && armed_ && !landed_ &&

@@ -1,11 +1,11 @@
 #include "kestrel/sim/vehicle_battery.hpp"
 
-#include "vehicle_param_ranges.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "vehicle_param_ranges.hpp"
 
 namespace kestrel::sim {
 namespace {

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "kestrel/mavlink/autopilot_modes.hpp"
+#include "kestrel/mavlink/udp_link.hpp"
 #include "mavlink_client.hpp"
 
 namespace kestrel::sim {
@@ -390,6 +391,69 @@ TEST(FcEndpoint, SurvivesMegabytesOfNoiseAndStreamBytes) {
   EXPECT_EQ(n.parser.frames_ok, 1u);  // no garbage passed for a frame
   EXPECT_EQ(n.parser.bytes_dropped + n.parser.bytes_skipped, total);
   EXPECT_EQ(n.commands_in, 1u);
+}
+
+TEST(FcEndpoint, OverUdpLoopbackAsTheProcessWillRunIt) {
+  // The vehicle side binds a free port and replies to whoever wrote last (PX4's onboard-link
+  // style); the client writes to it. Arm, and read the ack, heartbeats and odometry back.
+  VehicleParams params;
+  VehicleAutopilot autopilot(params, Eigen::Vector3d::Zero(), 0.0);
+  FcEndpoint endpoint(autopilot, params.endpoint);
+  mav::UdpLinkConfig vehicle_config;
+  vehicle_config.bind_address = "127.0.0.1";
+  vehicle_config.bind_port = 0;
+  mav::UdpLink vehicle_link(vehicle_config);
+  mav::UdpLinkConfig client_config;
+  client_config.bind_address = "127.0.0.1";
+  client_config.bind_port = 0;
+  client_config.remote = mav::UdpEndpoint{"127.0.0.1", vehicle_link.local_port()};
+  mav::UdpLink client_link(client_config);
+
+  mav::Sender client(255, mav::mav_component::kOnboardComputer);
+  mav::CommandLong arm;
+  arm.command = mav::mav_cmd::kComponentArmDisarm;
+  arm.param1 = 1;
+  arm.target_system = 1;
+  arm.target_component = 1;
+  const mav::EncodedFrame f = client.encode(arm);
+  ASSERT_TRUE(client_link.send(f.data(), f.size));
+
+  std::vector<std::uint8_t> buffer(65536);
+  std::vector<mav::EncodedFrame> out;
+  // Vehicle: take the command (waiting up to 1 s for it), then 0.5 s of simulation.
+  const std::size_t n = vehicle_link.receive(buffer.data(), buffer.size(), 1.0);
+  ASSERT_GT(n, 0u);
+  endpoint.handle_datagram(buffer.data(), n, out);
+  for (int i = 0; i < 250; ++i) {
+    autopilot.step(0.002);
+    endpoint.poll(out);
+  }
+  for (const auto& frame : out) ASSERT_TRUE(vehicle_link.send(frame.data(), frame.size));
+  // Client: every datagram back, through its own parser.
+  mav::Parser parser;
+  std::optional<mav::CommandAck> ack;
+  int heartbeats = 0, odometries = 0;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const std::size_t m = client_link.receive(buffer.data(), buffer.size(), 1.0);
+    ASSERT_GT(m, 0u) << "datagram " << i << " of " << out.size();
+    parser.push(buffer.data(), m);
+    parser.end_of_datagram();
+    mav::Frame frame;
+    while (parser.next(frame)) {
+      if (auto a = mav::decode<mav::CommandAck>(frame)) ack = a;
+      if (auto h = mav::decode<mav::Heartbeat>(frame)) {
+        ++heartbeats;
+        EXPECT_NE(h->base_mode & mav::mav_mode_flag::kSafetyArmed, 0);
+      }
+      if (mav::decode<mav::Odometry>(frame)) ++odometries;
+    }
+  }
+  ASSERT_TRUE(ack);
+  EXPECT_EQ(ack->command, mav::mav_cmd::kComponentArmDisarm);
+  EXPECT_EQ(ack->result, mav::mav_result::kAccepted);
+  EXPECT_EQ(heartbeats, 1);   // at t = 0.002 s; the next is due at 1 s
+  EXPECT_EQ(odometries, 51);  // at the first poll (0.002 s), then at 0.01, 0.02, ... 0.5 s
+  EXPECT_EQ(parser.counters().bytes_dropped, 0u);
 }
 
 }  // namespace

@@ -2,8 +2,11 @@
 // OFFBOARD availability and its loss failsafe, the battery.
 #include "kestrel/sim/vehicle_autopilot.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -250,6 +253,11 @@ TEST(VehicleAutopilot, LowBatteryRefusesArmingUnlessForced) {
   VehicleAutopilot ap(p, Eigen::Vector3d::Zero(), 0.0);
   EXPECT_EQ(ap.arm(false), CommandResult::kTemporarilyRejected);
   EXPECT_EQ(ap.arm(true), CommandResult::kAccepted);
+  ap.step(kDt);
+  std::vector<std::string> texts;
+  for (const AutopilotEvent& e : ap.take_events()) texts.push_back(e.text);
+  EXPECT_NE(std::find(texts.begin(), texts.end(), "Low battery"), texts.end());
+  EXPECT_EQ(std::find(texts.begin(), texts.end(), "Critical battery, land now"), texts.end());  // 10 % > 7 %
 }
 
 TEST(VehicleAutopilot, RejectsSlowSteps) {

@@ -96,6 +96,8 @@ class VehicleAutopilot {
   bool landed_ = true;
   bool flown_since_arming_ = false;
   double ground_contact_s_ = 0.0;
+  bool battery_low_warned_ = false;
+  bool battery_critical_warned_ = false;
   std::uint64_t armed_at_us_ = 0;
   std::uint64_t landed_at_us_ = 0;
   Eigen::Vector3d spawn_m_;
