@@ -49,6 +49,11 @@ void Health::count(const std::string& name, uint64_t n) {
   counters_[name] += n;
 }
 
+void Health::set_counter(const std::string& name, uint64_t value) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  counters_[name] = value;
+}
+
 uint64_t Health::counter(const std::string& name) const {
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = counters_.find(name);

@@ -36,6 +36,8 @@ class Health {
 
   // A named event count, cumulative ("frames_dropped_no_pose").
   void count(const std::string& name, uint64_t n = 1);
+  // Sets a cumulative count kept elsewhere (a library's own counters).
+  void set_counter(const std::string& name, uint64_t value);
   uint64_t counter(const std::string& name) const;
   // A duration sample in milliseconds ("cluster"); the report gives p50/p99/max of the last period.
   void record_ms(const std::string& name, double ms);

@@ -1,0 +1,77 @@
+#include "sim_messages.hpp"
+
+#include <cstring>
+
+#include "kestrel/runtime/convert.hpp"
+
+namespace kestrel::sim {
+
+using runtime::to_point;
+using runtime::to_time_msg;
+using runtime::to_vector3;
+
+void fill_depth_image(const DepthFrame& frame, int64_t stamp_ns, sensor_msgs::msg::Image* msg) {
+  msg->header().stamp(to_time_msg(stamp_ns));
+  msg->header().frame_id(kCameraFrame);
+  msg->height(static_cast<uint32_t>(frame.height));
+  msg->width(static_cast<uint32_t>(frame.width));
+  msg->encoding("16UC1");
+  msg->is_bigendian(0);
+  msg->step(static_cast<uint32_t>(frame.width * 2));
+  auto& data = msg->data();
+  data.resize(frame.depth_mm.size() * 2);
+  // x86-64 and aarch64 are little endian, as the message says.
+  std::memcpy(data.data(), frame.depth_mm.data(), data.size());
+}
+
+sensor_msgs::msg::CameraInfo make_camera_info(const PinholeCamera& c, int64_t stamp_ns) {
+  sensor_msgs::msg::CameraInfo info;
+  info.header().stamp(to_time_msg(stamp_ns));
+  info.header().frame_id(kCameraFrame);
+  info.height(static_cast<uint32_t>(c.height));
+  info.width(static_cast<uint32_t>(c.width));
+  info.distortion_model("plumb_bob");
+  info.d({0.0, 0.0, 0.0, 0.0, 0.0});
+  info.k({c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1});
+  info.r({1, 0, 0, 0, 1, 0, 0, 0, 1});
+  info.p({c.fx, 0, c.cx, 0, 0, c.fy, c.cy, 0, 0, 0, 1, 0});
+  return info;
+}
+
+void fill_truth(const World& world, const TruthSample& s, double vehicle_radius_m, const std::string& scenario,
+                kestrel_msgs::msg::SimTruth* msg) {
+  msg->header().stamp(to_time_msg(s.stamp_ns));
+  msg->header().frame_id(kWorldFrame);
+  msg->scenario(scenario);
+  msg->seed(world.seed());
+  msg->sim_time_s(s.t_s);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = s.q_world_body.toRotationMatrix();
+  T.translation() = s.position_m;
+  msg->vehicle_pose(runtime::to_pose(T));
+  msg->vehicle_velocity(to_vector3(s.velocity_mps));
+  msg->vehicle_acceleration(to_vector3(s.acceleration_mps2));
+  msg->vehicle_radius_m(static_cast<float>(vehicle_radius_m));
+  msg->armed(s.armed);
+  auto states = world.agent_states(s.t_s);
+  msg->agents().clear();
+  msg->agents().reserve(states.size());
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    kestrel_msgs::msg::AgentTruth a;
+    a.id(static_cast<uint32_t>(i));
+    a.shape(states[i].shape == AgentShape::kCylinder ? kestrel_msgs::msg::AgentTruth_Constants::SHAPE_CYLINDER
+                                                          : kestrel_msgs::msg::AgentTruth_Constants::SHAPE_ELLIPSOID);
+    a.position(to_point(states[i].position));
+    a.velocity(to_vector3(states[i].velocity));
+    a.semi_axes(to_vector3(states[i].semi_axes));
+    msg->agents().push_back(a);
+  }
+  msg->clearance_m(s.clearance_m);
+  msg->min_clearance_m(s.min_clearance_m);
+  msg->in_collision(s.in_collision);
+  msg->collisions(s.collisions);
+  msg->goal(to_point(world.goal()));
+  msg->goal_reached(s.goal_reached);
+}
+
+}  // namespace kestrel::sim

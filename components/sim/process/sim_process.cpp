@@ -1,0 +1,220 @@
+#include "sim_process.hpp"
+
+#include <time.h>
+
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "kestrel/sim/truth.hpp"
+#include "kestrel/sim/vehicle_params.hpp"
+
+namespace kestrel::sim {
+
+namespace {
+
+int64_t system_now_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+int64_t monotonic_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+void sleep_until_monotonic(int64_t t_ns) {
+  timespec ts{};
+  ts.tv_sec = t_ns / 1000000000LL;
+  ts.tv_nsec = t_ns % 1000000000LL;
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+Eigen::Vector3d spawn_point(const World& w) { return {w.start().x(), w.start().y(), 0.0}; }
+
+double spawn_yaw(const World& w) {
+  Eigen::Vector3d d = w.goal() - w.start();
+  return std::atan2(d.y(), d.x());
+}
+
+}  // namespace
+
+SimProcessParams SimProcessParams::from_config(const Config& c, const std::string& scenario_flag,
+                                               const std::string& seed_flag) {
+  SimProcessParams p;
+  p.scenario = c.get<std::string>("scenario");
+  if (!scenario_flag.empty()) p.scenario = scenario_flag;
+  int64_t seed = c.get<int64_t>("seed");
+  if (!seed_flag.empty()) {
+    try {
+      std::size_t used = 0;
+      seed = std::stoll(seed_flag, &used);
+      if (used != seed_flag.size()) throw std::invalid_argument("");
+    } catch (const std::exception&) {
+      throw ConfigError("--seed " + seed_flag + ": expected a non-negative integer");
+    }
+  }
+  if (seed < 0 || seed > 0xffffffffLL) c.fail("seed", "expected an integer in [0, 4294967295]");
+  if (seed > 0) p.seed = static_cast<uint32_t>(seed);
+  p.physics_rate_hz = c.get_double("physics_rate_hz", 200.0, 2000.0);
+  p.truth_rate_hz = c.get_double("truth_rate_hz", 1.0, 200.0);
+  p.vehicle_radius_m = c.get_double("vehicle_radius_m", 0.01, 2.0);
+  p.goal_tolerance_m = c.get_double("goal_tolerance_m", 0.05, 10.0);
+  Config link = c.child("link");
+  p.link.bind_address = link.get<std::string>("bind_address");
+  p.link.bind_port = static_cast<uint16_t>(link.get_int("bind_port", 1, 65535));
+  p.link.remote = mavlink::UdpEndpoint{link.get<std::string>("remote_host"),
+                                       static_cast<uint16_t>(link.get_int("remote_port", 1, 65535))};
+  return p;
+}
+
+namespace {
+// World construction reports a bad scenario as a ConfigError naming the scenario file.
+World make_world(const SimProcessParams& p) { return load_world(p.scenario, p.seed); }
+}  // namespace
+
+SimProcess::SimProcess(runtime::Node& node, const Config& config, const std::string& scenario_flag,
+                       const std::string& seed_flag)
+    : node_(node),
+      params_(SimProcessParams::from_config(config, scenario_flag, seed_flag)),
+      world_(make_world(params_)),
+      camera_(world_, DepthCameraConfig::from_config(config.child("camera"))),
+      vehicle_params_(load_vehicle_params(config.child("vehicle"))),
+      autopilot_(vehicle_params_, spawn_point(world_), spawn_yaw(world_)),
+      endpoint_(autopilot_, vehicle_params_.endpoint),
+      link_(params_.link),
+      depth_pub_(node, topics::depth_image),
+      info_pub_(node, topics::depth_camera_info),
+      truth_pub_(node, topics::sim_truth),
+      start_system_ns_(system_now_ns()) {
+  truth_.q_world_body = autopilot_.quadrotor().state().q_world_body;
+  truth_.position_m = autopilot_.quadrotor().state().position_m;
+  truth_.velocity_mps.setZero();
+  truth_.acceleration_mps2.setZero();
+  truth_.min_clearance_m = std::numeric_limits<double>::infinity();
+  truth_.stamp_ns = start_system_ns_;
+  spdlog::info("scenario {} (seed {}): {} static obstacles, {} agents; MAVLink {} ", world_.spec().name, world_.seed(),
+               world_.static_obstacles().size(), world_.agent_count(), link_.description());
+  physics_thread_ = std::thread([this] { physics_loop(); });
+  camera_thread_ = std::thread([this] { camera_loop(); });
+  node.every(std::chrono::duration<double>(1.0 / params_.truth_rate_hz), [this] { publish_truth(); });
+}
+
+SimProcess::~SimProcess() {
+  stop_ = true;
+  if (physics_thread_.joinable()) physics_thread_.join();
+  if (camera_thread_.joinable()) camera_thread_.join();
+}
+
+TruthSample SimProcess::snapshot() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return truth_;
+}
+
+void SimProcess::physics_loop() {
+  const double dt = 1.0 / params_.physics_rate_hz;
+  const int64_t period_ns = static_cast<int64_t>(std::llround(1e9 * dt));
+  int64_t next_ns = monotonic_ns();
+  std::vector<uint8_t> buffer(65536);
+  std::vector<mavlink::EncodedFrame> out;
+  uint64_t steps = 0, overruns = 0;
+  double min_clearance = std::numeric_limits<double>::infinity();
+  uint32_t collisions = 0;
+  bool was_in_collision = false;
+  while (!stop_) {
+    while (std::size_t n = link_.receive(buffer.data(), buffer.size(), 0.0)) {
+      endpoint_.handle_datagram(buffer.data(), n, out);
+    }
+    autopilot_.step(dt);
+    endpoint_.poll(out);
+    for (const auto& f : out) link_.send(f.data(), f.size);
+    out.clear();
+    ++steps;
+
+    // Judge the step against the true world: the vehicle as a sphere, every agent where it is now.
+    const double t = autopilot_.time_s();
+    const QuadrotorState& s = autopilot_.quadrotor().state();
+    SphereClearance c = sphere_clearance(world_, s.position_m, t, params_.vehicle_radius_m);
+    min_clearance = std::min(min_clearance, c.min_m);
+    if (c.in_collision && !was_in_collision) {
+      ++collisions;
+      spdlog::warn("collision at t={:.2f} s at ({:.2f}, {:.2f}, {:.2f}) with {} (clearance {:.3f} m)", t,
+                   s.position_m.x(), s.position_m.y(), s.position_m.z(),
+                   c.static_m <= c.agents_m ? "static obstacle " + std::to_string(c.static_index)
+                                            : "agent " + std::to_string(c.agent_index),
+                   c.min_m);
+    }
+    was_in_collision = c.in_collision;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      truth_.t_s = t;
+      truth_.stamp_ns = start_system_ns_ + static_cast<int64_t>(std::llround(t * 1e9));
+      truth_.position_m = s.position_m;
+      truth_.velocity_mps = s.velocity_mps;
+      truth_.acceleration_mps2 = s.acceleration_mps2;
+      truth_.q_world_body = s.q_world_body;
+      truth_.armed = autopilot_.armed();
+      truth_.clearance_m = c.min_m;
+      truth_.min_clearance_m = min_clearance;
+      truth_.in_collision = c.in_collision;
+      truth_.collisions = collisions;
+      truth_.goal_reached = (s.position_m - world_.goal()).norm() <= params_.goal_tolerance_m;
+    }
+    if (steps % static_cast<uint64_t>(params_.physics_rate_hz) == 0) {  // once a second
+      const auto k = endpoint_.counters();
+      auto& h = node_.health();
+      h.set_counter("mavlink_bytes_dropped", k.parser.bytes_dropped);
+      h.set_counter("mavlink_bad_crc", k.parser.bad_crc);
+      h.set_counter("mavlink_frames_in", k.parser.frames_ok);
+      h.set_counter("mavlink_frames_out", k.frames_out);
+      h.set_counter("commands_refused", k.commands_refused);
+      h.set_counter("setpoints_accepted", k.setpoints_accepted);
+      h.set_counter("physics_overruns", overruns);
+      h.set_counter("collisions", collisions);
+    }
+
+    next_ns += period_ns;
+    const int64_t now = monotonic_ns();
+    if (now - next_ns > 100'000'000) {
+      // More than 100 ms behind (the machine stalled us): sim time would fall behind wall time
+      // for good, so skip ahead and count it, rather than run the physics in a burst.
+      ++overruns;
+      next_ns = now;
+    }
+    sleep_until_monotonic(next_ns);
+  }
+}
+
+void SimProcess::camera_loop() {
+  const double rate = camera_.config().rate_hz;
+  const int64_t period_ns = static_cast<int64_t>(std::llround(1e9 / rate));
+  int64_t next_ns = monotonic_ns() + period_ns;
+  DepthFrame frame;
+  sensor_msgs::msg::Image image;
+  while (!stop_) {
+    sleep_until_monotonic(next_ns);
+    next_ns += period_ns;
+    if (monotonic_ns() > next_ns) next_ns = monotonic_ns() + period_ns;  // fell a frame behind: drop it
+    TruthSample s = snapshot();
+    Eigen::Isometry3d T_world_body = Eigen::Isometry3d::Identity();
+    T_world_body.linear() = s.q_world_body.toRotationMatrix();
+    T_world_body.translation() = s.position_m;
+    const int64_t t0 = monotonic_ns();
+    camera_.render_from_body(T_world_body, s.t_s, &frame);
+    node_.health().record_ms("render", 1e-6 * static_cast<double>(monotonic_ns() - t0));
+    fill_depth_image(frame, s.stamp_ns, &image);
+    depth_pub_.publish(image);
+    info_pub_.publish(make_camera_info(camera_.config().intrinsics, s.stamp_ns));
+  }
+}
+
+void SimProcess::publish_truth() {
+  kestrel_msgs::msg::SimTruth msg;
+  fill_truth(world_, snapshot(), params_.vehicle_radius_m, world_.spec().name, &msg);
+  truth_pub_.publish(msg);
+}
+
+}  // namespace kestrel::sim

@@ -1,0 +1,75 @@
+// kestrel-sim's process: runs a World and a simulated vehicle in real time.
+//
+// Threads (each with absolute deadlines on the steady clock):
+//  - physics: every 1/physics_rate_hz steps the autopilot (quadrotor, controller, flight logic),
+//    serves the PX4-like MAVLink endpoint on UDP, and judges collisions and clearance against the
+//    true world at every step;
+//  - camera: renders the D455 view from the vehicle's true pose at camera rate and publishes
+//    camera/depth/image_rect_raw and camera/depth/camera_info, stamped at the pose's time;
+//  - the node's loop: sim/truth at truth_rate_hz.
+// Sim time is wall time since start: t_s = 0 at start-up; stamps are the system clock at t_s.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "kestrel/common/config.hpp"
+#include "kestrel/mavlink/udp_link.hpp"
+#include "kestrel/runtime/node.hpp"
+#include "kestrel/runtime/pubsub.hpp"
+#include "kestrel/sim/depth_camera.hpp"
+#include "kestrel/sim/fc_endpoint.hpp"
+#include "kestrel/sim/vehicle_autopilot.hpp"
+#include "kestrel/sim/world.hpp"
+#include "sim_messages.hpp"
+
+namespace kestrel::sim {
+
+struct SimProcessParams {
+  std::string scenario;
+  std::optional<uint32_t> seed;
+  double physics_rate_hz = 500.0;
+  double truth_rate_hz = 30.0;
+  double vehicle_radius_m = 0.2;
+  double goal_tolerance_m = 0.5;
+  mavlink::UdpLinkConfig link;
+
+  // scenario_flag / seed_flag (command line) win over the file when not empty.
+  static SimProcessParams from_config(const Config& c, const std::string& scenario_flag, const std::string& seed_flag);
+};
+
+class SimProcess {
+ public:
+  SimProcess(runtime::Node& node, const Config& config, const std::string& scenario_flag, const std::string& seed_flag);
+  ~SimProcess();
+
+ private:
+  void physics_loop();
+  void camera_loop();
+  void publish_truth();
+  TruthSample snapshot() const;
+
+  runtime::Node& node_;
+  SimProcessParams params_;
+  World world_;
+  DepthCamera camera_;
+  VehicleParams vehicle_params_;
+  VehicleAutopilot autopilot_;
+  FcEndpoint endpoint_;
+  mavlink::UdpLink link_;
+  runtime::Publisher<sensor_msgs::msg::Image> depth_pub_;
+  runtime::Publisher<sensor_msgs::msg::CameraInfo> info_pub_;
+  runtime::Publisher<kestrel_msgs::msg::SimTruth> truth_pub_;
+  int64_t start_system_ns_;
+  mutable std::mutex mutex_;  // guards truth_
+  TruthSample truth_;
+  std::atomic<bool> stop_{false};
+  std::thread physics_thread_;
+  std::thread camera_thread_;
+};
+
+}  // namespace kestrel::sim
