@@ -152,8 +152,10 @@ DepthCameraConfig DepthCameraConfig::from_config(const Config& c) {
 
 DepthCameraConfig DepthCameraConfig::load(const std::string& path) {
   const Config c = Config::from_file(path);
-  DepthCameraConfig k = from_config(c);
-  c.finish();
+  DepthCameraConfig k = from_config(c.child("camera"));
+  // The rest of the file is kestrel-sim's, read by the process; here only the camera matters,
+  // but a misspelt camera key must still stop us.
+  c.child("camera").finish();
   return k;
 }
 

@@ -14,7 +14,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kSample = std::string(KESTREL_SOURCE_DIR) + "/tests/unit/sim_vehicle/vehicle.yaml";
+// Its vehicle: section.
+const std::string kSample = std::string(KESTREL_SOURCE_DIR) + "/config/sim.yaml";
 
 std::string read_sample() {
   std::ifstream in(kSample);
@@ -37,7 +38,7 @@ std::string load_error(const std::string& yaml) {
   try {
     const Config c = Config::from_string(yaml, "sim.yaml");
     load_vehicle_params(c.child("vehicle"));
-    c.finish();
+    c.child("vehicle").finish();
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -47,7 +48,7 @@ std::string load_error(const std::string& yaml) {
 TEST(VehicleParams, SampleFileEqualsTheDefaults) {
   const Config c = Config::from_file(kSample);
   const VehicleParams p = load_vehicle_params(c.child("vehicle"));
-  EXPECT_NO_THROW(c.finish());  // every key read
+  EXPECT_NO_THROW(c.child("vehicle").finish());  // every key of the section read
   const VehicleParams d;
   EXPECT_EQ(p.quadrotor.mass_kg, d.quadrotor.mass_kg);
   EXPECT_EQ(p.quadrotor.thrust_to_weight, d.quadrotor.thrust_to_weight);

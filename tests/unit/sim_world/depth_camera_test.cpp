@@ -205,7 +205,7 @@ TEST(DepthCamera, RenderFromBodyUsesTheExtrinsicAndRepeatsExactly) {
 }
 
 TEST(DepthCamera, ConfigurationFromTheShippedFile) {
-  const auto c = DepthCameraConfig::load(std::string(KESTREL_SOURCE_DIR) + "/config/sim_camera.yaml");
+  const auto c = DepthCameraConfig::load(std::string(KESTREL_SOURCE_DIR) + "/config/sim.yaml");
   EXPECT_EQ(c.intrinsics.width, 848);
   EXPECT_EQ(c.intrinsics.height, 480);
   EXPECT_DOUBLE_EQ(c.intrinsics.fx, 426.0);

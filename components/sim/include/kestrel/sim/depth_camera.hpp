@@ -54,10 +54,11 @@ struct DepthCameraConfig {
   StereoNoise noise;
   Eigen::Isometry3d T_body_camera = camera_extrinsic(Eigen::Vector3d(0.1, 0.0, 0.0), 0.0, 0.0, 0.0);
 
-  // Reads and checks the keys of config/sim_camera.yaml from c (see that file); the caller
-  // calls c.finish(). Throws ConfigError naming the key.
+  // Reads and checks the keys of the `camera` section of config/sim.yaml from c (see that file);
+  // the caller calls finish(). Throws ConfigError naming the key.
   static DepthCameraConfig from_config(const Config& c);
-  static DepthCameraConfig load(const std::string& path);  // from_config + finish
+  // The `camera` section of a kestrel-sim parameter file (config/sim.yaml), checked strictly.
+  static DepthCameraConfig load(const std::string& path);
   // Throws std::invalid_argument naming the first bad field.
   void validate() const;
 };
