@@ -4,7 +4,7 @@
 // Also: agreement with the baseline, false-occupied voxels with and without Re-Free against
 // the scene's truth, and the cost of a map/octomap snapshot and a .bt save.
 //   bench_mapping [--frames 150] [--pixel-step 2] [--seed 1] [--json mapping_bench.json]
-//                 [--frames-cache FILE] [--local-size 10 10 4] [--threads 1]
+//                 [--frames-cache FILE] [--local-size 10 10 4] [--threads 1] [--max-range 5]
 #include <octomap/OcTree.h>
 
 #include <CLI/CLI.hpp>
@@ -96,6 +96,7 @@ int main(int argc, char** argv) {
   std::string cache_path;
   std::vector<double> local_size{10.0, 10.0, 4.0};
   int threads = 1;
+  double max_range = 0.0;
   app.add_option("--frames", frames, "frames at 30 Hz")->check(CLI::Range(10, 10000));
   app.add_option("--seed", seed, "scene seed");
   app.add_option("--pixel-step", pixel_step, "cast every n-th pixel of 848x480")->check(CLI::Range(1, 8));
@@ -104,6 +105,7 @@ int main(int argc, char** argv) {
   app.add_option("--local-size", local_size, "local grid extent x y z, m (a grid larger than the room never forgets)")
       ->expected(3);
   app.add_option("--threads", threads, "threads casting rays into the local grid")->check(CLI::Range(1, 16));
+  app.add_option("--max-range", max_range, "override the scans' max range (m; default 5)")->check(CLI::Range(0.5, 20.0));
   CLI11_PARSE(app, argc, argv);
 
   bench::SceneConfig sc;
@@ -119,6 +121,9 @@ int main(int argc, char** argv) {
     input.clear();
     for (int i = 0; i < frames; ++i) input.push_back(scene.frame(i));
     if (!cache_path.empty()) bench::save_frames(cache_path, tag, input);
+  }
+  if (max_range > 0.0) {
+    for (bench::Frame& f : input) f.scan.max_range_m = max_range;
   }
   std::vector<double> points, raw;
   for (const bench::Frame& f : input) {
@@ -275,7 +280,7 @@ int main(int argc, char** argv) {
   std::ofstream out(json_path);
   out << "{\n  \"benchmark\": \"mapping\",\n  \"scene\": \"synthetic room 20x20x3 m, " << sc.pillars << " pillars, "
       << sc.people << " walking people, D455 848x480 every " << pixel_step << " px, voxel filter "
-      << sc.voxel_filter_m << " m, max range " << sc.max_range_m << " m\",\n";
+      << sc.voxel_filter_m << " m, max range " << input.front().scan.max_range_m << " m\",\n";
   out << "  \"frames\": " << frames << ",\n  \"points_per_scan\": {\"median\": " << pts.p50 << ", \"max\": " << pts.max
       << ", \"raw_median\": " << raws.p50 << "},\n";
   out << "  \"local_threads\": " << threads << ",\n";
