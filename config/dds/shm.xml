@@ -2,6 +2,14 @@
 <!--
   Kestrel's default DDS profile: shared memory between processes on one host, UDPv4 to others.
 
+  Two participants per process. "kestrel" carries every network topic: shared memory to local
+  peers and UDPv4 to other hosts. Fast DDS cuts every sample into pieces no larger than the
+  smallest maxMessageSize of a participant's transports, and UDP's is 64 KB, so an 814 KB depth
+  image through it would cross even shared memory as 13 fragments (measured here: p50 0.87 ms
+  instead of 0.45 ms). Host-local topics (the depth image; topics.def marks them) therefore have
+  a participant of their own, "kestrel_local", with shared memory only: one piece per frame,
+  and by construction they never leave the host (raw depth is not for Wi-Fi).
+
   The shared-memory segment is the writer's: every sample a process publishes is placed in its
   own segment until all readers are done with it. Fast DDS's default segment (512 KiB) is smaller
   than one 848x480 16-bit depth image (814 KB), so Kestrel sizes it for the depth publisher's history
@@ -32,6 +40,14 @@
         <userTransports>
           <transport_id>kestrel_shm</transport_id>
           <transport_id>kestrel_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+    <participant profile_name="kestrel_local">
+      <rtps>
+        <userTransports>
+          <transport_id>kestrel_shm</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
       </rtps>

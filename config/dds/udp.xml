@@ -5,7 +5,8 @@
   (an 814 KB image is 13 datagrams of 64 KB); the kernel caps them at net.core.rmem_max /
   wmem_max, which tools/setup raises (see deploy/README.md). Never send raw depth over Wi-Fi:
   best effort loses the whole sample when one fragment is lost.
-  Selected with dds_profile udp / KESTREL_DDS_PROFILE=udp.
+  Selected with dds_profile udp / KESTREL_DDS_PROFILE=udp. It defines no "kestrel_local"
+  participant, so host-local topics (depth images) go through the one UDP participant too.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>

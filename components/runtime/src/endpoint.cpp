@@ -42,7 +42,7 @@ void apply(const Qos& q, EndpointQos* qos) {
 class Writer {
  public:
   Writer(Node& node, const TopicInfo& info) : info_(info) {
-    auto& p = node.participant();
+    auto& p = node.participant_for(info);
     DataWriterQos qos = DATAWRITER_QOS_DEFAULT;
     apply(info.qos, &qos);
     writer_ = p.publisher()->create_datawriter(p.topic(info), qos);
@@ -76,7 +76,7 @@ class Reader : public DataReaderListener {
  public:
   Reader(Node& node, const TopicInfo& info, SampleCallback cb, ReaderOptions options)
       : info_(info), callback_(std::move(cb)), options_(options) {
-    auto& p = node.participant();
+    auto& p = node.participant_for(info);
     type_ = p.type(info);
     DataReaderQos qos = DATAREADER_QOS_DEFAULT;
     apply(info.qos, &qos);

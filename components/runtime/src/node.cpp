@@ -77,7 +77,9 @@ Node::Node(NodeOptions options) : options_(std::move(options)), health_(std::mak
   if (options_.instance.empty()) options_.instance = options_.component;
   if (options_.exclusive) lock_fd_ = take_instance_lock(options_);
   try {
-    participant_ = std::make_unique<detail::Participant>(options_);
+    participant_ = std::make_unique<detail::Participant>(options_, "kestrel");
+    // A CLI watching discovery must see host-local topics too.
+    if (options_.track_discovery) participant_for(TopicInfo{"", "", "", {}, true});
     if (options_.publish_health) health_publisher_ = std::make_unique<HealthPublisher>(*this);
   } catch (...) {
     health_publisher_.reset();
@@ -91,11 +93,26 @@ Node::~Node() {
   // Stop publishing health (with a last "stopping" sample) before the participant goes.
   if (health_publisher_) health_publisher_->stop();
   health_publisher_.reset();
+  local_participant_.reset();
   participant_.reset();
   if (lock_fd_ >= 0) ::close(lock_fd_);
 }
 
-detail::Participant& Node::participant() { return *participant_; }
+detail::Participant& Node::participant_for(const TopicInfo& topic) {
+  if (!topic.host_local) return *participant_;
+  std::lock_guard<std::mutex> lock(local_mutex_);
+  if (local_profile_ < 0) local_profile_ = detail::Participant::profile_exists(options_, "kestrel_local") ? 1 : 0;
+  if (local_profile_ == 0) return *participant_;
+  if (!local_participant_) local_participant_ = std::make_unique<detail::Participant>(options_, "kestrel_local");
+  return *local_participant_;
+}
+
+std::vector<detail::Participant*> Node::participants() {
+  std::vector<detail::Participant*> out{participant_.get()};
+  std::lock_guard<std::mutex> lock(local_mutex_);
+  if (local_participant_) out.push_back(local_participant_.get());
+  return out;
+}
 
 void Node::post(std::function<void()> fn) {
   {

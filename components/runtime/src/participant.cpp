@@ -87,7 +87,8 @@ class Participant::Listener : public DomainParticipantListener {
   std::map<std::string, DiscoveredEndpoint> endpoints;
 };
 
-Participant::Participant(const NodeOptions& o) : vehicle_(o.vehicle) {
+namespace {
+std::string load_profiles(const NodeOptions& o) {
   auto* factory = DomainParticipantFactory::get_instance();
   const std::string path = profile_path(o);
   if (!std::filesystem::exists(path)) {
@@ -96,11 +97,25 @@ Participant::Participant(const NodeOptions& o) : vehicle_(o.vehicle) {
   if (factory->load_XML_profiles_file(path) != ReturnCode_t::RETCODE_OK) {
     throw StartupError("DDS profile " + path + ": Fast DDS could not load it (not a valid profile file)");
   }
+  return path;
+}
+}  // namespace
+
+bool Participant::profile_exists(const NodeOptions& o, const std::string& profile) {
+  load_profiles(o);
   DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile("kestrel", qos) != ReturnCode_t::RETCODE_OK) {
-    throw StartupError("DDS profile " + path + ": no participant profile named 'kestrel'");
+  return DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(profile, qos) ==
+         ReturnCode_t::RETCODE_OK;
+}
+
+Participant::Participant(const NodeOptions& o, const std::string& profile) : vehicle_(o.vehicle) {
+  auto* factory = DomainParticipantFactory::get_instance();
+  const std::string path = load_profiles(o);
+  DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw StartupError("DDS profile " + path + ": no participant profile named '" + profile + "'");
   }
-  qos.name("kestrel/" + o.vehicle + "/" + o.instance);
+  qos.name("kestrel/" + o.vehicle + "/" + o.instance + (profile == "kestrel" ? "" : "/" + profile));
   auto& props = qos.properties().properties();
   props.emplace_back("kestrel.component", o.component, true);
   props.emplace_back("kestrel.host", host_name(), true);

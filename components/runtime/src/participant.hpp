@@ -21,7 +21,11 @@ namespace kestrel::runtime::detail {
 
 class Participant {
  public:
-  explicit Participant(const NodeOptions& options);
+  // profile: the participant profile in the DDS profile file: "kestrel" (every topic), or
+  // "kestrel_local" (host-local topics). Throws StartupError.
+  Participant(const NodeOptions& options, const std::string& profile);
+  // True if the node's DDS profile file defines the participant profile.
+  static bool profile_exists(const NodeOptions& options, const std::string& profile);
   ~Participant();
 
   eprosima::fastdds::dds::DomainParticipant* dds() { return participant_; }

@@ -4,7 +4,7 @@ namespace kestrel::runtime {
 
 const std::vector<TopicInfo>& all_topics() {
   static const std::vector<TopicInfo> topics = {
-#define KESTREL_TOPIC(id, name, pkg, Type, preset) kestrel::topics::id.info,
+#define KESTREL_TOPIC(id, name, pkg, Type, preset, scope) kestrel::topics::id.info,
 #include "kestrel/runtime/topics.def"
 #undef KESTREL_TOPIC
   };

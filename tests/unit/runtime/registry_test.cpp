@@ -28,6 +28,15 @@ TEST(Registry, DesignQosPresets) {
   EXPECT_EQ(kestrel::topics::local_map.info.qos.describe(), "best effort, keep last 1, volatile");
 }
 
+TEST(Registry, LargeHighRateSamplesStayOnTheHost) {
+  // Raw depth and per-frame scans are never for Wi-Fi; intrinsics and everything else are.
+  EXPECT_TRUE(kestrel::topics::depth_image.info.host_local);
+  EXPECT_TRUE(kestrel::topics::perception_scan.info.host_local);
+  EXPECT_FALSE(kestrel::topics::depth_camera_info.info.host_local);
+  EXPECT_FALSE(kestrel::topics::local_map.info.host_local);
+  EXPECT_FALSE(kestrel::topics::health.info.host_local);
+}
+
 TEST(Registry, FindsByRegistryOrWireName) {
   ASSERT_NE(find_topic("vehicle/odometry"), nullptr);
   EXPECT_EQ(find_topic("rt/uav2/vehicle/odometry")->name, "vehicle/odometry");

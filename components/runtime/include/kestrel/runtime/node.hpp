@@ -9,11 +9,13 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "kestrel/runtime/health.hpp"
+#include "kestrel/runtime/topics.hpp"
 
 namespace kestrel::runtime {
 
@@ -65,7 +67,12 @@ class Node {
   void request_stop(int exit_code = 0);
   bool stop_requested() const;
 
-  detail::Participant& participant();
+  // The participant that carries a topic: the host-local one for host-local topics when the
+  // DDS profile defines one (created on first use), else the node's main participant.
+  detail::Participant& participant_for(const TopicInfo& topic);
+  detail::Participant& participant() { return *participant_; }
+  // Every participant this node has created (the main one first).
+  std::vector<detail::Participant*> participants();
 
  private:
   struct Loop;
@@ -73,6 +80,9 @@ class Node {
   std::unique_ptr<Health> health_;
   std::unique_ptr<Loop> loop_;
   std::unique_ptr<detail::Participant> participant_;
+  std::mutex local_mutex_;
+  std::unique_ptr<detail::Participant> local_participant_;
+  int local_profile_ = -1;  // -1 not looked up yet, 0 none in the profile, 1 defined
   struct HealthPublisher;
   std::unique_ptr<HealthPublisher> health_publisher_;
   int lock_fd_ = -1;

@@ -40,7 +40,13 @@ struct TopicInfo {
   std::string dds_type_name;  // e.g. "sensor_msgs::msg::dds_::Image_"
   std::string ros_type_name;  // e.g. "sensor_msgs/msg/Image"
   Qos qos;
+  // Host-local topics (large samples such as depth images) are carried by a participant of
+  // their own where the DDS profile defines one ("kestrel_local"), and never leave the host.
+  bool host_local = false;
 };
+
+inline constexpr bool kScope_network = false;
+inline constexpr bool kScope_host = true;
 
 template <class T>
 struct Topic {
@@ -57,10 +63,10 @@ std::string wire_name(const std::string& vehicle, const std::string& topic);
 }  // namespace kestrel::runtime
 
 namespace kestrel::topics {
-#define KESTREL_TOPIC(id, name, pkg, Type, preset)                                                  \
-  inline const runtime::Topic<pkg::msg::Type> id{                                                   \
-      {name, runtime::TypeName<pkg::msg::Type>::dds, runtime::TypeName<pkg::msg::Type>::ros,       \
-       runtime::qos::preset}};
+#define KESTREL_TOPIC(id, name, pkg, Type, preset, scope)                                           \
+  inline const runtime::Topic<pkg::msg::Type> id{{name, runtime::TypeName<pkg::msg::Type>::dds,     \
+                                                  runtime::TypeName<pkg::msg::Type>::ros,          \
+                                                  runtime::qos::preset, runtime::kScope_##scope}};
 #include "kestrel/runtime/topics.def"
 #undef KESTREL_TOPIC
 }  // namespace kestrel::topics
