@@ -4,3 +4,7 @@
 kestrel_library(NAME kestrel_mission
   SOURCES src/flight_record.cpp src/perception_score.cpp src/report.cpp
   PUBLIC_LIBS kestrel_common)
+
+kestrel_executable(NAME kestrel-mission
+  SOURCES process/main.cpp process/mission_process.cpp
+  LIBS kestrel_mission kestrel_sim_world kestrel_runtime spdlog::spdlog)

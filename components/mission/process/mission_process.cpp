@@ -1,0 +1,425 @@
+#include "mission_process.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <spdlog/spdlog.h>
+
+#include "kestrel/runtime/convert.hpp"
+#include "kestrel/sim/top_down_plot.hpp"
+
+namespace kestrel::mission {
+
+namespace fs = std::filesystem;
+using runtime::from_msg;
+using runtime::to_seconds;
+namespace VC = kestrel_msgs::msg::VehicleCommand_Constants;
+namespace ACK = kestrel_msgs::msg::VehicleCommandAck_Constants;
+namespace PS = kestrel_msgs::msg::PlannerStatus_Constants;
+
+namespace {
+
+const char* planner_state(uint8_t s) {
+  switch (s) {
+    case PS::WAITING_FOR_GOAL: return "WAITING";
+    case PS::PLANNING: return "PLANNING";
+    case PS::EXECUTING: return "EXECUTING";
+    case PS::EMERGENCY_STOP: return "EMERGENCY_STOP";
+    case PS::GOAL_REACHED: return "GOAL_REACHED";
+    case PS::FAILED: return "FAILED";
+  }
+  return "?";
+}
+
+const char* command_name(uint8_t c) {
+  switch (c) {
+    case VC::ARM: return "ARM";
+    case VC::DISARM: return "DISARM";
+    case VC::TAKEOFF: return "TAKEOFF";
+    case VC::LAND: return "LAND";
+    case VC::HOLD: return "HOLD";
+    case VC::START_FOLLOWING: return "START_FOLLOWING";
+    case VC::STOP_FOLLOWING: return "STOP_FOLLOWING";
+  }
+  return "?";
+}
+
+// The rate a component's health reports for one of its topics (0 if absent).
+double topic_rate(const kestrel_msgs::msg::Health& h, const std::string& topic, bool publish) {
+  for (const auto& t : h.topics()) {
+    if (t.topic() == topic && (t.direction() == kestrel_msgs::msg::TopicStat_Constants::PUBLISH) == publish) {
+      return t.rate_hz();
+    }
+  }
+  return 0.0;
+}
+
+// The topic that best says a component is doing its job, for the status line.
+const char* main_topic(const std::string& component) {
+  if (component == "sim") return "camera/depth/image_rect_raw";
+  if (component == "perception") return "perception/obstacles";
+  if (component == "map") return "map/local";
+  if (component == "planner") return "planner/status";
+  if (component == "fc_bridge") return "vehicle/setpoint";
+  return "system/health";
+}
+
+}  // namespace
+
+MissionParams MissionParams::from_config(const Config& c, const std::string& report_dir_flag) {
+  MissionParams p;
+  p.required_components = c.get<std::vector<std::string>>("required_components");
+  p.startup_timeout_s = c.get_double("startup_timeout_s", 1.0, 600.0);
+  p.takeoff_altitude_m = c.get_double("takeoff_altitude_m", 0.0, 50.0);
+  p.takeoff_timeout_s = c.get_double("takeoff_timeout_s", 1.0, 600.0);
+  p.goal_timeout_s = c.get_double("goal_timeout_s", 1.0, 3600.0);
+  p.land_timeout_s = c.get_double("land_timeout_s", 1.0, 600.0);
+  p.command_timeout_s = c.get_double("command_timeout_s", 0.5, 120.0);
+  p.health_timeout_s = c.get_double("health_timeout_s", 1.5, 60.0);
+  p.perception_gate_m = c.get_double("perception_gate_m", 0.1, 5.0);
+  p.report_dir = c.get<std::string>("report_dir");
+  if (!report_dir_flag.empty()) p.report_dir = report_dir_flag;
+  return p;
+}
+
+MissionProcess::MissionProcess(runtime::Node& node, const Config& config, const std::string& report_dir_flag)
+    : node_(node),
+      params_(MissionParams::from_config(config, report_dir_flag)),
+      perception_(params_.perception_gate_m),
+      command_pub_(node, topics::vehicle_command),
+      goal_pub_(node, topics::planner_goal),
+      ack_sub_(node, topics::vehicle_command_ack, [this](const kestrel_msgs::msg::VehicleCommandAck& a) {
+        if (a.request_id() == request_id_) ack_ = a;
+      }),
+      truth_sub_(node, topics::sim_truth, [this](const kestrel_msgs::msg::SimTruth& t) { on_truth(t); }),
+      vehicle_sub_(node, topics::vehicle_status, [this](const kestrel_msgs::msg::VehicleStatus& s) { vehicle_ = s; }),
+      planner_sub_(node, topics::planner_status, [this](const kestrel_msgs::msg::PlannerStatus& s) { on_status(s); }),
+      obstacles_sub_(node, topics::perception_obstacles,
+                     runtime::Subscriber<kestrel_msgs::msg::ObstacleArray>::Callback(
+                         [this](const kestrel_msgs::msg::ObstacleArray& o, const runtime::SampleMeta& m) {
+                           on_obstacles(o, m);
+                         })),
+      trajectory_sub_(node, topics::planner_trajectory,
+                      runtime::Subscriber<kestrel_msgs::msg::BsplineTrajectory>::Callback(
+                          [this](const kestrel_msgs::msg::BsplineTrajectory& t, const runtime::SampleMeta& m) {
+                            on_trajectory(t, m);
+                          })),
+      health_sub_(node, topics::health, [this](const kestrel_msgs::msg::Health& h) { on_health(h); }) {
+  start_steady_ = now();
+  phase_since_ = 0.0;
+  node.every(std::chrono::milliseconds(50), [this] { tick(); });
+  node.every(std::chrono::seconds(1), [this] { status_line(); });
+  spdlog::info("waiting for {} components, the flight controller link and sim/truth",
+               params_.required_components.size());
+}
+
+double MissionProcess::now() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count() - start_steady_;
+}
+
+void MissionProcess::on_truth(const kestrel_msgs::msg::SimTruth& t) {
+  if (!world_) {
+    try {
+      world_ = std::make_unique<sim::World>(sim::load_world(t.scenario(), t.seed()));
+    } catch (const std::exception& e) {
+      finish(std::string("aborted: cannot load the simulator's world: ") + e.what());
+      return;
+    }
+  }
+  truth_ = t;
+  truth_offset_s_ = to_seconds(t.header().stamp()) - t.sim_time_s();
+  TruthPoint p;
+  p.t_s = t.sim_time_s();
+  p.position_m = from_msg(t.vehicle_pose().position());
+  p.velocity_mps = from_msg(t.vehicle_velocity());
+  p.clearance_m = t.clearance_m();
+  p.collisions = t.collisions();
+  p.goal_reached = t.goal_reached();
+  record_.add(p);
+}
+
+void MissionProcess::on_obstacles(const kestrel_msgs::msg::ObstacleArray& o, const runtime::SampleMeta& meta) {
+  depth_to_obstacles_ms_.push_back(1e-6 * static_cast<double>(meta.reception_stamp_ns - runtime::to_ns(o.header().stamp())));
+  if (!world_ || !record_.flying()) return;
+  const double t = to_seconds(o.header().stamp()) - truth_offset_s_;
+  std::vector<ObservedObstacle> seen;
+  for (const auto& ob : o.obstacles()) {
+    ObservedObstacle s;
+    s.position_m = from_msg(ob.position());
+    s.velocity_mps = from_msg(ob.velocity());
+    s.dynamic = ob.classification() == kestrel_msgs::msg::Obstacle_Constants::CLASS_DYNAMIC && ob.class_final() && !ob.lost();
+    seen.push_back(s);
+    if (s.dynamic && t - last_ellipse_s_ >= 1.0) {
+      seen_obstacles_.push_back({s.position_m.head<2>(), from_msg(ob.semi_axes()).head<2>()});
+    }
+  }
+  if (t - last_ellipse_s_ >= 1.0) last_ellipse_s_ = t;
+  std::vector<TrueAgent> agents;
+  for (const auto& a : world_->agent_states(t)) agents.push_back({a.position, a.velocity});
+  perception_.add_frame(seen, agents);
+}
+
+void MissionProcess::on_trajectory(const kestrel_msgs::msg::BsplineTrajectory& t, const runtime::SampleMeta& meta) {
+  // The planner stamps a trajectory with the depth stamp of the newest obstacles it used.
+  if (t.header().stamp().sec() != 0) {
+    depth_to_trajectory_ms_.push_back(1e-6 * static_cast<double>(meta.reception_stamp_ns - runtime::to_ns(t.header().stamp())));
+  }
+}
+
+void MissionProcess::on_status(const kestrel_msgs::msg::PlannerStatus& s) {
+  if (record_.flying() && s.replans() != last_replans_) {
+    replan_ms_.push_back(s.total_ms());
+    search_ms_.push_back(s.search_ms());
+    optimize_ms_.push_back(s.optimize_ms());
+    check_ms_.push_back(s.check_ms());
+    if (truth_) replan_points_.push_back(from_msg(truth_->vehicle_pose().position()));
+  }
+  last_replans_ = s.replans();
+  planner_ = s;
+}
+
+void MissionProcess::on_health(const kestrel_msgs::msg::Health& h) {
+  auto& c = components_[h.component_name()];
+  c.last = h;
+  c.received = now();
+  if (record_.flying()) {
+    c.cpu_sum += h.cpu_percent();
+    ++c.cpu_samples;
+    c.rss_max = std::max(c.rss_max, static_cast<double>(h.rss_mb()));
+    if (h.component_name() == "perception") {
+      for (const auto& t : h.timings()) {
+        if (t.name() == "total" && t.samples() > 0) {
+          perception_p50_ms_.push_back(t.p50_ms());
+          perception_p99_ms_.push_back(t.p99_ms());
+        }
+      }
+    }
+  }
+}
+
+std::string MissionProcess::missing_components() const {
+  std::string missing;
+  for (const auto& name : params_.required_components) {
+    auto it = components_.find(name);
+    bool alive = it != components_.end() && now() - it->second.received < params_.health_timeout_s &&
+                 it->second.last.state() != kestrel_msgs::msg::Health_Constants::STATE_STOPPING &&
+                 it->second.last.state() != kestrel_msgs::msg::Health_Constants::STATE_ERROR;
+    if (!alive) missing += (missing.empty() ? "" : ", ") + name;
+  }
+  return missing;
+}
+
+void MissionProcess::send(uint8_t command, float altitude_m) {
+  kestrel_msgs::msg::VehicleCommand c;
+  c.header().stamp(runtime::to_time_msg(runtime::now_ns()));
+  c.request_id(++request_id_);
+  c.command(command);
+  c.altitude_m(altitude_m);
+  ack_.reset();
+  pending_command_ = command;
+  command_sent_ = now();
+  command_pub_.publish(c);
+  spdlog::info("{} sent", command_name(command));
+}
+
+// True when the pending command has a final answer; *accepted says which.
+bool MissionProcess::command_done(bool* accepted) {
+  if (ack_ && ack_->result() != ACK::RESULT_IN_PROGRESS) {
+    *accepted = ack_->result() == ACK::RESULT_ACCEPTED;
+    if (!*accepted) spdlog::error("{} refused: {}", command_name(pending_command_), ack_->message());
+    return true;
+  }
+  if (now() - command_sent_ > params_.command_timeout_s) {
+    spdlog::error("{}: no answer from the flight-controller bridge within {} s", command_name(pending_command_),
+                  params_.command_timeout_s);
+    *accepted = false;
+    return true;
+  }
+  return false;
+}
+
+void MissionProcess::tick() {
+  if (phase_ == Phase::Done) return;
+  const double in_phase = now() - phase_since_;
+  auto go = [this](Phase p) {
+    phase_ = p;
+    phase_since_ = now();
+  };
+  if (phase_ != Phase::WaitComponents) {
+    std::string missing = missing_components();
+    if (!missing.empty()) return finish("aborted: " + missing + " stopped reporting health");
+  }
+  bool accepted = false;
+  switch (phase_) {
+    case Phase::WaitComponents: {
+      std::string missing = missing_components();
+      bool link = vehicle_ && vehicle_->link_up();
+      if (missing.empty() && link && truth_ && world_) {
+        spdlog::info("all components up; scenario {} seed {}; start ({:.1f}, {:.1f}, {:.1f}), goal ({:.1f}, {:.1f}, {:.1f})",
+                     truth_->scenario(), truth_->seed(), world_->start().x(), world_->start().y(), world_->start().z(),
+                     world_->goal().x(), world_->goal().y(), world_->goal().z());
+        send(VC::ARM);
+        go(Phase::Arm);
+      } else if (in_phase > params_.startup_timeout_s) {
+        std::string why = missing.empty() ? "" : "no health from " + missing;
+        if (!link) why += std::string(why.empty() ? "" : "; ") + "no flight-controller link";
+        if (!truth_) why += std::string(why.empty() ? "" : "; ") + "no sim/truth";
+        finish("aborted at start-up: " + why);
+      }
+      break;
+    }
+    case Phase::Arm:
+      if (command_done(&accepted)) {
+        if (!accepted) return finish("aborted: ARM refused");
+        const double altitude = params_.takeoff_altitude_m > 0 ? params_.takeoff_altitude_m : world_->start().z();
+        send(VC::TAKEOFF, static_cast<float>(altitude));
+        go(Phase::Takeoff);
+      }
+      break;
+    case Phase::Takeoff: {
+      const double altitude = params_.takeoff_altitude_m > 0 ? params_.takeoff_altitude_m : world_->start().z();
+      if (pending_command_ == VC::TAKEOFF && ack_ && ack_->result() != ACK::RESULT_ACCEPTED &&
+          ack_->result() != ACK::RESULT_IN_PROGRESS) {
+        return finish("aborted: TAKEOFF refused: " + ack_->message());
+      }
+      if (truth_ && truth_->vehicle_pose().position().z() > altitude - 0.15) {
+        spdlog::info("airborne at {:.2f} m", truth_->vehicle_pose().position().z());
+        send(VC::START_FOLLOWING);
+        go(Phase::Follow);
+      } else if (in_phase > params_.takeoff_timeout_s) {
+        return finish("aborted: not airborne within " + std::to_string(static_cast<int>(params_.takeoff_timeout_s)) + " s");
+      }
+      break;
+    }
+    case Phase::Follow:
+      if (command_done(&accepted)) {
+        if (!accepted) return finish("aborted: START_FOLLOWING refused");
+        geometry_msgs::msg::PoseStamped goal;
+        goal.header().stamp(runtime::to_time_msg(runtime::now_ns()));
+        goal.header().frame_id("world");
+        goal.pose().position(runtime::to_point(world_->goal()));
+        goal.pose().orientation().w(1.0);
+        goal_pub_.publish(goal);
+        record_.start_flight(truth_->sim_time_s());
+        spdlog::info("goal sent: ({:.1f}, {:.1f}, {:.1f})", world_->goal().x(), world_->goal().y(), world_->goal().z());
+        go(Phase::Fly);
+      }
+      break;
+    case Phase::Fly:
+      if (truth_->goal_reached()) {
+        record_.end_flight(truth_->sim_time_s());
+        outcome_ = "goal reached";
+        send(VC::LAND);
+        go(Phase::Land);
+      } else if (in_phase > params_.goal_timeout_s) {
+        record_.end_flight(truth_->sim_time_s());
+        outcome_ = "goal not reached within " + std::to_string(static_cast<int>(params_.goal_timeout_s)) + " s";
+        send(VC::LAND);
+        go(Phase::Land);
+      }
+      break;
+    case Phase::Land:
+      if ((truth_->vehicle_pose().position().z() < 0.1 && !truth_->armed()) || in_phase > params_.land_timeout_s) {
+        if (in_phase > params_.land_timeout_s) spdlog::warn("not landed and disarmed within {} s", params_.land_timeout_s);
+        finish(outcome_);
+      }
+      break;
+    case Phase::Done:
+      break;
+  }
+}
+
+void MissionProcess::status_line() {
+  if (phase_ == Phase::Done || !truth_) return;
+  const auto& p = truth_->vehicle_pose().position();
+  const auto& v = truth_->vehicle_velocity();
+  std::string rates;
+  for (const auto& name : params_.required_components) {
+    auto it = components_.find(name);
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), " %s %.1f", name.c_str(),
+                  it == components_.end() ? 0.0 : topic_rate(it->second.last, main_topic(name), true));
+    rates += buf;
+  }
+  std::printf("t=%5.1fs %-14s pos (%5.1f, %5.1f, %4.1f) %4.2f m/s  nearest %5.2f m  collisions %u  replans %u |%s Hz\n",
+              truth_->sim_time_s(), planner_ ? planner_state(planner_->state()) : "-", p.x(), p.y(), p.z(),
+              std::sqrt(v.x() * v.x() + v.y() * v.y() + v.z() * v.z()), truth_->clearance_m(), truth_->collisions(),
+              planner_ ? planner_->replans() : 0, rates.c_str());
+  std::fflush(stdout);
+}
+
+void MissionProcess::finish(const std::string& outcome) {
+  if (phase_ == Phase::Done) return;
+  phase_ = Phase::Done;
+  record_.end_flight(truth_ ? truth_->sim_time_s() : 0.0);
+  outcome_ = outcome;
+  write_report();
+}
+
+void MissionProcess::write_report() {
+  MissionReport r;
+  r.scenario = truth_ ? truth_->scenario() : "?";
+  r.seed = truth_ ? truth_->seed() : 0;
+  r.flight = record_.summary();
+  r.outcome = outcome_;
+  if (r.flight.collisions > 0 && outcome_ == "goal reached") r.outcome = "goal reached with collisions";
+  r.success = r.flight.goal_reached && r.flight.collisions == 0 && outcome_ == "goal reached";
+  r.perception = perception_.summary();
+  r.timings_ms["replan (search + optimise + check)"] = summarize(replan_ms_);
+  r.timings_ms["replan: search"] = summarize(search_ms_);
+  r.timings_ms["replan: optimise"] = summarize(optimize_ms_);
+  r.timings_ms["replan: check"] = summarize(check_ms_);
+  r.timings_ms["latency depth -> obstacles"] = summarize(depth_to_obstacles_ms_);
+  r.timings_ms["latency depth -> trajectory"] = summarize(depth_to_trajectory_ms_);
+  if (!perception_p50_ms_.empty()) {
+    Percentiles p = summarize(perception_p50_ms_);
+    p.p50 = percentile(perception_p50_ms_, 0.5);  // the median of the per-second medians
+    p.p99 = *std::max_element(perception_p99_ms_.begin(), perception_p99_ms_.end());  // the worst per-second p99
+    r.timings_ms["perception per frame (median of 1 s p50s; worst 1 s p99)"] = p;
+  }
+  r.replans = replan_ms_.size();
+  r.planner_failures = planner_ ? planner_->failures() : 0;
+  for (const auto& [name, c] : components_) {
+    if (c.cpu_samples == 0) continue;
+    r.cpu_percent[name] = c.cpu_sum / c.cpu_samples;
+    r.rss_mb[name] = c.rss_max;
+  }
+
+  std::error_code ec;
+  const std::string dir = params_.report_dir + "/" + r.scenario + "_seed" + std::to_string(r.seed);
+  fs::create_directories(dir, ec);
+  std::string picture;
+  if (world_) {
+    try {
+      sim::TopDownOverlays o;
+      auto pts = record_.flight_points();
+      for (const auto& p : pts) {
+        o.flown_path.push_back(p.position_m);
+        o.flown_stamps_s.push_back(p.t_s);
+      }
+      o.window_begin_s = pts.empty() ? 0.0 : pts.front().t_s;
+      o.window_end_s = pts.empty() ? 10.0 : pts.back().t_s;
+      o.replan_markers = replan_points_;
+      o.ellipses = seen_obstacles_;
+      for (std::size_t i = 1; i < pts.size(); ++i)
+        if (pts[i].collisions > pts[i - 1].collisions) o.collision_markers.push_back(pts[i].position_m);
+      o.title = r.scenario + "  seed " + std::to_string(r.seed) + "  " + (r.success ? "success" : "FAILURE") + ": " +
+                r.outcome;
+      sim::write_png(sim::draw_top_down(*world_, o), dir + "/flight.png");
+      picture = "flight.png";
+    } catch (const std::exception& e) {
+      spdlog::error("cannot draw the flight: {}", e.what());
+    }
+  }
+  std::ofstream(dir + "/report.json") << to_json(r);
+  std::ofstream(dir + "/report.md") << to_markdown(r, picture);
+  std::printf("\n%s\nreport: %s/report.md, %s/report.json%s\n", one_line(r).c_str(), dir.c_str(), dir.c_str(),
+              picture.empty() ? "" : (", " + dir + "/flight.png").c_str());
+  std::fflush(stdout);
+  node_.request_stop(r.success ? 0 : 1);
+}
+
+}  // namespace kestrel::mission
