@@ -30,6 +30,7 @@ local:
   recenter_margin_m: 1.0     # re-centre on the vehicle when it is this far from the grid centre along an axis, m [0, size/2]
   max_voxels: 16000000       # a larger local grid is refused at start-up, voxels [1, 67108864]
   threads: 1                 # threads casting one scan's rays into the local grid (same result for any count), [1, 16]
+  odometry_timeout_s: 0.5    # re-centre on vehicle/odometry; with none for this long, on each scan's sensor origin, s [0.01, 10]
 
 # Re-Free (paper §III-C): once perception confirms an obstacle dynamic, every known voxel inside
 # its current ellipsoid and every voxel its history footprint boxes touch is set free.
@@ -43,8 +44,8 @@ global:
   max_queued_scans: 8        # scans waiting for the OctoMap thread; when full the oldest is dropped (counted), [1, 1000]
 
 persistence:
-  prior_map: ""              # OctoMap .bt loaded at start ("" = start empty); unreadable or another resolution stops start-up
-  save_path: "map.bt"        # where a SAVE command without a path, the save signal and the exit save write
+  prior_map: ""              # OctoMap .bt loaded at start ("" = start empty); unreadable, corrupt or another resolution stops start-up (one line naming the file)
+  save_path: "map.bt"        # where a SAVE command without a path, SIGUSR1 and the exit save write (relative: to the working directory)
   save_on_exit: true         # write save_path when the process exits
 
 publish:

@@ -11,3 +11,20 @@ kestrel_library(NAME kestrel_mapping
   PRIVATE_LIBS ${OCTOMAP_LIBRARIES})
 target_include_directories(kestrel_mapping SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_include_directories(kestrel_mapping PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
+# Truth-fed inputs for tests and benchmarks (needs the simulator library).
+if(TARGET kestrel_sim_world)
+  add_subdirectory(sim_feed)
+endif()
+
+# The process kestrel-map: message conversions (a library: the integration test's programs and
+# the unit tests use them too) and the thin shell around MapServer.
+if(TARGET kestrel_runtime)
+  add_library(kestrel_mapping_msgs STATIC process/map_messages.cpp)
+  target_include_directories(kestrel_mapping_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/process)
+  target_compile_options(kestrel_mapping_msgs PRIVATE ${KESTREL_WARNINGS})
+  target_link_libraries(kestrel_mapping_msgs PUBLIC kestrel_mapping kestrel_runtime)
+  kestrel_executable(NAME kestrel-map
+    SOURCES main.cpp process/map_process.cpp
+    LIBS kestrel_mapping_msgs kestrel_runtime spdlog::spdlog)
+endif()

@@ -47,8 +47,16 @@ void AsyncGlobalMap::submit(std::shared_ptr<const Scan> scan) {
     const ScanResult r = m.integrate(*scan);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     (r.accepted ? scans_integrated_ : scans_refused_)++;
-    std::lock_guard<std::mutex> lock(timing_mutex_);
-    integrate_ms_.add(ms);
+    {
+      std::lock_guard<std::mutex> lock(timing_mutex_);
+      integrate_ms_.add(ms);
+    }
+    std::function<void(const ScanResult&, double)> observer;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      observer = scan_observer_;
+    }
+    if (observer) observer(r, ms);
   });
 }
 
@@ -70,6 +78,11 @@ std::future<IoResult> AsyncGlobalMap::save_bt(const std::string& path) {
 
 std::future<void> AsyncGlobalMap::clear() {
   return run([](GlobalMap& m) { m.clear(); });
+}
+
+void AsyncGlobalMap::set_scan_observer(std::function<void(const ScanResult&, double ms)> observer) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  scan_observer_ = std::move(observer);
 }
 
 void AsyncGlobalMap::flush() { run([](GlobalMap&) {}).wait(); }

@@ -139,6 +139,19 @@ std::future<IoResult> MapServer::save(const std::string& path) {
   return global_->save_bt(target);
 }
 
+void MapServer::save_async(const std::string& path, std::function<void(const IoResult&)> done) {
+  const std::string target = path.empty() ? config_.save_path : path;
+  if (target.empty()) {
+    done({false, "cannot write map: no path given and persistence.save_path is empty"});
+    return;
+  }
+  global_->run([target, done = std::move(done)](GlobalMap& m) {
+    const IoResult r = m.save_bt(target);
+    done(r);
+    return r.ok;
+  });
+}
+
 void MapServer::clear() {
   local_.clear();
   global_->clear();

@@ -32,6 +32,7 @@ MapServerConfig read_map_server_config(const Config& cfg) {
   c.local.max_voxels = static_cast<std::size_t>(
       cfg.get_int("local.max_voxels", 1, static_cast<int>(LocalGrid::kDefaultMaxVoxels)));
   c.local.threads = cfg.get_int("local.threads", 1, 16);
+  c.odometry_timeout_s = cfg.get_double("local.odometry_timeout_s", 0.01, 10.0);
   c.local.occupancy = occ;
   try {
     c.local.validate();

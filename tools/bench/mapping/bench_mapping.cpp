@@ -3,14 +3,20 @@
 // as median and p99, with OctoMap's own insertPointCloud on the same scans as the baseline.
 // Also: agreement with the baseline, false-occupied voxels with and without Re-Free against
 // the scene's truth, and the cost of a map/octomap snapshot and a .bt save.
-//   bench_mapping [--frames 150] [--pixel-step 2] [--seed 1] [--json mapping_bench.json]
-//                 [--frames-cache FILE] [--local-size 10 10 4] [--threads 1] [--max-range 5]
+// Scenes: "synthetic" (a closed room, synthetic_scene.hpp) or a simulator scenario such as
+// "paper_table1" (kestrel_sim_world rendered along a scripted path, every 848 x 480 pixel,
+// filtered as perception does: kestrel/mapping_sim/sim_feed.hpp).
+//   bench_mapping [--scene synthetic|paper_table1|<scenario>] [--frames 150] [--pixel-step 2]
+//                 [--seed 1] [--json mapping_bench.json] [--frames-cache FILE]
+//                 [--local-size 10 10 4] [--threads 1] [--max-range 5]
 #include <octomap/OcTree.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -20,6 +26,7 @@
 #include "kestrel/common/stats.hpp"
 #include "kestrel/mapping/global_map.hpp"
 #include "kestrel/mapping/local_map.hpp"
+#include "kestrel/mapping_sim/sim_feed.hpp"
 #include "frame_cache.hpp"
 #include "synthetic_scene.hpp"
 
@@ -68,8 +75,10 @@ std::string json_stats(const Percentiles& p) {
   return os.str();
 }
 
+using StaticBox = std::function<bool(const Eigen::Vector3d&, const Eigen::Vector3d&)>;
+
 // Occupied voxels of the local map that meet nothing static even with a one-voxel tolerance.
-std::pair<std::size_t, std::size_t> false_occupied(const LocalOccupancyMap& m, const bench::SyntheticScene& scene) {
+std::pair<std::size_t, std::size_t> false_occupied(const LocalOccupancyMap& m, const StaticBox& static_box) {
   std::size_t occupied = 0, wrong = 0;
   const double res = m.config().resolution_m;
   for (int z = 0; z < m.size().z(); ++z)
@@ -80,7 +89,7 @@ std::pair<std::size_t, std::size_t> false_occupied(const LocalOccupancyMap& m, c
         ++occupied;
         const Eigen::Vector3d lo = k.cast<double>() * res - Eigen::Vector3d::Constant(res);
         const Eigen::Vector3d hi = lo + Eigen::Vector3d::Constant(3 * res);
-        if (!scene.static_box(lo, hi)) ++wrong;
+        if (!static_box(lo, hi)) ++wrong;
       }
   return {occupied, wrong};
 }
@@ -91,15 +100,18 @@ int main(int argc, char** argv) {
   CLI::App app{"kestrel mapping benchmark"};
   int frames = 150;
   unsigned seed = 1;
-  int pixel_step = 2;
+  int pixel_step = 0;  // 0: 2 for the synthetic scene, 1 (all 848 x 480) for a simulator scenario
   std::string json_path = "mapping_bench.json";
   std::string cache_path;
   std::vector<double> local_size{10.0, 10.0, 4.0};
   int threads = 1;
   double max_range = 0.0;
+  std::string scene_name = "synthetic";
+  app.add_option("--scene", scene_name, "synthetic, or a simulator scenario (paper_table1)");
   app.add_option("--frames", frames, "frames at 30 Hz")->check(CLI::Range(10, 10000));
   app.add_option("--seed", seed, "scene seed");
-  app.add_option("--pixel-step", pixel_step, "cast every n-th pixel of 848x480")->check(CLI::Range(1, 8));
+  app.add_option("--pixel-step", pixel_step, "use every n-th pixel of 848x480 (default 2 synthetic, 1 simulator)")
+      ->check(CLI::Range(0, 8));
   app.add_option("--json", json_path, "where to write the JSON results");
   app.add_option("--frames-cache", cache_path, "reuse generated frames from this file (written if missing)");
   app.add_option("--local-size", local_size, "local grid extent x y z, m (a grid larger than the room never forgets)")
@@ -108,20 +120,60 @@ int main(int argc, char** argv) {
   app.add_option("--max-range", max_range, "override the scans' max range (m; default 5)")->check(CLI::Range(0.5, 20.0));
   CLI11_PARSE(app, argc, argv);
 
+  if (pixel_step == 0) pixel_step = scene_name == "synthetic" ? 2 : 1;
   bench::SceneConfig sc;
   sc.seed = seed;
   sc.pixel_step = pixel_step;
   bench::SyntheticScene scene(sc);
+  const bool synthetic = scene_name == "synthetic";
+  std::unique_ptr<sim::World> world;
+  if (!synthetic) world = std::make_unique<sim::World>(sim::load_world(scene_name));
   std::vector<bench::Frame> input;
-  const std::string tag = "v1 seed " + std::to_string(seed) + " frames " + std::to_string(frames) + " step " +
-                          std::to_string(pixel_step);
+  const std::string tag = "v2 " + scene_name + " seed " + std::to_string(seed) + " frames " + std::to_string(frames) +
+                          " step " + std::to_string(pixel_step);
+  std::string scene_text;
   if (cache_path.empty() || !bench::load_frames(cache_path, tag, &input)) {
-    std::printf("generating %d frames (848x480 every %d px, voxel filter %.2f m)...\n", frames, pixel_step,
-                sc.voxel_filter_m);
     input.clear();
-    for (int i = 0; i < frames; ++i) input.push_back(scene.frame(i));
+    if (synthetic) {
+      std::printf("generating %d frames (848x480 every %d px, voxel filter %.2f m)...\n", frames, pixel_step,
+                  sc.voxel_filter_m);
+      for (int i = 0; i < frames; ++i) input.push_back(scene.frame(i));
+    } else {
+      mapping_sim::DepthScanConfig dc;  // perception's filtering
+      dc.pixel_stride = pixel_step;
+      mapping_sim::SimFeed feed(*world, sim::DepthCameraConfig::load(std::string(KESTREL_SOURCE_DIR) + "/config/sim.yaml"),
+                                mapping_sim::PathOptions{}, dc, mapping_sim::TruthObstacleConfig{});
+      std::printf("rendering %d of %d frames of %s (848x480 every %d px, perception's filtering)...\n",
+                  std::min(frames, feed.frame_count()), feed.frame_count(), scene_name.c_str(), pixel_step);
+      mapping_sim::SimFeedFrame f;
+      for (int i = 0; i < frames && feed.next(&f); ++i) {
+        input.push_back(bench::Frame{f.scan, f.obstacles, f.T_world_body.translation(), f.raw_points});
+      }
+      frames = static_cast<int>(input.size());
+    }
     if (!cache_path.empty()) bench::save_frames(cache_path, tag, input);
   }
+  frames = static_cast<int>(input.size());
+  if (synthetic) {
+    std::ostringstream os;
+    os << "synthetic room 20x20x3 m, " << sc.pillars << " pillars, " << sc.people << " walking people, D455 848x480 every "
+       << pixel_step << " px, voxel filter " << sc.voxel_filter_m << " m";
+    scene_text = os.str();
+  } else {
+    std::ostringstream os;
+    os << scene_name << " (kestrel_sim_world, noisy D455 848x480 every " << pixel_step
+       << " px, scripted path at 2 m/s; perception's filtering: depth 0.3-5 m, ground cut 0.15 m, 0.1 m voxel means of >= 2 points)";
+    scene_text = os.str();
+  }
+  const StaticBox static_box = synthetic ? StaticBox([&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    return scene.static_box(lo, hi);
+  })
+                                         : StaticBox([&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+                                             sim::Aabb b;
+                                             b.min = lo;
+                                             b.max = hi;
+                                             return world->static_occupied_box(b);
+                                           });
   if (max_range > 0.0) {
     for (bench::Frame& f : input) f.scan.max_range_m = max_range;
   }
@@ -243,8 +295,8 @@ int main(int argc, char** argv) {
         same_state += local.model().occupied(a) == local.model().occupied(*b);
         same_value += a == *b;
       }
-  const auto [occ_refree, wrong_refree] = false_occupied(local, scene);
-  const auto [occ_plain, wrong_plain] = false_occupied(local_no_refree, scene);
+  const auto [occ_refree, wrong_refree] = false_occupied(local, static_box);
+  const auto [occ_plain, wrong_plain] = false_occupied(local_no_refree, static_box);
 
   const std::vector<Series*> all = {&integrate, &refree_ms,      &local_update, &local_export, &inflation,
                                     &octo,      &octo_integrate, &base,         &snapshot_ms};
@@ -278,9 +330,8 @@ int main(int argc, char** argv) {
               global.leaf_count(), recenters);
 
   std::ofstream out(json_path);
-  out << "{\n  \"benchmark\": \"mapping\",\n  \"scene\": \"synthetic room 20x20x3 m, " << sc.pillars << " pillars, "
-      << sc.people << " walking people, D455 848x480 every " << pixel_step << " px, voxel filter "
-      << sc.voxel_filter_m << " m, max range " << input.front().scan.max_range_m << " m\",\n";
+  out << "{\n  \"benchmark\": \"mapping\",\n  \"scene\": \"" << scene_text << ", max range "
+      << input.front().scan.max_range_m << " m\",\n";
   out << "  \"frames\": " << frames << ",\n  \"points_per_scan\": {\"median\": " << pts.p50 << ", \"max\": " << pts.max
       << ", \"raw_median\": " << raws.p50 << "},\n";
   out << "  \"local_threads\": " << threads << ",\n";

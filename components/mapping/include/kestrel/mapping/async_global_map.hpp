@@ -54,6 +54,9 @@ class AsyncGlobalMap {
     push(false, [task](GlobalMap& m) { (*task)(m); });
     return result;
   }
+  // Called on the worker after each scan with its result and integration time (ms), e.g. for
+  // health timings. Set it before the first submit(); it must be thread safe.
+  void set_scan_observer(std::function<void(const ScanResult&, double ms)> observer);
   // Blocks until every job submitted before this call has run.
   void flush();
   AsyncGlobalMapStats stats() const;
@@ -67,6 +70,7 @@ class AsyncGlobalMap {
   void worker();
 
   GlobalMap map_;
+  std::function<void(const ScanResult&, double)> scan_observer_;  // guarded by mutex_ (set before use)
   const std::size_t max_queued_scans_;
   const RefreeConfig refree_;
   mutable std::mutex mutex_;

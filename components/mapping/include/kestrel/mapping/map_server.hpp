@@ -16,6 +16,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <future>
 #include <memory>
 #include <optional>
@@ -56,6 +57,9 @@ class MapServer {
   std::future<OctomapSnapshot> octomap_snapshot();
   // Writes the OctoMap to `path` (config.save_path when empty) without stopping fusion.
   std::future<IoResult> save(const std::string& path = "");
+  // The same without a future: done(result) runs on the OctoMap worker once the file is written
+  // (or refused), so the caller's thread never waits for the write. done must be thread safe.
+  void save_async(const std::string& path, std::function<void(const IoResult&)> done);
   // MapCommand CLEAR: both maps empty, the prior forgotten.
   void clear();
   // At exit: finishes the queued OctoMap work and, with save_on_exit, saves to save_path

@@ -23,6 +23,9 @@ struct MapServerConfig {
   bool save_on_exit = true;
   double local_rate_hz = 20.0;         // map/local
   double octomap_rate_hz = 1.0;        // map/octomap, 0 = never
+  // The process re-centres the local grid on vehicle/odometry; with no odometry for this long
+  // it re-centres on each scan's sensor origin instead (s).
+  double odometry_timeout_s = 0.5;
 };
 
 // Reads every key of config/map.yaml from `cfg` (the caller calls cfg.finish() afterwards).

@@ -1,0 +1,15 @@
+# The map server's integration tests: real processes, real topics.
+#   integration_map_sim        kestrel-sim + truth-fed scans + kestrel-map through `kestrel launch`:
+#                              map/local at 20 +/- 2 Hz marks the box ahead, free space in front
+#   integration_map_bad_input  kestrel-map alone: unreadable priors, NaN points, malformed clouds,
+#                              unwritable SAVE, SIGUSR1, SIGTERM, the saved map as a prior
+kestrel_executable(NAME kestrel-test-truth-scan-pub SOURCES truth_scan_pub.cpp
+  LIBS kestrel_mapping_msgs kestrel_mapping_sim_feed kestrel_runtime spdlog::spdlog)
+kestrel_executable(NAME kestrel-test-local-map-check SOURCES local_map_check.cpp LIBS kestrel_mapping_msgs kestrel_runtime)
+kestrel_executable(NAME kestrel-test-map-poke SOURCES map_poke.cpp LIBS kestrel_mapping_msgs kestrel_runtime)
+
+set(here ${CMAKE_CURRENT_SOURCE_DIR})
+kestrel_script_test(NAME integration_map_sim DOMAIN 140 TIMEOUT 120
+  COMMAND ${CMAKE_BINARY_DIR}/bin/kestrel launch ${here}/map_sim.yaml --arg tests_dir=${here}
+          --arg fc_port=24680 --arg gcs_port=24640)
+kestrel_script_test(NAME integration_map_bad_input DOMAIN 141 TIMEOUT 180 COMMAND ${here}/map_bad_input.sh)
