@@ -5,7 +5,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cmath>
 #include <filesystem>
+#include <future>
 #include <fstream>
 
 #include "kestrel/common/config.hpp"
@@ -71,6 +74,7 @@ TEST(MapConfig, ShippedFileLoadsWithTheDocumentedValues) {
   EXPECT_EQ(c.max_queued_scans, 8u);
   EXPECT_EQ(c.prior_map_path, "");
   EXPECT_DOUBLE_EQ(c.local_rate_hz, 20.0);
+  EXPECT_DOUBLE_EQ(c.odometry_timeout_s, 0.5);
 }
 
 TEST(MapConfig, BadValuesNameFileAndKey) {
@@ -93,6 +97,7 @@ TEST(MapConfig, BadValuesNameFileAndKey) {
   // A local map that does not fit: 100 x 100 x 100 m at 0.02 m.
   EXPECT_THAT(error("resolution_m=0.02"), HasSubstr("max_voxels"));
   EXPECT_THAT(error("persistence.save_path=''"), HasSubstr("persistence.save_path"));
+  EXPECT_THAT(error("local.odometry_timeout_s=0"), HasSubstr("local.odometry_timeout_s"));
   EXPECT_THAT(error("refree.enabled=maybe"), HasSubstr("refree.enabled"));
   EXPECT_THAT(error("resolution_m=0"), HasSubstr("map.yaml"));
 }
@@ -232,6 +237,47 @@ TEST(MapServer, ClearAndShutdownSave) {
   EXPECT_FALSE(server.on_scan(nullptr).accepted);
   EXPECT_FALSE(server.on_obstacles(nullptr).has_value());
   EXPECT_EQ(server.counters().scans_refused, 2u);
+}
+
+TEST(AsyncGlobalMap, ScanObserverSeesEveryScanWithItsResult) {
+  AsyncGlobalMap async(GlobalMap(GlobalMapConfig{}), 100, RefreeConfig{});
+  std::atomic<int> seen{0}, refused{0};
+  async.set_scan_observer([&](const ScanResult& r, double ms) {
+    ++seen;
+    refused += !r.accepted;
+    EXPECT_GE(ms, 0.0);
+  });
+  auto bad = wall_scan(3);
+  bad->sensor_origin_m = Vector3d(std::nan(""), 0.0, 0.0);
+  for (auto s : {wall_scan(0), wall_scan(1), wall_scan(2), bad}) async.submit(s);
+  async.flush();
+  EXPECT_EQ(seen, 4);
+  EXPECT_EQ(refused, 1);
+}
+
+TEST(MapServer, SaveAsyncReportsFromTheWorkerAndKeepsTheMap) {
+  MapServer server(test_config());
+  server.on_odometry(Vector3d::Zero());
+  ASSERT_TRUE(server.on_scan(wall_scan(0)).accepted);
+  const auto dir = std::filesystem::temp_directory_path() / "kestrel_test_save_async";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string good = (dir / "map.bt").string();
+  const std::string unwritable = (dir / "missing-dir" / "map.bt").string();
+  std::promise<IoResult> first, second;
+  server.save_async(unwritable, [&](const IoResult& r) { first.set_value(r); });
+  server.save_async(good, [&](const IoResult& r) { second.set_value(r); });
+  const IoResult a = first.get_future().get(), b = second.get_future().get();
+  EXPECT_FALSE(a.ok);
+  EXPECT_THAT(a.message, HasSubstr(unwritable));
+  EXPECT_TRUE(b.ok) << b.message;
+  EXPECT_GT(std::filesystem::file_size(good), 0u);
+  // The failed save cost nothing: the wall is still in both maps.
+  EXPECT_TRUE(server.local().occupied(Vector3d(3.05, 0.0, 0.0)));
+  GlobalMap reread(GlobalMapConfig{});
+  ASSERT_TRUE(reread.load_bt(good).ok);
+  EXPECT_TRUE(reread.occupied(Vector3d(3.05, 0.0, 0.0)));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
