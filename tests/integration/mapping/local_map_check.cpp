@@ -9,6 +9,7 @@
 //     the way: none occupied or inflated, >= 90 % known (observed).
 // Prints one ok/FAIL line per check; exits 0 only if all pass.
 #include <chrono>
+#include <mutex>
 #include <cstdio>
 #include <optional>
 #include <sstream>
@@ -51,26 +52,39 @@ class Checker {
  public:
   Checker(runtime::Node& node, Options o)
       : node_(node), o_(o), start_(Clock::now()),
-        sub_(node, topics::local_map, [this](const kestrel_msgs::msg::LocalMap& m) { on_map(m); }) {
+        // On Fast DDS's thread: what is measured is the stream, not how soon our loop runs.
+        sub_(node, topics::local_map,
+             runtime::Subscriber<kestrel_msgs::msg::LocalMap>::Callback(
+                 [this](const kestrel_msgs::msg::LocalMap& m, const runtime::SampleMeta& meta) { on_map(m, meta); }),
+             runtime::SubscriberOptions{runtime::Delivery::Immediate, 0}) {
     node.every(std::chrono::milliseconds(100), [this] { tick(); });
   }
 
  private:
   double since(Clock::time_point t) const { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-  void on_map(const kestrel_msgs::msg::LocalMap& m) {
+  // Reception and source stamps (ns): the rate is judged on arrivals; the writer's own rate is
+  // printed beside it.
+  void on_map(const kestrel_msgs::msg::LocalMap& m, const runtime::SampleMeta& meta) {
+    std::lock_guard<std::mutex> lock(mutex_);
     if (!first_) first_ = Clock::now();
     if (since(*first_) >= o_.warmup_s) {
       if (!window_start_) window_start_ = Clock::now();
       if (since(*window_start_) <= o_.duration_s) {
+        if (count_ == 0) {
+          first_rx_ns_ = meta.reception_stamp_ns;
+          first_tx_ns_ = meta.source_stamp_ns;
+        }
+        last_rx_ns_ = meta.reception_stamp_ns;
+        last_tx_ns_ = meta.source_stamp_ns;
         ++count_;
-        window_last_ = Clock::now();
       }
     }
     last_ = m;
   }
 
   void tick() {
+    std::lock_guard<std::mutex> lock(mutex_);
     if (!first_ && since(start_) > o_.timeout_s) {
       std::printf("FAIL no map/local within %.0f s\n", o_.timeout_s);
       node_.request_stop(1);
@@ -81,11 +95,13 @@ class Checker {
 
   int judge() {
     int fail = 0;
-    const double span = std::chrono::duration<double>(window_last_ - *window_start_).count();
+    const double span = 1e-9 * static_cast<double>(last_rx_ns_ - first_rx_ns_);
     const double rate = span > 0.0 ? (count_ - 1) / span : 0.0;
+    const double tx_span = 1e-9 * static_cast<double>(last_tx_ns_ - first_tx_ns_);
     const bool rate_ok = std::abs(rate - o_.rate_hz) <= o_.rate_tolerance_hz;
-    std::printf("%s map/local at %.2f Hz over %.1f s (%d messages; want %.0f +/- %.0f Hz)\n", rate_ok ? "ok  " : "FAIL",
-                rate, span, count_, o_.rate_hz, o_.rate_tolerance_hz);
+    std::printf("%s map/local arrives at %.2f Hz over %.1f s (%d messages; want %.0f +/- %.0f Hz); written at %.2f Hz\n",
+                rate_ok ? "ok  " : "FAIL", rate, span, count_, o_.rate_hz, o_.rate_tolerance_hz,
+                tx_span > 0.0 ? (count_ - 1) / tx_span : 0.0);
     fail |= !rate_ok;
 
     mapping::LocalGrid grid = mapping::msgs::from_msg(*last_);
@@ -129,8 +145,9 @@ class Checker {
   runtime::Node& node_;
   Options o_;
   Clock::time_point start_;
+  std::mutex mutex_;  // on_map runs on Fast DDS's thread
   std::optional<Clock::time_point> first_, window_start_;
-  Clock::time_point window_last_{};
+  int64_t first_rx_ns_ = 0, last_rx_ns_ = 0, first_tx_ns_ = 0, last_tx_ns_ = 0;
   int count_ = 0;
   std::optional<kestrel_msgs::msg::LocalMap> last_;
   runtime::Subscriber<kestrel_msgs::msg::LocalMap> sub_;
