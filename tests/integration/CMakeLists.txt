@@ -2,6 +2,7 @@
 # Each test has its own DDS domain (ROS_DOMAIN_ID), so ctest -j runs them side by side.
 add_subdirectory(programs)
 add_subdirectory(ros2_wire)
+add_subdirectory(mapping)
 
 set(kestrel ${CMAKE_BINARY_DIR}/bin/kestrel)
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
