@@ -1,0 +1,189 @@
+#include "kestrel/planning/bspline_optimizer.hpp"
+
+#include <LBFGS.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace kestrel::planning {
+namespace {
+
+constexpr int kDegree = 3;  // p_b = 3 (paper §V); the fixed boundary triples assume it
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void require(bool ok, const char* field, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("BsplineOptimizerConfig.") + field + ": " + what);
+}
+
+struct Objective {
+  ControlPoints q;
+  ControlPoints grad;
+  double dt;
+  const BsplineOptimizerConfig& cfg;
+  double lambda_static, lambda_dynamic, lambda_feasibility;
+  const std::vector<Anchor>& anchors;
+  const std::vector<DynamicPair>& pairs;
+  int first, last;  // free control points first..last
+  double best_f;
+  Eigen::VectorXd best_x;
+  int evaluations;
+
+  void unpack(const Eigen::VectorXd& x) {
+    for (int i = first; i <= last; ++i) q[i] = x.segment<3>(3 * (i - first));
+  }
+  double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& g) {
+    unpack(x);
+    for (auto& v : grad) v.setZero();
+    const double f = total_cost(q, dt, cfg, lambda_static, lambda_dynamic, lambda_feasibility, anchors, pairs, &grad);
+    for (int i = first; i <= last; ++i) g.segment<3>(3 * (i - first)) = grad[i];
+    ++evaluations;
+    if (f < best_f && std::isfinite(f)) {
+      best_f = f;
+      best_x = x;
+    }
+    return f;
+  }
+};
+
+}  // namespace
+
+void BsplineOptimizerConfig::validate() const {
+  require(max_velocity_mps > 0.0, "max_velocity_mps", "must be positive");
+  require(max_acceleration_mps2 > 0.0, "max_acceleration_mps2", "must be positive");
+  require(lambda_feasibility >= 0.0, "lambda_feasibility", "must be >= 0");
+  require(lambda_static >= 0.0, "lambda_static", "must be >= 0");
+  require(lambda_dynamic >= 0.0, "lambda_dynamic", "must be >= 0");
+  require(dynamic_pair_margin_m >= 0.0, "dynamic_pair_margin_m", "must be >= 0");
+  require(anchors.clearance_m >= 0.0, "anchors.clearance_m", "must be >= 0");
+  require(anchors.search_margin_m > 0.0, "anchors.search_margin_m", "must be positive");
+  require(anchors.max_expansions > 0, "anchors.max_expansions", "must be positive");
+  require(anchors.max_anchors_per_point > 0, "anchors.max_anchors_per_point", "must be positive");
+  require(max_iterations > 0, "max_iterations", "must be positive");
+  require(gradient_tolerance > 0.0 && gradient_tolerance < 1.0, "gradient_tolerance", "must be in (0, 1)");
+  require(cost_tolerance >= 0.0, "cost_tolerance", "must be >= 0");
+  require(max_rounds >= 1, "max_rounds", "must be >= 1");
+  require(weight_growth >= 1.0, "weight_growth", "must be >= 1");
+  require(feasibility_tolerance >= 1.0, "feasibility_tolerance", "must be >= 1");
+}
+
+double total_cost(const ControlPoints& q, double dt, const BsplineOptimizerConfig& cfg, double lambda_static,
+                  double lambda_dynamic, double lambda_feasibility, const std::vector<Anchor>& anchors,
+                  const std::vector<DynamicPair>& pairs, ControlPoints* grad) {
+  double f = smoothness_cost(q, dt, grad, 1.0);
+  f += feasibility_cost(q, dt, cfg.max_velocity_mps, cfg.max_acceleration_mps2, grad, lambda_feasibility);
+  if (!anchors.empty()) f += static_cost(q, anchors, grad, lambda_static);
+  if (!pairs.empty()) f += dynamic_cost(q, pairs, grad, lambda_dynamic);
+  return f;
+}
+
+BsplineOptimizer::BsplineOptimizer(const BsplineOptimizerConfig& config)
+    : config_(config), astar_(std::make_unique<GridAstar>()) {
+  config_.validate();
+}
+
+BsplineOptimizer::~BsplineOptimizer() = default;
+
+OptimizerResult BsplineOptimizer::optimize(const OptimizerInput& in) {
+  OptimizerResult out;
+  const BsplineOptimizerConfig& cfg = config_;
+  const int n = static_cast<int>(in.control_points.size());
+  if (n < 2 * kDegree + 1) throw std::invalid_argument("BsplineOptimizer: need at least 7 control points");
+  const int first = kDegree, last = n - 1 - kDegree;
+  const double dt = in.knot_span_s;
+
+  ControlPoints q = in.control_points;
+  std::vector<Anchor> anchors;
+  std::vector<DynamicPair> pairs;
+  double lambda_static = cfg.lambda_static, lambda_dynamic = cfg.lambda_dynamic,
+         lambda_feasibility = cfg.lambda_feasibility;
+
+  LBFGSpp::LBFGSParam<double> param;
+  param.m = 6;
+  param.max_iterations = cfg.max_iterations;
+  param.epsilon_rel = 0.0;
+  param.past = cfg.cost_tolerance > 0.0 ? 3 : 0;
+  param.delta = cfg.cost_tolerance;
+  param.linesearch = LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_STRONG_WOLFE;
+  param.max_linesearch = 30;
+
+  for (int round = 0; round < cfg.max_rounds; ++round) {
+    out.rounds = round + 1;
+    auto t0 = std::chrono::steady_clock::now();
+    // Anchors for whatever the control polygon now crosses.
+    const std::size_t anchors_before = anchors.size();
+    if (in.grid) build_static_anchors(q, kDegree, kDegree, *in.grid, cfg.anchors, astar_.get(), &anchors);
+    // The last round hit the map although no new stretch needed anchors: push harder.
+    if (round > 0 && out.check.hit == CheckResult::Hit::kStatic && anchors.size() == anchors_before)
+      lambda_static *= cfg.weight_growth;
+    // Moving-obstacle pairs near each free control point at its own time.
+    pairs.clear();
+    if (cfg.use_dynamic_cost && in.cost_obstacles) {
+      const PredictedObstacles& obs = *in.cost_obstacles;
+      for (int i = first; i <= last; ++i) {
+        const double t_i = in.start_time_s + (i - 0.5 * (kDegree - 1)) * dt;  // Greville abscissa
+        if (t_i > obs.horizon_end()) continue;
+        for (std::size_t j = 0; j < obs.size(); ++j) {
+          const Eigen::Vector3d c = obs[j].center_at(t_i);
+          const double reach = obs[j].radius + cfg.dynamic_pair_margin_m;
+          if ((q[i] - c).squaredNorm() < reach * reach) pairs.push_back({i, c, obs[j].theta});
+        }
+      }
+    }
+    out.dynamic_pairs = static_cast<int>(pairs.size());
+
+    Objective obj{q, ControlPoints(n, Eigen::Vector3d::Zero()), dt, cfg, lambda_static, lambda_dynamic,
+                  lambda_feasibility, anchors, pairs, first, last, std::numeric_limits<double>::infinity(), Eigen::VectorXd(), 0};
+    Eigen::VectorXd x(3 * (last - first + 1));
+    for (int i = first; i <= last; ++i) x.segment<3>(3 * (i - first)) = q[i];
+    Eigen::VectorXd g(x.size());
+    obj(x, g);
+    param.epsilon = std::max(1e-9, cfg.gradient_tolerance * g.norm());
+    LBFGSpp::LBFGSSolver<double, LBFGSpp::LineSearchNocedalWright> solver(param);
+    double fx = 0.0;
+    try {
+      out.iterations += solver.minimize(obj, x, fx);
+    } catch (const std::exception&) {
+      // A line search that cannot progress (flat or noisy cost) ends the round; keep the best point.
+    }
+    out.evaluations += obj.evaluations;
+    obj.unpack(obj.best_x);
+    q = obj.q;
+    out.optimize_ms += ms_since(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    const UniformBspline curve(q, kDegree, dt, in.start_time_s);
+    out.check = check_trajectory(curve, curve.start_time(), curve.end_time(), in.grid, in.check_obstacles, in.check);
+    out.check_ms += ms_since(t0);
+    const bool feasible = out.check.max_speed_mps <= cfg.max_velocity_mps * cfg.feasibility_tolerance &&
+                          out.check.max_acceleration_mps2 <= cfg.max_acceleration_mps2 * cfg.feasibility_tolerance;
+    if (out.check.collision_free() && feasible) {
+      out.success = true;
+      break;
+    }
+    if (out.check.hit == CheckResult::Hit::kDynamic) lambda_dynamic *= cfg.weight_growth;
+    if (!feasible) lambda_feasibility = std::max(lambda_feasibility * cfg.weight_growth, 1e-3);
+  }
+  out.control_points = q;
+  out.anchors = static_cast<int>(anchors.size());
+  {  // unweighted terms of the result, for the status and the tests
+    out.smoothness = smoothness_cost(q, dt, nullptr);
+    out.feasibility = feasibility_cost(q, dt, cfg.max_velocity_mps, cfg.max_acceleration_mps2, nullptr);
+    out.static_penalty = static_cost(q, anchors, nullptr);
+    out.dynamic_penalty = dynamic_cost(q, pairs, nullptr);
+  }
+  if (!out.success) {
+    if (!out.check.collision_free())
+      out.failure = "optimised trajectory collides: " + out.check.describe();
+    else
+      out.failure = "optimised trajectory exceeds the limits";
+  }
+  return out;
+}
+
+}  // namespace kestrel::planning

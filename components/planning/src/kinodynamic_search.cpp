@@ -1,0 +1,346 @@
+#include "kestrel/planning/kinodynamic_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <stdexcept>
+#include <string>
+
+namespace kestrel::planning {
+namespace {
+
+void require(bool ok, const char* field, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("KinodynamicSearchConfig.") + field + ": " + what);
+}
+
+uint64_t mix(uint64_t x) {  // splitmix64 finaliser
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ULL;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebULL;
+  x ^= x >> 31;
+  return x;
+}
+
+}  // namespace
+
+const char* to_string(SearchStatus s) {
+  switch (s) {
+    case SearchStatus::kReachedGoal: return "reached goal";
+    case SearchStatus::kReachedHorizon: return "reached horizon";
+    case SearchStatus::kNoPath: return "no path";
+  }
+  return "?";
+}
+
+void KinodynamicSearchConfig::validate() const {
+  require(max_velocity_mps > 0.0 && std::isfinite(max_velocity_mps), "max_velocity_mps", "must be positive");
+  require(max_acceleration_mps2 > 0.0 && std::isfinite(max_acceleration_mps2), "max_acceleration_mps2",
+          "must be positive");
+  require(acc_samples_per_axis >= 3 && acc_samples_per_axis % 2 == 1 && acc_samples_per_axis <= 11,
+          "acc_samples_per_axis", "must be odd, in [3, 11]");
+  require(!primitive_durations_s.empty(), "primitive_durations_s", "needs at least one duration");
+  for (double d : primitive_durations_s)
+    require(d > 0.0 && d <= 5.0, "primitive_durations_s", "each duration must be in (0, 5] s");
+  require(rho > 0.0, "rho", "must be positive");
+  require(heuristic_weight >= 1.0, "heuristic_weight", "must be >= 1");
+  require(resolution_m > 0.0, "resolution_m", "must be positive");
+  require(time_resolution_s >= 0.0, "time_resolution_s", "must be >= 0");
+  require(horizon_m > 0.0, "horizon_m", "must be positive");
+  require(goal_tolerance_m > 0.0, "goal_tolerance_m", "must be positive");
+  require(check_step_m > 0.0, "check_step_m", "must be positive");
+  require(max_expansions > 0, "max_expansions", "must be positive");
+  require(max_nodes > 1, "max_nodes", "must be > 1");
+  require(min_altitude_m < max_altitude_m, "min_altitude_m", "must be below max_altitude_m");
+}
+
+struct KinodynamicSearch::Impl {
+  struct Node {
+    Eigen::Vector3d p, v;
+    Eigen::Vector3d a_in;  // input of the primitive that led here
+    double tau_in = 0.0;
+    double t = 0.0;  // relative to the request's start time
+    double g = 0.0;
+    double f = 0.0;
+    int parent = -1;
+    uint64_t key = 0;
+    bool closed = false;
+  };
+
+  std::vector<Node> nodes;
+  std::vector<Eigen::Vector3d> inputs;
+  // Open-addressing table key -> node index, cleared in O(1) by bumping the generation.
+  std::vector<uint64_t> slot_key;
+  std::vector<int> slot_node;
+  std::vector<uint32_t> slot_gen;
+  uint32_t generation = 0;
+  uint64_t mask = 0;
+  std::vector<int> subset;
+  std::vector<int> shot_subset;
+
+  void reset() {
+    nodes.clear();
+    if (++generation == 0) {
+      std::fill(slot_gen.begin(), slot_gen.end(), 0u);
+      generation = 1;
+    }
+  }
+  int find(uint64_t key) const {
+    for (uint64_t h = mix(key) & mask;; h = (h + 1) & mask) {
+      if (slot_gen[h] != generation) return -1;
+      if (slot_key[h] == key) return slot_node[h];
+    }
+  }
+  void insert(uint64_t key, int node) {
+    for (uint64_t h = mix(key) & mask;; h = (h + 1) & mask) {
+      if (slot_gen[h] != generation || slot_key[h] == key) {
+        slot_gen[h] = generation;
+        slot_key[h] = key;
+        slot_node[h] = node;
+        return;
+      }
+    }
+  }
+};
+
+KinodynamicSearch::KinodynamicSearch(const KinodynamicSearchConfig& config)
+    : config_(config), impl_(std::make_unique<Impl>()) {
+  config_.validate();
+  const int n = config_.acc_samples_per_axis;
+  const double step = 2.0 * config_.max_acceleration_mps2 / (n - 1);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        Eigen::Vector3d a(-config_.max_acceleration_mps2 + i * step, -config_.max_acceleration_mps2 + j * step,
+                          -config_.max_acceleration_mps2 + k * step);
+        if (a.norm() <= config_.max_acceleration_mps2 * (1.0 + 1e-9)) impl_->inputs.push_back(a);
+      }
+  // Table at most half full.
+  uint64_t cap = 1;
+  while (cap < 2ULL * static_cast<uint64_t>(config_.max_nodes)) cap <<= 1;
+  impl_->mask = cap - 1;
+  impl_->slot_key.assign(cap, 0);
+  impl_->slot_node.assign(cap, -1);
+  impl_->slot_gen.assign(cap, 0);
+  impl_->nodes.reserve(config_.max_nodes);
+}
+
+KinodynamicSearch::~KinodynamicSearch() = default;
+
+namespace {
+
+struct Checker {
+  const KinodynamicSearchConfig& cfg;
+  const SearchRequest& req;
+
+  bool static_free(const Eigen::Vector3d& p) const {
+    if (!(p.z() >= cfg.min_altitude_m && p.z() <= cfg.max_altitude_m)) return false;
+    if (!req.grid) return true;
+    Eigen::Vector3i idx;
+    if (!req.grid->index_of(p, &idx)) return false;  // the local map cannot vouch for it
+    if (req.grid->inflated(idx)) return false;
+    return !(cfg.unknown_is_occupied && req.grid->unknown(idx));
+  }
+  bool dynamic_free(const Eigen::Vector3d& p, double t_abs, const std::vector<int>* subset) const {
+    if (!cfg.check_dynamic || !req.obstacles) return true;
+    return subset ? !req.obstacles->collides(p, t_abs, *subset) : !req.obstacles->collides(p, t_abs);
+  }
+  // 0 free, 1 static, 2 dynamic.
+  int primitive(double t_rel, const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, const Eigen::Vector3d& a,
+                double tau, const std::vector<int>* subset) const {
+    const double length = v0.norm() * tau + 0.5 * a.norm() * tau * tau;
+    const int k_max = std::max(1, static_cast<int>(std::ceil(length / cfg.check_step_m)));
+    for (int k = 1; k <= k_max; ++k) {
+      const double s = tau * k / k_max;
+      const Eigen::Vector3d p = p0 + v0 * s + 0.5 * a * s * s;
+      if (!static_free(p)) return 1;
+      if (!dynamic_free(p, req.start_time_s + t_rel + s, subset)) return 2;
+    }
+    return 0;
+  }
+};
+
+}  // namespace
+
+bool KinodynamicSearch::primitive_free(const SearchRequest& request, double t_rel, const Eigen::Vector3d& p,
+                                       const Eigen::Vector3d& v, const Eigen::Vector3d& a, double tau,
+                                       bool* dynamic_hit) const {
+  const Checker checker{config_, request};
+  const int r = checker.primitive(t_rel, p, v, a, tau, nullptr);
+  if (dynamic_hit) *dynamic_hit = (r == 2);
+  return r == 0;
+}
+
+SearchResult KinodynamicSearch::search(const SearchRequest& req) {
+  SearchResult result;
+  Impl& m = *impl_;
+  m.reset();
+  const KinodynamicSearchConfig& cfg = config_;
+  const Checker checker{cfg, req};
+  const double inv_res = 1.0 / cfg.resolution_m;
+  const double inv_time_res = cfg.time_resolution_s > 0.0 ? 1.0 / cfg.time_resolution_s : 0.0;
+  const double tau_max = *std::max_element(cfg.primitive_durations_s.begin(), cfg.primitive_durations_s.end());
+
+  auto key_of = [&](const Eigen::Vector3d& p, double t) {
+    const Eigen::Vector3d r = (p - req.start_position) * inv_res;
+    const auto ix = static_cast<int64_t>(std::floor(r.x()));
+    const auto iy = static_cast<int64_t>(std::floor(r.y()));
+    const auto iz = static_cast<int64_t>(std::floor(r.z()));
+    const auto it = static_cast<int64_t>(std::floor(t * inv_time_res));
+    return (static_cast<uint64_t>(ix & 0xFFFF) << 48) | (static_cast<uint64_t>(iy & 0xFFFF) << 32) |
+           (static_cast<uint64_t>(iz & 0xFFFF) << 16) | static_cast<uint64_t>(it & 0xFFFF);
+  };
+  auto heuristic = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+    const double t_min = (req.goal_position - p).norm() / cfg.max_velocity_mps;
+    const double t = obvp_optimal_duration(p, v, req.goal_position, req.goal_velocity, cfg.rho, t_min);
+    if (!(t > 0.0)) return 0.0;
+    return cfg.heuristic_weight *
+           (obvp_control_effort(p, v, req.goal_position, req.goal_velocity, t) + cfg.rho * t);
+  };
+  // The analytic expansion: the OBVP cubic to the goal, with the limits honoured (longer
+  // durations are tried when the optimal one is too fast) and every sample checked.
+  auto try_shot = [&](const Impl::Node& n, ObvpCubic* out) {
+    const double t_min = (req.goal_position - n.p).norm() / cfg.max_velocity_mps;
+    double t = obvp_optimal_duration(n.p, n.v, req.goal_position, req.goal_velocity, cfg.rho, t_min);
+    if (!(t > 1e-3)) return false;
+    for (int attempt = 0; attempt < 3; ++attempt, t *= 1.3) {
+      const ObvpCubic c = obvp_fixed_duration(n.p, n.v, req.goal_position, req.goal_velocity, t, cfg.rho);
+      if (c.acceleration(0.0).norm() > cfg.max_acceleration_mps2 * 1.05 ||
+          c.acceleration(t).norm() > cfg.max_acceleration_mps2 * 1.05)
+        continue;
+      const double length_bound = t * std::max({n.v.norm(), req.goal_velocity.norm(), cfg.max_velocity_mps});
+      const int k_max = std::max(4, static_cast<int>(std::ceil(length_bound / cfg.check_step_m)));
+      bool speed_ok = true;
+      for (int k = 1; k <= k_max && speed_ok; ++k)
+        speed_ok = c.velocity(t * k / k_max).norm() <= cfg.max_velocity_mps * 1.05;
+      if (!speed_ok) continue;
+      if (cfg.check_dynamic && req.obstacles) {
+        const Eigen::Vector3d mid = 0.5 * (n.p + req.goal_position);
+        const double radius = 0.5 * (req.goal_position - n.p).norm() + length_bound;
+        req.obstacles->near(mid, radius, req.start_time_s + n.t, req.start_time_s + n.t + t, &m.shot_subset);
+      }
+      bool free = true;
+      for (int k = 1; k <= k_max && free; ++k) {
+        const double s = t * k / k_max;
+        const Eigen::Vector3d p = c.position(s);
+        free = checker.static_free(p) && checker.dynamic_free(p, req.start_time_s + n.t + s, &m.shot_subset);
+      }
+      if (!free) return false;  // a slower cubic runs along nearly the same curve: give up here
+      *out = c;
+      return true;
+    }
+    return false;
+  };
+  auto extract = [&](int idx, KinodynamicPath* path) {
+    std::vector<int> chain;
+    for (int i = idx; m.nodes[i].parent >= 0; i = m.nodes[i].parent) chain.push_back(i);
+    std::reverse(chain.begin(), chain.end());
+    path->primitives.clear();
+    for (int i : chain) {
+      const Impl::Node& parent = m.nodes[m.nodes[i].parent];
+      path->primitives.push_back({parent.p, parent.v, m.nodes[i].a_in, m.nodes[i].tau_in});
+    }
+    path->start_acceleration = req.start_acceleration;
+  };
+
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  {
+    Impl::Node start;
+    start.p = req.start_position;
+    start.v = req.start_velocity;
+    start.a_in.setZero();
+    start.t = 0.0;  // time origin of every search, dynamic or not
+    start.g = 0.0;
+    start.f = heuristic(start.p, start.v);
+    start.key = key_of(start.p, 0.0);
+    m.nodes.push_back(start);
+    m.insert(start.key, 0);
+    open.push({start.f, 0});
+  }
+
+  while (!open.empty()) {
+    const auto [f, idx] = open.top();
+    open.pop();
+    if (m.nodes[idx].closed || f > m.nodes[idx].f + 1e-9) continue;  // stale entry
+    m.nodes[idx].closed = true;
+    ++result.expansions;
+    const Impl::Node cur = m.nodes[idx];
+
+    if ((cur.p - req.goal_position).norm() <= cfg.goal_tolerance_m && idx != 0) {
+      extract(idx, &result.path);
+      result.status = SearchStatus::kReachedGoal;
+      break;
+    }
+    ObvpCubic shot;
+    if (try_shot(cur, &shot)) {
+      extract(idx, &result.path);
+      result.path.shot = shot;
+      result.status = SearchStatus::kReachedGoal;
+      break;
+    }
+    if ((cur.p - req.start_position).norm() >= cfg.horizon_m) {
+      extract(idx, &result.path);
+      result.status = SearchStatus::kReachedHorizon;
+      break;
+    }
+    if (result.expansions >= cfg.max_expansions) break;
+
+    const std::vector<int>* subset = nullptr;
+    if (cfg.check_dynamic && req.obstacles) {
+      const double reach = cur.v.norm() * tau_max + 0.5 * cfg.max_acceleration_mps2 * tau_max * tau_max;
+      req.obstacles->near(cur.p, reach, req.start_time_s + cur.t, req.start_time_s + cur.t + tau_max, &m.subset);
+      subset = &m.subset;
+    }
+    bool full = false;
+    for (const Eigen::Vector3d& a : m.inputs) {
+      for (double tau : cfg.primitive_durations_s) {
+        const Eigen::Vector3d v1 = cur.v + a * tau;
+        if (v1.norm() > cfg.max_velocity_mps) continue;  // |v| is convex in time: the ends bound it
+        const Eigen::Vector3d p1 = cur.p + cur.v * tau + 0.5 * a * tau * tau;
+        const double t1 = cur.t + tau;
+        const uint64_t key = key_of(p1, t1);
+        if (key == cur.key) continue;
+        const int existing = m.find(key);
+        if (existing >= 0 && m.nodes[existing].closed) continue;
+        const double g1 = cur.g + (a.squaredNorm() + cfg.rho) * tau;
+        if (existing >= 0 && g1 >= m.nodes[existing].g) continue;
+        const int hit = checker.primitive(cur.t, cur.p, cur.v, a, tau, subset);
+        if (hit == 1) {
+          ++result.rejected_static;
+          continue;
+        }
+        if (hit == 2) {
+          ++result.rejected_dynamic;
+          continue;
+        }
+        int target = existing;
+        if (target < 0) {
+          if (static_cast<int>(m.nodes.size()) >= cfg.max_nodes) {
+            full = true;
+            continue;
+          }
+          target = static_cast<int>(m.nodes.size());
+          m.nodes.emplace_back();
+          m.nodes[target].key = key;
+          m.insert(key, target);
+        }
+        Impl::Node& n = m.nodes[target];
+        n.p = p1;
+        n.v = v1;
+        n.a_in = a;
+        n.tau_in = tau;
+        n.t = t1;
+        n.g = g1;
+        n.f = g1 + heuristic(p1, v1);
+        n.parent = idx;
+        open.push({n.f, target});
+      }
+    }
+    (void)full;
+  }
+  result.nodes = static_cast<int>(m.nodes.size());
+  return result;
+}
+
+}  // namespace kestrel::planning

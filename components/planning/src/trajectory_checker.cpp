@@ -1,0 +1,72 @@
+#include "kestrel/planning/trajectory_checker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace kestrel::planning {
+
+void TrajectoryCheckConfig::validate() const {
+  if (!(time_step_s > 0.0 && time_step_s <= 0.5))
+    throw std::invalid_argument("TrajectoryCheckConfig.time_step_s: must be in (0, 0.5] s");
+  if (!(min_altitude_m < max_altitude_m))
+    throw std::invalid_argument("TrajectoryCheckConfig.min_altitude_m: must be below max_altitude_m");
+}
+
+std::string CheckResult::describe() const {
+  char buf[160];
+  switch (hit) {
+    case Hit::kNone: return "collision free";
+    case Hit::kStatic:
+      std::snprintf(buf, sizeof buf, "static obstacle at t=%.3f s (%.2f, %.2f, %.2f)", time_s, position.x(),
+                    position.y(), position.z());
+      return buf;
+    case Hit::kDynamic:
+      std::snprintf(buf, sizeof buf, "moving obstacle %d at t=%.3f s (%.2f, %.2f, %.2f)", obstacle, time_s,
+                    position.x(), position.y(), position.z());
+      return buf;
+    case Hit::kAltitude:
+      std::snprintf(buf, sizeof buf, "altitude band left at t=%.3f s (z=%.2f)", time_s, position.z());
+      return buf;
+  }
+  return "?";
+}
+
+CheckResult check_trajectory(const UniformBspline& traj, double from_s, double to_s,
+                             const mapping::LocalGrid* grid, const PredictedObstacles* obstacles,
+                             const TrajectoryCheckConfig& cfg, bool stop_at_first_hit) {
+  CheckResult out;
+  from_s = std::max(from_s, traj.start_time());
+  to_s = std::min(to_s, traj.end_time());
+  if (to_s < from_s) return out;
+  const int steps = std::max(1, static_cast<int>(std::ceil((to_s - from_s) / cfg.time_step_s)));
+  for (int k = 0; k <= steps; ++k) {
+    const double t = from_s + (to_s - from_s) * k / steps;
+    const Eigen::Vector3d p = traj.position(t);
+    out.max_speed_mps = std::max(out.max_speed_mps, traj.velocity(t).norm());
+    out.max_acceleration_mps2 = std::max(out.max_acceleration_mps2, traj.acceleration(t).norm());
+    if (!out.collision_free()) continue;
+    CheckResult::Hit hit = CheckResult::Hit::kNone;
+    int which = -1;
+    if (!(p.z() >= cfg.min_altitude_m && p.z() <= cfg.max_altitude_m)) {
+      hit = CheckResult::Hit::kAltitude;
+    } else if (grid) {
+      Eigen::Vector3i idx;
+      if (grid->index_of(p, &idx) && (grid->inflated(idx) || (cfg.unknown_is_occupied && grid->unknown(idx))))
+        hit = CheckResult::Hit::kStatic;
+    }
+    if (hit == CheckResult::Hit::kNone && cfg.check_dynamic && obstacles && obstacles->collides(p, t, &which))
+      hit = CheckResult::Hit::kDynamic;
+    if (hit != CheckResult::Hit::kNone) {
+      out.hit = hit;
+      out.time_s = t;
+      out.position = p;
+      out.obstacle = which;
+      if (stop_at_first_hit) return out;
+    }
+  }
+  return out;
+}
+
+}  // namespace kestrel::planning
