@@ -15,4 +15,9 @@ kestrel_library(NAME kestrel_planning
     src/anchor_builder.cpp
     src/trajectory_checker.cpp
     src/bspline_optimizer.cpp
+    src/planner.cpp
+    src/input_checks.cpp
+    src/brake.cpp
+    src/yaw_planner.cpp
+    src/replan_fsm.cpp
   PUBLIC_LIBS kestrel_common kestrel_mapping Eigen3::Eigen)

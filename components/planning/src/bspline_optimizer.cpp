@@ -181,7 +181,8 @@ OptimizerResult BsplineOptimizer::optimize(const OptimizerInput& in) {
     if (!out.check.collision_free())
       out.failure = "optimised trajectory collides: " + out.check.describe();
     else
-      out.failure = "optimised trajectory exceeds the limits";
+      out.failure = "optimised trajectory exceeds the limits (speed " + std::to_string(out.check.max_speed_mps) +
+                    " m/s, acceleration " + std::to_string(out.check.max_acceleration_mps2) + " m/s^2)";
   }
   return out;
 }

@@ -203,7 +203,8 @@ SearchResult KinodynamicSearch::search(const SearchRequest& req) {
     const double t_min = (req.goal_position - n.p).norm() / cfg.max_velocity_mps;
     double t = obvp_optimal_duration(n.p, n.v, req.goal_position, req.goal_velocity, cfg.rho, t_min);
     if (!(t > 1e-3)) return false;
-    for (int attempt = 0; attempt < 3; ++attempt, t *= 1.3) {
+    // Slower cubics until one respects the limits (up to ~2.5x the optimal duration).
+    for (int attempt = 0; attempt < 20; ++attempt, t *= 1.05) {
       const ObvpCubic c = obvp_fixed_duration(n.p, n.v, req.goal_position, req.goal_velocity, t, cfg.rho);
       if (c.acceleration(0.0).norm() > cfg.max_acceleration_mps2 * 1.05 ||
           c.acceleration(t).norm() > cfg.max_acceleration_mps2 * 1.05)
@@ -212,7 +213,7 @@ SearchResult KinodynamicSearch::search(const SearchRequest& req) {
       const int k_max = std::max(4, static_cast<int>(std::ceil(length_bound / cfg.check_step_m)));
       bool speed_ok = true;
       for (int k = 1; k <= k_max && speed_ok; ++k)
-        speed_ok = c.velocity(t * k / k_max).norm() <= cfg.max_velocity_mps * 1.05;
+        speed_ok = c.velocity(t * k / k_max).norm() <= cfg.max_velocity_mps * (1.0 + 1e-6);
       if (!speed_ok) continue;
       if (cfg.check_dynamic && req.obstacles) {
         const Eigen::Vector3d mid = 0.5 * (n.p + req.goal_position);

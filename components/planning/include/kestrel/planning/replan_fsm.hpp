@@ -1,0 +1,148 @@
+// The replan state machine (planner issue item 3), driven by explicit time and inputs so tests
+// and benchmarks run it deterministically and faster than real time; kestrel-planner wraps it.
+//
+//   WAITING_FOR_GOAL --goal--> PLANNING --plan--> EXECUTING --(goal within tolerance)--> GOAL_REACHED
+//                              ^   |                 |  replan every period_s, and at once when the
+//                              |   | (goal invalid)  |  current trajectory is predicted to collide
+//                              |   v                 v  (map or moving ellipsoid at its own time)
+//                              | FAILED      EMERGENCY_STOP: brake trajectory when no safe plan was
+//                              |                found within emergency_timeout_s of the trajectory
+//                              +-- plan ------------+ becoming unsafe, or when the inputs go bad
+//
+// Each plan starts from the state on the current trajectory latency_s ahead of now (so the new
+// trajectory joins the old one continuously when it takes over at its start time), or from
+// odometry when there is no trajectory or the vehicle has drifted more than max_tracking_error_m.
+// A goal farther than local_target_distance_m is approached through a local target on the way
+// (inside the map, out of inflated voxels), reached with local_target_speed_mps toward the goal.
+//
+// Bad input never produces a trajectory through an obstacle and never throws: a goal that is not
+// finite, outside the map bounds or (when the map covers it) inside an inflated voxel is refused
+// (FAILED, the vehicle holds or brakes); non-finite or stale odometry, a missing or stale map
+// stop planning (brake if moving); degenerate ellipsoids are repaired (input_checks.hpp). Every
+// case is counted and named in the status. Not thread safe.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kestrel/common/ellipsoid.hpp"
+#include "kestrel/mapping/local_grid.hpp"
+#include "kestrel/planning/input_checks.hpp"
+#include "kestrel/planning/planner.hpp"
+#include "kestrel/planning/trajectory.hpp"
+#include "kestrel/planning/yaw_planner.hpp"
+
+namespace kestrel::planning {
+
+// Values are kestrel_msgs/PlannerStatus's constants.
+enum class PlannerState : uint8_t {
+  kWaitingForGoal = 0,
+  kPlanning = 1,
+  kExecuting = 2,
+  kEmergencyStop = 3,
+  kGoalReached = 4,
+  kFailed = 5,
+};
+const char* to_string(PlannerState s);
+
+struct ReplanConfig {
+  double period_s = 0.1;                 // periodic replanning (10 Hz)
+  double latency_s = 0.05;               // a plan starts this far ahead of now
+  double max_tracking_error_m = 0.5;     // farther from the trajectory: replan from odometry
+  double goal_tolerance_m = 0.3;         // goal reached within this distance ...
+  double goal_speed_tolerance_mps = 0.3;  // ... and below this speed
+  double no_replan_distance_m = 1.0;     // no periodic replans this close to the goal while safe
+  double local_target_distance_m = 4.0;  // farther goals are approached through a local target
+  double local_target_speed_mps = 2.0;   // speed at a local target, toward the goal
+  double emergency_timeout_s = 0.3;      // unsafe and no safe plan for this long: brake
+  double brake_deceleration_mps2 = 4.0;
+  double odometry_timeout_s = 0.2;
+  double map_timeout_s = 0.5;
+  Eigen::Vector3d bounds_min_m = Eigen::Vector3d(-1e3, -1e3, 0.0);  // goals must lie inside
+  Eigen::Vector3d bounds_max_m = Eigen::Vector3d(1e3, 1e3, 10.0);
+  ObstacleSanitizeConfig obstacles;
+  YawConfig yaw;
+  void validate() const;
+};
+
+struct Odometry {
+  double stamp_s = 0.0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  double yaw_rad = 0.0;
+};
+
+struct FsmInputs {
+  double now_s = 0.0;
+  std::optional<Odometry> odometry;                         // latest received, if any
+  const mapping::LocalGrid* grid = nullptr;                 // latest local map, if any
+  double grid_stamp_s = 0.0;
+  const std::vector<MovingEllipsoid>* obstacles = nullptr;  // latest moving obstacles (stamps inside)
+};
+
+// Mirrors kestrel_msgs/PlannerStatus (plus input counters the health report carries).
+struct PlannerStatusReport {
+  PlannerState state = PlannerState::kWaitingForGoal;
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();
+  Eigen::Vector3d local_target = Eigen::Vector3d::Zero();
+  uint32_t trajectory_id = 0;
+  uint32_t replans = 0;
+  uint32_t failures = 0;
+  double search_ms = 0.0, optimize_ms = 0.0, check_ms = 0.0, total_ms = 0.0;  // last replan
+  std::string last_failure;
+  uint32_t bad_odometry = 0, stale_map = 0, repaired_obstacles = 0, rejected_goals = 0, emergency_stops = 0;
+};
+
+struct StepOutput {
+  std::optional<Trajectory> trajectory;  // publish when set
+  PlannerStatusReport status;
+  bool replanned = false;                 // a plan was attempted this step
+  std::optional<PlanResult> plan;         // its result (timings, failure)
+  std::string reason;                     // why it replanned: "goal", "period", "collision", ...
+};
+
+class ReplanFsm {
+ public:
+  ReplanFsm(const PlannerConfig& planner, const ReplanConfig& replan);
+
+  // Takes effect at the next step (validated there). A new goal replaces the old one.
+  void set_goal(const Eigen::Vector3d& goal);
+  void cancel_goal();
+  StepOutput step(const FsmInputs& inputs);
+
+  PlannerState state() const { return status_.state; }
+  const std::optional<Trajectory>& current_trajectory() const { return current_; }
+  const PlannerStatusReport& status() const { return status_; }
+
+ private:
+  struct Start {
+    double time_s;
+    BoundaryState state;
+    double yaw, yaw_rate;
+  };
+  Start plan_start(const FsmInputs& in, bool from_odometry) const;
+  bool goal_refused(const Eigen::Vector3d& goal, const mapping::LocalGrid* grid, std::string* why) const;
+  Eigen::Vector3d local_target(const Eigen::Vector3d& from, const mapping::LocalGrid* grid, Eigen::Vector3d* velocity) const;
+  void publish(Trajectory t, StepOutput* out);
+  void brake(const FsmInputs& in, const std::string& why, StepOutput* out);
+  bool trajectory_moving(double t) const;
+
+  PlannerConfig planner_config_;
+  ReplanConfig config_;
+  Planner planner_;
+  PlannerStatusReport status_;
+  std::optional<Eigen::Vector3d> pending_goal_;
+  bool pending_cancel_ = false;
+  std::optional<Eigen::Vector3d> goal_;
+  std::optional<Trajectory> current_;
+  bool current_is_brake_ = false;
+  double last_plan_attempt_s_ = -1e300;
+  double unsafe_since_s_ = 0.0;  // when the current trajectory was first found unsafe
+  bool unsafe_ = false;
+  std::vector<MovingEllipsoid> obstacles_;
+};
+
+}  // namespace kestrel::planning

@@ -1,0 +1,101 @@
+#include "kestrel/planning/planner.hpp"
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+namespace kestrel::planning {
+namespace {
+
+double ms_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+void require(bool ok, const char* field, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("PlannerConfig.") + field + ": " + what);
+}
+
+}  // namespace
+
+void PlannerConfig::validate() const {
+  search.validate();
+  optimizer.validate();
+  check.validate();
+  require(num_control_points >= 7 && num_control_points <= 200, "num_control_points", "must be in [7, 200]");
+  require(min_knot_span_s > 0.0, "min_knot_span_s", "must be positive");
+  require(search_clearance_m >= 0.0, "search_clearance_m", "must be >= 0");
+  require(cost_clearance_m >= 0.0, "cost_clearance_m", "must be >= 0");
+  require(check_clearance_m >= 0.0, "check_clearance_m", "must be >= 0");
+  require(prediction_horizon_s > 0.0, "prediction_horizon_s", "must be positive");
+}
+
+Planner::Planner(const PlannerConfig& config)
+    : config_(config), search_((config.validate(), config.search)), optimizer_(config.optimizer) {}
+
+PlanResult Planner::plan(const PlanRequest& req) {
+  using clock = std::chrono::steady_clock;
+  const auto t_begin = clock::now();
+  PlanResult out;
+  const double horizon_end = req.now_s + config_.prediction_horizon_s;
+  static const std::vector<MovingEllipsoid> kNone;
+  const std::vector<MovingEllipsoid>& ellipsoids = req.obstacles ? *req.obstacles : kNone;
+  const PredictedObstacles search_obstacles(ellipsoids, config_.search_clearance_m, horizon_end);
+  const PredictedObstacles cost_obstacles(ellipsoids, config_.cost_clearance_m, horizon_end);
+  const PredictedObstacles check_obstacles(ellipsoids, config_.check_clearance_m, horizon_end);
+
+  SearchRequest sreq;
+  sreq.start_time_s = req.start_time_s;
+  sreq.start_position = req.start.position;
+  sreq.start_velocity = req.start.velocity;
+  sreq.start_acceleration = req.start.acceleration;
+  sreq.goal_position = req.goal_position;
+  sreq.goal_velocity = req.goal_velocity;
+  sreq.grid = req.grid;
+  sreq.obstacles = &search_obstacles;
+  const SearchResult sres = search_.search(sreq);
+  const auto t_search = clock::now();
+  out.search_ms = ms_between(t_begin, t_search);
+  out.search_status = sres.status;
+  out.search_expansions = sres.expansions;
+  if (sres.status == SearchStatus::kNoPath || sres.path.empty()) {
+    out.failure = "search found no path (" + std::to_string(sres.expansions) + " expansions, " +
+                  std::to_string(sres.rejected_static) + " primitives hit the map, " +
+                  std::to_string(sres.rejected_dynamic) + " a moving obstacle)";
+    out.total_ms = ms_between(t_begin, clock::now());
+    return out;
+  }
+  if (sres.path.duration() < 1e-3) {
+    out.failure = "search path too short";
+    out.total_ms = ms_between(t_begin, clock::now());
+    return out;
+  }
+
+  const FittedBspline fit = fit_path(sres.path, req.start, config_.num_control_points, config_.min_knot_span_s);
+  OptimizerInput oin;
+  oin.control_points = fit.control_points;
+  oin.knot_span_s = fit.knot_span_s;
+  oin.start_time_s = req.start_time_s;
+  oin.grid = req.grid;
+  oin.cost_obstacles = &cost_obstacles;
+  oin.check_obstacles = &check_obstacles;
+  oin.check = config_.check;
+  const OptimizerResult ores = optimizer_.optimize(oin);
+  out.optimizer_rounds = ores.rounds;
+  out.optimizer_iterations = ores.iterations;
+  out.check = ores.check;
+  out.check_ms = ores.check_ms;
+  out.optimize_ms = ms_between(t_search, clock::now()) - ores.check_ms;  // fit + anchors + L-BFGS
+  out.total_ms = ms_between(t_begin, clock::now());
+  if (!ores.success) {
+    out.failure = ores.failure;
+    return out;
+  }
+  out.success = true;
+  out.trajectory.start_time_s = req.start_time_s;
+  out.trajectory.degree = 3;
+  out.trajectory.knot_span_s = fit.knot_span_s;
+  out.trajectory.control_points = ores.control_points;
+  return out;
+}
+
+}  // namespace kestrel::planning

@@ -1,0 +1,341 @@
+#include "kestrel/planning/replan_fsm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "kestrel/planning/brake.hpp"
+#include "kestrel/planning/trajectory_checker.hpp"
+
+namespace kestrel::planning {
+namespace {
+
+void require(bool ok, const char* field, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("ReplanConfig.") + field + ": " + what);
+}
+
+}  // namespace
+
+const char* to_string(PlannerState s) {
+  switch (s) {
+    case PlannerState::kWaitingForGoal: return "WAITING_FOR_GOAL";
+    case PlannerState::kPlanning: return "PLANNING";
+    case PlannerState::kExecuting: return "EXECUTING";
+    case PlannerState::kEmergencyStop: return "EMERGENCY_STOP";
+    case PlannerState::kGoalReached: return "GOAL_REACHED";
+    case PlannerState::kFailed: return "FAILED";
+  }
+  return "?";
+}
+
+void ReplanConfig::validate() const {
+  require(period_s > 0.0, "period_s", "must be positive");
+  require(latency_s >= 0.0 && latency_s < 1.0, "latency_s", "must be in [0, 1) s");
+  require(max_tracking_error_m > 0.0, "max_tracking_error_m", "must be positive");
+  require(goal_tolerance_m > 0.0, "goal_tolerance_m", "must be positive");
+  require(goal_speed_tolerance_mps > 0.0, "goal_speed_tolerance_mps", "must be positive");
+  require(no_replan_distance_m >= 0.0, "no_replan_distance_m", "must be >= 0");
+  require(local_target_distance_m > 0.5, "local_target_distance_m", "must be > 0.5 m");
+  require(local_target_speed_mps >= 0.0, "local_target_speed_mps", "must be >= 0");
+  require(emergency_timeout_s >= 0.0, "emergency_timeout_s", "must be >= 0");
+  require(brake_deceleration_mps2 > 0.0, "brake_deceleration_mps2", "must be positive");
+  require(odometry_timeout_s > 0.0, "odometry_timeout_s", "must be positive");
+  require(map_timeout_s > 0.0, "map_timeout_s", "must be positive");
+  require(all_finite(bounds_min_m) && all_finite(bounds_max_m) && (bounds_min_m.array() < bounds_max_m.array()).all(),
+          "bounds_min_m", "must be finite and below bounds_max_m on every axis");
+  require(obstacles.min_semi_axis_m > 0.0, "obstacles.min_semi_axis_m", "must be positive");
+  require(obstacles.max_speed_mps > 0.0, "obstacles.max_speed_mps", "must be positive");
+  yaw.validate();
+}
+
+ReplanFsm::ReplanFsm(const PlannerConfig& planner, const ReplanConfig& replan)
+    : planner_config_(planner), config_(replan), planner_(planner) {
+  config_.validate();
+  require(config_.local_target_speed_mps <= planner.search.max_velocity_mps, "local_target_speed_mps",
+          "must not exceed the velocity limit");
+  require(config_.local_target_distance_m < planner.search.horizon_m + 1e-9, "local_target_distance_m",
+          "must not exceed the search horizon");
+}
+
+void ReplanFsm::set_goal(const Eigen::Vector3d& goal) {
+  pending_goal_ = goal;
+  pending_cancel_ = false;
+}
+
+void ReplanFsm::cancel_goal() {
+  pending_goal_.reset();
+  pending_cancel_ = true;
+}
+
+bool ReplanFsm::goal_refused(const Eigen::Vector3d& g, const mapping::LocalGrid* grid, std::string* why) const {
+  if (!all_finite(g)) {
+    *why = "goal refused: not finite";
+    return true;
+  }
+  if ((g.array() < config_.bounds_min_m.array()).any() || (g.array() > config_.bounds_max_m.array()).any()) {
+    *why = "goal refused: outside the map bounds";
+    return true;
+  }
+  const auto& s = planner_config_.search;
+  if (g.z() < s.min_altitude_m || g.z() > s.max_altitude_m) {
+    *why = "goal refused: outside the altitude band";
+    return true;
+  }
+  if (grid && grid->inside(g) && grid->inflated(g)) {
+    *why = "goal refused: inside an obstacle";
+    return true;
+  }
+  return false;
+}
+
+bool ReplanFsm::trajectory_moving(double t) const {
+  if (!current_) return false;
+  const UniformBspline s = current_->position_spline();
+  return s.velocity(t).norm() > 0.05 || (s.position(s.end_time()) - s.position(t)).norm() > 0.05;
+}
+
+ReplanFsm::Start ReplanFsm::plan_start(const FsmInputs& in, bool from_odometry) const {
+  Start s;
+  s.time_s = in.now_s + config_.latency_s;
+  s.yaw_rate = 0.0;
+  if (!from_odometry && current_) {
+    const UniformBspline spline = current_->position_spline();
+    s.state.position = spline.position(s.time_s);
+    s.state.velocity = spline.velocity(s.time_s);
+    s.state.acceleration = spline.acceleration(s.time_s);
+    const auto yaw = current_->yaw_spline();
+    s.yaw = yaw ? yaw->evaluate(s.time_s) : (in.odometry ? in.odometry->yaw_rad : 0.0);
+    if (yaw) s.yaw_rate = yaw->evaluate(s.time_s, 1);
+    // A trajectory that has ended holds still: continue from rest.
+    if (s.time_s >= spline.end_time()) {
+      s.state.velocity.setZero();
+      s.state.acceleration.setZero();
+      s.yaw_rate = 0.0;
+    }
+    return s;
+  }
+  const Odometry& o = *in.odometry;
+  s.state.position = o.position + o.velocity * std::max(0.0, s.time_s - o.stamp_s);
+  s.state.velocity = o.velocity;
+  s.state.acceleration.setZero();
+  s.yaw = o.yaw_rad;
+  return s;
+}
+
+Eigen::Vector3d ReplanFsm::local_target(const Eigen::Vector3d& from, const mapping::LocalGrid* grid,
+                                        Eigen::Vector3d* velocity) const {
+  const Eigen::Vector3d goal = *goal_;
+  const Eigen::Vector3d d = goal - from;
+  const double dist = d.norm();
+  velocity->setZero();
+  if (dist <= config_.local_target_distance_m) return goal;
+  const Eigen::Vector3d dir = d / dist;
+  const auto& s = planner_config_.search;
+  double reach = config_.local_target_distance_m;
+  auto point = [&](double r) {
+    Eigen::Vector3d p = from + dir * r;
+    p.z() = std::clamp(p.z(), s.min_altitude_m + 0.1, s.max_altitude_m - 0.1);
+    return p;
+  };
+  if (grid) {
+    const double step = std::max(grid->resolution(), 0.05);
+    while (reach > 1.0 && !grid->inside(point(reach))) reach -= step;
+    while (reach > 1.0 && grid->inflated(point(reach))) reach -= step;
+  }
+  *velocity = dir * config_.local_target_speed_mps;
+  return point(reach);
+}
+
+void ReplanFsm::publish(Trajectory t, StepOutput* out) {
+  t.trajectory_id = ++status_.trajectory_id;
+  current_ = t;
+  out->trajectory = std::move(t);
+}
+
+void ReplanFsm::brake(const FsmInputs& in, const std::string& why, StepOutput* out) {
+  status_.last_failure = why;
+  if (!current_ && !(in.odometry && all_finite(in.odometry->position) && all_finite(in.odometry->velocity)))
+    return;  // nothing commanded and nothing known: the flight controller keeps holding
+  const Start s = plan_start(in, !current_);
+  Trajectory t = brake_trajectory(s.state, s.time_s, config_.brake_deceleration_mps2);
+  if (config_.yaw.enabled) t.yaw_control_points.assign(t.control_points.size(), s.yaw);
+  publish(std::move(t), out);
+  current_is_brake_ = true;
+  unsafe_ = false;
+  status_.state = PlannerState::kEmergencyStop;
+  ++status_.emergency_stops;
+}
+
+StepOutput ReplanFsm::step(const FsmInputs& in) {
+  StepOutput out;
+  const double now = in.now_s;
+  if (!std::isfinite(now)) {
+    status_.last_failure = "step with a non-finite time ignored";
+    out.status = status_;
+    return out;
+  }
+
+  // Inputs.
+  const bool odom_ok = in.odometry && all_finite(in.odometry->position) && all_finite(in.odometry->velocity) &&
+                       std::isfinite(in.odometry->stamp_s) && now - in.odometry->stamp_s <= config_.odometry_timeout_s &&
+                       in.odometry->stamp_s <= now + config_.odometry_timeout_s;
+  const bool map_ok = in.grid && std::isfinite(in.grid_stamp_s) && now - in.grid_stamp_s <= config_.map_timeout_s;
+  ObstacleSanitizeReport report;
+  obstacles_ = in.obstacles ? sanitize_obstacles(*in.obstacles, config_.obstacles, &report)
+                            : std::vector<MovingEllipsoid>{};
+  status_.repaired_obstacles += static_cast<uint32_t>(report.total());
+  const mapping::LocalGrid* grid = map_ok ? in.grid : nullptr;
+
+  // Goal commands.
+  std::string reason;
+  if (pending_cancel_) {
+    pending_cancel_ = false;
+    goal_.reset();
+    status_.state = PlannerState::kWaitingForGoal;
+    if (trajectory_moving(now) && !current_is_brake_) brake(in, "goal cancelled", &out);
+    if (status_.state == PlannerState::kEmergencyStop) status_.state = PlannerState::kWaitingForGoal;
+  }
+  if (pending_goal_) {
+    const Eigen::Vector3d g = *pending_goal_;
+    pending_goal_.reset();
+    std::string why;
+    if (goal_refused(g, grid, &why)) {
+      ++status_.rejected_goals;
+      goal_.reset();
+      if (trajectory_moving(now) && !current_is_brake_) brake(in, why, &out);
+      status_.state = PlannerState::kFailed;
+      status_.last_failure = why;
+    } else {
+      goal_ = g;
+      status_.goal = g;
+      if (status_.state != PlannerState::kExecuting) status_.state = PlannerState::kPlanning;
+      reason = "goal";
+    }
+  }
+  if (!goal_) {
+    out.status = status_;
+    return out;
+  }
+
+  if (!odom_ok || !map_ok) {
+    const std::string why = !odom_ok ? "odometry invalid or stale" : "local map missing or stale";
+    if (!odom_ok) ++status_.bad_odometry;
+    if (!map_ok) ++status_.stale_map;
+    if (trajectory_moving(now) && !current_is_brake_) brake(in, why + ": braking", &out);
+    status_.last_failure = why;
+    out.status = status_;
+    return out;
+  }
+  if (!report.describe().empty()) status_.last_failure = report.describe();
+
+  // The map may now show the goal inside an obstacle.
+  {
+    std::string why;
+    if (goal_refused(*goal_, grid, &why)) {
+      ++status_.rejected_goals;
+      goal_.reset();
+      if (trajectory_moving(now) && !current_is_brake_) brake(in, why, &out);
+      status_.state = PlannerState::kFailed;
+      status_.last_failure = why;
+      out.status = status_;
+      return out;
+    }
+  }
+
+  const Odometry& odom = *in.odometry;
+  if ((odom.position - *goal_).norm() <= config_.goal_tolerance_m &&
+      odom.velocity.norm() <= config_.goal_speed_tolerance_mps) {
+    status_.state = PlannerState::kGoalReached;
+    goal_.reset();
+    out.status = status_;
+    return out;
+  }
+
+  // Is what we are flying still safe?
+  const PredictedObstacles check_obstacles(obstacles_, planner_config_.check_clearance_m,
+                                           now + planner_config_.prediction_horizon_s);
+  CheckResult current_check;
+  bool tracking_lost = false;
+  if (current_) {
+    const UniformBspline spline = current_->position_spline();
+    current_check = check_trajectory(spline, now, spline.end_time(), grid, &check_obstacles, planner_config_.check);
+    const bool unsafe = !current_check.collision_free();
+    if (unsafe && !unsafe_) unsafe_since_s_ = now;
+    unsafe_ = unsafe;
+    tracking_lost = (odom.position - spline.position(now)).norm() > config_.max_tracking_error_m;
+  } else {
+    unsafe_ = false;
+  }
+
+  const bool period_due = now - last_plan_attempt_s_ >= config_.period_s - 1e-9;
+  if (reason.empty()) {
+    if (status_.state == PlannerState::kPlanning && period_due) {
+      reason = "start";
+    } else if (unsafe_ && status_.state != PlannerState::kPlanning) {
+      reason = "collision predicted: " + current_check.describe();
+    } else if (tracking_lost) {
+      reason = "tracking error";
+    } else if (status_.state == PlannerState::kEmergencyStop && period_due) {
+      reason = "recover";
+    } else if (status_.state == PlannerState::kExecuting && period_due) {
+      const bool ends_at_goal =
+          current_ && (current_->control_points.back() - *goal_).norm() < 1e-6 && !current_is_brake_;
+      const bool near_goal = (odom.position - *goal_).norm() < config_.no_replan_distance_m;
+      if (!(near_goal && ends_at_goal)) reason = "period";
+    }
+  }
+  if (reason.empty()) {
+    out.status = status_;
+    return out;
+  }
+
+  // Replan.
+  const Start start = plan_start(in, !current_ || tracking_lost);
+  PlanRequest req;
+  req.now_s = now;
+  req.start_time_s = start.time_s;
+  req.start = start.state;
+  req.goal_position = local_target(start.state.position, grid, &req.goal_velocity);
+  req.grid = grid;
+  req.obstacles = &obstacles_;
+  status_.local_target = req.goal_position;
+  PlanResult res = planner_.plan(req);
+  last_plan_attempt_s_ = now;
+  ++status_.replans;
+  status_.search_ms = res.search_ms;
+  status_.optimize_ms = res.optimize_ms;
+  status_.check_ms = res.check_ms;
+  status_.total_ms = res.total_ms;
+  out.replanned = true;
+  out.reason = reason;
+
+  if (res.success) {
+    Trajectory t = res.trajectory;
+    if (config_.yaw.enabled)
+      t.yaw_control_points = yaw_control_points(t.position_spline(), start.yaw, start.yaw_rate, config_.yaw);
+    publish(std::move(t), &out);
+    current_is_brake_ = false;
+    unsafe_ = false;
+    status_.state = PlannerState::kExecuting;
+  } else {
+    ++status_.failures;
+    status_.last_failure = res.failure;
+    if (status_.state == PlannerState::kExecuting && current_) {
+      const UniformBspline spline = current_->position_spline();
+      const double speed = spline.velocity(now).norm();
+      const double stop_time = speed / config_.brake_deceleration_mps2 + config_.latency_s;
+      const bool out_of_time = unsafe_ && (now - unsafe_since_s_ >= config_.emergency_timeout_s ||
+                                           current_check.time_s - now <= stop_time + config_.period_s);
+      const bool ends_moving = spline.velocity(spline.end_time()).norm() > 0.1 &&
+                               spline.end_time() - now <= stop_time + config_.emergency_timeout_s;
+      if (out_of_time) brake(in, "no safe plan in time (" + res.failure + ")", &out);
+      else if (ends_moving) brake(in, "trajectory ends moving and no new plan (" + res.failure + ")", &out);
+    }
+  }
+  out.plan = std::move(res);
+  out.status = status_;
+  return out;
+}
+
+}  // namespace kestrel::planning
