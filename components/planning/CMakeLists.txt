@@ -20,4 +20,5 @@ kestrel_library(NAME kestrel_planning
     src/brake.cpp
     src/yaw_planner.cpp
     src/replan_fsm.cpp
+    src/planner_parameters.cpp
   PUBLIC_LIBS kestrel_common kestrel_mapping Eigen3::Eigen)

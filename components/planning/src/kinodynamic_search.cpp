@@ -141,6 +141,11 @@ struct Checker {
     if (req.grid->inflated(idx)) return false;
     return !(cfg.unknown_is_occupied && req.grid->unknown(idx));
   }
+  // The chord between two consecutive samples, voxel by voxel (exact traversal), so that no
+  // inflated voxel corner slips between samples.
+  bool chord_free(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+    return !req.grid || req.grid->segment_free(a, b, cfg.unknown_is_occupied);
+  }
   bool dynamic_free(const Eigen::Vector3d& p, double t_abs, const std::vector<int>* subset) const {
     if (!cfg.check_dynamic || !req.obstacles) return true;
     return subset ? !req.obstacles->collides(p, t_abs, *subset) : !req.obstacles->collides(p, t_abs);
@@ -150,10 +155,12 @@ struct Checker {
                 double tau, const std::vector<int>* subset) const {
     const double length = v0.norm() * tau + 0.5 * a.norm() * tau * tau;
     const int k_max = std::max(1, static_cast<int>(std::ceil(length / cfg.check_step_m)));
+    Eigen::Vector3d prev = p0;
     for (int k = 1; k <= k_max; ++k) {
       const double s = tau * k / k_max;
       const Eigen::Vector3d p = p0 + v0 * s + 0.5 * a * s * s;
-      if (!static_free(p)) return 1;
+      if (!static_free(p) || !chord_free(prev, p)) return 1;
+      prev = p;
       if (!dynamic_free(p, req.start_time_s + t_rel + s, subset)) return 2;
     }
     return 0;
@@ -221,10 +228,13 @@ SearchResult KinodynamicSearch::search(const SearchRequest& req) {
         req.obstacles->near(mid, radius, req.start_time_s + n.t, req.start_time_s + n.t + t, &m.shot_subset);
       }
       bool free = true;
+      Eigen::Vector3d prev = n.p;
       for (int k = 1; k <= k_max && free; ++k) {
         const double s = t * k / k_max;
         const Eigen::Vector3d p = c.position(s);
-        free = checker.static_free(p) && checker.dynamic_free(p, req.start_time_s + n.t + s, &m.shot_subset);
+        free = checker.static_free(p) && checker.chord_free(prev, p) &&
+               checker.dynamic_free(p, req.start_time_s + n.t + s, &m.shot_subset);
+        prev = p;
       }
       if (!free) return false;  // a slower cubic runs along nearly the same curve: give up here
       *out = c;

@@ -41,9 +41,12 @@ CheckResult check_trajectory(const UniformBspline& traj, double from_s, double t
   to_s = std::min(to_s, traj.end_time());
   if (to_s < from_s) return out;
   const int steps = std::max(1, static_cast<int>(std::ceil((to_s - from_s) / cfg.time_step_s)));
+  Eigen::Vector3d prev = traj.position(from_s);
   for (int k = 0; k <= steps; ++k) {
     const double t = from_s + (to_s - from_s) * k / steps;
     const Eigen::Vector3d p = traj.position(t);
+    const Eigen::Vector3d chord_start = prev;
+    prev = p;
     out.max_speed_mps = std::max(out.max_speed_mps, traj.velocity(t).norm());
     out.max_acceleration_mps2 = std::max(out.max_acceleration_mps2, traj.acceleration(t).norm());
     if (!out.collision_free()) continue;
@@ -53,7 +56,10 @@ CheckResult check_trajectory(const UniformBspline& traj, double from_s, double t
       hit = CheckResult::Hit::kAltitude;
     } else if (grid) {
       Eigen::Vector3i idx;
-      if (grid->index_of(p, &idx) && (grid->inflated(idx) || (cfg.unknown_is_occupied && grid->unknown(idx))))
+      // The sample's voxel, and every voxel of the chord from the previous sample (exact
+      // traversal), so that nothing slips between samples.
+      if ((grid->index_of(p, &idx) && (grid->inflated(idx) || (cfg.unknown_is_occupied && grid->unknown(idx)))) ||
+          (k > 0 && !grid->segment_free(chord_start, p, cfg.unknown_is_occupied)))
         hit = CheckResult::Hit::kStatic;
     }
     if (hit == CheckResult::Hit::kNone && cfg.check_dynamic && obstacles && obstacles->collides(p, t, &which))

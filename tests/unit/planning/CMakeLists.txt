@@ -4,4 +4,5 @@ kestrel_gtest(NAME test_planning
     test_obvp.cpp
     test_cost_terms.cpp
     test_kinodynamic_search.cpp
+    test_optimizer.cpp
   LIBS kestrel_planning)
