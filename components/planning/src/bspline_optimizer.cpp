@@ -1,7 +1,10 @@
 #include "kestrel/planning/bspline_optimizer.hpp"
 
+#include "kestrel/planning/bspline_fit.hpp"
+
 #include <LBFGS.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -95,13 +98,20 @@ OptimizerResult BsplineOptimizer::optimize(const OptimizerInput& in) {
   const int n = static_cast<int>(in.control_points.size());
   if (n < 2 * kDegree + 1) throw std::invalid_argument("BsplineOptimizer: need at least 7 control points");
   const int first = kDegree, last = n - 1 - kDegree;
-  const double dt = in.knot_span_s;
+  double dt = in.knot_span_s;
 
   ControlPoints q = in.control_points;
   std::vector<Anchor> anchors;
   std::vector<DynamicPair> pairs;
   double lambda_static = cfg.lambda_static, lambda_dynamic = cfg.lambda_dynamic,
          lambda_feasibility = cfg.lambda_feasibility;
+
+  // The limits the result must keep: v_m and a_m with the tolerance, or what the (fixed) start
+  // state already has if that is more (e.g. continuing from a brake manoeuvre).
+  const double start_speed = ((q[2] - q[0]) / (2.0 * dt)).norm();
+  const double start_accel = ((q[0] - 2.0 * q[1] + q[2]) / (dt * dt)).norm();
+  const double speed_limit = std::max(cfg.max_velocity_mps, start_speed) * cfg.feasibility_tolerance;
+  const double accel_limit = std::max(cfg.max_acceleration_mps2, start_accel) * cfg.feasibility_tolerance;
 
   LBFGSpp::LBFGSParam<double> param;
   param.m = 6;
@@ -160,15 +170,33 @@ OptimizerResult BsplineOptimizer::optimize(const OptimizerInput& in) {
     const UniformBspline curve(q, kDegree, dt, in.start_time_s);
     out.check = check_trajectory(curve, curve.start_time(), curve.end_time(), in.grid, in.check_obstacles, in.check);
     out.check_ms += ms_since(t0);
-    const bool feasible = out.check.max_speed_mps <= cfg.max_velocity_mps * cfg.feasibility_tolerance &&
-                          out.check.max_acceleration_mps2 <= cfg.max_acceleration_mps2 * cfg.feasibility_tolerance;
+    const bool feasible = out.check.max_speed_mps <= speed_limit && out.check.max_acceleration_mps2 <= accel_limit;
     if (out.check.collision_free() && feasible) {
       out.success = true;
       break;
     }
     if (out.check.hit == CheckResult::Hit::kDynamic) lambda_dynamic *= cfg.weight_growth;
-    if (!feasible) lambda_feasibility = std::max(lambda_feasibility * cfg.weight_growth, 1e-3);
+    if (!feasible) {
+      lambda_feasibility = std::max(lambda_feasibility * cfg.weight_growth, 1e-3);
+      // Too fast for the limits: give the same path more time (EGO-Planner's time reallocation),
+      // keeping the start and end states exact by rebuilding the fixed control points.
+      const double ratio = std::max(out.check.max_speed_mps / speed_limit,
+                                    std::sqrt(out.check.max_acceleration_mps2 / accel_limit));
+      if (ratio > 1.0) {
+        BoundaryState start, end;
+        start.position = (q[0] + 4.0 * q[1] + q[2]) / 6.0;
+        start.velocity = (q[2] - q[0]) / (2.0 * dt);
+        start.acceleration = (q[0] - 2.0 * q[1] + q[2]) / (dt * dt);
+        end.position = (q[n - 3] + 4.0 * q[n - 2] + q[n - 1]) / 6.0;
+        end.velocity = -(q[n - 1] - q[n - 3]) / (2.0 * dt);  // reversed, as boundary_control_points reads the end
+        end.acceleration = (q[n - 3] - 2.0 * q[n - 2] + q[n - 1]) / (dt * dt);
+        dt *= std::min(1.5, 1.02 * ratio);
+        boundary_control_points(start, dt, &q[0], &q[1], &q[2]);
+        boundary_control_points(end, dt, &q[n - 1], &q[n - 2], &q[n - 3]);
+      }
+    }
   }
+  out.knot_span_s = dt;
   out.control_points = q;
   out.anchors = static_cast<int>(anchors.size());
   {  // unweighted terms of the result, for the status and the tests

@@ -93,7 +93,7 @@ PlanResult Planner::plan(const PlanRequest& req) {
   out.success = true;
   out.trajectory.start_time_s = req.start_time_s;
   out.trajectory.degree = 3;
-  out.trajectory.knot_span_s = fit.knot_span_s;
+  out.trajectory.knot_span_s = ores.knot_span_s;
   out.trajectory.control_points = ores.control_points;
   return out;
 }

@@ -5,4 +5,5 @@ kestrel_gtest(NAME test_planning
     test_cost_terms.cpp
     test_kinodynamic_search.cpp
     test_optimizer.cpp
+    test_replan_fsm.cpp
   LIBS kestrel_planning)

@@ -5,7 +5,8 @@
 // the colliding stretches of the control polygon (anchor_builder.hpp) and the moving-obstacle
 // pairs; minimise; check the curve (trajectory_checker.hpp); while it collides, add anchors and
 // multiply the weight of the term whose obstacle was hit by weight_growth; while it exceeds the
-// limits, strengthen λ_f. It reports failure rather than return a colliding trajectory.
+// limits, strengthen λ_f and stretch the knot span (time reallocation, the boundary states kept
+// exact). It reports failure rather than return a colliding trajectory.
 //
 // Time of a control point in J_d. The paper writes x_ij = Q_i - p_j - i Δt v_j, taking Q_i to
 // sit at i Δt after the obstacle's stamp. Two corrections make it exact: Q_i shapes the curve at
@@ -60,6 +61,7 @@ struct OptimizerInput {
 struct OptimizerResult {
   bool success = false;
   ControlPoints control_points;
+  double knot_span_s = 0.0;   // may be longer than the input's (time reallocation when too fast)
   int rounds = 0;
   int iterations = 0;
   int evaluations = 0;
