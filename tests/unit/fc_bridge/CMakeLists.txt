@@ -1,0 +1,16 @@
+# kestrel_fc tests: the pieces with worked-out answers (test_fc_bridge), and the bridge against
+# MAVLink bytes and the simulated flight controller (test_fc_bridge_loop).
+kestrel_gtest(NAME test_fc_bridge
+  SOURCES
+    frames_test.cpp
+    clock_mapper_test.cpp
+    odometry_converter_test.cpp
+    trajectory_test.cpp
+    motion_rules_test.cpp
+    yaw_test.cpp
+    setpoint_generator_test.cpp
+    setpoint_test.cpp
+    failsafe_test.cpp
+    command_runner_test.cpp
+    parameters_test.cpp
+  LIBS kestrel_fc)
