@@ -24,3 +24,7 @@ kestrel_library(NAME kestrel_fc
     src/periodic_loop.cpp
   PUBLIC_LIBS kestrel_common kestrel_mavlink kestrel_planning Eigen3::Eigen
   PRIVATE_LIBS Threads::Threads)
+
+kestrel_executable(NAME kestrel-fc-bridge
+  SOURCES main.cpp process/fc_bridge_process.cpp process/messages.cpp
+  LIBS kestrel_fc kestrel_runtime spdlog::spdlog)
