@@ -4,7 +4,7 @@
 # kestrel-fc-bridge (main.cpp + process/) is the DDS shell around it.
 kestrel_library(NAME kestrel_fc
   SOURCES
-    src/frames.cpp
+    src/angles.cpp
     src/clock_mapper.cpp
     src/odometry_converter.cpp
     src/motion_rules.cpp
@@ -23,7 +23,9 @@ kestrel_library(NAME kestrel_fc
     src/parameters.cpp
     src/periodic_loop.cpp
   PUBLIC_LIBS kestrel_common kestrel_mavlink kestrel_planning Eigen3::Eigen
-  PRIVATE_LIBS Threads::Threads)
+  # kestrel_sim_vehicle only for its NED/FRD <-> ENU/FLU helper (fc_endpoint_frames.hpp), the one
+  # copy in the stack until it moves to kestrel_mavlink.
+  PRIVATE_LIBS kestrel_sim_vehicle Threads::Threads)
 
 kestrel_executable(NAME kestrel-fc-bridge
   SOURCES main.cpp process/fc_bridge_process.cpp process/messages.cpp

@@ -3,11 +3,15 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "kestrel/fc/frames.hpp"
+#include "kestrel/sim/fc_endpoint_frames.hpp"
 #include "kestrel/mavlink/enums.hpp"
 
 namespace kestrel::fc {
 namespace {
+
+using sim::frames::enu_from_ned;
+using sim::frames::flu_from_frd;
+using sim::frames::q_enu_flu_from_ned_frd;
 
 namespace frame = mavlink::mav_frame;
 
@@ -63,17 +67,17 @@ std::optional<VehicleOdometry> OdometryConverter::on_odometry(const mavlink::Odo
 
   VehicleOdometry out;
   out.stamp_s = clock_.map(1e-6 * static_cast<double>(m.time_usec), t_received_s);
-  out.position_enu = ned_to_enu(Eigen::Vector3d(m.x, m.y, m.z));
-  out.q_enu_flu = ned_frd_to_enu_flu(*q_ned_frd);
+  out.position_enu = enu_from_ned(Eigen::Vector3d(m.x, m.y, m.z));
+  out.q_enu_flu = q_enu_flu_from_ned_frd(*q_ned_frd);
   const Eigen::Vector3d v(m.vx, m.vy, m.vz);
   if (body_velocity) {
-    out.velocity_flu = frd_to_flu(v);
+    out.velocity_flu = flu_from_frd(v);
     out.velocity_enu = out.q_enu_flu * out.velocity_flu;
   } else {
-    out.velocity_enu = ned_to_enu(v);
+    out.velocity_enu = enu_from_ned(v);
     out.velocity_flu = out.q_enu_flu.conjugate() * out.velocity_enu;
   }
-  out.angular_velocity_flu = frd_to_flu(Eigen::Vector3d(m.rollspeed, m.pitchspeed, m.yawspeed));
+  out.angular_velocity_flu = flu_from_frd(Eigen::Vector3d(m.rollspeed, m.pitchspeed, m.yawspeed));
   out.from_odometry_message = true;
   out.reset_counter = m.reset_counter;
   ++counters_.samples;
@@ -115,12 +119,12 @@ std::optional<VehicleOdometry> OdometryConverter::on_local_position(const mavlin
   }
   VehicleOdometry out;
   out.stamp_s = clock_.map(1e-3 * static_cast<double>(m.time_boot_ms), t_received_s);
-  out.position_enu = ned_to_enu(Eigen::Vector3d(m.x, m.y, m.z));
-  out.q_enu_flu = ned_frd_to_enu_flu(*unit_quaternion(attitude_->q1, attitude_->q2, attitude_->q3, attitude_->q4));
-  out.velocity_enu = ned_to_enu(Eigen::Vector3d(m.vx, m.vy, m.vz));
+  out.position_enu = enu_from_ned(Eigen::Vector3d(m.x, m.y, m.z));
+  out.q_enu_flu = q_enu_flu_from_ned_frd(*unit_quaternion(attitude_->q1, attitude_->q2, attitude_->q3, attitude_->q4));
+  out.velocity_enu = enu_from_ned(Eigen::Vector3d(m.vx, m.vy, m.vz));
   out.velocity_flu = out.q_enu_flu.conjugate() * out.velocity_enu;
   out.angular_velocity_flu =
-      frd_to_flu(Eigen::Vector3d(attitude_->rollspeed, attitude_->pitchspeed, attitude_->yawspeed));
+      flu_from_frd(Eigen::Vector3d(attitude_->rollspeed, attitude_->pitchspeed, attitude_->yawspeed));
   out.from_odometry_message = false;
   ++counters_.samples;
   return out;

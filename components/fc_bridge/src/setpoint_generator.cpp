@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "kestrel/fc/frames.hpp"
+#include "kestrel/fc/angles.hpp"
 
 namespace kestrel::fc {
 

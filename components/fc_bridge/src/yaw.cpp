@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "kestrel/fc/frames.hpp"
+#include "kestrel/fc/angles.hpp"
 
 namespace kestrel::fc {
 

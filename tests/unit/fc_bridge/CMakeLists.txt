@@ -13,4 +13,4 @@ kestrel_gtest(NAME test_fc_bridge
     failsafe_test.cpp
     command_runner_test.cpp
     parameters_test.cpp
-  LIBS kestrel_fc)
+  LIBS kestrel_fc kestrel_sim_vehicle)

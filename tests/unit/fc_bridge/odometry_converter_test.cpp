@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "kestrel/fc/frames.hpp"
+#include "kestrel/fc/angles.hpp"
 #include "kestrel/fc/odometry_converter.hpp"
 #include "kestrel/mavlink/enums.hpp"
 

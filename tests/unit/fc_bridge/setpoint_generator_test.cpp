@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "kestrel/fc/frames.hpp"
+#include "kestrel/fc/angles.hpp"
 #include "kestrel/fc/setpoint_generator.hpp"
 #include "kestrel/planning/bspline_fit.hpp"
 
