@@ -47,6 +47,7 @@ setpoints:
   realtime_priority: 0           # setpoint thread: 0 = normal scheduling, 1..99 = SCHED_FIFO priority (needs CAP_SYS_NICE)
   send_yaw_rate: true            # also send the yaw-rate feed-forward (false: yaw only)
   send_on_new_trajectory: true   # a trajectory that starts at once is sampled and sent at once, between ticks
+  px4_prestream_s: 1.0           # PX4: setpoints stream this long over a live link before OFFBOARD is requested, s; range [0, 10]
   brake_deceleration_mps2: 2.0   # deceleration of every brake-to-a-stop, m/s^2; range [0.1, 20]
   max_jump_m: 0.5                # a new trajectory farther than this from the current setpoint at its start is refused, m; range [0.01, 100]
   max_velocity_jump_mps: 1.0     # likewise for its velocity, m/s; range [0.01, 100]
@@ -70,7 +71,6 @@ takeoff:
   min_height_m: 0.5              # a take-off target less than this above the vehicle is refused, m; range [0.05, 10]
   max_altitude_m: 10.0           # a take-off target above this world z is refused, m; range [0.1, 500]
   reached_tolerance_m: 0.15      # within this of the target height the take-off is done, m; range [0.01, 2]
-  px4_prestream_s: 1.0           # PX4: setpoints stream this long before OFFBOARD is requested, s; range [0, 10]
 
 failsafe:
   planner:

@@ -127,6 +127,15 @@ bool is_landing_mode(Autopilot a, std::uint32_t custom_mode) {
                              : custom_mode == ml::copter_mode::kLand;
 }
 
+std::uint32_t control_custom_mode(Autopilot a) {
+  return a == Autopilot::Px4 ? ml::px4_custom_mode(ml::px4_main_mode::kOffboard) : ml::copter_mode::kGuided;
+}
+
+std::uint32_t landing_custom_mode(Autopilot a) {
+  return a == Autopilot::Px4 ? ml::px4_custom_mode(ml::px4_main_mode::kAuto, ml::px4_auto_sub_mode::kLand)
+                             : ml::copter_mode::kLand;
+}
+
 bool is_fc_hold_mode(Autopilot a, std::uint32_t custom_mode) {
   return a == Autopilot::Px4 ? (ml::px4_main_mode_of(custom_mode) == ml::px4_main_mode::kAuto &&
                                 ml::px4_sub_mode_of(custom_mode) == ml::px4_auto_sub_mode::kLoiter)

@@ -60,6 +60,14 @@ void Bridge::Impl::set_phase(FlightPhase p, const std::string& why) {
   if (p == phase) return;
   event(LogLevel::Info, std::string("phase ") + to_string(phase) + " -> " + to_string(p) + ": " + why);
   phase = p;
+  if (p == FlightPhase::Ground) {  // a flight is over: nothing of it carries into the next
+    generator.stop();
+    generator.clear_pending();
+    failsafe.reset();
+    following = false;
+    land_pending = false;
+    px4_takeoff_climbing = false;
+  }
 }
 
 bool Bridge::Impl::odometry_fresh(double now_s) const {
@@ -201,15 +209,7 @@ void Bridge::Impl::update_phase(double now_s) {
   if (!monitor.link_up()) return;  // the FC's state is stale: keep the phase until it speaks again
   const FcState& s = monitor.state();
   if (!s.armed) {
-    if (phase != FlightPhase::Ground) {
-      set_phase(FlightPhase::Ground, "disarmed");
-      generator.stop();
-      generator.clear_pending();
-      failsafe.reset();
-    }
-    following = false;
-    land_pending = false;
-    px4_takeoff_climbing = false;
+    set_phase(FlightPhase::Ground, "disarmed");
     last_in_control = s.in_control_mode;
     return;
   }
@@ -353,7 +353,12 @@ void Bridge::Impl::emit_setpoint(const SetpointGenerator::Tick& tick, double now
     count("trajectories_refused_jump");
     event(LogLevel::Warning, tick.refused, true);
   }
-  if (!tick.setpoint || !streaming()) return;
+  if (!tick.setpoint || !streaming()) {
+    streaming_since_s.reset();
+    return;
+  }
+  if (!monitor.link_up()) streaming_since_s.reset();
+  else if (!streaming_since_s) streaming_since_s = now_s;
   SetpointTarget target;
   target.system_id = config.fc.system_id;
   target.component_id = config.fc.component_id;

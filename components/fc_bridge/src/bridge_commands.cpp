@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "bridge_impl.hpp"
+#include "kestrel/mavlink/autopilot_modes.hpp"
 #include "kestrel/mavlink/enums.hpp"
 
 namespace kestrel::fc {
@@ -39,6 +40,16 @@ void Bridge::Impl::poll_commands(double now_s) {
 }
 
 void Bridge::Impl::step_accepted(std::size_t step, double now_s) {
+  // The FC changed state: believe it now rather than at its next heartbeat (up to 1 s later).
+  const ml::CommandLong& c = runner.step(step).command;
+  if (c.command == ml::mav_cmd::kComponentArmDisarm) monitor.assume_armed(c.param1 > 0.5F);
+  if (c.command == ml::mav_cmd::kDoSetMode)
+    monitor.assume_mode(config.fc.autopilot == Autopilot::Px4
+                            ? ml::px4_custom_mode(static_cast<std::uint8_t>(c.param2), static_cast<std::uint8_t>(c.param3))
+                            : static_cast<std::uint32_t>(c.param2));
+  if (c.command == ml::mav_cmd::kNavLand) monitor.assume_mode(landing_custom_mode(config.fc.autopilot));
+  last_in_control = monitor.state().in_control_mode;
+
   const auto kind = static_cast<CommandKind>(runner.request().command);
   if (kind == CommandKind::Takeoff && config.fc.autopilot == Autopilot::Px4 && step == 0 && phase == FlightPhase::TakingOff &&
       !px4_takeoff_climbing) {
@@ -85,12 +96,18 @@ void Bridge::Impl::start_land(const CommandRequest& request, bool internal, doub
   poll_commands(now_s);
 }
 
+double Bridge::Impl::control_mode_earliest(double now_s) const {
+  if (config.fc.autopilot != Autopilot::Px4) return 0.0;
+  return (streaming_since_s ? *streaming_since_s : now_s) + config.px4_prestream_s;
+}
+
 void Bridge::Impl::start_internal_control_mode(double now_s) {
   if (runner.busy()) return;
   internal_command = true;
   const std::string what = std::string("retake ") + control_mode_name(config.fc.autopilot) + " after the link loss";
   runner.start(CommandRequest{0, static_cast<std::uint8_t>(CommandKind::Hold), 0.0F},
-               {{what, control_mode_command(config.fc.autopilot, {config.fc.system_id, config.fc.component_id}), 0.0}},
+               {{what, control_mode_command(config.fc.autopilot, {config.fc.system_id, config.fc.component_id}),
+                 control_mode_earliest(now_s)}},
                now_s);
   poll_commands(now_s);
 }
@@ -154,7 +171,7 @@ void Bridge::Impl::on_command(const CommandRequest& c, double now_s) {
       if (config.fc.autopilot == Autopilot::Px4) {
         // OFFBOARD needs the stream first: hold the ground position until the switch, then climb.
         generator.hold(from);
-        steps.push_back({"switch to OFFBOARD", control_mode_command(Autopilot::Px4, target), now_s + config.takeoff.px4_prestream_s});
+        steps.push_back({"switch to OFFBOARD", control_mode_command(Autopilot::Px4, target), now_s + config.px4_prestream_s});
       } else {
         generator.stop();  // ArduCopter climbs by itself; setpoints start once it is up
         if (!s.in_control_mode) steps.push_back({"switch to GUIDED", control_mode_command(Autopilot::ArduPilot, target), 0.0});
@@ -185,7 +202,7 @@ void Bridge::Impl::on_command(const CommandRequest& c, double now_s) {
       }
       if (s.in_control_mode) return reply(c, R::Accepted, "holding (bridge setpoints)");
       runner.start(c, {{std::string("switch to ") + control_mode_name(config.fc.autopilot),
-                        control_mode_command(config.fc.autopilot, target), 0.0}},
+                        control_mode_command(config.fc.autopilot, target), control_mode_earliest(now_s)}},
                    now_s);
       break;
 
@@ -200,7 +217,7 @@ void Bridge::Impl::on_command(const CommandRequest& c, double now_s) {
       if (s.in_control_mode) return reply(c, R::Accepted, "following");
       if (generator.rule() == RuleKind::TrackVehicle) generator.brake(now_s, odometry());
       runner.start(c, {{std::string("switch to ") + control_mode_name(config.fc.autopilot),
-                        control_mode_command(config.fc.autopilot, target), 0.0}},
+                        control_mode_command(config.fc.autopilot, target), control_mode_earliest(now_s)}},
                    now_s);
       break;
 

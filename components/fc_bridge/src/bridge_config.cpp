@@ -33,7 +33,7 @@ void BridgeConfig::validate() const {
   require(in(takeoff.min_height_m, 0.05, 10.0), "takeoff min_height_m must be in [0.05, 10]");
   require(in(takeoff.max_altitude_m, 0.1, 500.0), "takeoff max_altitude_m must be in [0.1, 500]");
   require(in(takeoff.reached_tolerance_m, 0.01, 2.0), "takeoff reached_tolerance_m must be in [0.01, 2]");
-  require(in(takeoff.px4_prestream_s, 0.0, 10.0), "takeoff px4_prestream_s must be in [0, 10]");
+  require(in(px4_prestream_s, 0.0, 10.0), "px4_prestream_s must be in [0, 10]");
   commands.validate();
   require(!planner.enabled || !planner.instance.empty(), "planner instance must not be empty");
   require(in(planner.timeout_s, 0.1, 60.0), "planner timeout_s must be in [0.1, 60]");

@@ -78,7 +78,10 @@ struct Bridge::Impl {
   bool was_in_control_before_loss = false;
   std::uint64_t heartbeats_at_link_up = 0;
   bool mode_check_after_link_up = false;  // judge the FC's mode at the first heartbeat after a loss
-  bool land_pending = false;       // a ground-link "land" failsafe waiting for the link
+  bool land_pending = false;
+  std::optional<double> streaming_since_s;  // setpoints have gone out over a live link since then
+  // PX4 accepts OFFBOARD only with setpoints streaming: the earliest time to ask for it.
+  double control_mode_earliest(double now_s) const;       // a ground-link "land" failsafe waiting for the link
   Eigen::Vector3d takeoff_from = Eigen::Vector3d::Zero();
   double takeoff_target_z = 0.0;
   bool px4_takeoff_climbing = false;

@@ -50,8 +50,16 @@ bool FcLinkMonitor::on_frame(const ml::Frame& frame, double now_s) {
     state_.battery_voltage_v = sys->voltage_battery == 0xFFFF ? -1.0F : 1e-3F * sys->voltage_battery;
     state_.battery_remaining = sys->battery_remaining < 0 ? -1.0F : 0.01F * sys->battery_remaining;
   }
-  update(now_s);
   return changed;
+}
+
+void FcLinkMonitor::assume_armed(bool armed) { state_.armed = armed; }
+
+void FcLinkMonitor::assume_mode(std::uint32_t custom_mode) {
+  state_.custom_mode = custom_mode;
+  state_.mode = mode_name(config_.autopilot, custom_mode);
+  state_.in_control_mode = is_control_mode(config_.autopilot, custom_mode);
+  state_.in_landing_mode = is_landing_mode(config_.autopilot, custom_mode);
 }
 
 bool FcLinkMonitor::update(double now_s) {

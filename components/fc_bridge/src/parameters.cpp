@@ -74,6 +74,7 @@ FcBridgeParameters load_parameters(const Config& config) {
   p.loop.realtime_priority = sp.get_int("realtime_priority", 0, 99);
   b.send_yaw_rate = sp.get<bool>("send_yaw_rate");
   b.send_on_new_trajectory = sp.get<bool>("send_on_new_trajectory");
+  b.px4_prestream_s = sp.get_double("px4_prestream_s", 0.0, 10.0);
   b.setpoints.brake_deceleration_mps2 = sp.get_double("brake_deceleration_mps2", 0.1, 20.0);
   b.setpoints.max_jump_m = sp.get_double("max_jump_m", 0.01, 100.0);
   b.setpoints.max_velocity_jump_mps = sp.get_double("max_velocity_jump_mps", 0.01, 100.0);
@@ -98,7 +99,6 @@ FcBridgeParameters load_parameters(const Config& config) {
   b.takeoff.min_height_m = to.get_double("min_height_m", 0.05, 10.0);
   b.takeoff.max_altitude_m = to.get_double("max_altitude_m", 0.1, 500.0);
   b.takeoff.reached_tolerance_m = to.get_double("reached_tolerance_m", 0.01, 2.0);
-  b.takeoff.px4_prestream_s = to.get_double("px4_prestream_s", 0.0, 10.0);
 
   const Config fs = config.child("failsafe");
   const Config planner = fs.child("planner");

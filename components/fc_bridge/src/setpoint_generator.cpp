@@ -174,8 +174,15 @@ SetpointGenerator::Tick SetpointGenerator::sample(double now_s, const VehicleOdo
       s.source = SetpointSource::Hold;
       break;
     case RuleKind::Brake:
+      if (now_s >= brake_->stop_time()) {  // stopped: from now on a hold of the stop point
+        rule_ = RuleKind::Hold;
+        hold_point_ = brake_->stop_point();
+        k.position = hold_point_;
+        s.source = SetpointSource::Hold;
+        break;
+      }
       k = brake_->sample(now_s);
-      s.source = now_s < brake_->stop_time() ? SetpointSource::Brake : SetpointSource::Hold;
+      s.source = SetpointSource::Brake;
       break;
     case RuleKind::Takeoff:
       k = takeoff_->sample(now_s);

@@ -14,3 +14,8 @@ kestrel_gtest(NAME test_fc_bridge
     command_runner_test.cpp
     parameters_test.cpp
   LIBS kestrel_fc kestrel_sim_vehicle)
+
+kestrel_gtest(NAME test_fc_bridge_loop
+  SOURCES sim_harness.cpp closed_loop_test.cpp
+  LIBS kestrel_fc kestrel_sim_vehicle
+  TIMEOUT 300)

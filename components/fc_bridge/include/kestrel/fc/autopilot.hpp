@@ -35,6 +35,11 @@ mavlink::CommandLong ardupilot_takeoff_command(double height_m, const CommandTar
 // MAV_CMD_SET_MESSAGE_INTERVAL for one message id at rate_hz.
 mavlink::CommandLong message_interval_command(std::uint32_t message_id, double rate_hz, const CommandTarget& target);
 
+// HEARTBEAT.custom_mode of the control mode (PX4 OFFBOARD / ArduCopter GUIDED) and of the landing
+// mode (PX4 AUTO.LAND / ArduCopter LAND), what the FC reports once it accepted the switch.
+std::uint32_t control_custom_mode(Autopilot a);
+std::uint32_t landing_custom_mode(Autopilot a);
+
 // "OFFBOARD", "AUTO.LOITER", "GUIDED", "LAND", or "custom 0x..." when unknown.
 std::string mode_name(Autopilot a, std::uint32_t custom_mode);
 // True in the mode the bridge controls (PX4 OFFBOARD, ArduCopter GUIDED).

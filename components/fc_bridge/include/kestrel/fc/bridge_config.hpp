@@ -22,7 +22,6 @@ struct TakeoffConfig {
   double min_height_m = 0.5;          // a target less than this above the vehicle is refused
   double max_altitude_m = 10.0;       // a target above this world z is refused
   double reached_tolerance_m = 0.15;  // within this of the target: airborne, holding
-  double px4_prestream_s = 1.0;       // PX4: setpoints stream this long before OFFBOARD is requested
 };
 
 struct HealthWatchConfig {
@@ -57,6 +56,7 @@ struct BridgeConfig {
   GeneratorConfig setpoints;  // yaw, brake deceleration, switch jump limits
   bool send_yaw_rate = true;
   bool send_on_new_trajectory = true;  // a trajectory that starts at once is sent at once, off-tick
+  double px4_prestream_s = 1.0;        // PX4: setpoints stream this long before OFFBOARD is requested
 
   TrajectoryLimits trajectory;
   Geofence geofence;

@@ -74,6 +74,8 @@ class CommandRunner {
   // A step finished with ACCEPTED since the last call (the bridge acts on some, e.g. OFFBOARD
   // accepted starts the climb): its index in the sequence.
   std::optional<std::size_t> take_accepted_step();
+  // Step i of the current (or last) sequence.
+  const CommandStep& step(std::size_t i) const { return steps_.at(i); }
 
  private:
   CommandRunnerConfig config_;

@@ -45,10 +45,16 @@ class FcLinkMonitor {
  public:
   explicit FcLinkMonitor(FcLinkConfig config);
 
-  // Every frame received from the link, in order. Returns true when it changed FcState.
+  // Every frame received from the link, in order. Returns true when it changed FcState. The
+  // link state itself changes only in update().
   bool on_frame(const mavlink::Frame& frame, double now_s);
-  // Re-evaluates the timeouts; returns true when the link went up or down.
+  // Re-evaluates the link state; returns true when the link went up or down.
   bool update(double now_s);
+
+  // The FC acknowledged a command that changes its state (arm/disarm, a mode): take it as its
+  // state now instead of waiting up to a second for the next HEARTBEAT, which still overrides.
+  void assume_armed(bool armed);
+  void assume_mode(std::uint32_t custom_mode);
 
   bool link_up() const { return up_; }
   std::uint32_t drops() const { return drops_; }
