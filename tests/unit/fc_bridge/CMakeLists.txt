@@ -16,6 +16,6 @@ kestrel_gtest(NAME test_fc_bridge
   LIBS kestrel_fc kestrel_sim_vehicle)
 
 kestrel_gtest(NAME test_fc_bridge_loop
-  SOURCES sim_harness.cpp closed_loop_test.cpp
+  SOURCES sim_harness.cpp closed_loop_test.cpp closed_loop_failsafe_test.cpp
   LIBS kestrel_fc kestrel_sim_vehicle
   TIMEOUT 300)

@@ -73,10 +73,12 @@ void SimHarness::step() {
     if (!link_up) continue;
     std::vector<std::uint8_t> bytes(f.data(), f.data() + f.size);
     if (mangle_to_bridge) mangle_to_bridge(bytes);
+    if (bytes.empty()) continue;
     bridge->on_mavlink_bytes(bytes.data(), bytes.size(), true, now());
   }
-  if (planner_alive && now() >= next_health_s_) {
-    bridge->on_health("planner", 1, now());
+  if (now() >= next_health_s_) {
+    if (planner_alive) bridge->on_health("planner", 1, now());
+    if (ground_alive) bridge->on_health("ground", 1, now());
     next_health_s_ += 1.0;
   }
   if (now() + 1e-9 >= next_tick_s_) {

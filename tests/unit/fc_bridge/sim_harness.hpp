@@ -56,7 +56,9 @@ class SimHarness {
   bool link_up = true;              // false: every datagram either way is lost
   bool fc_answers_commands = true;  // false: COMMAND_LONGs to the FC are lost (it never answers)
   bool planner_alive = true;        // false: no planner health any more (the source was killed)
-  std::function<void(std::vector<std::uint8_t>&)> mangle_to_bridge;  // corrupt bytes on their way
+  bool ground_alive = false;        // true: the ground station's health ("ground") at 1 Hz
+  // Corrupts (or, left empty, drops) each datagram on its way to the bridge.
+  std::function<void(std::vector<std::uint8_t>&)> mangle_to_bridge;
 
   std::vector<Setpoint> setpoints;
   std::vector<CommandReply> replies;
