@@ -13,9 +13,10 @@ kestrel_gtest(NAME test_fc_bridge
     failsafe_test.cpp
     command_runner_test.cpp
     parameters_test.cpp
+    ardupilot_sequence_test.cpp
   LIBS kestrel_fc kestrel_sim_vehicle)
 
 kestrel_gtest(NAME test_fc_bridge_loop
-  SOURCES sim_harness.cpp closed_loop_test.cpp closed_loop_failsafe_test.cpp
+  SOURCES sim_harness.cpp closed_loop_test.cpp closed_loop_failsafe_test.cpp serial_pty_test.cpp
   LIBS kestrel_fc kestrel_sim_vehicle
   TIMEOUT 300)
