@@ -447,7 +447,7 @@ Bridge::Bridge(BridgeConfig config, BridgeOutputs outputs, double now_s)
 Bridge::~Bridge() = default;
 
 void Bridge::on_mavlink_bytes(const std::uint8_t* data, std::size_t size, bool datagram, double now_s) {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::lock_guard<PiMutex> lock(impl_->mutex);
   impl_->parser.push(data, size);
   if (datagram) impl_->parser.end_of_datagram();
   ml::Frame frame;
@@ -455,17 +455,17 @@ void Bridge::on_mavlink_bytes(const std::uint8_t* data, std::size_t size, bool d
 }
 
 void Bridge::on_trajectory(const planning::Trajectory& trajectory, double now_s) {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::lock_guard<PiMutex> lock(impl_->mutex);
   impl_->on_trajectory(trajectory, now_s);
 }
 
 void Bridge::on_command(const CommandRequest& command, double now_s) {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::lock_guard<PiMutex> lock(impl_->mutex);
   impl_->on_command(command, now_s);
 }
 
 void Bridge::on_health(const std::string& instance, std::uint8_t state, double now_s) {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::lock_guard<PiMutex> lock(impl_->mutex);
   if (instance == impl_->config.planner.instance) {
     impl_->planner_seen = true;
     impl_->planner_last_s = now_s;
@@ -478,17 +478,17 @@ void Bridge::on_health(const std::string& instance, std::uint8_t state, double n
 }
 
 void Bridge::tick(double now_s) {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::lock_guard<PiMutex> lock(impl_->mutex);
   impl_->tick(now_s);
 }
 
 BridgeStatus Bridge::status(double now_s) const {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::lock_guard<PiMutex> lock(impl_->mutex);
   return impl_->make_status(now_s);
 }
 
 mavlink::ParserCounters Bridge::parser_counters() const {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::lock_guard<PiMutex> lock(impl_->mutex);
   return impl_->parser.counters();
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "kestrel/fc/bridge.hpp"
+#include "kestrel/fc/pi_mutex.hpp"
 #include "kestrel/mavlink/frame.hpp"
 
 namespace kestrel::fc {
@@ -55,7 +56,7 @@ struct Bridge::Impl {
 
   BridgeConfig config;
   BridgeOutputs out;
-  mutable std::mutex mutex;
+  mutable PiMutex mutex;  // priority inheritance: the setpoint thread may be SCHED_FIFO
   double start_s;
 
   mavlink::Parser parser;

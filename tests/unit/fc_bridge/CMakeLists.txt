@@ -14,6 +14,7 @@ kestrel_gtest(NAME test_fc_bridge
     command_runner_test.cpp
     parameters_test.cpp
     ardupilot_sequence_test.cpp
+    periodic_loop_test.cpp
   LIBS kestrel_fc kestrel_sim_vehicle)
 
 kestrel_gtest(NAME test_fc_bridge_loop

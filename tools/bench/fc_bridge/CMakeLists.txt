@@ -1,0 +1,4 @@
+# Setpoint timing of the flight-controller bridge (period jitter, trajectory-to-first-setpoint
+# latency) against the simulated PX4 flight controller in real time over UDP loopback.
+kestrel_benchmark(NAME kestrel_bench_fc_setpoints SOURCES setpoint_timing.cpp
+  LIBS kestrel_fc kestrel_sim_vehicle kestrel_common Threads::Threads)

@@ -1,0 +1,363 @@
+// kestrel_bench_fc_setpoints: setpoint timing of the bridge at 50 Hz (or --rate-hz) over
+// --duration-s of following, against the simulated PX4 flight controller in real time over UDP
+// loopback, with the threads the process runs (receive thread, PeriodicLoop setpoint thread,
+// a third thread delivering trajectories as Fast DDS would).
+//
+// Measured:
+//   period / jitter: arrival times of SET_POSITION_TARGET_LOCAL_NED at the flight controller's
+//     socket (its own receive thread stamps each datagram), jitter = |period - 1/rate|
+//   wake lateness: how late the setpoint thread woke after its absolute deadline
+//   trajectory-to-first-setpoint latency: from Bridge::on_trajectory() to the first setpoint
+//     sampled from that trajectory leaving for the FC, for replans that start at once, with the
+//     off-tick send (send_on_new_trajectory) on, then off (tick-only, for comparison)
+// Prints one JSON object. Never run by ctest.
+#include <pthread.h>
+#include <sched.h>
+#include <time.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <fstream>
+#include <mutex>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "kestrel/common/stats.hpp"
+#include "kestrel/fc/bridge.hpp"
+#include "kestrel/fc/periodic_loop.hpp"
+#include "kestrel/mavlink/parser.hpp"
+#include "kestrel/mavlink/udp_link.hpp"
+#include "kestrel/planning/bspline_fit.hpp"
+#include "kestrel/sim/fc_endpoint.hpp"
+#include "kestrel/sim/vehicle_autopilot.hpp"
+
+namespace ml = kestrel::mavlink;
+using namespace kestrel::fc;
+
+namespace {
+
+void sleep_until_ns(std::int64_t t) {
+  timespec ts{static_cast<time_t>(t / 1000000000LL), static_cast<long>(t % 1000000000LL)};
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+// A long figure-eight at 1.5 m/s peak around `centre`, fitted with the planner library.
+kestrel::planning::Trajectory figure_eight(const Eigen::Vector3d& centre, double start_s, double laps) {
+  const double a = 1.5, w = 1.5 / (a * std::sqrt(2.0)), ramp = 3.0, dt = 0.1;
+  const double T = 2 * M_PI * laps / w + ramp;
+  auto phase = [&](double t) {
+    auto ri = [&](double tau) { return w * (tau / 2 - ramp / (2 * M_PI) * std::sin(M_PI * tau / ramp)); };
+    if (t <= 0) return 0.0;
+    if (t < ramp) return ri(t);
+    if (t <= T - ramp) return ri(ramp) + w * (t - ramp);
+    if (t < T) return ri(ramp) + w * (T - 2 * ramp) + (ri(ramp) - ri(T - t));
+    return 2 * M_PI * laps;
+  };
+  std::vector<Eigen::Vector3d> knots;
+  for (int i = 0; i <= static_cast<int>(std::ceil(T / dt)); ++i) {
+    const double th = phase(i * dt);
+    knots.push_back(centre + Eigen::Vector3d(a * std::sin(th), 0.5 * a * std::sin(2 * th), 0));
+  }
+  kestrel::planning::BoundaryState s0, s1;
+  s0.position = knots.front();
+  s1.position = knots.back();
+  kestrel::planning::Trajectory t;
+  t.start_time_s = start_s;
+  t.knot_span_s = dt;
+  t.control_points = kestrel::planning::fit_knot_points(knots, s0, s1, dt);
+  return t;
+}
+
+// The simulated flight controller in real time: a receive thread stamping every datagram, and a
+// 500 Hz stepping thread running the autopilot and its MAVLink endpoint.
+class RealTimeFc {
+ public:
+  // priority > 0: the receive thread that stamps arrivals runs SCHED_FIFO too (a real FC is its own
+  // processor; here its stamps must not wait for the shared cores).
+  explicit RealTimeFc(int priority)
+      : priority_(priority), params_(make_params()), autopilot_(params_, Eigen::Vector3d::Zero(), 0.0),
+        endpoint_(autopilot_, params_.endpoint) {
+    ml::UdpLinkConfig c;
+    c.bind_address = "127.0.0.1";
+    c.bind_port = 0;
+    link_ = std::make_unique<ml::UdpLink>(c);
+    rx_ = std::thread([this] { receive(); });
+    step_ = std::thread([this] { steps(); });
+  }
+  ~RealTimeFc() {
+    running_ = false;
+    rx_.join();
+    step_.join();
+  }
+  std::uint16_t port() const { return link_->local_port(); }
+  void record(bool on) { recording_ = on; }
+  std::vector<std::int64_t> setpoint_arrivals() {
+    std::lock_guard<std::mutex> l(m_);
+    return arrivals_;
+  }
+
+ private:
+  static kestrel::sim::VehicleParams make_params() {
+    kestrel::sim::VehicleParams p;
+    p.controller.hover_thrust = p.quadrotor.hover_thrust();
+    return p;
+  }
+  void receive() {
+    if (priority_ > 0) {
+      sched_param sp{};
+      sp.sched_priority = priority_;
+      pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+    }
+    std::vector<std::uint8_t> buf(65536);
+    ml::Parser peek;
+    while (running_) {
+      const std::size_t n = link_->receive(buf.data(), buf.size(), 0.05);
+      if (n == 0) continue;
+      const std::int64_t t = monotonic_ns();
+      peek.push(buf.data(), n);
+      peek.end_of_datagram();
+      ml::Frame f;
+      bool setpoint = false;
+      while (peek.next(f)) setpoint = setpoint || f.message_id == ml::SetPositionTargetLocalNed::kMessageId;
+      std::lock_guard<std::mutex> l(m_);
+      if (setpoint && recording_) arrivals_.push_back(t);
+      inbox_.emplace_back(buf.begin(), buf.begin() + static_cast<long>(n));
+    }
+  }
+  void steps() {
+    std::int64_t next = monotonic_ns();
+    std::vector<ml::EncodedFrame> out;
+    while (running_) {
+      next += 2000000;
+      sleep_until_ns(next);
+      std::deque<std::vector<std::uint8_t>> in;
+      {
+        std::lock_guard<std::mutex> l(m_);
+        in.swap(inbox_);
+      }
+      out.clear();
+      for (const auto& d : in) endpoint_.handle_datagram(d.data(), d.size(), out);
+      autopilot_.step(0.002);
+      endpoint_.poll(out);
+      for (const auto& f : out) link_->send(f.data(), f.size);
+    }
+  }
+
+  int priority_;
+  kestrel::sim::VehicleParams params_;
+  kestrel::sim::VehicleAutopilot autopilot_;
+  kestrel::sim::FcEndpoint endpoint_;
+  std::unique_ptr<ml::UdpLink> link_;
+  std::atomic<bool> running_{true}, recording_{false};
+  std::mutex m_;
+  std::deque<std::vector<std::uint8_t>> inbox_;
+  std::vector<std::int64_t> arrivals_;
+  std::thread rx_, step_;
+};
+
+struct RunResult {
+  kestrel::Percentiles period_ms, jitter_ms, wake_late_ms, latency_ms;
+  std::size_t setpoints = 0;
+  std::uint64_t skipped_deadlines = 0;
+  std::string scheduling;
+  bool flew = false;
+};
+
+RunResult run(double rate_hz, double duration_s, int priority, bool off_tick_send, unsigned seed) {
+  RunResult r;
+  RealTimeFc fc(priority);
+  ml::UdpLinkConfig lc;
+  lc.bind_address = "127.0.0.1";
+  lc.bind_port = 0;
+  lc.remote = ml::UdpEndpoint{"127.0.0.1", fc.port()};
+  ml::UdpLink link(lc);
+
+  BridgeConfig config;
+  config.ground_link.source = GroundLinkSource::None;
+  config.send_on_new_trajectory = off_tick_send;
+  std::mutex lat_m;
+  std::uint32_t waiting_id = 0;
+  std::int64_t waiting_since = 0;
+  bool waiting = false;
+  std::vector<double> latency_ms;
+  std::atomic<int> phase{0};
+  std::atomic<bool> airborne{false}, linked{false};
+  std::vector<CommandReply> replies;
+  std::mutex reply_m;
+  BridgeOutputs o;
+  o.send = [&](const std::uint8_t* d, std::size_t n) { return link.send(d, n); };
+  o.setpoint = [&](const Setpoint& s) {
+    if (s.source != SetpointSource::Trajectory) return;
+    std::lock_guard<std::mutex> l(lat_m);
+    if (waiting && s.trajectory_id == waiting_id) {
+      latency_ms.push_back(1e-6 * static_cast<double>(monotonic_ns() - waiting_since));
+      waiting = false;
+    }
+  };
+  o.status_changed = [&](const BridgeStatus& s) {
+    airborne = s.phase == FlightPhase::Airborne;
+    linked = s.link_up;
+  };
+  o.command_reply = [&](const CommandReply& c) {
+    std::lock_guard<std::mutex> l(reply_m);
+    replies.push_back(c);
+  };
+  Bridge bridge(config, o, system_time_s());
+
+  std::atomic<bool> running{true};
+  std::thread rx([&] {
+    std::vector<std::uint8_t> buf(65536);
+    while (running) {
+      const std::size_t n = link.receive(buf.data(), buf.size(), 0.05);
+      if (n) bridge.on_mavlink_bytes(buf.data(), n, true, system_time_s());
+    }
+  });
+  std::vector<double> wake_late;
+  std::atomic<bool> record_wake{false};
+  std::mutex wake_m;
+  PeriodicLoop loop(rate_hz, priority, [&](const LoopTiming& t) {
+    bridge.tick(system_time_s());
+    if (record_wake) {
+      std::lock_guard<std::mutex> l(wake_m);
+      wake_late.push_back(1e-6 * static_cast<double>(t.woke_ns - t.deadline_ns));
+    }
+  });
+  loop.start();
+  std::thread health([&] {
+    while (running) {
+      bridge.on_health("planner", 1, system_time_s());
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    }
+  });
+
+  auto wait_for = [&](const std::function<bool()>& pred, double timeout_s) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (!pred() && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return pred();
+  };
+  auto command = [&](CommandKind k, float alt) {
+    static std::uint32_t id = 1;
+    const std::uint32_t mine = id++;
+    bridge.on_command({mine, static_cast<std::uint8_t>(k), alt}, system_time_s());
+    return wait_for([&] {
+      std::lock_guard<std::mutex> l(reply_m);
+      for (const auto& c : replies)
+        if (c.request_id == mine) return c.result == CommandResult::Accepted;
+      return false;
+    }, 10.0);
+  };
+
+  r.flew = wait_for([&] { return linked.load(); }, 5.0) && command(CommandKind::Arm, 0) &&
+           command(CommandKind::Takeoff, 1.5F) && wait_for([&] { return airborne.load(); }, 15.0) &&
+           command(CommandKind::StartFollowing, 0);
+  if (r.flew) {
+    const kestrel::planning::Trajectory whole = figure_eight({0, 0, 1.5}, system_time_s() + 0.1, duration_s / 8.9 + 1.0);
+    bridge.on_trajectory(whole, system_time_s());
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    fc.record(true);
+    record_wake = true;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> gap(0.9, 1.3);  // replans at random phases of the tick
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
+    std::uint32_t id = 2;
+    while (std::chrono::steady_clock::now() < end) {
+      std::this_thread::sleep_for(std::chrono::duration<double>(gap(rng)));
+      // A replan from the current trajectory's state: the same curve re-issued from the knot
+      // before now, so it starts at once (up to 0.1 s in the past) and joins without a jump.
+      const double now = system_time_s();
+      kestrel::planning::Trajectory next = whole;
+      const int shift = static_cast<int>(std::floor((now - whole.start_time_s) / whole.knot_span_s));
+      if (shift < 1 || shift + 4 >= static_cast<int>(whole.control_points.size())) continue;
+      next.control_points.erase(next.control_points.begin(), next.control_points.begin() + shift);
+      next.start_time_s = whole.start_time_s + shift * whole.knot_span_s;
+      next.trajectory_id = id++;
+      {
+        std::lock_guard<std::mutex> l(lat_m);
+        waiting_id = next.trajectory_id;
+        waiting = true;
+        waiting_since = monotonic_ns();
+      }
+      bridge.on_trajectory(next, system_time_s());
+    }
+    record_wake = false;
+    fc.record(false);
+  }
+  running = false;
+  loop.stop();
+  rx.join();
+  health.join();
+
+  const auto arrivals = fc.setpoint_arrivals();
+  std::vector<double> periods, jitter;
+  for (std::size_t i = 1; i < arrivals.size(); ++i) {
+    const double p = 1e-6 * static_cast<double>(arrivals[i] - arrivals[i - 1]);
+    // An off-tick setpoint (sent at once for a new trajectory) is an extra, not a period.
+    if (p < 0.5e3 / rate_hz) continue;
+    periods.push_back(p);
+    jitter.push_back(std::abs(p - 1e3 / rate_hz));
+  }
+  r.setpoints = arrivals.size();
+  r.period_ms = kestrel::summarize(periods);
+  r.jitter_ms = kestrel::summarize(jitter);
+  r.wake_late_ms = kestrel::summarize(wake_late);
+  r.latency_ms = kestrel::summarize(latency_ms);
+  r.skipped_deadlines = loop.skipped_deadlines();
+  r.scheduling = priority == 0 ? "normal" : loop.scheduling_error().empty() ? "SCHED_FIFO " + std::to_string(priority)
+                                                                             : "normal (" + loop.scheduling_error() + ")";
+  return r;
+}
+
+std::string json(const kestrel::Percentiles& p) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "{\"p50\": %.3f, \"p99\": %.3f, \"max\": %.3f, \"mean\": %.3f, \"count\": %zu}", p.p50,
+                p.p99, p.max, p.mean, p.count);
+  return buf;
+}
+
+double load_average() {
+  std::ifstream f("/proc/loadavg");
+  double l = 0;
+  f >> l;
+  return l;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double rate = 50.0, duration = 60.0;
+  int priority = 0;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--rate-hz") rate = std::atof(argv[i + 1]);
+    else if (a == "--duration-s") duration = std::atof(argv[i + 1]);
+    else if (a == "--realtime-priority") priority = std::atoi(argv[i + 1]);
+    else {
+      std::fprintf(stderr, "usage: %s [--rate-hz 50] [--duration-s 60] [--realtime-priority 0]\n", argv[0]);
+      return 2;
+    }
+  }
+  const double load = load_average();
+  const RunResult with = run(rate, duration, priority, true, 1);
+  const RunResult without = run(rate, duration, priority, false, 2);
+  if (!with.flew || !without.flew) {
+    std::fprintf(stderr, "the simulated vehicle did not take off\n");
+    return 1;
+  }
+  std::printf("{\n  \"benchmark\": \"fc_bridge setpoint timing\",\n  \"rate_hz\": %.1f,\n  \"duration_s\": %.1f,\n"
+              "  \"scheduling\": \"%s\",\n  \"load_average_1min\": %.2f,\n  \"setpoints_received\": %zu,\n"
+              "  \"period_ms\": %s,\n  \"jitter_ms\": %s,\n  \"wake_late_ms\": %s,\n  \"skipped_deadlines\": %lu,\n"
+              "  \"trajectory_to_first_setpoint_ms\": %s,\n"
+              "  \"tick_only\": {\"jitter_ms\": %s, \"trajectory_to_first_setpoint_ms\": %s}\n}\n",
+              rate, duration, with.scheduling.c_str(), load, with.setpoints, json(with.period_ms).c_str(),
+              json(with.jitter_ms).c_str(), json(with.wake_late_ms).c_str(),
+              static_cast<unsigned long>(with.skipped_deadlines), json(with.latency_ms).c_str(),
+              json(without.jitter_ms).c_str(), json(without.latency_ms).c_str());
+  return 0;
+}
