@@ -106,16 +106,14 @@ BridgeOutputs FcBridgeProcess::outputs() {
     on_setpoint_sent(s);
   };
   o.command_reply = [this](const CommandReply& r) { ack_pub_.publish(to_msg(r, system_time_s())); };
-  o.status_changed = [this](const BridgeStatus& s) {
-    status_pub_.publish(to_msg(s, system_time_s()));
-    if (!s.last_event.empty()) node_.health().report_error(s.last_event);
-  };
-  o.log = [](LogLevel level, const std::string& message) {
+  o.status_changed = [this](const BridgeStatus& s) { status_pub_.publish(to_msg(s, system_time_s())); };
+  o.log = [this](LogLevel level, const std::string& message) {
     switch (level) {
       case LogLevel::Debug: spdlog::debug("{}", message); break;
       case LogLevel::Info: spdlog::info("{}", message); break;
-      case LogLevel::Warning: spdlog::warn("{}", message); break;
-      case LogLevel::Error: spdlog::error("{}", message); break;
+      // Problems become the health's last_error (state degraded), which logs them once.
+      case LogLevel::Warning:
+      case LogLevel::Error: node_.health().report_error(message); break;
     }
   };
   o.count = [this](const char* name, std::uint64_t n) { node_.health().count(name, n); };

@@ -68,8 +68,8 @@ void Bridge::Impl::command_finished(const CommandReply& r, double now_s) {
   const bool internal = internal_command;
   internal_command = false;
   if (internal) {
-    event(r.result == CommandResult::Accepted ? LogLevel::Info : LogLevel::Warning,
-          std::string("bridge's own ") + command_name(r.command) + ": " + to_string(r.result) + ": " + r.message, true);
+    const bool ok = r.result == CommandResult::Accepted;
+    event(ok ? LogLevel::Info : LogLevel::Warning, std::string("bridge's own command: ") + to_string(r.result) + ": " + r.message, !ok);
     if (r.command == static_cast<std::uint8_t>(CommandKind::Land) && r.result != CommandResult::Accepted)
       land_pending = true;  // the failsafe still wants the vehicle down: try again
   } else {

@@ -2,3 +2,5 @@
 # latency) against the simulated PX4 flight controller in real time over UDP loopback.
 kestrel_benchmark(NAME kestrel_bench_fc_setpoints SOURCES setpoint_timing.cpp
   LIBS kestrel_fc kestrel_sim_vehicle kestrel_common Threads::Threads)
+# The figure-eight the closed-loop tests fly (header only).
+target_include_directories(kestrel_bench_fc_setpoints PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit/fc_bridge)

@@ -33,9 +33,9 @@
 #include "kestrel/fc/periodic_loop.hpp"
 #include "kestrel/mavlink/parser.hpp"
 #include "kestrel/mavlink/udp_link.hpp"
-#include "kestrel/planning/bspline_fit.hpp"
 #include "kestrel/sim/fc_endpoint.hpp"
 #include "kestrel/sim/vehicle_autopilot.hpp"
+#include "figure_eight.hpp"  // tests/unit/fc_bridge: the scenario the tests fly
 
 namespace ml = kestrel::mavlink;
 using namespace kestrel::fc;
@@ -46,33 +46,6 @@ void sleep_until_ns(std::int64_t t) {
   timespec ts{static_cast<time_t>(t / 1000000000LL), static_cast<long>(t % 1000000000LL)};
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
   }
-}
-
-// A long figure-eight at 1.5 m/s peak around `centre`, fitted with the planner library.
-kestrel::planning::Trajectory figure_eight(const Eigen::Vector3d& centre, double start_s, double laps) {
-  const double a = 1.5, w = 1.5 / (a * std::sqrt(2.0)), ramp = 3.0, dt = 0.1;
-  const double T = 2 * M_PI * laps / w + ramp;
-  auto phase = [&](double t) {
-    auto ri = [&](double tau) { return w * (tau / 2 - ramp / (2 * M_PI) * std::sin(M_PI * tau / ramp)); };
-    if (t <= 0) return 0.0;
-    if (t < ramp) return ri(t);
-    if (t <= T - ramp) return ri(ramp) + w * (t - ramp);
-    if (t < T) return ri(ramp) + w * (T - 2 * ramp) + (ri(ramp) - ri(T - t));
-    return 2 * M_PI * laps;
-  };
-  std::vector<Eigen::Vector3d> knots;
-  for (int i = 0; i <= static_cast<int>(std::ceil(T / dt)); ++i) {
-    const double th = phase(i * dt);
-    knots.push_back(centre + Eigen::Vector3d(a * std::sin(th), 0.5 * a * std::sin(2 * th), 0));
-  }
-  kestrel::planning::BoundaryState s0, s1;
-  s0.position = knots.front();
-  s1.position = knots.back();
-  kestrel::planning::Trajectory t;
-  t.start_time_s = start_s;
-  t.knot_span_s = dt;
-  t.control_points = kestrel::planning::fit_knot_points(knots, s0, s1, dt);
-  return t;
 }
 
 // The simulated flight controller in real time: a receive thread stamping every datagram, and a
@@ -258,7 +231,9 @@ RunResult run(double rate_hz, double duration_s, int priority, bool off_tick_sen
            command(CommandKind::Takeoff, 1.5F) && wait_for([&] { return airborne.load(); }, 15.0) &&
            command(CommandKind::StartFollowing, 0);
   if (r.flew) {
-    const kestrel::planning::Trajectory whole = figure_eight({0, 0, 1.5}, system_time_s() + 0.1, duration_s / 8.9 + 1.0);
+    kestrel::fc::test::FigureEight fig;
+    fig.laps = duration_s / 8.9 + 1.0;  // a lap takes 8.9 s: longer than the measurement
+    const kestrel::planning::Trajectory whole = fig.trajectory(1, system_time_s() + 0.1);
     bridge.on_trajectory(whole, system_time_s());
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     fc.record(true);

@@ -1,0 +1,268 @@
+// kestrel-test-fc-pilot: drives kestrel-fc-bridge through its topics for the issue's process-level
+// scenarios, with no planner: commands on vehicle/command (answers on vehicle/command_ack),
+// B-spline figure-eights on planner/trajectory, and judges from vehicle/odometry and
+// vehicle/status. Run it as --name planner where it is the trajectory source (its health is what
+// the bridge watches). Exit 0 when the scenario met its target, 1 otherwise.
+//
+//   --scenario figure8      arm, take off to 1.5 m, follow a figure-eight (1.5 m/s peak), land;
+//                           RMS tracking error (odometry vs trajectory at the odometry stamps)
+//                           must be <= --rms-limit-m
+//   --scenario kill-source  the same start, then dies abruptly (_Exit) after --kill-after-s
+//   --scenario kill-check   (another process) waits for the source's death to show as the
+//                           planner-lost failsafe, then checks the vehicle stops and holds within
+//                           --hold-limit-m of where it stopped for --hold-s, then lands
+//   --scenario linkdrop     figure-eight; after 5 s creates --drop-trigger (kestrel-test-sim-fc cuts
+//                           the link for 2 s); expects the loss and the recovery on vehicle/status,
+//                           then flies a new figure-eight from where it holds and lands
+#include <spdlog/spdlog.h>
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "figure_eight.hpp"
+#include "kestrel/runtime/component.hpp"
+#include "kestrel/runtime/convert.hpp"
+#include "kestrel/runtime/pubsub.hpp"
+#include "kestrel_msgs/msg/BsplineTrajectory.h"
+#include "kestrel_msgs/msg/VehicleCommand.h"
+#include "kestrel_msgs/msg/VehicleCommandAck.h"
+#include "kestrel_msgs/msg/VehicleStatus.h"
+#include "nav_msgs/msg/Odometry.h"
+
+using namespace kestrel::runtime;
+namespace VC = kestrel_msgs::msg::VehicleCommand_Constants;
+namespace VS = kestrel_msgs::msg::VehicleStatus_Constants;
+
+namespace {
+
+struct Options {
+  std::string scenario = "figure8", drop_trigger;
+  double rms_limit_m = 0.10, hold_limit_m = 0.5, hold_s = 10.0, kill_after_s = 6.0, timeout_s = 120.0;
+};
+
+struct OdomSample {
+  double stamp_s;
+  Eigen::Vector3d position;
+  double speed;
+};
+
+class Pilot {
+ public:
+  Pilot(Node& node, Options o)
+      : node_(node), o_(std::move(o)), command_pub_(node, kestrel::topics::vehicle_command),
+        trajectory_pub_(node, kestrel::topics::planner_trajectory), status_(node, kestrel::topics::vehicle_status),
+        odom_sub_(node, kestrel::topics::odometry,
+                  Subscriber<nav_msgs::msg::Odometry>::Callback(
+                      [this](const nav_msgs::msg::Odometry& m, const SampleMeta&) {
+                        const auto& v = m.twist().twist().linear();
+                        std::lock_guard<std::mutex> l(mutex_);
+                        odom_.push_back({to_seconds(m.header().stamp()), from_msg(m.pose().pose().position()),
+                                         std::sqrt(v.x() * v.x() + v.y() * v.y() + v.z() * v.z())});
+                      }),
+                  SubscriberOptions{Delivery::Immediate, 0}),
+        ack_sub_(node, kestrel::topics::vehicle_command_ack,
+                 Subscriber<kestrel_msgs::msg::VehicleCommandAck>::Callback(
+                     [this](const kestrel_msgs::msg::VehicleCommandAck& m, const SampleMeta&) {
+                       std::lock_guard<std::mutex> l(mutex_);
+                       acks_.push_back(m);
+                     }),
+                 SubscriberOptions{Delivery::Immediate, 0}) {
+    thread_ = std::thread([this] {
+      bool ok = false;
+      try {
+        ok = run();
+      } catch (const std::exception& e) {
+        spdlog::error("{}", e.what());
+      }
+      spdlog::info("scenario {}: {}", o_.scenario, ok ? "PASSED" : "FAILED");
+      node_.request_stop(ok ? 0 : 1);
+    });
+  }
+  ~Pilot() {
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  bool wait(const std::function<bool()>& pred, double timeout_s, const char* what) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (!node_.stop_requested() && std::chrono::steady_clock::now() < end) {
+      if (pred()) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    if (!pred()) spdlog::error("timed out after {} s waiting for {}", timeout_s, what);
+    return pred();
+  }
+  std::shared_ptr<const kestrel_msgs::msg::VehicleStatus> status() const { return status_.get(); }
+  std::optional<OdomSample> odom() {
+    std::lock_guard<std::mutex> l(mutex_);
+    if (odom_.empty()) return std::nullopt;
+    return odom_.back();
+  }
+  bool command(std::uint8_t code, float altitude = 0.0F) {
+    const std::uint32_t id = next_id_++;
+    kestrel_msgs::msg::VehicleCommand c;
+    c.header().stamp(to_time_msg(now_ns()));
+    c.request_id(id);
+    c.command(code);
+    c.altitude_m(altitude);
+    command_pub_.publish(c);
+    std::optional<kestrel_msgs::msg::VehicleCommandAck> ack;
+    wait([&] {
+      std::lock_guard<std::mutex> l(mutex_);
+      for (const auto& a : acks_)
+        if (a.request_id() == id) ack = a;
+      return ack.has_value();
+    }, 15.0, "a command ack");
+    if (!ack) return false;
+    spdlog::info("command {} -> result {}: {}", code, ack->result(), ack->message());
+    return ack->result() == 0;
+  }
+  void publish(const kestrel::planning::Trajectory& t) {
+    kestrel_msgs::msg::BsplineTrajectory m;
+    m.header().stamp(to_time_msg(now_ns()));
+    m.header().frame_id("world");
+    m.trajectory_id(t.trajectory_id);
+    m.start_time(to_time_msg(t.start_time_s));
+    m.degree(static_cast<uint8_t>(t.degree));
+    m.knot_span_s(t.knot_span_s);
+    for (const auto& p : t.control_points) m.control_points().push_back(to_point(p));
+    trajectory_pub_.publish(m);
+  }
+  // Tracking error of the odometry against a trajectory over its duration.
+  std::pair<double, double> rms_and_max(const kestrel::planning::Trajectory& t) {
+    const auto spline = t.position_spline();
+    std::lock_guard<std::mutex> l(mutex_);
+    double sum = 0, max = 0;
+    int n = 0;
+    for (const auto& s : odom_) {
+      if (s.stamp_s < spline.start_time() || s.stamp_s > spline.end_time()) continue;
+      const double e = (s.position - spline.position(s.stamp_s)).norm();
+      sum += e * e, max = std::max(max, e), ++n;
+    }
+    spdlog::info("tracking: {} odometry samples over {:.1f} s", n, spline.duration());
+    return {n > 0 ? std::sqrt(sum / n) : 1e9, max};
+  }
+
+  bool take_off_and_follow() {
+    if (!wait([&] { return status() && status()->link_up() && odom(); }, 30.0, "the flight-controller link")) return false;
+    if (!command(VC::ARM) || !command(VC::TAKEOFF, 1.5F)) return false;
+    if (!wait([&] { auto o = odom(); return o && o->position.z() > 1.35 && o->speed < 0.2; }, 20.0, "1.5 m")) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));  // the bridge calls it airborne at 1.35 m
+    return command(VC::START_FOLLOWING);
+  }
+  kestrel::planning::Trajectory figure_eight(std::uint32_t id, double laps) {
+    kestrel::fc::test::FigureEight fig;
+    const Eigen::Vector3d here = odom()->position;
+    fig.centre_m = Eigen::Vector3d(here.x(), here.y(), 1.5);
+    fig.laps = laps;
+    return fig.trajectory(id, now_s() + 0.2);
+  }
+  bool land() {
+    if (!command(VC::LAND)) return false;
+    return wait([&] { return status() && !status()->armed(); }, 40.0, "landed and disarmed");
+  }
+
+  bool run() {
+    if (o_.scenario == "figure8") {
+      if (!take_off_and_follow()) return false;
+      const auto t = figure_eight(1, 2.0);
+      publish(t);
+      std::this_thread::sleep_for(std::chrono::duration<double>(t.end_time_s() - now_s() + 1.0));
+      const auto [rms, max] = rms_and_max(t);
+      spdlog::info("RMS tracking error {:.3f} m (max {:.3f} m), limit {:.3f} m", rms, max, o_.rms_limit_m);
+      return land() && rms <= o_.rms_limit_m;
+    }
+    if (o_.scenario == "kill-source") {
+      if (!take_off_and_follow()) return false;
+      publish(figure_eight(1, 4.0));
+      std::this_thread::sleep_for(std::chrono::duration<double>(o_.kill_after_s));
+      spdlog::warn("trajectory source dying now");
+      std::_Exit(9);  // no clean shutdown: its health just stops
+    }
+    if (o_.scenario == "kill-check") {
+      if (!wait([&] { return status() && status()->following(); }, 60.0, "following")) return false;
+      if (!wait([&] { return status()->failsafe() == VS::FAILSAFE_PLANNER_LOST; }, 60.0, "the planner-lost failsafe"))
+        return false;
+      spdlog::info("failsafe: {}", status()->failsafe_reason());
+      if (!wait([&] { return odom()->speed < 0.05; }, 10.0, "the vehicle to stop")) return false;
+      const Eigen::Vector3d stopped = odom()->position;
+      double worst = 0;
+      const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o_.hold_s);
+      while (std::chrono::steady_clock::now() < end) {
+        worst = std::max(worst, (odom()->position - stopped).norm());
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+      spdlog::info("stopped at ({:.2f}, {:.2f}, {:.2f}); held within {:.3f} m for {:.0f} s (limit {:.2f} m)", stopped.x(),
+                   stopped.y(), stopped.z(), worst, o_.hold_s, o_.hold_limit_m);
+      return land() && worst <= o_.hold_limit_m;
+    }
+    if (o_.scenario == "linkdrop") {
+      if (!take_off_and_follow()) return false;
+      publish(figure_eight(1, 4.0));
+      std::this_thread::sleep_for(std::chrono::seconds(5));
+      std::ofstream(o_.drop_trigger) << "drop\n";
+      if (!wait([&] { return !status()->link_up(); }, 5.0, "the link loss on vehicle/status")) return false;
+      spdlog::info("link loss reported: failsafe {} ({})", status()->failsafe(), status()->failsafe_reason());
+      if (!wait([&] { return status()->link_up() && status()->offboard(); }, 10.0, "the link and OFFBOARD back"))
+        return false;
+      spdlog::info("link back after {} drop(s)", status()->link_drops());
+      std::this_thread::sleep_for(std::chrono::seconds(2));
+      const auto t = figure_eight(2, 1.0);  // the flight goes on from where it holds
+      publish(t);
+      std::this_thread::sleep_for(std::chrono::duration<double>(t.end_time_s() - now_s() + 1.0));
+      const auto [rms, max] = rms_and_max(t);
+      spdlog::info("after the drop: RMS tracking error {:.3f} m (max {:.3f} m)", rms, max);
+      return land() && rms <= o_.rms_limit_m && status()->link_drops() == 1;
+    }
+    spdlog::error("unknown scenario '{}'", o_.scenario);
+    return false;
+  }
+
+  Node& node_;
+  Options o_;
+  Publisher<kestrel_msgs::msg::VehicleCommand> command_pub_;
+  Publisher<kestrel_msgs::msg::BsplineTrajectory> trajectory_pub_;
+  Latest<kestrel_msgs::msg::VehicleStatus> status_;
+  std::mutex mutex_;
+  std::vector<OdomSample> odom_;
+  std::vector<kestrel_msgs::msg::VehicleCommandAck> acks_;
+  Subscriber<nav_msgs::msg::Odometry> odom_sub_;
+  Subscriber<kestrel_msgs::msg::VehicleCommandAck> ack_sub_;
+  std::atomic<std::uint32_t> next_id_{static_cast<std::uint32_t>(::getpid()) * 1000U};  // unique across pilots
+  std::thread thread_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string scenario = "figure8", rms = "0.10", hold = "0.5", hold_s = "10", kill = "6", trigger;
+  ComponentSpec spec;
+  spec.name = "test-fc-pilot";
+  spec.summary = "Flies kestrel-fc-bridge through its topics (issue scenarios, no planner)";
+  spec.has_config = false;
+  spec.extra_flags = {{"--scenario", "figure8 | kill-source | kill-check | linkdrop", &scenario},
+                      {"--rms-limit-m", "figure-eight RMS tracking error target", &rms},
+                      {"--hold-limit-m", "kill-check: hold radius target", &hold},
+                      {"--hold-s", "kill-check: how long to watch the hold", &hold_s},
+                      {"--kill-after-s", "kill-source: seconds of following before dying", &kill},
+                      {"--drop-trigger", "linkdrop: file that makes kestrel-test-sim-fc cut the link", &trigger}};
+  spec.start = [&](Node& node, const kestrel::Config&) {
+    Options o;
+    o.scenario = scenario;
+    o.rms_limit_m = std::stod(rms);
+    o.hold_limit_m = std::stod(hold);
+    o.hold_s = std::stod(hold_s);
+    o.kill_after_s = std::stod(kill);
+    o.drop_trigger = trigger;
+    return std::make_shared<Pilot>(node, o);
+  };
+  return run_component(argc, argv, spec);
+}
