@@ -25,8 +25,9 @@ mavlink:
   heartbeat_period_s: 1.0        # our HEARTBEAT (as an onboard controller) period, s; range [0.1, 10]
   link_timeout_s: 0.5            # no frame from the FC for this long: link down, s; range [0.05, 60]
   heartbeat_timeout_s: 3.0       # no FC HEARTBEAT for this long: link down, s; range [link_timeout_s, 60]
-  request_streams: true          # ask the FC for ODOMETRY at odometry_rate_hz (MAV_CMD_SET_MESSAGE_INTERVAL) at each link-up
-  odometry_rate_hz: 100.0        # the ODOMETRY rate requested, Hz; range [1, 500]
+  request_streams: true          # at each link-up ask (MAV_CMD_SET_MESSAGE_INTERVAL) for ODOMETRY (PX4) or LOCAL_POSITION_NED +
+                                 # ATTITUDE_QUATERNION (ArduPilot) at odometry_rate_hz, EXTENDED_SYS_STATE at 5 Hz
+  odometry_rate_hz: 100.0        # the odometry rate requested, Hz; range [1, 500]
   reenter_control_after_link_loss: true  # the FC fell back to its own hold (PX4 AUTO.LOITER, ArduCopter LOITER/BRAKE)
                                          # during a link loss: switch it back to OFFBOARD/GUIDED and hold
 
@@ -47,7 +48,7 @@ setpoints:
   realtime_priority: 0           # setpoint thread: 0 = normal scheduling, 1..99 = SCHED_FIFO priority (needs CAP_SYS_NICE)
   send_yaw_rate: true            # also send the yaw-rate feed-forward (false: yaw only)
   send_on_new_trajectory: true   # a trajectory that starts at once is sampled and sent at once, between ticks
-  px4_prestream_s: 1.0           # PX4: setpoints stream this long over a live link before OFFBOARD is requested, s; range [0, 10]
+  px4_prestream_s: 1.2           # PX4: setpoints stream this long over a live link before OFFBOARD is requested, s; range [0, 10]
   brake_deceleration_mps2: 2.0   # deceleration of every brake-to-a-stop, m/s^2; range [0.1, 20]
   max_jump_m: 0.5                # a new trajectory farther than this from the current setpoint at its start is refused, m; range [0.01, 100]
   max_velocity_jump_mps: 1.0     # likewise for its velocity, m/s; range [0.01, 100]

@@ -388,8 +388,16 @@ void Bridge::Impl::tick(double now_s) {
     if (next_heartbeat_s < now_s) next_heartbeat_s = now_s + config.heartbeat_period_s;
   }
   if (monitor.link_up() && config.request_streams && !streams_requested) {
+    // Fire and forget (acks are not waited for): PX4 sends ODOMETRY; ArduPilot does not, so ask it
+    // for the position + attitude pair instead. Landed state at 5 Hz for both.
     const CommandTarget target{config.fc.system_id, config.fc.component_id};
-    send(message_interval_command(ml::Odometry::kMessageId, config.odometry_rate_hz, target));
+    if (config.fc.autopilot == Autopilot::Px4) {
+      send(message_interval_command(ml::Odometry::kMessageId, config.odometry_rate_hz, target));
+    } else {
+      send(message_interval_command(ml::LocalPositionNed::kMessageId, config.odometry_rate_hz, target));
+      send(message_interval_command(ml::AttitudeQuaternion::kMessageId, config.odometry_rate_hz, target));
+    }
+    send(message_interval_command(ml::ExtendedSysState::kMessageId, 5.0, target));
     streams_requested = true;
   }
   update_phase(now_s);

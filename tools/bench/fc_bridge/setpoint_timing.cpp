@@ -31,6 +31,7 @@
 #include "kestrel/common/stats.hpp"
 #include "kestrel/fc/bridge.hpp"
 #include "kestrel/fc/periodic_loop.hpp"
+#include "kestrel/fc/pi_mutex.hpp"
 #include "kestrel/mavlink/parser.hpp"
 #include "kestrel/mavlink/udp_link.hpp"
 #include "kestrel/sim/fc_endpoint.hpp"
@@ -72,7 +73,7 @@ class RealTimeFc {
   std::uint16_t port() const { return link_->local_port(); }
   void record(bool on) { recording_ = on; }
   std::vector<std::int64_t> setpoint_arrivals() {
-    std::lock_guard<std::mutex> l(m_);
+    std::lock_guard<PiMutex> l(m_);
     return arrivals_;
   }
 
@@ -99,7 +100,7 @@ class RealTimeFc {
       ml::Frame f;
       bool setpoint = false;
       while (peek.next(f)) setpoint = setpoint || f.message_id == ml::SetPositionTargetLocalNed::kMessageId;
-      std::lock_guard<std::mutex> l(m_);
+      std::lock_guard<PiMutex> l(m_);
       if (setpoint && recording_) arrivals_.push_back(t);
       inbox_.emplace_back(buf.begin(), buf.begin() + static_cast<long>(n));
     }
@@ -112,7 +113,7 @@ class RealTimeFc {
       sleep_until_ns(next);
       std::deque<std::vector<std::uint8_t>> in;
       {
-        std::lock_guard<std::mutex> l(m_);
+        std::lock_guard<PiMutex> l(m_);
         in.swap(inbox_);
       }
       out.clear();
@@ -129,14 +130,17 @@ class RealTimeFc {
   kestrel::sim::FcEndpoint endpoint_;
   std::unique_ptr<ml::UdpLink> link_;
   std::atomic<bool> running_{true}, recording_{false};
-  std::mutex m_;
+  PiMutex m_;
   std::deque<std::vector<std::uint8_t>> inbox_;
   std::vector<std::int64_t> arrivals_;
   std::thread rx_, step_;
 };
 
 struct RunResult {
-  kestrel::Percentiles period_ms, jitter_ms, wake_late_ms, latency_ms;
+  kestrel::Percentiles period_ms, jitter_ms, wake_late_ms, latency_ms;  // at the FC's socket
+  kestrel::Percentiles tick_ms;  // one Bridge::tick, wake to return
+  kestrel::Percentiles sent_period_ms, sent_jitter_ms;                 // when the bridge sent them
+  kestrel::Percentiles bare_jitter_ms;  // baseline: an empty PeriodicLoop at the same rate and priority, same time
   std::size_t setpoints = 0;
   std::uint64_t skipped_deadlines = 0;
   std::string scheduling;
@@ -166,7 +170,10 @@ RunResult run(double rate_hz, double duration_s, int priority, bool off_tick_sen
   std::mutex reply_m;
   BridgeOutputs o;
   o.send = [&](const std::uint8_t* d, std::size_t n) { return link.send(d, n); };
+  std::vector<std::int64_t> sent, bare_woke;
+  std::atomic<bool> record_sent{false};
   o.setpoint = [&](const Setpoint& s) {
+    if (record_sent) sent.push_back(monotonic_ns());  // called under the bridge's lock
     if (s.source != SetpointSource::Trajectory) return;
     std::lock_guard<std::mutex> l(lat_m);
     if (waiting && s.trajectory_id == waiting_id) {
@@ -192,7 +199,7 @@ RunResult run(double rate_hz, double duration_s, int priority, bool off_tick_sen
       if (n) bridge.on_mavlink_bytes(buf.data(), n, true, system_time_s());
     }
   });
-  std::vector<double> wake_late;
+  std::vector<double> wake_late, tick_ms;
   std::atomic<bool> record_wake{false};
   std::mutex wake_m;
   PeriodicLoop loop(rate_hz, priority, [&](const LoopTiming& t) {
@@ -200,6 +207,7 @@ RunResult run(double rate_hz, double duration_s, int priority, bool off_tick_sen
     if (record_wake) {
       std::lock_guard<std::mutex> l(wake_m);
       wake_late.push_back(1e-6 * static_cast<double>(t.woke_ns - t.deadline_ns));
+      tick_ms.push_back(1e-6 * static_cast<double>(monotonic_ns() - t.woke_ns));
     }
   });
   loop.start();
@@ -236,8 +244,14 @@ RunResult run(double rate_hz, double duration_s, int priority, bool off_tick_sen
     const kestrel::planning::Trajectory whole = fig.trajectory(1, system_time_s() + 0.1);
     bridge.on_trajectory(whole, system_time_s());
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    // Baseline in the same run: what this machine gives any thread that sleeps to absolute
+    // deadlines at this rate and priority, with no bridge work at all.
+    std::vector<std::int64_t> bare;
+    PeriodicLoop bare_loop(rate_hz, priority, [&](const LoopTiming& t) { bare.push_back(t.woke_ns); });
+    bare_loop.start();
     fc.record(true);
     record_wake = true;
+    record_sent = true;
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> gap(0.9, 1.3);  // replans at random phases of the tick
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s);
@@ -262,26 +276,36 @@ RunResult run(double rate_hz, double duration_s, int priority, bool off_tick_sen
       bridge.on_trajectory(next, system_time_s());
     }
     record_wake = false;
+    record_sent = false;
     fc.record(false);
+    bare_loop.stop();
+    bare_woke = bare;
   }
   running = false;
   loop.stop();
   rx.join();
   health.join();
 
+  auto period_stats = [&](const std::vector<std::int64_t>& stamps, kestrel::Percentiles* period, kestrel::Percentiles* jit) {
+    std::vector<double> periods, jitter;
+    for (std::size_t i = 1; i < stamps.size(); ++i) {
+      const double p = 1e-6 * static_cast<double>(stamps[i] - stamps[i - 1]);
+      // An off-tick setpoint (sent at once for a new trajectory) is an extra, not a period.
+      if (p < 0.5e3 / rate_hz) continue;
+      periods.push_back(p);
+      jitter.push_back(std::abs(p - 1e3 / rate_hz));
+    }
+    *period = kestrel::summarize(periods);
+    *jit = kestrel::summarize(jitter);
+  };
   const auto arrivals = fc.setpoint_arrivals();
-  std::vector<double> periods, jitter;
-  for (std::size_t i = 1; i < arrivals.size(); ++i) {
-    const double p = 1e-6 * static_cast<double>(arrivals[i] - arrivals[i - 1]);
-    // An off-tick setpoint (sent at once for a new trajectory) is an extra, not a period.
-    if (p < 0.5e3 / rate_hz) continue;
-    periods.push_back(p);
-    jitter.push_back(std::abs(p - 1e3 / rate_hz));
-  }
   r.setpoints = arrivals.size();
-  r.period_ms = kestrel::summarize(periods);
-  r.jitter_ms = kestrel::summarize(jitter);
+  period_stats(arrivals, &r.period_ms, &r.jitter_ms);
+  period_stats(sent, &r.sent_period_ms, &r.sent_jitter_ms);
+  kestrel::Percentiles unused;
+  period_stats(bare_woke, &unused, &r.bare_jitter_ms);
   r.wake_late_ms = kestrel::summarize(wake_late);
+  r.tick_ms = kestrel::summarize(tick_ms);
   r.latency_ms = kestrel::summarize(latency_ms);
   r.skipped_deadlines = loop.skipped_deadlines();
   r.scheduling = priority == 0 ? "normal" : loop.scheduling_error().empty() ? "SCHED_FIFO " + std::to_string(priority)
@@ -327,12 +351,15 @@ int main(int argc, char** argv) {
   }
   std::printf("{\n  \"benchmark\": \"fc_bridge setpoint timing\",\n  \"rate_hz\": %.1f,\n  \"duration_s\": %.1f,\n"
               "  \"scheduling\": \"%s\",\n  \"load_average_1min\": %.2f,\n  \"setpoints_received\": %zu,\n"
-              "  \"period_ms\": %s,\n  \"jitter_ms\": %s,\n  \"wake_late_ms\": %s,\n  \"skipped_deadlines\": %lu,\n"
+              "  \"period_ms\": %s,\n  \"jitter_ms\": %s,\n  \"sent_jitter_ms\": %s,\n  \"wake_late_ms\": %s,\n  \"tick_ms\": %s,\n"
+              "  \"skipped_deadlines\": %lu,\n  \"baseline_empty_loop_jitter_ms\": %s,\n"
               "  \"trajectory_to_first_setpoint_ms\": %s,\n"
               "  \"tick_only\": {\"jitter_ms\": %s, \"trajectory_to_first_setpoint_ms\": %s}\n}\n",
               rate, duration, with.scheduling.c_str(), load, with.setpoints, json(with.period_ms).c_str(),
-              json(with.jitter_ms).c_str(), json(with.wake_late_ms).c_str(),
-              static_cast<unsigned long>(with.skipped_deadlines), json(with.latency_ms).c_str(),
+              json(with.jitter_ms).c_str(), json(with.sent_jitter_ms).c_str(), json(with.wake_late_ms).c_str(),
+              json(with.tick_ms).c_str(),
+              static_cast<unsigned long>(with.skipped_deadlines), json(with.bare_jitter_ms).c_str(),
+              json(with.latency_ms).c_str(),
               json(without.jitter_ms).c_str(), json(without.latency_ms).c_str());
   return 0;
 }

@@ -56,7 +56,7 @@ struct BridgeConfig {
   GeneratorConfig setpoints;  // yaw, brake deceleration, switch jump limits
   bool send_yaw_rate = true;
   bool send_on_new_trajectory = true;  // a trajectory that starts at once is sent at once, off-tick
-  double px4_prestream_s = 1.0;        // PX4: setpoints stream this long before OFFBOARD is requested
+  double px4_prestream_s = 1.2;        // PX4: setpoints stream this long before OFFBOARD is requested
 
   TrajectoryLimits trajectory;
   Geofence geofence;
