@@ -5,13 +5,20 @@
 //
 // Measured:
 //   period / jitter: arrival times of SET_POSITION_TARGET_LOCAL_NED at the flight controller's
-//     socket (its own receive thread stamps each datagram), jitter = |period - 1/rate|
-//   wake lateness: how late the setpoint thread woke after its absolute deadline
+//     socket (kernel SO_TIMESTAMPNS stamps), jitter = |period - 1/rate|; the extra setpoint sent at
+//     once for a new trajectory is not a period and is left out; sent_jitter: the same from the
+//     bridge's side (stamped in its setpoint output)
+//   wake lateness: how late the setpoint thread woke after its absolute deadline; tick: its work
+//   baseline: an empty PeriodicLoop at the same rate and priority, alongside, in the same run
 //   trajectory-to-first-setpoint latency: from Bridge::on_trajectory() to the first setpoint
 //     sampled from that trajectory leaving for the FC, for replans that start at once, with the
 //     off-tick send (send_on_new_trajectory) on, then off (tick-only, for comparison)
 // Prints one JSON object. Never run by ctest.
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <pthread.h>
+#include <sys/socket.h>
+#include <unistd.h>
 #include <sched.h>
 #include <time.h>
 
@@ -20,6 +27,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <deque>
 #include <fstream>
 #include <mutex>
@@ -43,6 +51,14 @@ using namespace kestrel::fc;
 
 namespace {
 
+thread_local bool t_in_tick = false;  // true inside Bridge::tick on the setpoint thread
+
+std::int64_t realtime_ns() {  // the clock of SO_TIMESTAMPNS
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
 void sleep_until_ns(std::int64_t t) {
   timespec ts{static_cast<time_t>(t / 1000000000LL), static_cast<long>(t % 1000000000LL)};
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
@@ -53,15 +69,25 @@ void sleep_until_ns(std::int64_t t) {
 // 500 Hz stepping thread running the autopilot and its MAVLink endpoint.
 class RealTimeFc {
  public:
-  // priority > 0: the receive thread that stamps arrivals runs SCHED_FIFO too (a real FC is its own
-  // processor; here its stamps must not wait for the shared cores).
+  // priority > 0: the receive thread that stamps arrivals runs SCHED_FIFO too, the stepping thread
+  // one below (a real FC is its own processor; here its stamps must not wait for the shared cores).
   explicit RealTimeFc(int priority)
       : priority_(priority), params_(make_params()), autopilot_(params_, Eigen::Vector3d::Zero(), 0.0),
         endpoint_(autopilot_, params_.endpoint) {
-    ml::UdpLinkConfig c;
-    c.bind_address = "127.0.0.1";
-    c.bind_port = 0;
-    link_ = std::make_unique<ml::UdpLink>(c);
+    // A plain socket rather than UdpLink: SO_TIMESTAMPNS gives each datagram's arrival time from
+    // the kernel, independent of when this process's thread gets to read it.
+    fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    socklen_t len = sizeof a;
+    ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len);
+    port_ = ntohs(a.sin_port);
+    const int on = 1;
+    ::setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on);
+    timeval tv{0, 50000};
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
     rx_ = std::thread([this] { receive(); });
     step_ = std::thread([this] { steps(); });
   }
@@ -69,8 +95,9 @@ class RealTimeFc {
     running_ = false;
     rx_.join();
     step_.join();
+    ::close(fd_);
   }
-  std::uint16_t port() const { return link_->local_port(); }
+  std::uint16_t port() const { return port_; }
   void record(bool on) { recording_ = on; }
   std::vector<std::int64_t> setpoint_arrivals() {
     std::lock_guard<PiMutex> l(m_);
@@ -92,9 +119,31 @@ class RealTimeFc {
     std::vector<std::uint8_t> buf(65536);
     ml::Parser peek;
     while (running_) {
-      const std::size_t n = link_->receive(buf.data(), buf.size(), 0.05);
-      if (n == 0) continue;
-      const std::int64_t t = monotonic_ns();
+      sockaddr_in from{};
+      iovec iov{buf.data(), buf.size()};
+      char control[256];
+      msghdr msg{};
+      msg.msg_name = &from;
+      msg.msg_namelen = sizeof from;
+      msg.msg_iov = &iov;
+      msg.msg_iovlen = 1;
+      msg.msg_control = control;
+      msg.msg_controllen = sizeof control;
+      const ssize_t got = ::recvmsg(fd_, &msg, 0);
+      if (got <= 0) continue;
+      const std::size_t n = static_cast<std::size_t>(got);
+      std::int64_t t = 0;  // kernel arrival time (CLOCK_REALTIME: only differences are used)
+      for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c; c = CMSG_NXTHDR(&msg, c))
+        if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
+          timespec ts;
+          std::memcpy(&ts, CMSG_DATA(c), sizeof ts);
+          t = static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+        }
+      {
+        std::lock_guard<PiMutex> l(m_);
+        peer_ = from;
+        have_peer_ = true;
+      }
       peek.push(buf.data(), n);
       peek.end_of_datagram();
       ml::Frame f;
@@ -106,6 +155,13 @@ class RealTimeFc {
     }
   }
   void steps() {
+    // Just below the receive thread: the two share the link's peer lock (reply-to-sender mode), and
+    // a normal-priority holder preempted by the busy machine would hold the stamping thread back.
+    if (priority_ > 1) {
+      sched_param sp{};
+      sp.sched_priority = priority_ - 1;
+      pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+    }
     std::int64_t next = monotonic_ns();
     std::vector<ml::EncodedFrame> out;
     while (running_) {
@@ -120,7 +176,16 @@ class RealTimeFc {
       for (const auto& d : in) endpoint_.handle_datagram(d.data(), d.size(), out);
       autopilot_.step(0.002);
       endpoint_.poll(out);
-      for (const auto& f : out) link_->send(f.data(), f.size);
+      sockaddr_in to{};
+      bool have = false;
+      {
+        std::lock_guard<PiMutex> l(m_);
+        to = peer_;
+        have = have_peer_;
+      }
+      if (have)
+        for (const auto& f : out)
+          ::sendto(fd_, f.data(), f.size, MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&to), sizeof to);
     }
   }
 
@@ -128,7 +193,10 @@ class RealTimeFc {
   kestrel::sim::VehicleParams params_;
   kestrel::sim::VehicleAutopilot autopilot_;
   kestrel::sim::FcEndpoint endpoint_;
-  std::unique_ptr<ml::UdpLink> link_;
+  int fd_ = -1;
+  std::uint16_t port_ = 0;
+  sockaddr_in peer_{};
+  bool have_peer_ = false;
   std::atomic<bool> running_{true}, recording_{false};
   PiMutex m_;
   std::deque<std::vector<std::uint8_t>> inbox_;
@@ -141,7 +209,7 @@ struct RunResult {
   kestrel::Percentiles tick_ms;  // one Bridge::tick, wake to return
   kestrel::Percentiles sent_period_ms, sent_jitter_ms;                 // when the bridge sent them
   kestrel::Percentiles bare_jitter_ms;  // baseline: an empty PeriodicLoop at the same rate and priority, same time
-  std::size_t setpoints = 0;
+  std::size_t setpoints = 0, off_tick = 0;
   std::uint64_t skipped_deadlines = 0;
   std::string scheduling;
   bool flew = false;
@@ -168,12 +236,20 @@ RunResult run(double rate_hz, double duration_s, int priority, bool off_tick_sen
   std::atomic<bool> airborne{false}, linked{false};
   std::vector<CommandReply> replies;
   std::mutex reply_m;
-  BridgeOutputs o;
-  o.send = [&](const std::uint8_t* d, std::size_t n) { return link.send(d, n); };
-  std::vector<std::int64_t> sent, bare_woke;
+  std::vector<std::int64_t> sent, bare_woke, off_tick;
   std::atomic<bool> record_sent{false};
+  BridgeOutputs o;
+  o.send = [&](const std::uint8_t* d, std::size_t n) {
+    // An off-tick SET_POSITION_TARGET_LOCAL_NED (id 84): stamped just before it leaves, on the clock
+    // of the FC's kernel arrival stamps, so its arrival can be told from the periodic ones.
+    const bool setpoint = n > 10 && d[0] == 0xFD && (d[7] | d[8] << 8 | d[9] << 16) == 84;
+    if (setpoint && !t_in_tick && record_sent) off_tick.push_back(realtime_ns());
+    return link.send(d, n);
+  };
   o.setpoint = [&](const Setpoint& s) {
-    if (record_sent) sent.push_back(monotonic_ns());  // called under the bridge's lock
+    // Called under the bridge's lock. Off-tick setpoints (a new trajectory sent at once) are extras
+    // between periods: kept apart so they do not count as periods.
+    if (record_sent && t_in_tick) sent.push_back(monotonic_ns());
     if (s.source != SetpointSource::Trajectory) return;
     std::lock_guard<std::mutex> l(lat_m);
     if (waiting && s.trajectory_id == waiting_id) {
@@ -203,7 +279,9 @@ RunResult run(double rate_hz, double duration_s, int priority, bool off_tick_sen
   std::atomic<bool> record_wake{false};
   std::mutex wake_m;
   PeriodicLoop loop(rate_hz, priority, [&](const LoopTiming& t) {
+    t_in_tick = true;
     bridge.tick(system_time_s());
+    t_in_tick = false;
     if (record_wake) {
       std::lock_guard<std::mutex> l(wake_m);
       wake_late.push_back(1e-6 * static_cast<double>(t.woke_ns - t.deadline_ns));
@@ -290,16 +368,27 @@ RunResult run(double rate_hz, double duration_s, int priority, bool off_tick_sen
     std::vector<double> periods, jitter;
     for (std::size_t i = 1; i < stamps.size(); ++i) {
       const double p = 1e-6 * static_cast<double>(stamps[i] - stamps[i - 1]);
-      // An off-tick setpoint (sent at once for a new trajectory) is an extra, not a period.
-      if (p < 0.5e3 / rate_hz) continue;
       periods.push_back(p);
       jitter.push_back(std::abs(p - 1e3 / rate_hz));
     }
     *period = kestrel::summarize(periods);
     *jit = kestrel::summarize(jitter);
   };
-  const auto arrivals = fc.setpoint_arrivals();
-  r.setpoints = arrivals.size();
+  // At the FC, the arrival that follows each off-tick send is that extra setpoint: drop it.
+  std::vector<std::int64_t> arrivals;
+  {
+    const auto all = fc.setpoint_arrivals();
+    std::size_t k = 0;
+    for (std::int64_t t : all) {
+      if (k < off_tick.size() && t >= off_tick[k]) {
+        ++k;
+        continue;
+      }
+      arrivals.push_back(t);
+    }
+    r.setpoints = all.size();
+    r.off_tick = off_tick.size();
+  }
   period_stats(arrivals, &r.period_ms, &r.jitter_ms);
   period_stats(sent, &r.sent_period_ms, &r.sent_jitter_ms);
   kestrel::Percentiles unused;
@@ -351,11 +440,12 @@ int main(int argc, char** argv) {
   }
   std::printf("{\n  \"benchmark\": \"fc_bridge setpoint timing\",\n  \"rate_hz\": %.1f,\n  \"duration_s\": %.1f,\n"
               "  \"scheduling\": \"%s\",\n  \"load_average_1min\": %.2f,\n  \"setpoints_received\": %zu,\n"
+              "  \"off_tick_setpoints\": %zu,\n"
               "  \"period_ms\": %s,\n  \"jitter_ms\": %s,\n  \"sent_jitter_ms\": %s,\n  \"wake_late_ms\": %s,\n  \"tick_ms\": %s,\n"
               "  \"skipped_deadlines\": %lu,\n  \"baseline_empty_loop_jitter_ms\": %s,\n"
               "  \"trajectory_to_first_setpoint_ms\": %s,\n"
               "  \"tick_only\": {\"jitter_ms\": %s, \"trajectory_to_first_setpoint_ms\": %s}\n}\n",
-              rate, duration, with.scheduling.c_str(), load, with.setpoints, json(with.period_ms).c_str(),
+              rate, duration, with.scheduling.c_str(), load, with.setpoints, with.off_tick, json(with.period_ms).c_str(),
               json(with.jitter_ms).c_str(), json(with.sent_jitter_ms).c_str(), json(with.wake_late_ms).c_str(),
               json(with.tick_ms).c_str(),
               static_cast<unsigned long>(with.skipped_deadlines), json(with.bare_jitter_ms).c_str(),
