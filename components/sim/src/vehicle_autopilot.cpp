@@ -1,6 +1,7 @@
 #include "kestrel/sim/vehicle_autopilot.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -161,7 +162,9 @@ CommandResult VehicleAutopilot::takeoff(double altitude_above_home_m) {
   mode_ = FlightMode::kAutoTakeoff;
   target_m_ = target;
   target_yaw_rad_ = quadrotor_.state().yaw_rad;
-  event(Severity::kInfo, "Takeoff to " + std::to_string(altitude).substr(0, 4) + " m");
+  char text[48];
+  std::snprintf(text, sizeof text, "Takeoff to %.1f m", altitude);
+  event(Severity::kInfo, text);
   return CommandResult::kAccepted;
 }
 
@@ -213,6 +216,17 @@ TrajectorySetpoint VehicleAutopilot::mode_setpoint() const {
   return sp;
 }
 
+bool VehicleAutopilot::wants_takeoff(const TrajectorySetpoint& sp) const {
+  // PX4 (mc_pos_control, offboard): a setpoint above the vehicle, or a climb rate or upward
+  // acceleration, asks to take off; anything else leaves a landed vehicle at idle.
+  if (mode_ == FlightMode::kAutoTakeoff) return true;
+  if (mode_ != FlightMode::kOffboard) return false;
+  const double z = quadrotor_.state().position_m.z();
+  if (std::isfinite(sp.position_m.z())) return sp.position_m.z() > z;
+  if (std::isfinite(sp.velocity_mps.z())) return sp.velocity_mps.z() > 0.0;
+  return std::isfinite(sp.acceleration_mps2.z()) && sp.acceleration_mps2.z() > 0.0;
+}
+
 void VehicleAutopilot::update_landed(double dt_s) {
   if (!quadrotor_.state().on_ground) {
     ground_contact_s_ = 0.0;
@@ -248,12 +262,13 @@ void VehicleAutopilot::step(double dt_s) {
   const QuadrotorState& s = quadrotor_.state();
   QuadrotorCommand command;
   command.yaw_rad = s.yaw_rad;
-  const bool idle_on_ground = landed_ && mode_ != FlightMode::kAutoTakeoff && mode_ != FlightMode::kOffboard;
-  if (!armed_ || idle_on_ground) {
+  active_setpoint_ = mode_setpoint();
+  if (!armed_ || (landed_ && !wants_takeoff(active_setpoint_))) {
     controller_.reset();  // motors off (disarmed) or at idle on the ground
-    active_setpoint_ = mode_setpoint();
   } else {
-    active_setpoint_ = mode_setpoint();
+    // On the ground the vehicle cannot follow: integrating that error would make it jump at
+    // lift-off (PX4 resets its integrators while landed for the same reason).
+    if (s.on_ground) controller_.reset();
     const PositionControllerParams& c = params_.controller;
     controller_.set_speed_limits(c.max_speed_xy_mps,
                                  mode_ == FlightMode::kAutoTakeoff ? p.takeoff_speed_mps : c.max_speed_up_mps,
@@ -275,6 +290,14 @@ void VehicleAutopilot::step(double dt_s) {
   quadrotor_.set_command(command);
   quadrotor_.step(dt_s);
   battery_.step(dt_s, armed_, quadrotor_.state().thrust / params_.quadrotor.hover_thrust());
+  if (!battery_low_warned_ && battery_.remaining() < params_.battery.low_remaining) {
+    battery_low_warned_ = true;
+    event(Severity::kWarning, "Low battery");
+  }
+  if (!battery_critical_warned_ && battery_.remaining() < params_.battery.critical_remaining) {
+    battery_critical_warned_ = true;
+    event(Severity::kCritical, "Critical battery, land now");
+  }
   update_landed(dt_s);
 
   if (mode_ == FlightMode::kAutoTakeoff && armed_ && !landed_ &&
