@@ -1,6 +1,37 @@
-# The simulated vehicle (kestrel_sim_vehicle; components/sim/VEHICLE.md). Values equal the
-# built-in defaults: a ~1.2 kg, 250-330 mm quadrotor with a D455, flown with PX4's defaults.
-# Ranges are inclusive; a missing, unknown or out-of-range key stops start-up.
+# kestrel-sim parameters (components/sim/README.md). Every key is required; an unknown,
+# missing or out-of-range key stops start-up naming it. --scenario and --seed override the first two.
+scenario: crossing          # a name in config/scenarios/ or a path to a scenario file
+seed: 0                    # world and motion seed; 0 = the scenario file's own seed
+physics_rate_hz: 500.0     # physics, autopilot and MAVLink endpoint step rate, Hz [200, 2000]
+truth_rate_hz: 30.0        # sim/truth rate, Hz [1, 200] (collisions are judged at the physics rate)
+vehicle_radius_m: 0.2      # the vehicle as a sphere for collisions and clearance, m [0.01, 2]
+goal_tolerance_m: 0.5      # sim/truth goal_reached within this distance of the goal, m [0.05, 10]
+link:                      # MAVLink on UDP, as PX4 SITL's offboard link
+  bind_address: 0.0.0.0
+  bind_port: 14580         # the autopilot listens here
+  remote_host: 127.0.0.1
+  remote_port: 14540       # and sends here (kestrel-fc-bridge listens)
+camera:                    # the simulated D455 depth stream (kestrel::sim::DepthCamera)
+  width: 848                  # px
+  height: 480                 # px
+  fx_px: 426.0                # focal length, px
+  fy_px: 426.0
+  cx_px: 424.0                # principal point, px (pixel centres at integer coordinates)
+  cy_px: 240.0
+  min_range_m: 0.4            # nearer returns read 0 (invalid)
+  max_range_m: 6.0            # farther returns read 0 (invalid)
+  rate_hz: 30.0               # frames per second (the sim process's timer)
+  noise:
+    enabled: true
+    subpixel_disparity_px: 0.08   # stereo matching error; sigma(z) = z^2 * this / (fx * baseline)
+    baseline_m: 0.095             # D455 stereo baseline
+    dropout_rate: 0.01            # probability that an in-range pixel reads 0 (holes)
+    seed: 1                       # noise is a function of (seed, stamp, pixel)
+  extrinsic:                  # camera on the body (FLU): forward-looking, 10 cm ahead of the centre
+    translation_m: [0.1, 0.0, 0.0]
+    roll_deg: 0.0
+    pitch_deg: 0.0
+    yaw_deg: 0.0
 vehicle:
   quadrotor:
     mass_kg: 1.2                    # take-off mass, kg [0.1, 100]
