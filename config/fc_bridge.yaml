@@ -40,7 +40,7 @@ odometry:
   timeout_s: 0.25                # no odometry for this long while flying: odometry-stale failsafe, s; range [0.01, 10]
   odometry_absent_after_s: 0.5   # no ODOMETRY (331) for this long: use LOCAL_POSITION_NED + ATTITUDE_QUATERNION, s; range [0.01, 59]
   max_attitude_age_s: 0.1        # attitude further than this from a LOCAL_POSITION_NED (FC clock) is not combined, s; range [0.001, 9]
-  clock_max_drift: 0.0001        # FC-to-system clock offset may rise at most this per second (min-delay filter), s/s; range [0, 0.01]
+  clock_window_s: 2.0            # the FC-to-system clock offset is the smallest (reception - FC time) of this window, s; range [0.01, 600]
   clock_reset_threshold_s: 0.5   # a message this much later than the estimate restarts the clock map, s; range [0.001, 3600]
 
 setpoints:

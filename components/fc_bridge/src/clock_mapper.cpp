@@ -1,13 +1,12 @@
 #include "kestrel/fc/clock_mapper.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace kestrel::fc {
 
 void ClockMapperConfig::validate() const {
-  if (!(max_drift >= 0.0 && max_drift <= 0.01)) throw std::invalid_argument("clock mapper: max_drift must be in [0, 0.01]");
+  if (!(window_s > 0.0 && window_s <= 600.0)) throw std::invalid_argument("clock mapper: window_s must be in (0, 600]");
   if (!(reset_threshold_s > 0.0 && std::isfinite(reset_threshold_s)))
     throw std::invalid_argument("clock mapper: reset_threshold_s must be positive");
 }
@@ -17,23 +16,18 @@ ClockMapper::ClockMapper(ClockMapperConfig config) : config_(config) { config_.v
 double ClockMapper::map(double t_fc_s, double t_received_s) {
   const double sample = t_received_s - t_fc_s;
   // Back by more than a second on the FC's clock: it rebooted (small steps back are reordering).
-  const bool rebooted = initialised_ && t_fc_s < last_fc_s_ - 1.0;
-  if (!initialised_ || rebooted) {
-    if (initialised_) ++resets_;
-    initialised_ = true;
-    offset_s_ = sample;
-  } else {
-    const double allowed = offset_s_ + config_.max_drift * std::max(0.0, t_received_s - last_update_s_);
-    if (sample > offset_s_ + config_.reset_threshold_s) {
-      ++resets_;
-      offset_s_ = sample;
-    } else {
-      offset_s_ = std::min(sample, allowed);
-    }
+  const bool rebooted = !window_.empty() && t_fc_s < last_fc_s_ - 1.0;
+  const bool jumped = !window_.empty() && sample > window_.front().second + config_.reset_threshold_s;
+  if (rebooted || jumped) {
+    ++resets_;
+    window_.clear();
   }
-  last_update_s_ = t_received_s;
   last_fc_s_ = t_fc_s;
-  return t_fc_s + offset_s_;
+  // Sliding-window minimum: drop the samples this one makes irrelevant, then the ones too old.
+  while (!window_.empty() && window_.back().second >= sample) window_.pop_back();
+  window_.emplace_back(t_received_s, sample);
+  while (window_.front().first < t_received_s - config_.window_s) window_.pop_front();
+  return t_fc_s + window_.front().second;
 }
 
 }  // namespace kestrel::fc

@@ -66,7 +66,7 @@ FcBridgeParameters load_parameters(const Config& config) {
   b.odometry_timeout_s = odo.get_double("timeout_s", 0.01, 10.0);
   b.odometry.odometry_absent_after_s = odo.get_double("odometry_absent_after_s", 0.01, 59.0);
   b.odometry.max_attitude_age_s = odo.get_double("max_attitude_age_s", 0.001, 9.0);
-  b.clock.max_drift = odo.get_double("clock_max_drift", 0.0, 0.01);
+  b.clock.window_s = odo.get_double("clock_window_s", 0.01, 600.0);
   b.clock.reset_threshold_s = odo.get_double("clock_reset_threshold_s", 0.001, 3600.0);
 
   const Config sp = config.child("setpoints");

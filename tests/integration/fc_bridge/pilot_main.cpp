@@ -1,7 +1,7 @@
 // kestrel-test-fc-pilot: drives kestrel-fc-bridge through its topics for the process-level
 // scenarios, with no planner: commands on vehicle/command (answers on vehicle/command_ack),
-// B-spline figure-eights on planner/trajectory, and judges from vehicle/odometry and
-// vehicle/status. Run it as --name planner where it is the trajectory source (its health is what
+// B-spline figure-eights on planner/trajectory, and judges from kestrel-sim's sim/truth (the true
+// vehicle; vehicle/odometry when no simulator publishes truth) and vehicle/status. Run it as --name planner where it is the trajectory source (its health is what
 // the bridge watches). Exit 0 when the scenario met its target, 1 otherwise.
 //
 //   --scenario figure8      arm, take off to 1.5 m, follow a figure-eight (1.5 m/s peak), land;
@@ -11,8 +11,8 @@
 //   --scenario kill-check   (another process) waits for the source's death to show as the
 //                           planner-lost failsafe, then checks the vehicle stops and holds within
 //                           --hold-limit-m of where it stopped for --hold-s, then lands
-//   --scenario linkdrop     figure-eight; after 5 s creates --drop-trigger (kestrel-test-sim-fc cuts
-//                           the link for 2 s); expects the loss and the recovery on vehicle/status,
+//   --scenario linkdrop     figure-eight; after 5 s creates --drop-trigger (kestrel-test-udp-relay
+//                           cuts the link for 2 s); expects the loss and the recovery on vehicle/status,
 //                           then flies a new figure-eight from where it holds and lands
 #include <spdlog/spdlog.h>
 
@@ -32,6 +32,7 @@
 #include "kestrel/runtime/convert.hpp"
 #include "kestrel/runtime/pubsub.hpp"
 #include "kestrel_msgs/msg/BsplineTrajectory.h"
+#include "kestrel_msgs/msg/SimTruth.h"
 #include "kestrel_msgs/msg/VehicleCommand.h"
 #include "kestrel_msgs/msg/VehicleCommandAck.h"
 #include "kestrel_msgs/msg/VehicleStatus.h"
@@ -68,6 +69,18 @@ class Pilot {
                                          std::sqrt(v.x() * v.x() + v.y() * v.y() + v.z() * v.z())});
                       }),
                   SubscriberOptions{Delivery::Immediate, 0}),
+        truth_sub_(node, kestrel::topics::sim_truth,
+                   Subscriber<kestrel_msgs::msg::SimTruth>::Callback(
+                       [this](const kestrel_msgs::msg::SimTruth& m, const SampleMeta& meta) {
+                         const auto& v = m.vehicle_velocity();
+                         std::lock_guard<std::mutex> l(mutex_);
+                         // How far the truth's stamp lags its publication (30 Hz: normally < 40 ms).
+                         truth_lag_s_ = std::max(truth_lag_s_, 1e-9 * static_cast<double>(meta.source_stamp_ns) -
+                                                                   to_seconds(m.header().stamp()));
+                         truth_.push_back({to_seconds(m.header().stamp()), from_msg(m.vehicle_pose().position()),
+                                           std::sqrt(v.x() * v.x() + v.y() * v.y() + v.z() * v.z())});
+                       }),
+                   SubscriberOptions{Delivery::Immediate, 0}),
         ack_sub_(node, kestrel::topics::vehicle_command_ack,
                  Subscriber<kestrel_msgs::msg::VehicleCommandAck>::Callback(
                      [this](const kestrel_msgs::msg::VehicleCommandAck& m, const SampleMeta&) {
@@ -106,6 +119,14 @@ class Pilot {
     if (odom_.empty()) return std::nullopt;
     return odom_.back();
   }
+  // The judge: the simulator's truth when it publishes one, else the bridge's odometry.
+  std::optional<OdomSample> truth() {
+    {
+      std::lock_guard<std::mutex> l(mutex_);
+      if (!truth_.empty()) return truth_.back();
+    }
+    return odom();
+  }
   bool command(std::uint8_t code, float altitude = 0.0F) {
     const std::uint32_t id = next_id_++;
     kestrel_msgs::msg::VehicleCommand c;
@@ -136,19 +157,34 @@ class Pilot {
     for (const auto& p : t.control_points) m.control_points().push_back(to_point(p));
     trajectory_pub_.publish(m);
   }
-  // Tracking error of the odometry against a trajectory over its duration.
+  // Tracking error against a trajectory over its duration: of the true vehicle (sim/truth) when
+  // there is truth, also of the odometry (which checks the bridge's clock map and frames too).
   std::pair<double, double> rms_and_max(const kestrel::planning::Trajectory& t) {
     const auto spline = t.position_spline();
+    auto error = [&](const std::vector<OdomSample>& samples, const char* what) -> std::pair<double, double> {
+      double sum = 0, max = 0;
+      int n = 0;
+      for (const auto& s : samples) {
+        if (s.stamp_s < spline.start_time() || s.stamp_s > spline.end_time()) continue;
+        const double e = (s.position - spline.position(s.stamp_s)).norm();
+        sum += e * e, max = std::max(max, e), ++n;
+      }
+      if (n == 0) return {1e9, 1e9};
+      spdlog::info("{}: RMS tracking error {:.3f} m, max {:.3f} m ({} samples over {:.1f} s)", what,
+                   std::sqrt(sum / n), max, n, spline.duration());
+      return {std::sqrt(sum / n), max};
+    };
     std::lock_guard<std::mutex> l(mutex_);
-    double sum = 0, max = 0;
-    int n = 0;
-    for (const auto& s : odom_) {
-      if (s.stamp_s < spline.start_time() || s.stamp_s > spline.end_time()) continue;
-      const double e = (s.position - spline.position(s.stamp_s)).norm();
-      sum += e * e, max = std::max(max, e), ++n;
+    const auto from_odometry = error(odom_, "vehicle/odometry");
+    if (truth_.empty()) return from_odometry;
+    const auto from_truth = error(truth_, "sim/truth");
+    if (truth_lag_s_ > 0.1) {
+      // kestrel-sim stamps truth with its sim time, which falls behind the wall clock after a
+      // physics overrun on a loaded machine: such stamps cannot be compared with trajectory times.
+      spdlog::warn("sim/truth stamps lag their publication by up to {:.3f} s: judging from vehicle/odometry", truth_lag_s_);
+      return from_odometry;
     }
-    spdlog::info("tracking: {} odometry samples over {:.1f} s", n, spline.duration());
-    return {n > 0 ? std::sqrt(sum / n) : 1e9, max};
+    return from_truth;
   }
 
   bool take_off_and_follow() {
@@ -192,12 +228,12 @@ class Pilot {
       if (!wait([&] { return status()->failsafe() == VS::FAILSAFE_PLANNER_LOST; }, 60.0, "the planner-lost failsafe"))
         return false;
       spdlog::info("failsafe: {}", status()->failsafe_reason());
-      if (!wait([&] { return odom()->speed < 0.05; }, 10.0, "the vehicle to stop")) return false;
-      const Eigen::Vector3d stopped = odom()->position;
+      if (!wait([&] { return truth()->speed < 0.05; }, 10.0, "the vehicle to stop")) return false;
+      const Eigen::Vector3d stopped = truth()->position;
       double worst = 0;
       const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o_.hold_s);
       while (std::chrono::steady_clock::now() < end) {
-        worst = std::max(worst, (odom()->position - stopped).norm());
+        worst = std::max(worst, (truth()->position - stopped).norm());
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
       }
       spdlog::info("stopped at ({:.2f}, {:.2f}, {:.2f}); held within {:.3f} m for {:.0f} s (limit {:.2f} m)", stopped.x(),
@@ -232,9 +268,11 @@ class Pilot {
   Publisher<kestrel_msgs::msg::BsplineTrajectory> trajectory_pub_;
   Latest<kestrel_msgs::msg::VehicleStatus> status_;
   std::mutex mutex_;
-  std::vector<OdomSample> odom_;
+  std::vector<OdomSample> odom_, truth_;
+  double truth_lag_s_ = 0.0;
   std::vector<kestrel_msgs::msg::VehicleCommandAck> acks_;
   Subscriber<nav_msgs::msg::Odometry> odom_sub_;
+  Subscriber<kestrel_msgs::msg::SimTruth> truth_sub_;
   Subscriber<kestrel_msgs::msg::VehicleCommandAck> ack_sub_;
   std::atomic<std::uint32_t> next_id_{static_cast<std::uint32_t>(::getpid()) * 1000U};  // unique across pilots
   std::thread thread_;
@@ -253,7 +291,7 @@ int main(int argc, char** argv) {
                       {"--hold-limit-m", "kill-check: hold radius target", &hold},
                       {"--hold-s", "kill-check: how long to watch the hold", &hold_s},
                       {"--kill-after-s", "kill-source: seconds of following before dying", &kill},
-                      {"--drop-trigger", "linkdrop: file that makes kestrel-test-sim-fc cut the link", &trigger}};
+                      {"--drop-trigger", "linkdrop: file that makes kestrel-test-udp-relay cut the link", &trigger}};
   spec.start = [&](Node& node, const kestrel::Config&) {
     Options o;
     o.scenario = scenario;
