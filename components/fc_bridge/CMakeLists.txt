@@ -24,9 +24,7 @@ kestrel_library(NAME kestrel_fc
     src/periodic_loop.cpp
     src/pi_mutex.cpp
   PUBLIC_LIBS kestrel_common kestrel_mavlink kestrel_planning Eigen3::Eigen
-  # kestrel_sim_vehicle only for its NED/FRD <-> ENU/FLU helper (fc_endpoint_frames.hpp), the one
-  # copy in the stack until it moves to kestrel_mavlink.
-  PRIVATE_LIBS kestrel_sim_vehicle Threads::Threads)
+  PRIVATE_LIBS Threads::Threads)
 
 kestrel_executable(NAME kestrel-fc-bridge
   SOURCES main.cpp process/fc_bridge_process.cpp process/messages.cpp

@@ -9,4 +9,6 @@ kestrel_library(NAME kestrel_mavlink
     src/parser.cpp
     src/fd_wait.cpp
     src/udp_link.cpp
-    src/serial_link.cpp)
+    src/serial_link.cpp
+    src/frames.cpp)
+target_link_libraries(kestrel_mavlink PUBLIC Eigen3::Eigen)

@@ -9,7 +9,6 @@ kestrel_library(NAME kestrel_sim_vehicle
     ${CMAKE_CURRENT_SOURCE_DIR}/src/vehicle_battery.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/vehicle_params.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/vehicle_autopilot.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/src/fc_endpoint_frames.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/fc_endpoint.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/fc_endpoint_telemetry.cpp
   PUBLIC_LIBS kestrel_mavlink kestrel_common)

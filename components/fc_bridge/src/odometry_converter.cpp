@@ -3,15 +3,15 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "kestrel/sim/fc_endpoint_frames.hpp"
+#include "kestrel/mavlink/frames.hpp"
 #include "kestrel/mavlink/enums.hpp"
 
 namespace kestrel::fc {
 namespace {
 
-using sim::frames::enu_from_ned;
-using sim::frames::flu_from_frd;
-using sim::frames::q_enu_flu_from_ned_frd;
+using mavlink::frames::enu_from_ned;
+using mavlink::frames::flu_from_frd;
+using mavlink::frames::q_enu_flu_from_ned_frd;
 
 namespace frame = mavlink::mav_frame;
 

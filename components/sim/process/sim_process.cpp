@@ -117,74 +117,71 @@ TruthSample SimProcess::snapshot() const {
 void SimProcess::physics_loop() {
   const double dt = 1.0 / params_.physics_rate_hz;
   const int64_t period_ns = static_cast<int64_t>(std::llround(1e9 * dt));
-  int64_t next_ns = monotonic_ns();
+  const int64_t start_ns = monotonic_ns();
   std::vector<uint8_t> buffer(65536);
   std::vector<mavlink::EncodedFrame> out;
-  uint64_t steps = 0, overruns = 0;
+  uint64_t steps = 0, late_steps = 0;
   double min_clearance = std::numeric_limits<double>::infinity();
   uint32_t collisions = 0;
   bool was_in_collision = false;
   while (!stop_) {
-    while (std::size_t n = link_.receive(buffer.data(), buffer.size(), 0.0)) {
-      endpoint_.handle_datagram(buffer.data(), n, out);
-    }
-    autopilot_.step(dt);
-    endpoint_.poll(out);
-    for (const auto& f : out) link_.send(f.data(), f.size);
-    out.clear();
-    ++steps;
+    // Sim time is wall time: after a stall (the machine did not schedule us) the steps that are
+    // due run back to back, so time_boot, agents and stamps never fall behind the wall clock.
+    const uint64_t due = static_cast<uint64_t>((monotonic_ns() - start_ns) / period_ns);
+    if (due > steps + 1) late_steps += due - steps - 1;
+    while (steps < due && !stop_) {
+      while (std::size_t n = link_.receive(buffer.data(), buffer.size(), 0.0)) {
+        endpoint_.handle_datagram(buffer.data(), n, out);
+      }
+      autopilot_.step(dt);
+      endpoint_.poll(out);
+      for (const auto& f : out) link_.send(f.data(), f.size);
+      out.clear();
+      ++steps;
 
-    // Judge the step against the true world: the vehicle as a sphere, every agent where it is now.
-    const double t = autopilot_.time_s();
-    const QuadrotorState& s = autopilot_.quadrotor().state();
-    SphereClearance c = sphere_clearance(world_, s.position_m, t, params_.vehicle_radius_m);
-    min_clearance = std::min(min_clearance, c.min_m);
-    if (c.in_collision && !was_in_collision) {
-      ++collisions;
-      spdlog::warn("collision at t={:.2f} s at ({:.2f}, {:.2f}, {:.2f}) with {} (clearance {:.3f} m)", t,
-                   s.position_m.x(), s.position_m.y(), s.position_m.z(),
-                   c.static_m <= c.agents_m ? "static obstacle " + std::to_string(c.static_index)
-                                            : "agent " + std::to_string(c.agent_index),
-                   c.min_m);
+      // Judge the step against the true world: the vehicle as a sphere, every agent where it is now.
+      const double t = autopilot_.time_s();
+      const QuadrotorState& s = autopilot_.quadrotor().state();
+      SphereClearance c = sphere_clearance(world_, s.position_m, t, params_.vehicle_radius_m);
+      min_clearance = std::min(min_clearance, c.min_m);
+      if (c.in_collision && !was_in_collision) {
+        ++collisions;
+        spdlog::warn("collision at t={:.2f} s at ({:.2f}, {:.2f}, {:.2f}) with {} (clearance {:.3f} m)", t,
+                     s.position_m.x(), s.position_m.y(), s.position_m.z(),
+                     c.static_m <= c.agents_m ? "static obstacle " + std::to_string(c.static_index)
+                                              : "agent " + std::to_string(c.agent_index),
+                     c.min_m);
+      }
+      was_in_collision = c.in_collision;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        truth_.t_s = t;
+        truth_.stamp_ns = start_system_ns_ + static_cast<int64_t>(std::llround(t * 1e9));
+        truth_.position_m = s.position_m;
+        truth_.velocity_mps = s.velocity_mps;
+        truth_.acceleration_mps2 = s.acceleration_mps2;
+        truth_.q_world_body = s.q_world_body;
+        truth_.armed = autopilot_.armed();
+        truth_.clearance_m = c.min_m;
+        truth_.min_clearance_m = min_clearance;
+        truth_.in_collision = c.in_collision;
+        truth_.collisions = collisions;
+        truth_.goal_reached = (s.position_m - world_.goal()).norm() <= params_.goal_tolerance_m;
+      }
+      if (steps % static_cast<uint64_t>(params_.physics_rate_hz) == 0) {  // once a second
+        const auto k = endpoint_.counters();
+        auto& h = node_.health();
+        h.set_counter("mavlink_bytes_dropped", k.parser.bytes_dropped);
+        h.set_counter("mavlink_bad_crc", k.parser.bad_crc);
+        h.set_counter("mavlink_frames_in", k.parser.frames_ok);
+        h.set_counter("mavlink_frames_out", k.frames_out);
+        h.set_counter("commands_refused", k.commands_refused);
+        h.set_counter("setpoints_accepted", k.setpoints_accepted);
+        h.set_counter("physics_late_steps", late_steps);
+        h.set_counter("collisions", collisions);
+      }
     }
-    was_in_collision = c.in_collision;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      truth_.t_s = t;
-      truth_.stamp_ns = start_system_ns_ + static_cast<int64_t>(std::llround(t * 1e9));
-      truth_.position_m = s.position_m;
-      truth_.velocity_mps = s.velocity_mps;
-      truth_.acceleration_mps2 = s.acceleration_mps2;
-      truth_.q_world_body = s.q_world_body;
-      truth_.armed = autopilot_.armed();
-      truth_.clearance_m = c.min_m;
-      truth_.min_clearance_m = min_clearance;
-      truth_.in_collision = c.in_collision;
-      truth_.collisions = collisions;
-      truth_.goal_reached = (s.position_m - world_.goal()).norm() <= params_.goal_tolerance_m;
-    }
-    if (steps % static_cast<uint64_t>(params_.physics_rate_hz) == 0) {  // once a second
-      const auto k = endpoint_.counters();
-      auto& h = node_.health();
-      h.set_counter("mavlink_bytes_dropped", k.parser.bytes_dropped);
-      h.set_counter("mavlink_bad_crc", k.parser.bad_crc);
-      h.set_counter("mavlink_frames_in", k.parser.frames_ok);
-      h.set_counter("mavlink_frames_out", k.frames_out);
-      h.set_counter("commands_refused", k.commands_refused);
-      h.set_counter("setpoints_accepted", k.setpoints_accepted);
-      h.set_counter("physics_overruns", overruns);
-      h.set_counter("collisions", collisions);
-    }
-
-    next_ns += period_ns;
-    const int64_t now = monotonic_ns();
-    if (now - next_ns > 100'000'000) {
-      // More than 100 ms behind (the machine stalled us): sim time would fall behind wall time
-      // for good, so skip ahead and count it, rather than run the physics in a burst.
-      ++overruns;
-      next_ns = now;
-    }
-    sleep_until_monotonic(next_ns);
+    sleep_until_monotonic(start_ns + static_cast<int64_t>(steps + 1) * period_ns);
   }
 }
 

@@ -8,7 +8,7 @@
 #include "kestrel/mavlink/autopilot_modes.hpp"
 #include "kestrel/mavlink/enums.hpp"
 #include "kestrel/mavlink/messages.hpp"
-#include "kestrel/sim/fc_endpoint_frames.hpp"
+#include "kestrel/mavlink/frames.hpp"
 
 namespace kestrel::sim {
 namespace {
@@ -264,13 +264,13 @@ void FcEndpoint::handle_setpoint(const mav::Frame& frame) {
     return;
   }
   TrajectorySetpoint t;
-  t.position_m = frames::enu_from_ned(position_ned) + origin_m_;
-  t.velocity_mps = frames::enu_from_ned(velocity_ned);
-  t.acceleration_mps2 = frames::enu_from_ned(acceleration_ned);
+  t.position_m = mavlink::frames::enu_from_ned(position_ned) + origin_m_;
+  t.velocity_mps = mavlink::frames::enu_from_ned(velocity_ned);
+  t.acceleration_mps2 = mavlink::frames::enu_from_ned(acceleration_ned);
   const double yaw_ned = masked(mask, tm::kYawIgnore, sp.yaw);
   const double yaw_rate_ned = masked(mask, tm::kYawRateIgnore, sp.yaw_rate);
-  t.yaw_rad = std::isfinite(yaw_ned) ? frames::yaw_enu_from_ned(yaw_ned) : yaw_ned;
-  t.yaw_rate_radps = frames::yaw_rate_enu_from_ned(yaw_rate_ned);
+  t.yaw_rad = std::isfinite(yaw_ned) ? mavlink::frames::yaw_enu_from_ned(yaw_ned) : yaw_ned;
+  t.yaw_rate_radps = mavlink::frames::yaw_rate_enu_from_ned(yaw_rate_ned);
   if (autopilot_.submit_offboard_setpoint(t)) {
     ++counters_.setpoints_accepted;
   } else {

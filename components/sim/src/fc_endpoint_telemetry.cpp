@@ -8,7 +8,7 @@
 #include "kestrel/mavlink/enums.hpp"
 #include "kestrel/mavlink/messages.hpp"
 #include "kestrel/sim/fc_endpoint.hpp"
-#include "kestrel/sim/fc_endpoint_frames.hpp"
+#include "kestrel/mavlink/frames.hpp"
 
 namespace kestrel::sim {
 namespace {
@@ -101,9 +101,9 @@ void FcEndpoint::emit(Stream& stream, std::vector<mav::EncodedFrame>& out) {
   const QuadrotorState& s = autopilot_.quadrotor().state();
   const std::uint64_t now_us = autopilot_.time_us();
   const auto time_boot_ms = static_cast<std::uint32_t>(now_us / 1000);
-  const Eigen::Vector3d position_ned = frames::ned_from_enu(s.position_m - origin_m_);
-  const Eigen::Vector3d velocity_ned = frames::ned_from_enu(s.velocity_mps);
-  const Eigen::Vector3d rates_frd = frames::frd_from_flu(s.angular_velocity_body_radps);
+  const Eigen::Vector3d position_ned = mavlink::frames::ned_from_enu(s.position_m - origin_m_);
+  const Eigen::Vector3d velocity_ned = mavlink::frames::ned_from_enu(s.velocity_mps);
+  const Eigen::Vector3d rates_frd = mavlink::frames::frd_from_flu(s.angular_velocity_body_radps);
 
   switch (stream.message_id) {
     case mav::Heartbeat::kMessageId: {
@@ -141,7 +141,7 @@ void FcEndpoint::emit(Stream& stream, std::vector<mav::EncodedFrame>& out) {
       break;
     }
     case mav::AttitudeQuaternion::kMessageId: {
-      const Eigen::Quaterniond q = frames::q_ned_frd_from_enu_flu(s.q_world_body);
+      const Eigen::Quaterniond q = mavlink::frames::q_ned_frd_from_enu_flu(s.q_world_body);
       mav::AttitudeQuaternion att;
       att.time_boot_ms = time_boot_ms;
       att.q1 = static_cast<float>(q.w());
@@ -169,7 +169,7 @@ void FcEndpoint::emit(Stream& stream, std::vector<mav::EncodedFrame>& out) {
     case mav::Odometry::kMessageId: {
       // As PX4 (1.14+) sends EKF2's estimate: pose in local NED, velocity in local NED
       // (child_frame_id MAV_FRAME_LOCAL_NED), body rates FRD, variances on the diagonals.
-      const Eigen::Quaterniond q = frames::q_ned_frd_from_enu_flu(s.q_world_body);
+      const Eigen::Quaterniond q = mavlink::frames::q_ned_frd_from_enu_flu(s.q_world_body);
       mav::Odometry od;
       od.time_usec = now_us;
       od.frame_id = mav::mav_frame::kLocalNed;

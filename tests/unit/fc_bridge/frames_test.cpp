@@ -1,5 +1,5 @@
 // NED <-> ENU and FRD <-> FLU as the bridge uses them (the stack's one copy, the simulator
-// endpoint's kestrel/sim/fc_endpoint_frames.hpp): positions, velocities, attitudes and headings
+// endpoint's kestrel/mavlink/frames.hpp): positions, velocities, attitudes and headings
 // against values worked out by hand from the axis definitions (x north / y east / z down vs
 // x east / y north / z up; x forward / y right / z down vs x forward / y left / z up).
 #include <gtest/gtest.h>
@@ -7,23 +7,23 @@
 #include <cmath>
 
 #include "kestrel/fc/angles.hpp"
-#include "kestrel/sim/fc_endpoint_frames.hpp"
+#include "kestrel/mavlink/frames.hpp"
 
 namespace kestrel::fc {
 namespace {
 
-using sim::frames::enu_from_ned;
-using sim::frames::flu_from_frd;
-using sim::frames::frd_from_flu;
-using sim::frames::ned_from_enu;
+using mavlink::frames::enu_from_ned;
+using mavlink::frames::flu_from_frd;
+using mavlink::frames::frd_from_flu;
+using mavlink::frames::ned_from_enu;
 Eigen::Vector3d ned_to_enu(const Eigen::Vector3d& v) { return enu_from_ned(v); }
 Eigen::Vector3d enu_to_ned(const Eigen::Vector3d& v) { return ned_from_enu(v); }
 Eigen::Vector3d frd_to_flu(const Eigen::Vector3d& v) { return flu_from_frd(v); }
 Eigen::Vector3d flu_to_frd(const Eigen::Vector3d& v) { return frd_from_flu(v); }
-Eigen::Quaterniond ned_frd_to_enu_flu(const Eigen::Quaterniond& q) { return sim::frames::q_enu_flu_from_ned_frd(q); }
-Eigen::Quaterniond enu_flu_to_ned_frd(const Eigen::Quaterniond& q) { return sim::frames::q_ned_frd_from_enu_flu(q); }
-double yaw_ned_to_enu(double y) { return sim::frames::yaw_enu_from_ned(y); }
-double yaw_enu_to_ned(double y) { return sim::frames::yaw_ned_from_enu(y); }
+Eigen::Quaterniond ned_frd_to_enu_flu(const Eigen::Quaterniond& q) { return mavlink::frames::q_enu_flu_from_ned_frd(q); }
+Eigen::Quaterniond enu_flu_to_ned_frd(const Eigen::Quaterniond& q) { return mavlink::frames::q_ned_frd_from_enu_flu(q); }
+double yaw_ned_to_enu(double y) { return mavlink::frames::yaw_enu_from_ned(y); }
+double yaw_enu_to_ned(double y) { return mavlink::frames::yaw_ned_from_enu(y); }
 // Same heading up to whole turns (the helper wraps to [-pi, pi), the bridge's limiter to (-pi, pi]).
 void expect_angle(double a, double b) { EXPECT_NEAR(wrap_angle(a - b), 0.0, 1e-12) << a << " vs " << b; }
 
@@ -125,7 +125,7 @@ TEST(Frames, YawConversions) {
   expect_angle(yaw_ned_to_enu(-M_PI_2), M_PI);       // west
   expect_angle(yaw_enu_to_ned(M_PI / 4), M_PI / 4);  // north-east is 45 deg in both
   expect_angle(yaw_enu_to_ned(yaw_ned_to_enu(2.5)), 2.5);
-  EXPECT_EQ(sim::frames::yaw_rate_ned_from_enu(0.3), -0.3);  // counter-clockwise is negative in NED
+  EXPECT_EQ(mavlink::frames::yaw_rate_ned_from_enu(0.3), -0.3);  // counter-clockwise is negative in NED
 }
 
 TEST(Frames, WrapAngle) {

@@ -2,7 +2,7 @@
 # pseudo-terminal pair (test_mavlink_links), and the independent check against node-mavlink
 # (mavlink_node_interop: interop_test.js drives kestrel_mavlink_interop both ways).
 kestrel_gtest(NAME test_mavlink
-  SOURCES crc_test.cpp frame_test.cpp messages_test.cpp parser_test.cpp
+  SOURCES crc_test.cpp frame_test.cpp messages_test.cpp parser_test.cpp frames_test.cpp
   LIBS kestrel_mavlink)
 
 kestrel_gtest(NAME test_mavlink_links

@@ -6,7 +6,6 @@ kestrel_gtest(NAME test_sim_vehicle
   SOURCES
     quadrotor_test.cpp
     position_controller_test.cpp
-    fc_endpoint_frames_test.cpp
     vehicle_params_test.cpp
     vehicle_autopilot_test.cpp
     fc_endpoint_test.cpp

@@ -14,7 +14,7 @@
 #include "kestrel/mavlink/messages.hpp"
 #include "kestrel/mavlink/parser.hpp"
 #include "kestrel/sim/fc_endpoint.hpp"
-#include "kestrel/sim/fc_endpoint_frames.hpp"
+#include "kestrel/mavlink/frames.hpp"
 #include "kestrel/sim/vehicle_autopilot.hpp"
 
 namespace kestrel::sim::test {
@@ -82,14 +82,14 @@ class MavlinkClient {
 
   // The last ODOMETRY, converted back to Kestrel's frames.
   Eigen::Vector3d position_enu() const {
-    return frames::enu_from_ned(Eigen::Vector3d(odometry->x, odometry->y, odometry->z)) + endpoint.local_origin_enu_m();
+    return mavlink::frames::enu_from_ned(Eigen::Vector3d(odometry->x, odometry->y, odometry->z)) + endpoint.local_origin_enu_m();
   }
   Eigen::Vector3d velocity_enu() const {
-    return frames::enu_from_ned(Eigen::Vector3d(odometry->vx, odometry->vy, odometry->vz));
+    return mavlink::frames::enu_from_ned(Eigen::Vector3d(odometry->vx, odometry->vy, odometry->vz));
   }
   Eigen::Quaterniond attitude_enu_flu() const {
     const auto& q = odometry->q;
-    return frames::q_enu_flu_from_ned_frd(Eigen::Quaterniond(q[0], q[1], q[2], q[3]));
+    return mavlink::frames::q_enu_flu_from_ned_frd(Eigen::Quaterniond(q[0], q[1], q[2], q[3]));
   }
   std::uint32_t mode() const { return heartbeat->custom_mode; }
   bool armed() const { return (heartbeat->base_mode & mav::mav_mode_flag::kSafetyArmed) != 0; }

@@ -1,5 +1,5 @@
 // Heading helpers (rad). The NED/FRD <-> ENU/FLU conversions themselves are the simulator
-// endpoint's (kestrel/sim/fc_endpoint_frames.hpp, one copy for the stack).
+// endpoint's (kestrel/mavlink/frames.hpp, one copy for the stack).
 #pragma once
 
 #include <Eigen/Geometry>

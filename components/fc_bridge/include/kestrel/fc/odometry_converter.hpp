@@ -1,6 +1,6 @@
 // The vehicle's state from the flight controller's MAVLink stream, in Kestrel's frames: ODOMETRY
 // (331) when the FC sends it, else LOCAL_POSITION_NED (32) combined with the latest
-// ATTITUDE_QUATERNION (31). NED/FRD become ENU/FLU (kestrel/sim/fc_endpoint_frames.hpp); the FC's timestamps become
+// ATTITUDE_QUATERNION (31). NED/FRD become ENU/FLU (kestrel/mavlink/frames.hpp); the FC's timestamps become
 // system-clock stamps (clock_mapper.hpp). One sample comes out per position message, so
 // vehicle/odometry runs at the FC's rate.
 //

@@ -11,7 +11,7 @@
 //   type_mask honoured), TIMESYNC, HEARTBEAT. VEHICLE.md has the details and the refusals.
 //
 // Time is the autopilot's clock (time since boot), so call poll() after each autopilot step.
-// NED/FRD exist only here (fc_endpoint_frames.hpp). Bad bytes and frames are counted, never
+// NED/FRD exist only here (kestrel/mavlink/frames.hpp). Bad bytes and frames are counted, never
 // thrown. Holds a reference to the autopilot, which must outlive it. Not thread safe.
 #pragma once
 

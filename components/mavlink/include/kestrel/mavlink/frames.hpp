@@ -1,5 +1,5 @@
-// NED/FRD (MAVLink, PX4) <-> ENU/FLU (Kestrel) conversions: the only place the simulator
-// crosses between the two conventions (DESIGN.md §4), used by the flight-controller endpoint.
+// NED/FRD (MAVLink, PX4, ArduPilot) <-> ENU/FLU (Kestrel) conversions: the one place the two
+// conventions meet (DESIGN.md §4), used by the simulator's flight-controller endpoint and fc_bridge.
 //
 //   world: ENU (x east, y north, z up)        <->  NED (x north, y east, z down)
 //   body:  FLU (x forward, y left, z up)      <->  FRD (x forward, y right, z down)
@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace kestrel::sim::frames {
+namespace kestrel::mavlink::frames {
 
 Eigen::Vector3d ned_from_enu(const Eigen::Vector3d& v_enu);  // positions, velocities, accelerations
 Eigen::Vector3d enu_from_ned(const Eigen::Vector3d& v_ned);
@@ -29,4 +29,4 @@ double yaw_enu_from_ned(double yaw_ned_rad);
 inline double yaw_rate_ned_from_enu(double yaw_rate_enu_radps) { return -yaw_rate_enu_radps; }
 inline double yaw_rate_enu_from_ned(double yaw_rate_ned_radps) { return -yaw_rate_ned_radps; }
 
-}  // namespace kestrel::sim::frames
+}  // namespace kestrel::mavlink::frames

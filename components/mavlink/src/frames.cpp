@@ -1,11 +1,18 @@
-#include "kestrel/sim/fc_endpoint_frames.hpp"
+#include "kestrel/mavlink/frames.hpp"
 
 #include <cmath>
 
-#include "kestrel/sim/quadrotor.hpp"
 
-namespace kestrel::sim::frames {
+namespace kestrel::mavlink::frames {
 namespace {
+
+// Wraps an angle to [-pi, pi).
+double wrap_pi(double a) {
+  constexpr double kTwoPi = 6.283185307179586;
+  a = std::fmod(a + kTwoPi / 2, kTwoPi);
+  if (a < 0) a += kTwoPi;
+  return a - kTwoPi / 2;
+}
 
 constexpr double kHalfPi = 1.57079632679489661923;
 constexpr double kInvSqrt2 = 0.70710678118654752440;
@@ -40,4 +47,4 @@ Eigen::Quaterniond q_enu_flu_from_ned_frd(const Eigen::Quaterniond& q_ned_frd) {
 double yaw_ned_from_enu(double yaw_enu_rad) { return wrap_pi(kHalfPi - yaw_enu_rad); }
 double yaw_enu_from_ned(double yaw_ned_rad) { return wrap_pi(kHalfPi - yaw_ned_rad); }
 
-}  // namespace kestrel::sim::frames
+}  // namespace kestrel::mavlink::frames

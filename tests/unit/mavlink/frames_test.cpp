@@ -1,11 +1,11 @@
 // NED/FRD <-> ENU/FLU conversions against hand-worked values.
-#include "kestrel/sim/fc_endpoint_frames.hpp"
+#include "kestrel/mavlink/frames.hpp"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-namespace kestrel::sim::frames {
+namespace kestrel::mavlink::frames {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -91,4 +91,4 @@ TEST(Frames, AttitudeRoundTripForManyAttitudes) {
 }
 
 }  // namespace
-}  // namespace kestrel::sim::frames
+}  // namespace kestrel::mavlink::frames
