@@ -8,6 +8,7 @@
 int main(int argc, char** argv) {
   kestrel::runtime::ComponentSpec spec;
   spec.name = "fc_bridge";
+  spec.binary = "kestrel-fc-bridge";
   spec.summary = "Flight-controller bridge: MAVLink odometry in, trajectory setpoints out, commands, failsafes";
   spec.start = [](kestrel::runtime::Node& node, const kestrel::Config& config) {
     return std::make_shared<kestrel::fc::process::FcBridgeProcess>(node, config);

@@ -66,7 +66,7 @@ int run_component(int argc, char** argv, const ComponentSpec& spec) {
   sigaddset(&set, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
 
-  const std::string binary = "kestrel-" + spec.name;
+  const std::string binary = spec.binary.empty() ? "kestrel-" + spec.name : spec.binary;
   CLI::App app{spec.summary, binary};
   std::string config_file;
   std::vector<std::string> overrides;

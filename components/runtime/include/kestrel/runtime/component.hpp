@@ -40,6 +40,7 @@ struct ComponentSpec {
   std::function<std::shared_ptr<void>(Node& node, const Config& config)> start;
   bool has_config = true;  // false: no parameter file (test programs)
   std::vector<ExtraFlag> extra_flags;
+  std::string binary;  // the executable's name in messages; default "kestrel-<name>"
 };
 
 int run_component(int argc, char** argv, const ComponentSpec& spec);
