@@ -1,0 +1,93 @@
+// Occlusion-aware multi-object tracking (paper §III-A).
+//
+// Every frame: propagate every track's Kalman filter to the frame's stamp first, then
+// associate the clusters' measured centres to the propagated centres — greedy global
+// nearest neighbour over all pairs within the gate, closest pair first — update the
+// associated tracks, start a track for every unassociated cluster, and mark unassociated
+// tracks lost: they keep propagating (so an occluded agent is found again where it went,
+// not where it was) and are dropped once lost for longer than lost_timeout_s (t_d).
+// The gate of a lost track widens by gate_growth_mps per second lost.
+//
+// Association::kPreviousFrame is the paper's comparison baseline (Eppenberger et al. /
+// Lin et al.): clusters are matched to the previous frame's cluster centres, without
+// propagation, and a track that misses one frame ends. Fig. 4 (right) of the paper shows
+// why that swaps the identities of agents that cross.
+//
+// Each track keeps its history H: the footprint (box) of its cluster at every frame it was
+// seen within the last history_s. Not thread safe.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "kestrel/perception/classification.hpp"
+#include "kestrel/perception/kalman.hpp"
+#include "kestrel/perception/types.hpp"
+
+namespace kestrel::perception {
+
+struct TrackerConfig {
+  enum class Association { kPropagated, kPreviousFrame };
+  Association association = Association::kPropagated;
+  double gate_m = 0.6;            // largest centre distance of an association
+  double gate_growth_mps = 1.0;   // added to a lost track's gate per second lost
+  double lost_timeout_s = 1.0;    // t_d
+  double history_s = 1.0;         // how far back a track's footprints reach
+  KalmanConfig kalman;
+};
+
+// One cluster of the current frame as the tracker sees it.
+struct ClusterMeasurement {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // measured obstacle centre (world)
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();    // horizontal radius, half height (m)
+  Footprint footprint;                               // box of the cluster's points
+  std::uint32_t point_count = 0;
+};
+
+struct Track {
+  std::uint32_t id = 0;
+  ConstantVelocityKalman filter;
+  SizeFilter size;
+  double first_seen_s = 0.0;
+  double last_seen_s = 0.0;
+  bool lost = false;
+  std::uint32_t hits = 0;          // frames with an associated cluster
+  int cluster = -1;                // this frame's cluster index, -1 when lost
+  Eigen::Vector3d last_measured = Eigen::Vector3d::Zero();
+  std::uint32_t point_count = 0;   // of the last associated cluster
+  std::deque<Footprint> history;   // oldest first
+  ClassState classification;
+  Eigen::Vector3d heading = Eigen::Vector3d::UnitX();  // ellipsoid x axis (world, horizontal)
+
+  const Footprint* footprint_at(double stamp_s) const;  // exact stamp, or nullptr
+};
+
+class Tracker {
+ public:
+  explicit Tracker(const TrackerConfig& config);  // throws std::invalid_argument
+
+  // One frame. Afterwards tracks()[k].cluster names the cluster each track got (-1: lost),
+  // and (*track_of_cluster)[c] the index into tracks() of cluster c's track.
+  void update(double stamp_s, const std::vector<ClusterMeasurement>& clusters, std::vector<int>* track_of_cluster);
+
+  std::vector<Track>& tracks() { return tracks_; }
+  const std::vector<Track>& tracks() const { return tracks_; }
+  std::uint64_t tracks_created() const { return next_id_ - 1; }
+  void clear() { tracks_.clear(); }
+
+ private:
+  struct Pair {
+    double distance;
+    int cluster;
+    int track;
+  };
+  TrackerConfig config_;
+  std::vector<Track> tracks_;
+  std::vector<Pair> pairs_;
+  std::uint32_t next_id_ = 1;
+};
+
+}  // namespace kestrel::perception

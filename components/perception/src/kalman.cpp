@@ -1,0 +1,73 @@
+#include "kestrel/perception/kalman.hpp"
+
+#include <algorithm>
+
+namespace kestrel::perception {
+
+ConstantVelocityKalman::ConstantVelocityKalman(const KalmanConfig& config, const Eigen::Vector3d& position,
+                                               double stamp_s)
+    : config_(config), stamp_s_(stamp_s) {
+  x_.head<3>() = position;
+  x_.tail<3>().setZero();
+  P_.setZero();
+  const double sm = config.measurement_noise_m;
+  const double sv = config.initial_velocity_sigma_mps;
+  P_.topLeftCorner<3, 3>() = Eigen::Matrix3d::Identity() * sm * sm;
+  P_.bottomRightCorner<3, 3>() = Eigen::Matrix3d::Identity() * sv * sv;
+}
+
+void ConstantVelocityKalman::predict(double stamp_s) {
+  const double dt = stamp_s - stamp_s_;
+  if (!(dt > 0.0)) return;
+  // x <- F x, P <- F P F^T + Q with F = [I dt I; 0 I] and the discretised white-noise
+  // acceleration Q = q [dt^3/3 I, dt^2/2 I; dt^2/2 I, dt I], q = sigma_a^2. Written per block.
+  x_.head<3>() += dt * x_.tail<3>();
+  const Eigen::Matrix3d Ppp = P_.topLeftCorner<3, 3>();
+  const Eigen::Matrix3d Ppv = P_.topRightCorner<3, 3>();
+  const Eigen::Matrix3d Pvv = P_.bottomRightCorner<3, 3>();
+  const double q = config_.accel_noise_mps2 * config_.accel_noise_mps2;
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  P_.topLeftCorner<3, 3>() = Ppp + dt * (Ppv + Ppv.transpose()) + dt * dt * Pvv + q * dt * dt * dt / 3.0 * I;
+  P_.topRightCorner<3, 3>() = Ppv + dt * Pvv + q * dt * dt / 2.0 * I;
+  P_.bottomLeftCorner<3, 3>() = P_.topRightCorner<3, 3>().transpose();
+  P_.bottomRightCorner<3, 3>() = Pvv + q * dt * I;
+  stamp_s_ = stamp_s;
+}
+
+void ConstantVelocityKalman::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& R) {
+  // H = [I 0]: S = Ppp + R, K = P H^T S^-1 = [Ppp; Pvp] S^-1. Joseph form keeps P symmetric
+  // and positive over thousands of updates.
+  const Eigen::Matrix3d S = P_.topLeftCorner<3, 3>() + R;
+  const Eigen::Matrix<double, 6, 3> PHt = P_.leftCols<3>();
+  const Eigen::Matrix<double, 6, 3> K = PHt * S.inverse();
+  x_ += K * (z - x_.head<3>());
+  Matrix6d IKH = Matrix6d::Identity();
+  IKH.leftCols<3>() -= K;
+  P_ = IKH * P_ * IKH.transpose() + K * R * K.transpose();
+}
+
+void ConstantVelocityKalman::update(const Eigen::Vector3d& z) {
+  const double s = config_.measurement_noise_m;
+  update(z, Eigen::Matrix3d::Identity() * s * s);
+}
+
+SizeFilter::SizeFilter(const KalmanConfig& config, const Eigen::Vector2d& size, double stamp_s)
+    : config_(config), size_(size), stamp_s_(stamp_s) {
+  const double s = config.size_measurement_noise_m;
+  variance_.setConstant(s * s);
+}
+
+void SizeFilter::update(const Eigen::Vector2d& z, double stamp_s) {
+  const double dt = std::max(0.0, stamp_s - stamp_s_);
+  const double q = config_.size_noise_m_per_sqrt_s * config_.size_noise_m_per_sqrt_s;
+  const double r = config_.size_measurement_noise_m * config_.size_measurement_noise_m;
+  for (int i = 0; i < 2; ++i) {
+    const double p = variance_[i] + q * dt;
+    const double k = p / (p + r);
+    size_[i] += k * (z[i] - size_[i]);
+    variance_[i] = (1.0 - k) * p;
+  }
+  stamp_s_ = stamp_s;
+}
+
+}  // namespace kestrel::perception

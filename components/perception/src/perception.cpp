@@ -1,0 +1,285 @@
+#include "kestrel/perception/perception.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "kestrel/perception/cluster_measurement.hpp"
+#include "kestrel/perception/depth_projection.hpp"
+
+namespace kestrel::perception {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+bool camera_ok(const PinholeCamera& c) {
+  return c.width > 0 && c.height > 0 && c.width <= 16384 && c.height <= 16384 && std::isfinite(c.fx) &&
+         std::isfinite(c.fy) && std::isfinite(c.cx) && std::isfinite(c.cy) && c.fx > 0.0 && c.fy > 0.0;
+}
+
+}  // namespace
+
+Perception::Perception(const PerceptionConfig& config)
+    : config_(config),
+      poses_(config.pose_max_gap_s, config.pose_history_s),
+      voxel_filter_(config.filter),
+      dbscan_(config.cluster),
+      tracker_(config.tracking),
+      voter_(config.classify.voting) {}
+
+void Perception::add_odometry(const StampedPose& pose) {
+  PoseBuffer::Insert r = poses_.add(pose);
+  if (r == PoseBuffer::Insert::kNotIncreasing && poses_.newest_stamp() - pose.stamp_s > config_.frame.time_reset_s) {
+    poses_.clear();  // the clock restarted (simulator or replay): the old odometry is of another run
+    ++health_.odometry_resets;
+    r = poses_.add(pose);
+  }
+  switch (r) {
+    case PoseBuffer::Insert::kOk: ++health_.odometry_accepted; break;
+    case PoseBuffer::Insert::kNotIncreasing: ++health_.odometry_not_increasing; break;
+    case PoseBuffer::Insert::kInvalid: ++health_.odometry_invalid; break;
+  }
+}
+
+void Perception::reset() {
+  tracker_.clear();
+  poses_.clear();
+  for (auto& r : references_) spare_references_.push_back(std::move(r));
+  references_.clear();
+  have_stamp_ = false;
+}
+
+FrameStatus Perception::check(const DepthImageView& depth, const PinholeCamera& camera) {
+  if (!camera_ok(camera)) return FrameStatus::kBadCameraInfo;
+  if (depth.data == nullptr || depth.width != camera.width || depth.height != camera.height ||
+      depth.step_bytes < 2 * static_cast<std::size_t>(depth.width) ||
+      depth.size_bytes < depth.step_bytes * (static_cast<std::size_t>(depth.height) - 1) + 2 * depth.width) {
+    return FrameStatus::kImageSizeMismatch;
+  }
+  if (!std::isfinite(depth.stamp_s)) return FrameStatus::kStampNotIncreasing;
+  if (have_stamp_ && !(depth.stamp_s > last_stamp_s_)) {
+    if (last_stamp_s_ - depth.stamp_s <= config_.frame.time_reset_s) return FrameStatus::kStampNotIncreasing;
+    // A clock restarted: what we track belongs to another run. Odometry resets itself.
+    tracker_.clear();
+    for (auto& r : references_) spare_references_.push_back(std::move(r));
+    references_.clear();
+    have_stamp_ = false;
+    ++health_.time_resets;
+  }
+  Eigen::Isometry3d T_world_body;
+  switch (poses_.lookup(depth.stamp_s, &T_world_body)) {
+    case PoseBuffer::Lookup::kOk: break;
+    case PoseBuffer::Lookup::kEmpty: return FrameStatus::kNoOdometry;
+    case PoseBuffer::Lookup::kTooOld: return FrameStatus::kPoseTooOld;
+    case PoseBuffer::Lookup::kTooNew: return FrameStatus::kPoseTooNew;
+    case PoseBuffer::Lookup::kGap: return FrameStatus::kPoseGap;
+  }
+  T_world_camera_ = T_world_body * config_.T_body_camera;
+  return FrameStatus::kOk;
+}
+
+FrameStatus Perception::process(const DepthImageView& depth, const PinholeCamera& camera) {
+  const auto t0 = Clock::now();
+  ++health_.frames_received;
+  FrameStatus status = check(depth, camera);
+  ProjectionStats projection;
+  if (status == FrameStatus::kOk) {
+    projection = project_depth(depth, camera, T_world_camera_, config_.projection, &raw_points_);
+    if (projection.no_return == projection.sampled) {
+      status = FrameStatus::kNoDepth;
+    } else if (projection.neighbour_pairs >= static_cast<std::size_t>(config_.frame.min_pairs_for_garbage_test) &&
+               projection.rough_fraction() > config_.frame.max_garbage_rough_fraction) {
+      status = FrameStatus::kGarbageDepth;
+    }
+  }
+  if (status != FrameStatus::kOk) {
+    ++health_.dropped[static_cast<int>(status)];
+    return status;
+  }
+  const double stamp = depth.stamp_s;
+  keep_reference(depth, camera);
+  const auto t1 = Clock::now();
+
+  voxel_filter_.filter(raw_points_, &voxels_, &voxel_counts_, &voxel_z_);
+  const auto t2 = Clock::now();
+
+  const int n_clusters = dbscan_.cluster(voxels_, &labels_);
+  clusters_.resize(n_clusters);
+  for (ClusterInfo& c : clusters_) {
+    c.members.clear();
+    c.votes = VoteResult{};
+    c.vote = PointClass::kUnknown;
+  }
+  for (std::uint32_t i = 0; i < labels_.size(); ++i) {
+    if (labels_[i] >= 0) clusters_[labels_[i]].members.push_back(i);
+  }
+  measurements_.resize(n_clusters);
+  const Eigen::Vector3d origin = T_world_camera_.translation();
+  for (int c = 0; c < n_clusters; ++c) {
+    measurements_[c] = measure_cluster(voxels_, voxel_counts_, voxel_z_, clusters_[c].members, origin, stamp,
+                                       config_.measurement);
+    clusters_[c].measurement = measurements_[c];
+  }
+  const auto t3 = Clock::now();
+
+  tracker_.update(stamp, measurements_, &track_of_cluster_);
+  for (int c = 0; c < n_clusters; ++c) clusters_[c].track_id = tracker_.tracks()[track_of_cluster_[c]].id;
+  health_.tracks_created = tracker_.tracks_created();
+  const auto t4 = Clock::now();
+
+  if (config_.classify.enabled) classify(stamp);
+  const auto t5 = Clock::now();
+
+  build_outputs(stamp);
+  const auto t6 = Clock::now();
+
+  have_stamp_ = true;
+  last_stamp_s_ = stamp;
+  ++frame_index_;
+  ++health_.frames_processed;
+  StageTimes& s = health_.last;
+  s.project_ms = ms_between(t0, t1);
+  s.filter_ms = ms_between(t1, t2);
+  s.cluster_ms = ms_between(t2, t3);
+  s.track_ms = ms_between(t3, t4);
+  s.classify_ms = ms_between(t4, t5);
+  s.output_ms = ms_between(t5, t6);
+  s.total_ms = ms_between(t0, t6);
+  health_.project.add(s.project_ms);
+  health_.filter.add(s.filter_ms);
+  health_.cluster.add(s.cluster_ms);
+  health_.track.add(s.track_ms);
+  health_.classify.add(s.classify_ms);
+  health_.output.add(s.output_ms);
+  health_.total.add(s.total_ms);
+  return FrameStatus::kOk;
+}
+
+void Perception::keep_reference(const DepthImageView& depth, const PinholeCamera& camera) {
+  // Only frames up to delay + tolerance old can be a reference; recycle older buffers.
+  const double keep_s = config_.classify.reference_delay_s + config_.classify.reference_tolerance_s + 0.05;
+  while (!references_.empty() && references_.front()->stamp_s < depth.stamp_s - keep_s) {
+    spare_references_.push_back(std::move(references_.front()));
+    references_.pop_front();
+  }
+  if (!config_.classify.enabled) return;
+  std::unique_ptr<ReferenceFrame> ref;
+  if (!spare_references_.empty()) {
+    ref = std::move(spare_references_.back());
+    spare_references_.pop_back();
+  } else {
+    ref = std::make_unique<ReferenceFrame>();
+  }
+  ref->stamp_s = depth.stamp_s;
+  ref->T_world_camera = T_world_camera_;
+  ref->camera = camera;
+  ref->depth_mm.resize(static_cast<std::size_t>(depth.width) * depth.height);
+  for (int v = 0; v < depth.height; ++v) {
+    std::memcpy(ref->depth_mm.data() + static_cast<std::size_t>(v) * depth.width,
+                reinterpret_cast<const std::uint8_t*>(depth.data) + static_cast<std::size_t>(v) * depth.step_bytes,
+                2 * static_cast<std::size_t>(depth.width));
+  }
+  references_.push_back(std::move(ref));
+}
+
+const ReferenceFrame* Perception::find_reference(double stamp) const {
+  const double wanted = stamp - config_.classify.reference_delay_s;
+  const ReferenceFrame* best = nullptr;
+  double best_error = config_.classify.reference_tolerance_s;
+  for (const auto& r : references_) {
+    const double error = std::abs(r->stamp_s - wanted);
+    if (error <= best_error && r->stamp_s < stamp) {
+      best = r.get();
+      best_error = error;
+    }
+  }
+  return best;
+}
+
+void Perception::classify(double stamp) {
+  const ReferenceFrame* ref = find_reference(stamp);
+  if (ref == nullptr) {
+    ++health_.frames_without_reference;
+    return;
+  }
+  voter_.set_reference(ref);
+  const ClassifyConfig& k = config_.classify;
+  for (std::size_t c = 0; c < clusters_.size(); ++c) {
+    Track& track = tracker_.tracks()[track_of_cluster_[c]];
+    ClusterInfo& info = clusters_[c];
+    info.votes = voter_.vote(voxels_, info.members, stamp - ref->stamp_s, track.footprint_at(ref->stamp_s));
+    const VoteResult& v = info.votes;
+    if (v.voters < static_cast<std::uint32_t>(k.min_voters)) {
+      info.vote = PointClass::kUnknown;
+    } else if (v.dynamic_votes >= static_cast<std::uint32_t>(k.votes_abs) ||
+               v.dynamic_votes >= k.votes_rel * v.voters) {
+      info.vote = PointClass::kDynamic;
+    } else {
+      info.vote = PointClass::kStatic;
+    }
+    track.classification.add(info.vote, stamp, k.horizon_s);
+  }
+}
+
+Obstacle Perception::to_obstacle(Track& t, double stamp) const {
+  Obstacle o;
+  o.id = t.id;
+  o.classification = t.classification.current();
+  o.class_final = t.classification.is_final();
+  o.lost = t.lost;
+  o.position = t.filter.position();
+  o.velocity = t.filter.velocity();
+  const Eigen::Vector2d size = t.size.size();
+  o.semi_axes = Eigen::Vector3d(size.x(), size.x(), size.y());
+  o.inflation_m = config_.output.inflation_m;
+  const Eigen::Vector2d v_xy = o.velocity.head<2>();
+  if (v_xy.norm() > config_.output.heading_min_speed_mps) t.heading = Eigen::Vector3d(v_xy.x(), v_xy.y(), 0).normalized();
+  o.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(t.heading.y(), t.heading.x()), Eigen::Vector3d::UnitZ()));
+  o.position_covariance = t.filter.position_covariance();
+  o.velocity_covariance = t.filter.velocity_covariance();
+  o.age_s = stamp - t.first_seen_s;
+  o.point_count = t.lost ? 0 : t.point_count;
+  o.history.assign(t.history.begin(), t.history.end());
+  return o;
+}
+
+void Perception::build_outputs(double stamp) {
+  scan_.stamp_s = stamp;
+  scan_.frame_index = frame_index_;
+  scan_.sensor_origin = T_world_camera_.translation();
+  scan_.max_range_m = static_cast<float>(config_.projection.max_depth_m);
+  scan_.points.clear();
+  scan_.classes.clear();
+  for (std::size_t c = 0; c < clusters_.size(); ++c) {
+    const PointClass cls = tracker_.tracks()[track_of_cluster_[c]].classification.current();
+    for (std::uint32_t i : clusters_[c].members) {
+      scan_.points.push_back(voxels_[i]);
+      scan_.classes.push_back(cls);
+    }
+  }
+
+  obstacles_.stamp_s = stamp;
+  obstacles_.frame_index = frame_index_;
+  obstacles_.obstacles.clear();
+  const bool all = config_.output.publish == OutputConfig::Publish::kAll;
+  for (Track& t : tracker_.tracks()) {
+    if (all || t.classification.current() == PointClass::kDynamic) obstacles_.obstacles.push_back(to_obstacle(t, stamp));
+  }
+}
+
+MovingEllipsoid Obstacle::ellipsoid(double stamp_s) const {
+  MovingEllipsoid e;
+  e.position = position;
+  e.velocity = velocity;
+  e.semi_axes = semi_axes + Eigen::Vector3d::Constant(inflation_m);
+  e.rotation = orientation.toRotationMatrix();
+  e.stamp = stamp_s;
+  return e;
+}
+
+}  // namespace kestrel::perception

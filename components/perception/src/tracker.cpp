@@ -1,0 +1,111 @@
+#include "kestrel/perception/tracker.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace kestrel::perception {
+
+const Footprint* Track::footprint_at(double stamp_s) const {
+  for (auto it = history.rbegin(); it != history.rend(); ++it) {
+    if (it->stamp_s == stamp_s) return &*it;
+    if (it->stamp_s < stamp_s) break;
+  }
+  return nullptr;
+}
+
+Tracker::Tracker(const TrackerConfig& config) : config_(config) {
+  if (!(config.gate_m > 0.0)) throw std::invalid_argument("Tracker: gate_m must be positive");
+  if (!(config.gate_growth_mps >= 0.0)) throw std::invalid_argument("Tracker: gate_growth_mps must be >= 0");
+  if (!(config.lost_timeout_s >= 0.0)) throw std::invalid_argument("Tracker: lost_timeout_s must be >= 0");
+  if (!(config.history_s >= 0.0)) throw std::invalid_argument("Tracker: history_s must be >= 0");
+}
+
+void Tracker::update(double stamp, const std::vector<ClusterMeasurement>& clusters, std::vector<int>* track_of_cluster) {
+  const bool propagated = config_.association == TrackerConfig::Association::kPropagated;
+
+  // 1. Propagate every filter to now (lost ones too: that is what finds them again).
+  for (Track& t : tracks_) {
+    t.filter.predict(stamp);
+    t.cluster = -1;
+  }
+
+  // 2. Every (cluster, track) pair inside the gate, closest first, taken greedily.
+  pairs_.clear();
+  for (int k = 0; k < static_cast<int>(tracks_.size()); ++k) {
+    const Track& t = tracks_[k];
+    const Eigen::Vector3d reference = propagated ? t.filter.position() : t.last_measured;
+    const double gate = config_.gate_m + (propagated ? config_.gate_growth_mps * (stamp - t.last_seen_s) : 0.0);
+    for (int c = 0; c < static_cast<int>(clusters.size()); ++c) {
+      const double d = (clusters[c].center - reference).norm();
+      if (d <= gate) pairs_.push_back({d, c, k});
+    }
+  }
+  std::sort(pairs_.begin(), pairs_.end(), [](const Pair& a, const Pair& b) {
+    if (a.distance != b.distance) return a.distance < b.distance;
+    if (a.track != b.track) return a.track < b.track;  // deterministic ties
+    return a.cluster < b.cluster;
+  });
+  track_of_cluster->assign(clusters.size(), -1);
+  for (const Pair& p : pairs_) {
+    if ((*track_of_cluster)[p.cluster] != -1 || tracks_[p.track].cluster != -1) continue;
+    (*track_of_cluster)[p.cluster] = p.track;
+    tracks_[p.track].cluster = p.cluster;
+  }
+
+  // 3. Update the associated tracks; mark the others lost.
+  for (Track& t : tracks_) {
+    if (t.cluster < 0) {
+      t.lost = true;
+      continue;
+    }
+    const ClusterMeasurement& m = clusters[t.cluster];
+    t.filter.update(m.center);
+    t.size.update(m.size, stamp);
+    t.lost = false;
+    t.last_seen_s = stamp;
+    t.last_measured = m.center;
+    t.point_count = m.point_count;
+    ++t.hits;
+    t.history.push_back(m.footprint);
+  }
+
+  // 4. Drop tracks lost too long (the baseline drops them at once), and old footprints.
+  std::vector<int> new_index(tracks_.size(), -1);
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < tracks_.size(); ++k) {
+    Track& t = tracks_[k];
+    const bool expired = t.lost && (!propagated || stamp - t.last_seen_s > config_.lost_timeout_s);
+    if (expired) continue;
+    while (!t.history.empty() && t.history.front().stamp_s < stamp - config_.history_s) t.history.pop_front();
+    new_index[k] = static_cast<int>(kept);
+    if (kept != k) tracks_[kept] = std::move(t);
+    ++kept;
+  }
+  tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(kept), tracks_.end());
+  for (int& k : *track_of_cluster) {
+    if (k >= 0) k = new_index[k];
+  }
+
+  // 5. A new track for every cluster nobody claimed.
+  for (int c = 0; c < static_cast<int>(clusters.size()); ++c) {
+    if ((*track_of_cluster)[c] != -1) continue;
+    const ClusterMeasurement& m = clusters[c];
+    Track t{next_id_++,
+            ConstantVelocityKalman(config_.kalman, m.center, stamp),
+            SizeFilter(config_.kalman, m.size, stamp),
+            stamp,
+            stamp,
+            false,
+            1,
+            c,
+            m.center,
+            m.point_count,
+            {m.footprint},
+            ClassState{},
+            Eigen::Vector3d::UnitX()};
+    (*track_of_cluster)[c] = static_cast<int>(tracks_.size());
+    tracks_.push_back(std::move(t));
+  }
+}
+
+}  // namespace kestrel::perception
