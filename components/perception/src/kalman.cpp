@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <Eigen/LU>
+
 namespace kestrel::perception {
 
 ConstantVelocityKalman::ConstantVelocityKalman(const KalmanConfig& config, const Eigen::Vector3d& position,
