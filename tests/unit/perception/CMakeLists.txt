@@ -10,3 +10,9 @@ kestrel_gtest(NAME test_perception
     motion_voting_test.cpp
     perception_test.cpp
   LIBS kestrel_perception kestrel_common)
+
+# The Table I scorer lives with its benchmark; its bookkeeping is tested here.
+kestrel_gtest(NAME test_perception_mot_eval
+  SOURCES mot_eval_test.cpp ${CMAKE_SOURCE_DIR}/tools/bench/perception/mot_eval.cpp
+  LIBS kestrel_common Eigen3::Eigen)
+target_include_directories(test_perception_mot_eval PRIVATE ${CMAKE_SOURCE_DIR}/tools/bench/perception)
