@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <stdexcept>
 
 #include "kestrel/perception/cluster_measurement.hpp"
@@ -16,6 +17,20 @@ using Clock = std::chrono::steady_clock;
 double ms_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
+
+// This thread's CPU time: on a shared machine the wall clock also counts time the thread
+// spent waiting for a core.
+double thread_cpu_ms() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
+
+struct Stamp {
+  Clock::time_point wall;
+  double cpu_ms;
+  static Stamp now() { return {Clock::now(), thread_cpu_ms()}; }
+};
 
 bool camera_ok(const PinholeCamera& c) {
   return c.width > 0 && c.height > 0 && c.width <= 16384 && c.height <= 16384 && std::isfinite(c.fx) &&
@@ -84,7 +99,7 @@ FrameStatus Perception::check(const DepthImageView& depth, const PinholeCamera& 
 }
 
 FrameStatus Perception::process(const DepthImageView& depth, const PinholeCamera& camera) {
-  const auto t0 = Clock::now();
+  const Stamp t0 = Stamp::now();
   ++health_.frames_received;
   FrameStatus status = check(depth, camera);
   ProjectionStats projection;
@@ -103,10 +118,10 @@ FrameStatus Perception::process(const DepthImageView& depth, const PinholeCamera
   }
   const double stamp = depth.stamp_s;
   keep_reference(depth, camera);
-  const auto t1 = Clock::now();
+  const Stamp t1 = Stamp::now();
 
   voxel_filter_.filter(raw_points_, &voxels_, &voxel_counts_, &voxel_z_);
-  const auto t2 = Clock::now();
+  const Stamp t2 = Stamp::now();
 
   const int n_clusters = dbscan_.cluster(voxels_, &labels_);
   clusters_.resize(n_clusters);
@@ -125,31 +140,39 @@ FrameStatus Perception::process(const DepthImageView& depth, const PinholeCamera
                                        config_.measurement);
     clusters_[c].measurement = measurements_[c];
   }
-  const auto t3 = Clock::now();
+  const Stamp t3 = Stamp::now();
 
   tracker_.update(stamp, measurements_, &track_of_cluster_);
   for (int c = 0; c < n_clusters; ++c) clusters_[c].track_id = tracker_.tracks()[track_of_cluster_[c]].id;
   health_.tracks_created = tracker_.tracks_created();
-  const auto t4 = Clock::now();
+  const Stamp t4 = Stamp::now();
 
   if (config_.classify.enabled) classify(stamp);
-  const auto t5 = Clock::now();
+  const Stamp t5 = Stamp::now();
 
   build_outputs(stamp);
-  const auto t6 = Clock::now();
+  const Stamp t6 = Stamp::now();
 
   have_stamp_ = true;
   last_stamp_s_ = stamp;
   ++frame_index_;
   ++health_.frames_processed;
   StageTimes& s = health_.last;
-  s.project_ms = ms_between(t0, t1);
-  s.filter_ms = ms_between(t1, t2);
-  s.cluster_ms = ms_between(t2, t3);
-  s.track_ms = ms_between(t3, t4);
-  s.classify_ms = ms_between(t4, t5);
-  s.output_ms = ms_between(t5, t6);
-  s.total_ms = ms_between(t0, t6);
+  s.project_ms = ms_between(t0.wall, t1.wall);
+  s.filter_ms = ms_between(t1.wall, t2.wall);
+  s.cluster_ms = ms_between(t2.wall, t3.wall);
+  s.track_ms = ms_between(t3.wall, t4.wall);
+  s.classify_ms = ms_between(t4.wall, t5.wall);
+  s.output_ms = ms_between(t5.wall, t6.wall);
+  s.total_ms = ms_between(t0.wall, t6.wall);
+  StageTimes& c = health_.last_cpu;
+  c.project_ms = t1.cpu_ms - t0.cpu_ms;
+  c.filter_ms = t2.cpu_ms - t1.cpu_ms;
+  c.cluster_ms = t3.cpu_ms - t2.cpu_ms;
+  c.track_ms = t4.cpu_ms - t3.cpu_ms;
+  c.classify_ms = t5.cpu_ms - t4.cpu_ms;
+  c.output_ms = t6.cpu_ms - t5.cpu_ms;
+  c.total_ms = t6.cpu_ms - t0.cpu_ms;
   health_.project.add(s.project_ms);
   health_.filter.add(s.filter_ms);
   health_.cluster.add(s.cluster_ms);

@@ -51,7 +51,8 @@ struct PerceptionHealth {
   std::uint64_t odometry_resets = 0;  // odometry stamp jumped back > time_reset_s: buffer cleared
   std::uint64_t tracks_created = 0;
 
-  StageTimes last;  // of the last processed frame
+  StageTimes last;      // wall-clock times of the last processed frame
+  StageTimes last_cpu;  // the same in this thread's CPU time (what the stages cost on a busy machine)
   // Recent processed frames, per stage (ms).
   SampleWindow project{1024}, filter{1024}, cluster{1024}, track{1024}, classify{1024}, output{1024}, total{1024};
 
