@@ -1,0 +1,53 @@
+// A scripted vehicle flight through a simulated world, for judging perception without a
+// planner: the shortest grid path from the scenario's start to its goal (and back) keeping
+// clearance_m from every static obstacle, shortcut and rounded into a smooth curve, flown at
+// speed_mps with smooth start and stop, heading along the path plus a gentle sway so the
+// field of view keeps changing (the camera's view is what perception is tested on). The
+// body stays level; height varies slightly around height_m.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "kestrel/sim/world.hpp"
+
+namespace kestrel::perception::bench {
+
+struct FlightOptions {
+  double speed_mps = 1.5;
+  double height_m = 1.2;
+  double height_wave_m = 0.1;   // amplitude of a slow height change
+  double clearance_m = 0.8;     // from static obstacles, at flight height
+  double grid_m = 0.2;          // of the path search
+  double yaw_sway_rad = 0.25;   // amplitude of the heading sway
+  double yaw_sway_hz = 0.15;
+  double ramp_s = 1.0;          // speed ramps at the start and end of each leg
+  bool return_leg = true;
+  double turn_s = 3.0;          // turning on the spot at the goal before the return leg
+};
+
+class ScriptedFlight {
+ public:
+  // Throws std::runtime_error when no path exists.
+  ScriptedFlight(const sim::World& world, const FlightOptions& options);
+
+  double duration_s() const { return duration_s_; }
+  double length_m() const { return total_length_m_; }
+  // T_world_body at t (clamped to [0, duration]).
+  Eigen::Isometry3d pose(double t) const;
+
+ private:
+  Eigen::Vector2d point_at_arc(double s) const;
+  double heading_at_arc(double s, double leg_start, double leg_end) const;
+
+  FlightOptions options_;
+  std::vector<Eigen::Vector2d> path_;  // dense polyline, start .. goal (.. start)
+  std::vector<double> arc_;            // cumulative length
+  std::vector<double> leg_end_arc_;    // arc length where each leg ends
+  double total_length_m_ = 0.0;
+  double duration_s_ = 0.0;
+  std::vector<double> leg_start_time_;
+};
+
+}  // namespace kestrel::perception::bench

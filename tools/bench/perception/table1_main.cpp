@@ -1,0 +1,283 @@
+// Table I of the paper, reproduced in-process: perception on kestrel_sim frames (depth noise
+// on, the vehicle flying a scripted path through the world) scored against the simulator's
+// exact agent truth, for Kestrel's perception and, on the same frames, the paper's comparison
+// baseline (every cluster an ellipsoid, no classification, association to the previous frame).
+//
+//   bench_perception_table1 [--scenario paper_table1] [--seeds 1,2,3] [--out report/perception]
+//
+// Writes <out>/table1.json and <out>/table1.md. How a track is matched to an agent and which
+// agent-frames count is defined in mot_eval.hpp and printed into the Markdown.
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "json_writer.hpp"
+#include "kestrel/common/stats.hpp"
+#include "kestrel/perception/perception.hpp"
+#include "mot_eval.hpp"
+#include "sim_flight_run.hpp"
+
+using namespace kestrel;
+using namespace kestrel::perception;
+using namespace kestrel::perception::bench;
+
+namespace {
+
+struct Options {
+  std::string scenario = "paper_table1";
+  std::vector<std::uint32_t> seeds = {1, 2, 3};
+  std::string out = "report/perception";
+  std::string config = std::string(KESTREL_SOURCE_DIR) + "/config/perception.yaml";
+  std::string camera_config = std::string(KESTREL_SOURCE_DIR) + "/config/sim_camera.yaml";
+  std::vector<std::string> overrides;
+  FlightOptions flight;
+  double gate_m = 0.6;              // matching distance, obstacle centre to true agent centre
+  int visible_min_points = 100;     // raw points (pixel stride 2: ~400 pixels) on an agent to be visible
+  double visible_margin_m = 0.1;    // a point within this of an agent's surface is on it
+  double grace_s = 0.7;             // visible this long before a tracker must report it (t_h + delta + 0.1)
+  double visibility_gap_s = 1.0;    // unseen longer than this (t_d) and its visibility starts over
+  double agent_cluster_share = 0.5; // a cluster with this share of its points on agents is an agent's
+  int max_frames = 0;               // 0: the whole flight
+};
+
+// Which true agents are visible and eligible, from the points the camera really returned.
+class Visibility {
+ public:
+  explicit Visibility(const Options& o) : o_(o) {}
+
+  std::vector<eval::TruthAgent> update(double t, const std::vector<sim::AgentState>& agents,
+                                       const std::vector<Eigen::Vector3f>& raw_points) {
+    std::vector<eval::TruthAgent> out(agents.size());
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      const sim::AgentState& a = agents[i];
+      const Eigen::Vector3f lo = (a.position - a.semi_axes).cast<float>() - Eigen::Vector3f::Constant(o_.visible_margin_m);
+      const Eigen::Vector3f hi = (a.position + a.semi_axes).cast<float>() + Eigen::Vector3f::Constant(o_.visible_margin_m);
+      int on = 0;
+      for (const Eigen::Vector3f& p : raw_points) {
+        if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
+        if (a.signed_distance(p.cast<double>()) <= o_.visible_margin_m && ++on >= o_.visible_min_points) break;
+      }
+      State& s = state_[i];
+      const bool visible = on >= o_.visible_min_points;
+      if (visible) {
+        if (!s.ever || t - s.last_visible > o_.visibility_gap_s) s.since = t;
+        s.ever = true;
+        s.last_visible = t;
+      }
+      out[i].id = static_cast<std::uint32_t>(i);
+      out[i].position = a.position;
+      out[i].velocity = a.velocity;
+      out[i].visible = visible;
+      out[i].eligible = visible && t - s.since >= o_.grace_s - 1e-9;
+    }
+    return out;
+  }
+
+ private:
+  struct State {
+    bool ever = false;
+    double since = 0.0, last_visible = 0.0;
+  };
+  const Options& o_;
+  std::map<std::size_t, State> state_;
+};
+
+// Static clusters of a frame (most of their points on no agent) and how many were called
+// dynamic: by their track's class, or every one when every cluster is an obstacle.
+std::pair<std::uint64_t, std::uint64_t> static_clusters(const Perception& p, const std::vector<sim::AgentState>& agents,
+                                                        bool every_cluster_is_an_obstacle, const Options& o) {
+  std::map<std::uint32_t, PointClass> class_of;
+  for (const Track& t : p.tracks()) class_of[t.id] = t.classification.current();
+  std::uint64_t n = 0, dynamic = 0;
+  for (const ClusterInfo& c : p.clusters()) {
+    std::size_t on_agents = 0;
+    for (std::uint32_t i : c.members) {
+      const Eigen::Vector3d q = p.filtered_points()[i].cast<double>();
+      for (const sim::AgentState& a : agents) {
+        if (((q - a.position).cwiseAbs() - a.semi_axes).maxCoeff() > 0.2) continue;
+        if (a.signed_distance(q) <= 0.15) {
+          ++on_agents;
+          break;
+        }
+      }
+    }
+    if (on_agents >= o.agent_cluster_share * c.members.size()) continue;
+    ++n;
+    if (every_cluster_is_an_obstacle || class_of[c.track_id] == PointClass::kDynamic) ++dynamic;
+  }
+  return {n, dynamic};
+}
+
+std::vector<eval::Hypothesis> hypotheses(const Perception& p) {
+  std::vector<eval::Hypothesis> out;
+  for (const Obstacle& o : p.obstacles().obstacles) out.push_back({o.id, o.position, o.velocity});
+  return out;
+}
+
+JsonObject summary_json(const eval::MotSummary& s) {
+  JsonObject j;
+  j.add("position_error_mean_m", s.position_error_mean_m)
+      .add("position_error_median_m", s.position_error_median_m)
+      .add("position_error_p90_m", s.position_error_p90_m)
+      .add("velocity_error_mean_mps", s.velocity_error_mean_mps)
+      .add("velocity_error_median_mps", s.velocity_error_median_mps)
+      .add("velocity_error_p90_mps", s.velocity_error_p90_mps)
+      .add("mota", s.mota)
+      .add("recall", s.recall)
+      .add("precision", s.precision)
+      .add("recall_all_visible", s.recall_all_visible)
+      .add("false_dynamic_share", s.false_dynamic_share)
+      .add("id_switches", s.id_switches)
+      .add("gt", s.gt)
+      .add("tp", s.tp)
+      .add("fn", s.fn)
+      .add("fp", s.fp)
+      .add("visible_agent_frames", s.visible)
+      .add("static_cluster_frames", s.static_cluster_frames)
+      .add("static_called_dynamic", s.static_called_dynamic)
+      .add("frames", s.frames);
+  return j;
+}
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{"Table I: dynamic perception against the simulator's ground truth"};
+  app.add_option("--scenario", o.scenario, "scenario name or file");
+  app.add_option("--seeds", o.seeds, "world/noise seeds, one flight each")->delimiter(',');
+  app.add_option("--out", o.out, "output directory (table1.json, table1.md)");
+  app.add_option("--config", o.config, "perception parameters");
+  app.add_option("--camera-config", o.camera_config, "simulated camera parameters (\"\" for defaults)");
+  app.add_option("--set", o.overrides, "perception parameter override key=value (repeatable)");
+  app.add_option("--speed", o.flight.speed_mps, "vehicle speed along the path, m/s");
+  app.add_option("--gate", o.gate_m, "matching gate, m");
+  app.add_option("--max-frames", o.max_frames, "stop each flight after this many frames (0: all)");
+  CLI11_PARSE(app, argc, argv);
+
+  kestrel::Config file = kestrel::Config::from_file(o.config);
+  for (const std::string& kv : o.overrides) file.apply_override(kv);
+  const PerceptionConfig base_config = load_perception_config(file);
+  file.finish();
+  std::ifstream camera_probe(o.camera_config);
+  if (!camera_probe) o.camera_config.clear();
+
+  eval::MotEvaluator ours_eval(o.gate_m), base_eval(o.gate_m);
+  std::vector<JsonObject> per_seed;
+  std::vector<double> total_wall, total_cpu;
+  std::map<std::string, std::uint64_t> counters;
+  std::uint64_t frames = 0;
+  double flight_length = 0.0, flight_time = 0.0;
+  std::size_t agent_count = 0;
+
+  for (std::uint32_t seed : o.seeds) {
+    SimFlightRun run(o.scenario, seed, o.flight, o.camera_config);
+    PerceptionConfig config = base_config;
+    config.T_body_camera = run.camera_config().T_body_camera;  // the camera the simulator renders
+    Perception ours(config), base(baseline_of(config));
+    eval::MotEvaluator seed_ours(o.gate_m), seed_base(o.gate_m);
+    Visibility visibility(o);
+    const PinholeCamera& intrinsics = run.camera_config().intrinsics;
+    const int n = o.max_frames > 0 ? std::min(o.max_frames, run.frame_count()) : run.frame_count();
+    agent_count = run.world().agent_count();
+    flight_length += run.flight().length_m();
+    flight_time += run.flight().duration_s();
+    for (int k = 0; k < n; ++k) {
+      const double t = run.stamp(k);
+      for (const StampedPose& p : run.odometry_until(t + 0.02)) {
+        ours.add_odometry(p);
+        base.add_odometry(p);
+      }
+      const DepthImageView view = run.render(k);
+      const FrameStatus s_ours = ours.process(view, intrinsics);
+      const FrameStatus s_base = base.process(view, intrinsics);
+      if (s_ours != FrameStatus::kOk || s_base != FrameStatus::kOk) continue;
+      ++frames;
+      total_wall.push_back(ours.health().last.total_ms);
+      total_cpu.push_back(ours.health().last_cpu.total_ms);
+      const std::vector<sim::AgentState> agents = run.world().agent_states(t);
+      const auto truth = visibility.update(t, agents, ours.raw_points());
+      for (eval::MotEvaluator* e : {&ours_eval, &seed_ours}) e->add_frame(truth, hypotheses(ours));
+      for (eval::MotEvaluator* e : {&base_eval, &seed_base}) e->add_frame(truth, hypotheses(base));
+      const auto so = static_clusters(ours, agents, false, o);
+      const auto sb = static_clusters(base, agents, true, o);
+      for (eval::MotEvaluator* e : {&ours_eval, &seed_ours}) e->add_static_clusters(so.first, so.second);
+      for (eval::MotEvaluator* e : {&base_eval, &seed_base}) e->add_static_clusters(sb.first, sb.second);
+    }
+    for (const auto& [name, value] : ours.health().counters()) counters[name] += value;
+    JsonObject j;
+    j.add("seed", static_cast<std::uint64_t>(seed))
+        .add("flight_length_m", run.flight().length_m())
+        .add("ours", summary_json(seed_ours.summary()))
+        .add("baseline", summary_json(seed_base.summary()));
+    per_seed.push_back(j);
+    const auto so = seed_ours.summary();
+    std::cerr << "seed " << seed << ": " << n << " frames, pos " << so.position_error_mean_m << " m, vel "
+              << so.velocity_error_mean_mps << " m/s, MOTA " << so.mota << ", recall " << so.recall
+              << ", false dynamic " << so.false_dynamic_share << ", IDSW " << so.id_switches << "\n";
+  }
+
+  const eval::MotSummary ours = ours_eval.summary(), base = base_eval.summary();
+  JsonObject counters_json;
+  for (const auto& [name, value] : counters) counters_json.add(name, value);
+  JsonObject paper, targets, setup, latency;
+  paper.add("ours_position_error_m", 0.11).add("ours_velocity_error_mps", 0.19)
+      .add("baseline_position_error_m", 0.14).add("baseline_velocity_error_mps", 0.36);
+  targets.add("position_error_m", 0.08).add("velocity_error_mps", 0.15).add("mota", 0.90)
+      .add("recall", 0.95).add("false_dynamic_share", 0.01);
+  setup.add("scenario", o.scenario).add("agents", static_cast<std::uint64_t>(agent_count))
+      .add("frames", frames).add("flight_length_m", flight_length).add("flight_time_s", flight_time)
+      .add("speed_mps", o.flight.speed_mps).add("gate_m", o.gate_m)
+      .add("visible_min_points", o.visible_min_points).add("grace_s", o.grace_s)
+      .add("config", o.config);
+  const Percentiles w = summarize(total_wall), c = summarize(total_cpu);
+  latency.add("total_wall_p50_ms", w.p50).add("total_wall_p99_ms", w.p99)
+      .add("total_cpu_p50_ms", c.p50).add("total_cpu_p99_ms", c.p99);
+  JsonObject root;
+  root.add("benchmark", "perception_table1").add("setup", setup).add("ours", summary_json(ours))
+      .add("baseline", summary_json(base)).add("paper", paper).add("targets", targets)
+      .add("per_seed", per_seed).add("latency_in_this_run", latency).add("counters", counters_json);
+
+  ::mkdir(o.out.c_str(), 0755);
+  std::ofstream(o.out + "/table1.json") << root.str() << "\n";
+
+  std::ostringstream md;
+  md << "| | error_pos (m) | error_vel (m/s) | MOTA | recall | false-dynamic | ID switches |\n"
+     << "|---|---|---|---|---|---|---|\n"
+     << "| paper, ours (simulation) | 0.11 | 0.19 | | | | |\n"
+     << "| paper, baseline [Lin et al.] | 0.14 | 0.36 | | | | |\n"
+     << "| **Kestrel** | **" << fmt("%.3f", ours.position_error_mean_m) << "** | **"
+     << fmt("%.3f", ours.velocity_error_mean_mps) << "** | **" << fmt("%.1f %%", 100 * ours.mota) << "** | **"
+     << fmt("%.3f", ours.recall) << "** | **" << fmt("%.2f %%", 100 * ours.false_dynamic_share) << "** | **"
+     << ours.id_switches << "** |\n"
+     << "| baseline, same frames | " << fmt("%.3f", base.position_error_mean_m) << " | "
+     << fmt("%.3f", base.velocity_error_mean_mps) << " | " << fmt("%.1f %%", 100 * base.mota) << " | "
+     << fmt("%.3f", base.recall) << " | " << fmt("%.2f %%", 100 * base.false_dynamic_share) << " | "
+     << base.id_switches << " |\n"
+     << "| target | <= 0.08 | <= 0.15 | >= 90 % | >= 0.95 | <= 1 % | |\n\n"
+     << o.scenario << ", seeds";
+  for (std::uint32_t s : o.seeds) md << " " << s;
+  md << ": " << frames << " frames (" << fmt("%.0f", flight_time) << " s of flight, " << fmt("%.0f", flight_length)
+     << " m), " << agent_count << " agents per world. Ours: GT " << ours.gt << " agent-frames, TP " << ours.tp
+     << ", FN " << ours.fn << ", FP " << ours.fp << "; precision " << fmt("%.3f", ours.precision)
+     << ", recall over all visible agent-frames " << fmt("%.3f", ours.recall_all_visible) << "; errors median / p90 "
+     << fmt("%.3f", ours.position_error_median_m) << " / " << fmt("%.3f", ours.position_error_p90_m) << " m, "
+     << fmt("%.3f", ours.velocity_error_median_mps) << " / " << fmt("%.3f", ours.velocity_error_p90_mps)
+     << " m/s. Baseline: FP " << base.fp << " (every static cluster is an obstacle to it).\n";
+  std::ofstream(o.out + "/table1.md") << md.str();
+  std::cout << md.str();
+  return 0;
+}
