@@ -40,8 +40,11 @@ cluster:
   min_points: 5   # [1, 1000]: DBSCAN core-point threshold (itself included); non-core points far from any core point are noise, dropped
 
 measurement:
-  surface_offset_ratio: 0.785  # [0, 1]: the centre lies this many lateral half-widths behind the centroid along the view ray (pi/4: visible half of a round body); 0: plain centroid
-  extend_to_floor: true        # a cluster touching the ground cut stands on the floor (false: its extent ends at the cut)
+  method: visibility_aware     # visibility_aware (centre corrected for the unseen back, the cut-off feet and cut-off sides) | centroid (the plain mean of the points, as the baseline)
+  surface_offset_ratio: 0.785  # [0, 1]: the centre lies this many lateral half-widths behind the centroid along the view ray (pi/4: the visible half of a round body)
+  occluder_margin_m: 0.25      # [0, 5] m: a surface this much nearer just beyond a cluster's silhouette hides that side of it
+  reconstructed_noise_m: 0.1   # [0.0001, 10] m: sigma of a centre coordinate placed from a free edge and the track's size
+  unobserved_noise_m: 1.0      # [0.0001, 100] m: sigma of a centre coordinate with no free edge (the filter coasts there)
 
 tracking:
   association: propagated      # propagated (paper: to the KF-propagated centres) | previous_frame (the baseline: to the previous frame's clusters, no lost tracks)
@@ -49,8 +52,10 @@ tracking:
   gate_growth_mps: 1.0         # [0, 10] m/s: a lost track's gate grows by this per second lost
   lost_timeout_s: 1.0          # [0, 10] s: t_d, a track unseen for longer is dropped
   history_s: 1.0               # [0, 10] s: footprints kept in a track's history H (the map Re-Frees them once it is dynamic)
-  accel_noise_mps2: 1.0        # [0.001, 100] m/s^2: white-noise acceleration of the constant-velocity model (small = conservative)
-  measurement_noise_m: 0.05    # [0.0001, 10] m: sigma of a measured centre, per axis
+  accel_noise_mps2: 1.0        # [0.001, 100] m/s^2: horizontal white-noise acceleration of the constant-velocity model (small = conservative)
+  vertical_accel_noise_mps2: 0.2  # [0.001, 100] m/s^2: the same vertically (what walks stays on the floor)
+  measurement_noise_m: 0.05    # [0.0001, 10] m: sigma of a measured centre seen whole, per axis
+  min_hits_for_prior: 5        # [1, 1000]: a track seen this many times lends its size to a cluster cut off by the border or an occluder
   initial_velocity_sigma_mps: 1.0  # [0.001, 100] m/s: sigma of a new track's (zero) velocity
   size_noise_m_per_sqrt_s: 0.05    # [0, 10] m/sqrt(s): random walk of the size (radius, half height)
   size_measurement_noise_m: 0.05   # [0.0001, 10] m: sigma of a measured size
@@ -64,9 +69,11 @@ classify:
   votes_rel: 0.8                # [0, 1]: l_rel, or with at least this share of its voters voting dynamic
   horizon_s: 0.3                # [0, 10] s: t_h, a class is final only after every vote over this long agreed
   min_voters: 10                # [1, inf): fewer points able to vote: this frame's vote is undecided
+  sticky_dynamic: true          # a track once final dynamic stays dynamic (a person who stops will walk on); false: the paper's rule, static again after t_h of static votes
   occlusion_margin_m: 0.1       # [0, 5] m: epsilon, a point this far behind the reference depth at its pixel was occluded and does not vote
   self_footprint_margin_m: 0.1  # [0, 2] m: an occluder inside the track's own footprint at t - delta (grown by this) is self-occlusion: the point still votes
   reference_stride: 1           # [1, 16]: the dense reference cloud takes every n-th pixel of the reference image
+  reference_max_depth_m: 6.0    # [0.1, 65] m, >= projection.max_depth_m: depth range of the reference cloud; beyond max_depth_m so an obstacle approached at speed was still in range delta ago
   index: image                  # image (the depth image as the spatial index) | kdtree (the paper's kd-tree over the reference cloud; same votes, slower)
 
 output:

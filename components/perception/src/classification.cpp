@@ -2,7 +2,7 @@
 
 namespace kestrel::perception {
 
-void ClassState::add(PointClass result, double stamp_s, double horizon_s) {
+void ClassState::add(PointClass result, double stamp_s, double horizon_s, bool sticky_dynamic) {
   last_ = result;
   if (result == PointClass::kUnknown) return;
   if (result != run_) {
@@ -10,6 +10,7 @@ void ClassState::add(PointClass result, double stamp_s, double horizon_s) {
     run_start_s_ = stamp_s;
   }
   // A microsecond of slack: frame stamps 0.3 s apart must count as 0.3 s.
+  if (sticky_dynamic && final_ == PointClass::kDynamic) return;
   if (stamp_s - run_start_s_ >= horizon_s - 1e-6) final_ = run_;
 }
 

@@ -27,12 +27,13 @@ void ConstantVelocityKalman::predict(double stamp_s) {
   const Eigen::Matrix3d Ppp = P_.topLeftCorner<3, 3>();
   const Eigen::Matrix3d Ppv = P_.topRightCorner<3, 3>();
   const Eigen::Matrix3d Pvv = P_.bottomRightCorner<3, 3>();
-  const double q = config_.accel_noise_mps2 * config_.accel_noise_mps2;
-  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
-  P_.topLeftCorner<3, 3>() = Ppp + dt * (Ppv + Ppv.transpose()) + dt * dt * Pvv + q * dt * dt * dt / 3.0 * I;
-  P_.topRightCorner<3, 3>() = Ppv + dt * Pvv + q * dt * dt / 2.0 * I;
+  const double qh = config_.accel_noise_mps2 * config_.accel_noise_mps2;
+  const double qv = config_.vertical_accel_noise_mps2 * config_.vertical_accel_noise_mps2;
+  const Eigen::Matrix3d Q = Eigen::Vector3d(qh, qh, qv).asDiagonal();
+  P_.topLeftCorner<3, 3>() = Ppp + dt * (Ppv + Ppv.transpose()) + dt * dt * Pvv + dt * dt * dt / 3.0 * Q;
+  P_.topRightCorner<3, 3>() = Ppv + dt * Pvv + dt * dt / 2.0 * Q;
   P_.bottomLeftCorner<3, 3>() = P_.topRightCorner<3, 3>().transpose();
-  P_.bottomRightCorner<3, 3>() = Pvv + q * dt * I;
+  P_.bottomRightCorner<3, 3>() = Pvv + dt * Q;
   stamp_s_ = stamp_s;
 }
 
@@ -59,12 +60,17 @@ SizeFilter::SizeFilter(const KalmanConfig& config, const Eigen::Vector2d& size, 
   variance_.setConstant(s * s);
 }
 
-void SizeFilter::update(const Eigen::Vector2d& z, double stamp_s) {
+void SizeFilter::update(const Eigen::Vector2d& z, double stamp_s, bool radius_valid, bool height_valid) {
   const double dt = std::max(0.0, stamp_s - stamp_s_);
   const double q = config_.size_noise_m_per_sqrt_s * config_.size_noise_m_per_sqrt_s;
   const double r = config_.size_measurement_noise_m * config_.size_measurement_noise_m;
+  const bool valid[2] = {radius_valid, height_valid};
   for (int i = 0; i < 2; ++i) {
     const double p = variance_[i] + q * dt;
+    if (!valid[i]) {
+      variance_[i] = p;
+      continue;
+    }
     const double k = p / (p + r);
     size_[i] += k * (z[i] - size_[i]);
     variance_[i] = (1.0 - k) * p;

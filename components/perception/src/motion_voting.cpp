@@ -7,14 +7,6 @@
 #include "kd_tree.hpp"
 
 namespace kestrel::perception {
-namespace {
-
-// The reference cloud reaches this far beyond max_depth_m, so a point near the far limit
-// still finds its reference neighbour just behind it (the search radius is a few cm).
-constexpr double kReferenceDepthMargin_m = 0.5;
-
-}  // namespace
-
 struct MotionVoter::KdIndex {
   std::vector<Eigen::Vector3f> cloud;
   detail::PointCloudAdaptor adaptor;
@@ -41,7 +33,7 @@ void MotionVoter::set_reference(const ReferenceFrame* reference) {
   kd_->cloud.clear();
   const PinholeCamera& cam = reference->camera;
   const auto min_mm = static_cast<std::uint32_t>(std::ceil(config_.min_depth_m * 1000.0));
-  const auto max_mm = static_cast<std::uint32_t>(std::floor((config_.max_depth_m + kReferenceDepthMargin_m) * 1000.0));
+  const auto max_mm = static_cast<std::uint32_t>(std::floor(config_.max_depth_m * 1000.0));
   const int s = config_.reference_stride;
   for (int j = 0; j < cam.height; j += s) {
     for (int i = 0; i < cam.width; i += s) {
@@ -64,7 +56,7 @@ bool MotionVoter::any_reference_within(const Eigen::Vector3d& q, const Eigen::Ve
   const PinholeCamera& cam = ref.camera;
   const double r_sq = r * r;
   const auto min_mm = static_cast<std::uint32_t>(std::ceil(config_.min_depth_m * 1000.0));
-  const auto max_mm = static_cast<std::uint32_t>(std::floor((config_.max_depth_m + kReferenceDepthMargin_m) * 1000.0));
+  const auto max_mm = static_cast<std::uint32_t>(std::floor(config_.max_depth_m * 1000.0));
   const int s = config_.reference_stride;
   auto within = [&](int i, int j) {
     const std::uint32_t d = ref.depth_mm[static_cast<std::size_t>(j) * cam.width + i];
@@ -124,7 +116,8 @@ VoteResult MotionVoter::vote(const std::vector<Eigen::Vector3f>& points, const s
     ++result.points;
     const Eigen::Vector3f& p = points[index];
     const Eigen::Vector3d q = T_camera_world_ * p.cast<double>();
-    if (q.z() < config_.min_depth_m || q.z() > config_.max_depth_m) {
+    // Seen by the reference camera, with the whole search ball inside the reference cloud's range.
+    if (q.z() < config_.min_depth_m + radius || q.z() > config_.max_depth_m - radius) {
       ++result.outside_fov;
       continue;
     }

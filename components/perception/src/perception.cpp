@@ -135,9 +135,13 @@ FrameStatus Perception::process(const DepthImageView& depth, const PinholeCamera
   }
   measurements_.resize(n_clusters);
   const Eigen::Vector3d origin = T_world_camera_.translation();
+  ViewContext view;
+  view.depth = &depth;
+  view.camera = &camera;
+  view.T_camera_world = T_world_camera_.inverse();
   for (int c = 0; c < n_clusters; ++c) {
     measurements_[c] = measure_cluster(voxels_, voxel_counts_, voxel_z_, clusters_[c].members, origin, stamp,
-                                       config_.measurement);
+                                       config_.measurement, &view);
     clusters_[c].measurement = measurements_[c];
   }
   const Stamp t3 = Stamp::now();
@@ -245,7 +249,7 @@ void Perception::classify(double stamp) {
     } else {
       info.vote = PointClass::kStatic;
     }
-    track.classification.add(info.vote, stamp, k.horizon_s);
+    track.classification.add(info.vote, stamp, k.horizon_s, k.sticky_dynamic);
   }
 }
 

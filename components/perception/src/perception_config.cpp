@@ -43,8 +43,13 @@ PerceptionConfig load_perception_config(const kestrel::Config& cfg) {
   c.cluster.min_points = cfg.get_int("cluster.min_points", 1, 1000);
 
   MeasurementConfig& m = c.measurement;
+  m.method = cfg.get_choice("measurement.method", {"visibility_aware", "centroid"}) == "centroid"
+                 ? MeasurementConfig::Method::kCentroid
+                 : MeasurementConfig::Method::kVisibilityAware;
   m.surface_offset_ratio = cfg.get_double("measurement.surface_offset_ratio", 0.0, 1.0);
-  m.extend_to_floor = cfg.get<bool>("measurement.extend_to_floor");
+  m.occluder_margin_m = cfg.get_double("measurement.occluder_margin_m", 0.0, 5.0);
+  m.reconstructed_noise_m = cfg.get_double("measurement.reconstructed_noise_m", 1e-4, 10.0);
+  m.unobserved_noise_m = cfg.get_double("measurement.unobserved_noise_m", 1e-4, 100.0);
   m.floor_touch_margin_m = cfg.get_double("ground.floor_touch_margin_m", 0.0, 1.0);
   m.floor_z_m = p.floor_z_m;
   m.ground_cut_m = p.ground_cut_m;
@@ -59,10 +64,15 @@ PerceptionConfig load_perception_config(const kestrel::Config& cfg) {
   t.lost_timeout_s = cfg.get_double("tracking.lost_timeout_s", 0.0, 10.0);
   t.history_s = cfg.get_double("tracking.history_s", 0.0, 10.0);
   t.kalman.accel_noise_mps2 = cfg.get_double("tracking.accel_noise_mps2", 1e-3, 100.0);
+  t.kalman.vertical_accel_noise_mps2 = cfg.get_double("tracking.vertical_accel_noise_mps2", 1e-3, 100.0);
   t.kalman.measurement_noise_m = cfg.get_double("tracking.measurement_noise_m", 1e-4, 10.0);
+  t.min_hits_for_prior = cfg.get_int("tracking.min_hits_for_prior", 1, 1000);
   t.kalman.initial_velocity_sigma_mps = cfg.get_double("tracking.initial_velocity_sigma_mps", 1e-3, 100.0);
   t.kalman.size_noise_m_per_sqrt_s = cfg.get_double("tracking.size_noise_m_per_sqrt_s", 0.0, 10.0);
   t.kalman.size_measurement_noise_m = cfg.get_double("tracking.size_measurement_noise_m", 1e-4, 10.0);
+
+  m.noise_m = t.kalman.measurement_noise_m;
+  t.measurement = m;
 
   ClassifyConfig& k = c.classify;
   k.enabled = cfg.get<bool>("classify.enabled");
@@ -75,6 +85,7 @@ PerceptionConfig load_perception_config(const kestrel::Config& cfg) {
   k.votes_rel = cfg.get_double("classify.votes_rel", 0.0, 1.0);
   k.horizon_s = cfg.get_double("classify.horizon_s", 0.0, 10.0);
   k.min_voters = cfg.get_int("classify.min_voters", 1);
+  k.sticky_dynamic = cfg.get<bool>("classify.sticky_dynamic");
   VotingConfig& v = k.voting;
   v.dynamic_speed_mps = cfg.get_double("classify.dynamic_speed_mps", 1e-3, 10.0);
   v.occlusion_margin_m = cfg.get_double("classify.occlusion_margin_m", 0.0, 5.0);
@@ -83,7 +94,10 @@ PerceptionConfig load_perception_config(const kestrel::Config& cfg) {
   v.index = cfg.get_choice("classify.index", {"image", "kdtree"}) == "image" ? VotingConfig::Index::kImage
                                                                             : VotingConfig::Index::kKdTree;
   v.min_depth_m = p.min_depth_m;
-  v.max_depth_m = p.max_depth_m;
+  v.max_depth_m = cfg.get_double("classify.reference_max_depth_m", 0.1, 65.0);
+  if (v.max_depth_m < p.max_depth_m) {
+    cfg.fail("classify.reference_max_depth_m", "must be at least projection.max_depth_m");
+  }
 
   c.output.publish = cfg.get_choice("output.publish", {"dynamic", "all"}) == "dynamic"
                          ? OutputConfig::Publish::kDynamic
@@ -98,8 +112,8 @@ PerceptionConfig baseline_of(const PerceptionConfig& config) {
   b.tracking.association = TrackerConfig::Association::kPreviousFrame;
   b.classify.enabled = false;
   b.output.publish = OutputConfig::Publish::kAll;
-  b.measurement.surface_offset_ratio = 0.0;
-  b.measurement.extend_to_floor = false;
+  b.measurement.method = MeasurementConfig::Method::kCentroid;
+  b.tracking.measurement = b.measurement;
   return b;
 }
 

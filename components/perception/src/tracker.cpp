@@ -18,6 +18,7 @@ Tracker::Tracker(const TrackerConfig& config) : config_(config) {
   if (!(config.gate_growth_mps >= 0.0)) throw std::invalid_argument("Tracker: gate_growth_mps must be >= 0");
   if (!(config.lost_timeout_s >= 0.0)) throw std::invalid_argument("Tracker: lost_timeout_s must be >= 0");
   if (!(config.history_s >= 0.0)) throw std::invalid_argument("Tracker: history_s must be >= 0");
+  if (config.min_hits_for_prior < 1) throw std::invalid_argument("Tracker: min_hits_for_prior must be >= 1");
 }
 
 void Tracker::update(double stamp, const std::vector<ClusterMeasurement>& clusters, std::vector<int>* track_of_cluster) {
@@ -58,9 +59,14 @@ void Tracker::update(double stamp, const std::vector<ClusterMeasurement>& cluste
       t.lost = true;
       continue;
     }
-    const ClusterMeasurement& m = clusters[t.cluster];
-    t.filter.update(m.center);
-    t.size.update(m.size, stamp);
+    ClusterMeasurement m = clusters[t.cluster];
+    const bool whole = m.radius_valid && m.height_valid;
+    if (!whole && t.hits >= static_cast<std::uint32_t>(config_.min_hits_for_prior)) {
+      const Eigen::Vector2d prior = t.size.size();
+      estimate_center(config_.measurement, &prior, &m);
+    }
+    t.filter.update(m.center, m.covariance);
+    t.size.update(m.size, stamp, m.radius_valid, m.height_valid);
     t.lost = false;
     t.last_seen_s = stamp;
     t.last_measured = m.center;
@@ -90,8 +96,10 @@ void Tracker::update(double stamp, const std::vector<ClusterMeasurement>& cluste
   for (int c = 0; c < static_cast<int>(clusters.size()); ++c) {
     if ((*track_of_cluster)[c] != -1) continue;
     const ClusterMeasurement& m = clusters[c];
+    ConstantVelocityKalman filter(config_.kalman, m.center, stamp);
+    filter.update(m.center, m.covariance);  // the start covariance is the measurement's
     Track t{next_id_++,
-            ConstantVelocityKalman(config_.kalman, m.center, stamp),
+            filter,
             SizeFilter(config_.kalman, m.size, stamp),
             stamp,
             stamp,

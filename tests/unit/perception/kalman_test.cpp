@@ -46,6 +46,7 @@ TEST(ConstantVelocityKalman, TracksANoisyConstantVelocityPointWithinBounds) {
   KalmanConfig config;
   config.measurement_noise_m = 0.03;
   config.accel_noise_mps2 = 0.3;
+  config.vertical_accel_noise_mps2 = 0.3;
   std::mt19937 rng(42);
   std::normal_distribution<double> noise(0.0, 0.03);
   const Eigen::Vector3d p0(2, -1, 0.9), v(-1.0, 0.5, 0.0);

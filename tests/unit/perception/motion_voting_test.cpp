@@ -123,7 +123,8 @@ TEST(MotionVoting, PointsOutsideTheOldFieldOfViewDoNotVote) {
     const Eigen::Vector3d q = half.T_world_camera.inverse() * now.points[i].cast<double>();
     double u, v;
     const bool seen = kCam.project(q, &u, &v) && std::lround(u) >= 0 && std::lround(u) < kCam.width &&
-                      std::lround(v) >= 0 && std::lround(v) < kCam.height && q.z() >= 0.3 && q.z() <= 5.0;
+                      std::lround(v) >= 0 && std::lround(v) < kCam.height && q.z() >= 0.3 + 0.06 &&
+                      q.z() <= 6.0 - 0.06;
     const VoteResult one = voter.vote(now.points, {i}, 0.3, nullptr);
     EXPECT_EQ(one.outside_fov == 0, seen) << i;
   }

@@ -7,7 +7,7 @@
 namespace kestrel::perception::eval {
 
 std::vector<std::uint32_t> MotEvaluator::add_frame(const std::vector<TruthAgent>& agents,
-                                                   const std::vector<Hypothesis>& hyps) {
+                                                   const std::vector<Hypothesis>& hyps, FrameMatch* match) {
   ++frames_;
   const std::size_t na = agents.size(), nh = hyps.size();
   std::vector<int> hyp_of_agent(na, -1), agent_of_hyp(nh, -1);
@@ -51,6 +51,7 @@ std::vector<std::uint32_t> MotEvaluator::add_frame(const std::vector<TruthAgent>
 
   // 3. Count.
   std::vector<std::uint32_t> matched(na, 0);
+  std::vector<bool> switched(na, false);
   for (std::size_t a = 0; a < na; ++a) {
     const TruthAgent& agent = agents[a];
     if (!agent.visible) continue;
@@ -69,16 +70,26 @@ std::vector<std::uint32_t> MotEvaluator::add_frame(const std::vector<TruthAgent>
         position_errors_.push_back((hyps[h].position - agent.position).norm());
         velocity_errors_.push_back((hyps[h].velocity - agent.velocity).norm());
         const auto last = last_track_of_agent_.find(agent.id);
-        if (last != last_track_of_agent_.end() && last->second != hyps[h].track_id) ++idsw_;
+        if (last != last_track_of_agent_.end() && last->second != hyps[h].track_id) {
+          ++idsw_;
+          switched[a] = true;
+        }
       }
     }
     if (h >= 0) last_track_of_agent_[agent.id] = hyps[h].track_id;
   }
+  std::vector<FrameMatch::Kind> kinds(nh, FrameMatch::Kind::kMatched);
   for (std::size_t h = 0; h < nh; ++h) {
     if (agent_of_hyp[h] != -1) continue;
     bool dont_care = false;
     for (std::size_t a = 0; a < na; ++a) dont_care |= !agents[a].eligible && distance(a, h) <= gate_m_;
+    kinds[h] = dont_care ? FrameMatch::Kind::kDontCare : FrameMatch::Kind::kFalsePositive;
     if (!dont_care) ++fp_;
+  }
+  if (match != nullptr) {
+    match->hypothesis_of_agent = hyp_of_agent;
+    match->hypothesis_kind = kinds;
+    match->switched = switched;
   }
   return matched;
 }

@@ -48,12 +48,21 @@ struct MotSummary {
   double false_dynamic_share = 0.0;
 };
 
+// How one frame was scored, for traces.
+struct FrameMatch {
+  std::vector<int> hypothesis_of_agent;  // index into hypotheses, -1: none
+  enum class Kind { kMatched, kFalsePositive, kDontCare };
+  std::vector<Kind> hypothesis_kind;
+  std::vector<bool> switched;  // per agent: this match was an identity switch
+};
+
 class MotEvaluator {
  public:
   explicit MotEvaluator(double gate_m) : gate_m_(gate_m) {}
 
-  // Returns, per agent (same order), the matched track id or 0.
-  std::vector<std::uint32_t> add_frame(const std::vector<TruthAgent>& agents, const std::vector<Hypothesis>& hypotheses);
+  // Returns, per agent (same order), the matched track id or 0; *match (optional) gets the details.
+  std::vector<std::uint32_t> add_frame(const std::vector<TruthAgent>& agents, const std::vector<Hypothesis>& hypotheses,
+                                       FrameMatch* match = nullptr);
   // Clusters of one frame that belong to no agent, and how many of them were called dynamic.
   void add_static_clusters(std::uint64_t clusters, std::uint64_t called_dynamic);
 

@@ -41,10 +41,12 @@ struct Options {
   double gate_m = 0.6;              // matching distance, obstacle centre to true agent centre
   int visible_min_points = 100;     // raw points (pixel stride 2: ~400 pixels) on an agent to be visible
   double visible_margin_m = 0.1;    // a point within this of an agent's surface is on it
-  double grace_s = 0.7;             // visible this long before a tracker must report it (t_h + delta + 0.1)
+  double grace_s = 0.7;             // visible (and moving) this long before a tracker must report it (t_h + delta + 0.1)
+  double moving_speed_mps = 0.2;    // an agent faster than this (v_d) is moving
   double visibility_gap_s = 1.0;    // unseen longer than this (t_d) and its visibility starts over
   double agent_cluster_share = 0.5; // a cluster with this share of its points on agents is an agent's
   int max_frames = 0;               // 0: the whole flight
+  std::string trace;                // CSV of every scored agent-frame and false positive (ours)
 };
 
 // Which true agents are visible and eligible, from the points the camera really returned.
@@ -67,7 +69,12 @@ class Visibility {
       State& s = state_[i];
       const bool visible = on >= o_.visible_min_points;
       if (visible) {
-        if (!s.ever || t - s.last_visible > o_.visibility_gap_s) s.since = t;
+        if (!s.ever || t - s.last_visible > o_.visibility_gap_s) {
+          s.since = t;
+          s.moving_s = 0.0;
+        } else if (a.velocity.norm() > o_.moving_speed_mps) {
+          s.moving_s += t - s.last_visible;
+        }
         s.ever = true;
         s.last_visible = t;
       }
@@ -75,7 +82,9 @@ class Visibility {
       out[i].position = a.position;
       out[i].velocity = a.velocity;
       out[i].visible = visible;
-      out[i].eligible = visible && t - s.since >= o_.grace_s - 1e-9;
+      // Eligible: seen for the grace period, and seen moving for as long in this sighting (an
+      // agent seen only standing is static to any observer).
+      out[i].eligible = visible && t - s.since >= o_.grace_s - 1e-9 && s.moving_s >= o_.grace_s - 1e-9;
     }
     return out;
   }
@@ -83,7 +92,7 @@ class Visibility {
  private:
   struct State {
     bool ever = false;
-    double since = 0.0, last_visible = 0.0;
+    double since = 0.0, last_visible = 0.0, moving_s = 0.0;
   };
   const Options& o_;
   std::map<std::size_t, State> state_;
@@ -115,9 +124,16 @@ std::pair<std::uint64_t, std::uint64_t> static_clusters(const Perception& p, con
   return {n, dynamic};
 }
 
-std::vector<eval::Hypothesis> hypotheses(const Perception& p) {
+// The published obstacles a cluster confirmed this frame; with_lost: also those coasting on
+// their filter (lost), which the planner gets too.
+std::vector<eval::Hypothesis> hypotheses(const Perception& p, bool with_lost = false,
+                                         std::vector<const Obstacle*>* sources = nullptr) {
   std::vector<eval::Hypothesis> out;
-  for (const Obstacle& o : p.obstacles().obstacles) out.push_back({o.id, o.position, o.velocity});
+  for (const Obstacle& o : p.obstacles().obstacles) {
+    if (o.lost && !with_lost) continue;
+    out.push_back({o.id, o.position, o.velocity});
+    if (sources != nullptr) sources->push_back(&o);
+  }
   return out;
 }
 
@@ -166,6 +182,7 @@ int main(int argc, char** argv) {
   app.add_option("--speed", o.flight.speed_mps, "vehicle speed along the path, m/s");
   app.add_option("--gate", o.gate_m, "matching gate, m");
   app.add_option("--max-frames", o.max_frames, "stop each flight after this many frames (0: all)");
+  app.add_option("--trace", o.trace, "write a CSV of every scored agent-frame and false positive of ours");
   CLI11_PARSE(app, argc, argv);
 
   kestrel::Config file = kestrel::Config::from_file(o.config);
@@ -175,7 +192,12 @@ int main(int argc, char** argv) {
   std::ifstream camera_probe(o.camera_config);
   if (!camera_probe) o.camera_config.clear();
 
-  eval::MotEvaluator ours_eval(o.gate_m), base_eval(o.gate_m);
+  eval::MotEvaluator ours_eval(o.gate_m), base_eval(o.gate_m), ours_with_lost(o.gate_m);
+  std::ofstream trace;
+  if (!o.trace.empty()) {
+    trace.open(o.trace);
+    trace << "seed,t,kind,agent,track,visible,eligible,err_pos,err_vel,ax,ay,avx,avy,hx,hy,hvx,hvy,lost,points,class,nc_dist,nc_track,nc_class,nc_votes,nc_voters,nc_size,nc_track_age,nc_outside,nc_occluded,nc_self\n";
+  }
   std::vector<JsonObject> per_seed;
   std::vector<double> total_wall, total_cpu;
   std::map<std::string, std::uint64_t> counters;
@@ -210,7 +232,69 @@ int main(int argc, char** argv) {
       total_cpu.push_back(ours.health().last_cpu.total_ms);
       const std::vector<sim::AgentState> agents = run.world().agent_states(t);
       const auto truth = visibility.update(t, agents, ours.raw_points());
-      for (eval::MotEvaluator* e : {&ours_eval, &seed_ours}) e->add_frame(truth, hypotheses(ours));
+      eval::FrameMatch match;
+      std::vector<const Obstacle*> sources;
+      const auto hyps = hypotheses(ours, false, &sources);
+      ours_eval.add_frame(truth, hyps);
+      ours_with_lost.add_frame(truth, hypotheses(ours, true));
+      seed_ours.add_frame(truth, hyps, &match);
+      if (trace.is_open()) {
+        auto row = [&](const char* kind, int a, int h) {
+          trace << seed << "," << t << "," << kind << "," << a << "," << (h >= 0 ? hyps[h].track_id : 0) << ",";
+          if (a >= 0) trace << truth[a].visible << "," << truth[a].eligible << ","; else trace << ",,";
+          if (a >= 0 && h >= 0) {
+            trace << (hyps[h].position - truth[a].position).norm() << "," << (hyps[h].velocity - truth[a].velocity).norm() << ",";
+          } else {
+            trace << ",,";
+          }
+          if (a >= 0) trace << truth[a].position.x() << "," << truth[a].position.y() << "," << truth[a].velocity.x() << "," << truth[a].velocity.y() << ",";
+          else trace << ",,,,";
+          if (h >= 0) {
+            trace << hyps[h].position.x() << "," << hyps[h].position.y() << "," << hyps[h].velocity.x() << "," << hyps[h].velocity.y()
+                  << "," << sources[h]->lost << "," << sources[h]->point_count << "," << static_cast<int>(sources[h]->classification);
+          } else {
+            trace << ",,,,,,";
+          }
+          // The cluster nearest the agent, and what became of it.
+          if (a >= 0) {
+            const ClusterInfo* best = nullptr;
+            double best_d = 1e9;
+            for (const ClusterInfo& c : ours.clusters()) {
+              const double d = (c.measurement.center - truth[a].position).head<2>().norm();
+              if (d < best_d) {
+                best_d = d;
+                best = &c;
+              }
+            }
+            if (best != nullptr) {
+              int cls = -1;
+              double age = -1;
+              for (const Track& tr : ours.tracks()) {
+                if (tr.id == best->track_id) {
+                  cls = static_cast<int>(tr.classification.current());
+                  age = t - tr.first_seen_s;
+                }
+              }
+              trace << "," << best_d << "," << best->track_id << "," << cls << "," << best->votes.dynamic_votes << ","
+                    << best->votes.voters << "," << best->members.size() << "," << age << "," << best->votes.outside_fov
+                    << "," << best->votes.occluded << "," << best->votes.self_occluded;
+            } else {
+              trace << ",,,,,,,,,,";
+            }
+          } else {
+            trace << ",,,,,,,,,,";
+          }
+          trace << "\n";
+        };
+        for (std::size_t a = 0; a < truth.size(); ++a) {
+          if (!truth[a].visible) continue;
+          const int h = match.hypothesis_of_agent[a];
+          row(h < 0 ? (truth[a].eligible ? "FN" : "miss_grace") : (match.switched[a] ? "TP_switch" : "TP"), static_cast<int>(a), h);
+        }
+        for (std::size_t h = 0; h < hyps.size(); ++h) {
+          if (match.hypothesis_kind[h] == eval::FrameMatch::Kind::kFalsePositive) row("FP", -1, static_cast<int>(h));
+        }
+      }
       for (eval::MotEvaluator* e : {&base_eval, &seed_base}) e->add_frame(truth, hypotheses(base));
       const auto so = static_clusters(ours, agents, false, o);
       const auto sb = static_clusters(base, agents, true, o);
@@ -231,6 +315,7 @@ int main(int argc, char** argv) {
   }
 
   const eval::MotSummary ours = ours_eval.summary(), base = base_eval.summary();
+  const eval::MotSummary coasting = ours_with_lost.summary();
   JsonObject counters_json;
   for (const auto& [name, value] : counters) counters_json.add(name, value);
   JsonObject paper, targets, setup, latency;
@@ -248,7 +333,7 @@ int main(int argc, char** argv) {
       .add("total_cpu_p50_ms", c.p50).add("total_cpu_p99_ms", c.p99);
   JsonObject root;
   root.add("benchmark", "perception_table1").add("setup", setup).add("ours", summary_json(ours))
-      .add("baseline", summary_json(base)).add("paper", paper).add("targets", targets)
+      .add("baseline", summary_json(base)).add("ours_with_lost_tracks", summary_json(coasting)).add("paper", paper).add("targets", targets)
       .add("per_seed", per_seed).add("latency_in_this_run", latency).add("counters", counters_json);
 
   ::mkdir(o.out.c_str(), 0755);
@@ -276,7 +361,9 @@ int main(int argc, char** argv) {
      << ", recall over all visible agent-frames " << fmt("%.3f", ours.recall_all_visible) << "; errors median / p90 "
      << fmt("%.3f", ours.position_error_median_m) << " / " << fmt("%.3f", ours.position_error_p90_m) << " m, "
      << fmt("%.3f", ours.velocity_error_median_mps) << " / " << fmt("%.3f", ours.velocity_error_p90_mps)
-     << " m/s. Baseline: FP " << base.fp << " (every static cluster is an obstacle to it).\n";
+     << " m/s. Counting also the lost (coasting) obstacles as hypotheses: MOTA " << fmt("%.1f %%", 100 * coasting.mota)
+     << ", FP " << coasting.fp << ", recall " << fmt("%.3f", coasting.recall) << ". Baseline: FP " << base.fp
+     << " (every static cluster is an obstacle to it).\n";
   std::ofstream(o.out + "/table1.md") << md.str();
   std::cout << md.str();
   return 0;

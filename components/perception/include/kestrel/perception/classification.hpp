@@ -2,7 +2,9 @@
 // each frame gives dynamic, static or undecided (too few points could vote); the class
 // becomes final only when every decided result over the last horizon_s (t_h) agrees, and
 // stays what it last became final as until a new unanimous run of horizon_s says otherwise
-// (a person who stops is static after t_h, and dynamic again t_h after walking off).
+// (a person who stops is static after t_h, and dynamic again t_h after walking off) — unless
+// sticky_dynamic: then a track once dynamic stays dynamic (a person who stops will walk on;
+// the planner keeps an ellipsoid with the velocity falling to zero instead of a map blob).
 #pragma once
 
 #include "kestrel/perception/types.hpp"
@@ -12,7 +14,7 @@ namespace kestrel::perception {
 class ClassState {
  public:
   // result: kDynamic, kStatic or kUnknown (undecided: ignored).
-  void add(PointClass result, double stamp_s, double horizon_s);
+  void add(PointClass result, double stamp_s, double horizon_s, bool sticky_dynamic = false);
 
   PointClass current() const { return final_; }  // kUnknown until the first final class
   bool is_final() const { return final_ != PointClass::kUnknown; }

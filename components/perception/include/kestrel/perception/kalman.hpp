@@ -4,7 +4,8 @@
 //
 // Centre: state [p, v] (world, m and m/s); between frames v is constant up to white-noise
 // acceleration of spectral density accel_noise_mps2^2 ("conservative": a small value keeps
-// the velocity from chasing the jitter of a cluster's centroid). Measurements are centres
+// the velocity from chasing the jitter of a cluster's centroid; the vertical one is smaller
+// still, as what walks here stays on the floor). Measurements are centres
 // with a 3x3 covariance. Size: each component (horizontal radius, half height) wanders as a
 // random walk. Not thread safe; copyable.
 #pragma once
@@ -14,7 +15,8 @@
 namespace kestrel::perception {
 
 struct KalmanConfig {
-  double accel_noise_mps2 = 1.0;           // sigma of the white-noise acceleration
+  double accel_noise_mps2 = 1.0;           // sigma of the white-noise acceleration, horizontal
+  double vertical_accel_noise_mps2 = 0.2;  // and vertical (walkers and furniture stay on the floor)
   double measurement_noise_m = 0.05;       // sigma of a measured centre, per axis
   double initial_velocity_sigma_mps = 1.0; // a new track's velocity is 0 +- this
   double size_noise_m_per_sqrt_s = 0.05;   // random walk of the size
@@ -51,7 +53,8 @@ class ConstantVelocityKalman {
 class SizeFilter {
  public:
   SizeFilter(const KalmanConfig& config, const Eigen::Vector2d& size, double stamp_s);
-  void update(const Eigen::Vector2d& measured_size, double stamp_s);
+  // Updates the components marked valid; the others only age.
+  void update(const Eigen::Vector2d& measured_size, double stamp_s, bool radius_valid = true, bool height_valid = true);
   const Eigen::Vector2d& size() const { return size_; }
 
  private:

@@ -3,7 +3,9 @@
 //
 // Each point p of the cluster (world frame) is moved into the reference camera. It may vote
 // only if the reference camera saw that place: p must project inside the reference image
-// with a depth in [min_depth_m, max_depth_m] (field-of-view overlap), and must not have been
+// with a depth in [min_depth_m, max_depth_m] less the search radius (field-of-view overlap; the
+// reference range may reach beyond the current cloud's, so that an obstacle approached at
+// speed was seen delta ago), and must not have been
 // hidden there — if p lies more than occlusion_margin_m behind the reference depth at its
 // pixel, something else was in front of it and p is excluded, unless that something was the
 // cluster's own body delta seconds ago (self-occlusion, from the tracking history: the
@@ -12,7 +14,7 @@
 // (its nearest-neighbour speed d / delta exceeds v_d).
 //
 // The reference cloud is the dense, unfiltered back-projection of the reference depth image
-// (every reference_stride-th pixel in range). Two exact ways to ask "any reference point
+// (every reference_stride-th pixel with a depth in [min_depth_m, max_depth_m]). Two exact ways to ask "any reference point
 // within r of p?" give the same answer:
 //  - kKdTree: the paper's way, a nanoflann kd-tree over that cloud, built once per reference;
 //  - kImage:  the depth image as its own spatial index: every reference point within r of p
@@ -40,8 +42,8 @@ struct VotingConfig {
   double occlusion_margin_m = 0.1;  // epsilon
   int reference_stride = 1;         // pixels of the dense reference cloud
   double self_footprint_margin_m = 0.1;
-  double min_depth_m = 0.3;         // the reference camera's usable depth range
-  double max_depth_m = 5.0;
+  double min_depth_m = 0.3;         // the reference cloud's depth range
+  double max_depth_m = 6.0;
 };
 
 // A processed frame kept as the reference for the frames delta seconds later.

@@ -31,6 +31,7 @@ struct ClassifyConfig {
   double votes_rel = 0.8;            // l_rel
   double horizon_s = 0.3;            // t_h
   int min_voters = 10;               // fewer: the frame's vote is undecided
+  bool sticky_dynamic = true;        // a track once dynamic stays dynamic
   VotingConfig voting;
 };
 

@@ -13,6 +13,10 @@
 // propagation, and a track that misses one frame ends. Fig. 4 (right) of the paper shows
 // why that swaps the identities of agents that cross.
 //
+// A cluster cut off by the image border or an occluder (ClusterMeasurement::radius_valid /
+// height_valid false) is measured again with its track's size as prior, and its size does not
+// update the track's size along the cut axis.
+//
 // Each track keeps its history H: the footprint (box) of its cluster at every frame it was
 // seen within the last history_s. Not thread safe.
 #pragma once
@@ -24,6 +28,7 @@
 #include <Eigen/Core>
 
 #include "kestrel/perception/classification.hpp"
+#include "kestrel/perception/cluster_measurement.hpp"
 #include "kestrel/perception/kalman.hpp"
 #include "kestrel/perception/types.hpp"
 
@@ -36,15 +41,9 @@ struct TrackerConfig {
   double gate_growth_mps = 1.0;   // added to a lost track's gate per second lost
   double lost_timeout_s = 1.0;    // t_d
   double history_s = 1.0;         // how far back a track's footprints reach
+  int min_hits_for_prior = 5;     // a track seen this often lends its size to a cut-off cluster
   KalmanConfig kalman;
-};
-
-// One cluster of the current frame as the tracker sees it.
-struct ClusterMeasurement {
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // measured obstacle centre (world)
-  Eigen::Vector2d size = Eigen::Vector2d::Zero();    // horizontal radius, half height (m)
-  Footprint footprint;                               // box of the cluster's points
-  std::uint32_t point_count = 0;
+  MeasurementConfig measurement;  // to re-estimate a cut-off cluster's centre with the track's size
 };
 
 struct Track {
