@@ -38,6 +38,11 @@ filter:
 cluster:
   eps_m: 0.25     # [0.01, 5] m, >= filter.voxel_size_m: DBSCAN neighbourhood radius
   min_points: 5   # [1, 1000]: DBSCAN core-point threshold (itself included); non-core points far from any core point are noise, dropped
+  split_merged: true     # a dynamic track seen last frame splits its predicted body out of a cluster it merged into (a walker touching a box)
+  split_margin_m: 0.15   # [0, 2] m: added to the body's radius and half height when claiming points
+  split_min_dynamic_share: 0.3  # [0, 1]: only a claimed part with this share of its voters voting dynamic is split off (a prediction resting on a pillar carves nothing out of it)
+  vote_split_dynamic_votes: 15  # [1, inf): a cluster with this many dynamic votes ...
+  vote_split_static_votes: 40   # [1, inf): ... and this many static ones has the body around its dynamic points split off (a walker merged before its track was dynamic)
 
 measurement:
   method: visibility_aware     # visibility_aware (centre corrected for the unseen back, the cut-off feet and cut-off sides) | centroid (the plain mean of the points, as the baseline)
@@ -49,7 +54,11 @@ measurement:
 tracking:
   association: propagated      # propagated (paper: to the KF-propagated centres) | previous_frame (the baseline: to the previous frame's clusters, no lost tracks)
   gate_m: 0.6                  # [0.01, 10] m: largest distance between a cluster's centre and a track's propagated centre to associate them
-  gate_growth_mps: 1.0         # [0, 10] m/s: a lost track's gate grows by this per second lost
+  gate_growth_mps: 1.0         # [0, 10] m/s: a lost track's gate around its prediction grows by this per second lost
+  max_speed_mps: 2.5           # [0, 50] m/s: a lost track may also be re-acquired this fast from where it was last seen (it turned while hidden); no track is faster (its velocity is capped)
+  doubt_after_lost_s: 0.2      # [0, 10] s: a track found again after being lost this long must earn its dynamic class again (it may have been found on something else)
+  size_gate_ratio: 0.5         # [0, 10]: a mature track takes no cluster whose radius or half height differs from its own by more than this share + size_gate_margin_m (a cut-off cluster may be smaller); 0: no size gate
+  size_gate_margin_m: 0.15     # [0, 5] m
   lost_timeout_s: 1.0          # [0, 10] s: t_d, a track unseen for longer is dropped
   history_s: 1.0               # [0, 10] s: footprints kept in a track's history H (the map Re-Frees them once it is dynamic)
   accel_noise_mps2: 1.0        # [0.001, 100] m/s^2: horizontal white-noise acceleration of the constant-velocity model (small = conservative)
@@ -57,6 +66,9 @@ tracking:
   measurement_noise_m: 0.05    # [0.0001, 10] m: sigma of a measured centre seen whole, per axis
   min_hits_for_prior: 5        # [1, 1000]: a track seen this many times lends its size to a cluster cut off by the border or an occluder
   initial_velocity_sigma_mps: 1.0  # [0.001, 100] m/s: sigma of a new track's (zero) velocity
+  manoeuvre_accel_mps2: 6.0    # [0, 1000] m/s^2: horizontal white acceleration of the second, manoeuvre model of the IMM (turns, stops, bounces); 0: the conservative model alone
+  manoeuvre_rate_per_s: 0.5    # [0, 100] 1/s: rate of switching into the manoeuvre model
+  manoeuvre_end_rate_per_s: 4.0  # [0, 100] 1/s: rate of switching back
   size_noise_m_per_sqrt_s: 0.05    # [0, 10] m/sqrt(s): random walk of the size (radius, half height)
   size_measurement_noise_m: 0.05   # [0.0001, 10] m: sigma of a measured size
 

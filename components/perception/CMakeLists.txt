@@ -7,7 +7,9 @@ kestrel_library(NAME kestrel_perception
     src/voxel_filter.cpp
     src/dbscan.cpp
     src/cluster_measurement.cpp
+    src/cluster_split.cpp
     src/kalman.cpp
+    src/motion_filter.cpp
     src/classification.cpp
     src/tracker.cpp
     src/motion_voting.cpp

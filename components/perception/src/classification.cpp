@@ -10,8 +10,11 @@ void ClassState::add(PointClass result, double stamp_s, double horizon_s, bool s
     run_start_s_ = stamp_s;
   }
   // A microsecond of slack: frame stamps 0.3 s apart must count as 0.3 s.
-  if (sticky_dynamic && final_ == PointClass::kDynamic) return;
-  if (stamp_s - run_start_s_ >= horizon_s - 1e-6) final_ = run_;
+  if (sticky_dynamic && sticks()) return;
+  if (stamp_s - run_start_s_ >= horizon_s - 1e-6) {
+    final_ = run_;
+    if (final_ == PointClass::kDynamic) doubted_ = false;  // earned again
+  }
 }
 
 const char* to_string(PointClass c) {

@@ -40,6 +40,7 @@ std::vector<std::pair<std::string, std::uint64_t>> PerceptionHealth::counters() 
   out.emplace_back("odometry_invalid", odometry_invalid);
   out.emplace_back("odometry_resets", odometry_resets);
   out.emplace_back("tracks_created", tracks_created);
+  out.emplace_back("clusters_split", clusters_split);
   return out;
 }
 

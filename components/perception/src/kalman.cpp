@@ -1,7 +1,9 @@
 #include "kestrel/perception/kalman.hpp"
 
 #include <algorithm>
+#include <cmath>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 namespace kestrel::perception {
@@ -16,6 +18,12 @@ ConstantVelocityKalman::ConstantVelocityKalman(const KalmanConfig& config, const
   const double sv = config.initial_velocity_sigma_mps;
   P_.topLeftCorner<3, 3>() = Eigen::Matrix3d::Identity() * sm * sm;
   P_.bottomRightCorner<3, 3>() = Eigen::Matrix3d::Identity() * sv * sv;
+}
+
+ConstantVelocityKalman::ConstantVelocityKalman(const KalmanConfig& config, const Eigen::Vector3d& position,
+                                               const Eigen::Matrix3d& position_covariance, double stamp_s)
+    : ConstantVelocityKalman(config, position, stamp_s) {
+  P_.topLeftCorner<3, 3>() = position_covariance;
 }
 
 void ConstantVelocityKalman::predict(double stamp_s) {
@@ -47,6 +55,14 @@ void ConstantVelocityKalman::update(const Eigen::Vector3d& z, const Eigen::Matri
   Matrix6d IKH = Matrix6d::Identity();
   IKH.leftCols<3>() -= K;
   P_ = IKH * P_ * IKH.transpose() + K * R * K.transpose();
+}
+
+double ConstantVelocityKalman::log_likelihood(const Eigen::Vector3d& z, const Eigen::Matrix3d& R) const {
+  const Eigen::Matrix3d S = P_.topLeftCorner<3, 3>() + R;
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(S);
+  const Eigen::Vector3d nu = z - x_.head<3>();
+  const double log_det = ldlt.vectorD().array().log().sum();
+  return -0.5 * (nu.dot(ldlt.solve(nu)) + log_det + 3.0 * std::log(2.0 * M_PI));
 }
 
 void ConstantVelocityKalman::update(const Eigen::Vector3d& z) {

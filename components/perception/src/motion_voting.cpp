@@ -98,52 +98,88 @@ bool MotionVoter::any_reference_within(const Eigen::Vector3d& q, const Eigen::Ve
   return false;
 }
 
-VoteResult MotionVoter::vote(const std::vector<Eigen::Vector3f>& points, const std::vector<std::uint32_t>& indices,
-                             double delta_s, const Footprint* own) {
-  VoteResult result;
-  if (reference_ == nullptr) throw std::logic_error("MotionVoter::vote before set_reference");
-  if (!(delta_s > 0.0)) throw std::invalid_argument("MotionVoter::vote: delta_s must be positive");
+PointVote MotionVoter::vote_point(const Eigen::Vector3f& p, double radius, Eigen::Vector3f* occluder) const {
   const ReferenceFrame& ref = *reference_;
   const PinholeCamera& cam = ref.camera;
+  const Eigen::Vector3d q = T_camera_world_ * p.cast<double>();
+  // Seen by the reference camera, with the whole search ball inside the reference cloud's range.
+  if (q.z() < config_.min_depth_m + radius || q.z() > config_.max_depth_m - radius) return PointVote::kOutside;
+  const long i = std::lround(cam.fx * q.x() / q.z() + cam.cx);
+  const long j = std::lround(cam.fy * q.y() / q.z() + cam.cy);
+  if (i < 0 || j < 0 || i >= cam.width || j >= cam.height) return PointVote::kOutside;
+  const std::uint32_t d_mm = ref.depth_mm[static_cast<std::size_t>(j) * cam.width + i];
+  if (d_mm != 0 && q.z() - 0.001 * d_mm > config_.occlusion_margin_m) {
+    *occluder = (ref.T_world_camera * cam.back_project(i, j, 0.001 * d_mm)).cast<float>();
+    return PointVote::kOccluded;
+  }
+  return any_reference_within(q, p, radius) ? PointVote::kStatic : PointVote::kDynamic;
+}
+
+void MotionVoter::vote_points(const std::vector<Eigen::Vector3f>& points, double delta_s, std::vector<PointVote>* votes,
+                              std::vector<Eigen::Vector3f>* occluders) {
+  if (reference_ == nullptr) throw std::logic_error("MotionVoter::vote_points before set_reference");
+  if (!(delta_s > 0.0)) throw std::invalid_argument("MotionVoter::vote_points: delta_s must be positive");
   const double radius = config_.dynamic_speed_mps * delta_s;
-  Eigen::Vector3d own_lo = Eigen::Vector3d::Zero();
-  Eigen::Vector3d own_hi = Eigen::Vector3d::Zero();
+  votes->resize(points.size());
+  occluders->resize(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) (*votes)[k] = vote_point(points[k], radius, &(*occluders)[k]);
+}
+
+VoteResult MotionVoter::tally(const std::vector<Eigen::Vector3f>& points, const std::vector<std::uint32_t>& indices,
+                              const std::vector<PointVote>& votes, const std::vector<Eigen::Vector3f>& occluders,
+                              double delta_s, const Footprint* own) {
+  VoteResult result;
+  const double radius = config_.dynamic_speed_mps * delta_s;
+  Eigen::Vector3f own_lo = Eigen::Vector3f::Zero();
+  Eigen::Vector3f own_hi = Eigen::Vector3f::Zero();
   if (own != nullptr) {
-    own_lo = own->center - own->half_extent - Eigen::Vector3d::Constant(config_.self_footprint_margin_m);
-    own_hi = own->center + own->half_extent + Eigen::Vector3d::Constant(config_.self_footprint_margin_m);
+    own_lo = (own->center - own->half_extent).cast<float>() - Eigen::Vector3f::Constant(config_.self_footprint_margin_m);
+    own_hi = (own->center + own->half_extent).cast<float>() + Eigen::Vector3f::Constant(config_.self_footprint_margin_m);
   }
   for (std::uint32_t index : indices) {
     ++result.points;
-    const Eigen::Vector3f& p = points[index];
-    const Eigen::Vector3d q = T_camera_world_ * p.cast<double>();
-    // Seen by the reference camera, with the whole search ball inside the reference cloud's range.
-    if (q.z() < config_.min_depth_m + radius || q.z() > config_.max_depth_m - radius) {
-      ++result.outside_fov;
-      continue;
-    }
-    const long i = std::lround(cam.fx * q.x() / q.z() + cam.cx);
-    const long j = std::lround(cam.fy * q.y() / q.z() + cam.cy);
-    if (i < 0 || j < 0 || i >= cam.width || j >= cam.height) {
-      ++result.outside_fov;
-      continue;
-    }
-    const std::uint32_t d_mm = ref.depth_mm[static_cast<std::size_t>(j) * cam.width + i];
-    if (d_mm != 0 && q.z() - 0.001 * d_mm > config_.occlusion_margin_m) {
-      bool self = false;
-      if (own != nullptr) {
-        const Eigen::Vector3d occluder = ref.T_world_camera * cam.back_project(i, j, 0.001 * d_mm);
-        self = (occluder.array() >= own_lo.array()).all() && (occluder.array() <= own_hi.array()).all();
+    switch (votes[index]) {
+      case PointVote::kOutside:
+        ++result.outside_fov;
+        break;
+      case PointVote::kStatic:
+        ++result.voters;
+        break;
+      case PointVote::kDynamic:
+        ++result.voters;
+        ++result.dynamic_votes;
+        break;
+      case PointVote::kOccluded: {
+        const Eigen::Vector3f& o = occluders[index];
+        const bool self = own != nullptr && (o.array() >= own_lo.array()).all() && (o.array() <= own_hi.array()).all();
+        if (!self) {
+          ++result.occluded;
+          break;
+        }
+        // Hidden only by its own body delta ago: it votes after all.
+        ++result.self_occluded;
+        ++result.voters;
+        const Eigen::Vector3d q = T_camera_world_ * points[index].cast<double>();
+        if (!any_reference_within(q, points[index], radius)) ++result.dynamic_votes;
+        break;
       }
-      if (!self) {
-        ++result.occluded;
-        continue;
-      }
-      ++result.self_occluded;
     }
-    ++result.voters;
-    if (!any_reference_within(q, p, radius)) ++result.dynamic_votes;
   }
   return result;
+}
+
+VoteResult MotionVoter::vote(const std::vector<Eigen::Vector3f>& points, const std::vector<std::uint32_t>& indices,
+                             double delta_s, const Footprint* own) {
+  if (reference_ == nullptr) throw std::logic_error("MotionVoter::vote before set_reference");
+  if (!(delta_s > 0.0)) throw std::invalid_argument("MotionVoter::vote: delta_s must be positive");
+  const double radius = config_.dynamic_speed_mps * delta_s;
+  // Only the given points: votes and occluders indexed like points, filled where asked.
+  scratch_votes_.resize(points.size());
+  scratch_occluders_.resize(points.size());
+  for (std::uint32_t index : indices) {
+    scratch_votes_[index] = vote_point(points[index], radius, &scratch_occluders_[index]);
+  }
+  return tally(points, indices, scratch_votes_, scratch_occluders_, delta_s, own);
 }
 
 }  // namespace kestrel::perception

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "kestrel/perception/cluster_measurement.hpp"
+#include "kestrel/perception/cluster_split.hpp"
 #include "kestrel/perception/depth_projection.hpp"
 
 namespace kestrel::perception {
@@ -123,15 +124,43 @@ FrameStatus Perception::process(const DepthImageView& depth, const PinholeCamera
   voxel_filter_.filter(raw_points_, &voxels_, &voxel_counts_, &voxel_z_);
   const Stamp t2 = Stamp::now();
 
-  const int n_clusters = dbscan_.cluster(voxels_, &labels_);
-  clusters_.resize(n_clusters);
-  for (ClusterInfo& c : clusters_) {
-    c.members.clear();
-    c.votes = VoteResult{};
-    c.vote = PointClass::kUnknown;
+  // Every filtered point votes once against the frame delta earlier (paper §III-B); clusters
+  // tally their points' votes after tracking.
+  reference_ = config_.classify.enabled ? find_reference(stamp) : nullptr;
+  if (reference_ != nullptr) {
+    voter_.set_reference(reference_);
+    voter_.vote_points(voxels_, stamp - reference_->stamp_s, &point_votes_, &occluders_);
+  } else {
+    point_votes_.assign(voxels_.size(), PointVote::kOutside);
+    if (config_.classify.enabled) ++health_.frames_without_reference;
   }
+  const Stamp t2b = Stamp::now();
+
+  const int n_found = dbscan_.cluster(voxels_, &labels_);
+  member_lists_.resize(n_found);
+  for (auto& m : member_lists_) m.clear();
   for (std::uint32_t i = 0; i < labels_.size(); ++i) {
-    if (labels_[i] >= 0) clusters_[labels_[i]].members.push_back(i);
+    if (labels_[i] >= 0) member_lists_[labels_[i]].push_back(i);
+  }
+  // Dynamic tracks seen last frame claim their bodies out of merged clusters.
+  bodies_.clear();
+  for (const Track& t : tracker_.tracks()) {
+    if (t.lost || t.classification.current() != PointClass::kDynamic ||
+        t.hits < static_cast<std::uint32_t>(config_.tracking.min_hits_for_prior)) {
+      continue;
+    }
+    bodies_.push_back({t.filter.position_at(stamp), t.size.size().x(), t.size.size().y()});
+  }
+  if (reference_ != nullptr) {
+    health_.clusters_split += split_merged_clusters(voxels_, point_votes_, bodies_, config_.split, &member_lists_);
+    health_.clusters_split += split_by_votes(voxels_, point_votes_, config_.split, &member_lists_);
+  }
+  const int n_clusters = static_cast<int>(member_lists_.size());
+  clusters_.resize(n_clusters);
+  for (int c = 0; c < n_clusters; ++c) {
+    clusters_[c].members.swap(member_lists_[c]);
+    clusters_[c].votes = VoteResult{};
+    clusters_[c].vote = PointClass::kUnknown;
   }
   measurements_.resize(n_clusters);
   const Eigen::Vector3d origin = T_world_camera_.translation();
@@ -164,17 +193,17 @@ FrameStatus Perception::process(const DepthImageView& depth, const PinholeCamera
   StageTimes& s = health_.last;
   s.project_ms = ms_between(t0.wall, t1.wall);
   s.filter_ms = ms_between(t1.wall, t2.wall);
-  s.cluster_ms = ms_between(t2.wall, t3.wall);
+  s.cluster_ms = ms_between(t2b.wall, t3.wall);
   s.track_ms = ms_between(t3.wall, t4.wall);
-  s.classify_ms = ms_between(t4.wall, t5.wall);
+  s.classify_ms = ms_between(t2.wall, t2b.wall) + ms_between(t4.wall, t5.wall);
   s.output_ms = ms_between(t5.wall, t6.wall);
   s.total_ms = ms_between(t0.wall, t6.wall);
   StageTimes& c = health_.last_cpu;
   c.project_ms = t1.cpu_ms - t0.cpu_ms;
   c.filter_ms = t2.cpu_ms - t1.cpu_ms;
-  c.cluster_ms = t3.cpu_ms - t2.cpu_ms;
+  c.cluster_ms = t3.cpu_ms - t2b.cpu_ms;
   c.track_ms = t4.cpu_ms - t3.cpu_ms;
-  c.classify_ms = t5.cpu_ms - t4.cpu_ms;
+  c.classify_ms = (t2b.cpu_ms - t2.cpu_ms) + (t5.cpu_ms - t4.cpu_ms);
   c.output_ms = t6.cpu_ms - t5.cpu_ms;
   c.total_ms = t6.cpu_ms - t0.cpu_ms;
   health_.project.add(s.project_ms);
@@ -229,17 +258,14 @@ const ReferenceFrame* Perception::find_reference(double stamp) const {
 }
 
 void Perception::classify(double stamp) {
-  const ReferenceFrame* ref = find_reference(stamp);
-  if (ref == nullptr) {
-    ++health_.frames_without_reference;
-    return;
-  }
-  voter_.set_reference(ref);
+  const ReferenceFrame* ref = reference_;
+  if (ref == nullptr) return;
   const ClassifyConfig& k = config_.classify;
   for (std::size_t c = 0; c < clusters_.size(); ++c) {
     Track& track = tracker_.tracks()[track_of_cluster_[c]];
     ClusterInfo& info = clusters_[c];
-    info.votes = voter_.vote(voxels_, info.members, stamp - ref->stamp_s, track.footprint_at(ref->stamp_s));
+    info.votes = voter_.tally(voxels_, info.members, point_votes_, occluders_, stamp - ref->stamp_s,
+                              track.footprint_at(ref->stamp_s));
     const VoteResult& v = info.votes;
     if (v.voters < static_cast<std::uint32_t>(k.min_voters)) {
       info.vote = PointClass::kUnknown;

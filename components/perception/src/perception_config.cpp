@@ -41,6 +41,12 @@ PerceptionConfig load_perception_config(const kestrel::Config& cfg) {
     cfg.fail("cluster.eps_m", "must be at least filter.voxel_size_m, or neighbouring voxels never connect");
   }
   c.cluster.min_points = cfg.get_int("cluster.min_points", 1, 1000);
+  c.split.enabled = cfg.get<bool>("cluster.split_merged");
+  c.split.margin_m = cfg.get_double("cluster.split_margin_m", 0.0, 2.0);
+  c.split.min_points = c.cluster.min_points;
+  c.split.min_dynamic_share = cfg.get_double("cluster.split_min_dynamic_share", 0.0, 1.0);
+  c.split.vote_split_dynamic_votes = cfg.get_int("cluster.vote_split_dynamic_votes", 1);
+  c.split.vote_split_static_votes = cfg.get_int("cluster.vote_split_static_votes", 1);
 
   MeasurementConfig& m = c.measurement;
   m.method = cfg.get_choice("measurement.method", {"visibility_aware", "centroid"}) == "centroid"
@@ -61,12 +67,19 @@ PerceptionConfig load_perception_config(const kestrel::Config& cfg) {
                                               : TrackerConfig::Association::kPreviousFrame;
   t.gate_m = cfg.get_double("tracking.gate_m", 0.01, 10.0);
   t.gate_growth_mps = cfg.get_double("tracking.gate_growth_mps", 0.0, 10.0);
+  t.max_speed_mps = cfg.get_double("tracking.max_speed_mps", 0.0, 50.0);
+  t.doubt_after_lost_s = cfg.get_double("tracking.doubt_after_lost_s", 0.0, 10.0);
+  t.size_gate_ratio = cfg.get_double("tracking.size_gate_ratio", 0.0, 10.0);
+  t.size_gate_margin_m = cfg.get_double("tracking.size_gate_margin_m", 0.0, 5.0);
   t.lost_timeout_s = cfg.get_double("tracking.lost_timeout_s", 0.0, 10.0);
   t.history_s = cfg.get_double("tracking.history_s", 0.0, 10.0);
   t.kalman.accel_noise_mps2 = cfg.get_double("tracking.accel_noise_mps2", 1e-3, 100.0);
   t.kalman.vertical_accel_noise_mps2 = cfg.get_double("tracking.vertical_accel_noise_mps2", 1e-3, 100.0);
   t.kalman.measurement_noise_m = cfg.get_double("tracking.measurement_noise_m", 1e-4, 10.0);
   t.min_hits_for_prior = cfg.get_int("tracking.min_hits_for_prior", 1, 1000);
+  t.kalman.manoeuvre_accel_mps2 = cfg.get_double("tracking.manoeuvre_accel_mps2", 0.0, 1000.0);
+  t.kalman.manoeuvre_rate_per_s = cfg.get_double("tracking.manoeuvre_rate_per_s", 0.0, 100.0);
+  t.kalman.manoeuvre_end_rate_per_s = cfg.get_double("tracking.manoeuvre_end_rate_per_s", 0.0, 100.0);
   t.kalman.initial_velocity_sigma_mps = cfg.get_double("tracking.initial_velocity_sigma_mps", 1e-3, 100.0);
   t.kalman.size_noise_m_per_sqrt_s = cfg.get_double("tracking.size_noise_m_per_sqrt_s", 0.0, 10.0);
   t.kalman.size_measurement_noise_m = cfg.get_double("tracking.size_measurement_noise_m", 1e-4, 10.0);
@@ -111,6 +124,7 @@ PerceptionConfig baseline_of(const PerceptionConfig& config) {
   PerceptionConfig b = config;
   b.tracking.association = TrackerConfig::Association::kPreviousFrame;
   b.classify.enabled = false;
+  b.split.enabled = false;
   b.output.publish = OutputConfig::Publish::kAll;
   b.measurement.method = MeasurementConfig::Method::kCentroid;
   b.tracking.measurement = b.measurement;

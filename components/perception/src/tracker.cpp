@@ -19,6 +19,21 @@ Tracker::Tracker(const TrackerConfig& config) : config_(config) {
   if (!(config.lost_timeout_s >= 0.0)) throw std::invalid_argument("Tracker: lost_timeout_s must be >= 0");
   if (!(config.history_s >= 0.0)) throw std::invalid_argument("Tracker: history_s must be >= 0");
   if (config.min_hits_for_prior < 1) throw std::invalid_argument("Tracker: min_hits_for_prior must be >= 1");
+  if (!(config.max_speed_mps >= 0.0)) throw std::invalid_argument("Tracker: max_speed_mps must be >= 0");
+}
+
+bool Tracker::size_consistent(const Track& t, const ClusterMeasurement& m) const {
+  const double r = config_.size_gate_ratio, margin = config_.size_gate_margin_m;
+  if (!(r > 0.0)) return true;
+  const Eigen::Vector2d track = t.size.size();
+  const double radius_seen = m.radius_seen, half_height_seen = 0.5 * (m.z_top - m.z_bottom);
+  // A whole view must match in size; a cut-off one may only be smaller.
+  const double radius_slack = r * track.x() + margin, height_slack = r * track.y() + margin;
+  if (radius_seen > track.x() + radius_slack) return false;
+  if (half_height_seen > track.y() + height_slack) return false;
+  if (m.radius_valid && radius_seen < track.x() - radius_slack) return false;
+  if (m.height_valid && half_height_seen < track.y() - height_slack) return false;
+  return true;
 }
 
 void Tracker::update(double stamp, const std::vector<ClusterMeasurement>& clusters, std::vector<int>* track_of_cluster) {
@@ -30,15 +45,38 @@ void Tracker::update(double stamp, const std::vector<ClusterMeasurement>& cluste
     t.cluster = -1;
   }
 
-  // 2. Every (cluster, track) pair inside the gate, closest first, taken greedily.
+  // 2. Every (cluster, track) pair inside the gate, closest first, taken greedily. A cluster
+  // cut off by the border or an occluder is measured with the track's size (its centroid
+  // alone can be half a body off), and an axis it says nothing about does not count.
   pairs_.clear();
+  const double unseen_var = 0.25 * config_.measurement.unobserved_noise_m * config_.measurement.unobserved_noise_m;
   for (int k = 0; k < static_cast<int>(tracks_.size()); ++k) {
     const Track& t = tracks_[k];
     const Eigen::Vector3d reference = propagated ? t.filter.position() : t.last_measured;
-    const double gate = config_.gate_m + (propagated ? config_.gate_growth_mps * (stamp - t.last_seen_s) : 0.0);
+    const double lost_s = stamp - t.last_seen_s;
+    const double gate = config_.gate_m + (propagated ? config_.gate_growth_mps * lost_s : 0.0);
+    // A lost track may also have turned: anywhere within max_speed of where it was last seen.
+    const double reacquire_gate = config_.gate_m + config_.max_speed_mps * lost_s;
+    const bool mature = t.hits >= static_cast<std::uint32_t>(config_.min_hits_for_prior);
     for (int c = 0; c < static_cast<int>(clusters.size()); ++c) {
-      const double d = (clusters[c].center - reference).norm();
-      if (d <= gate) pairs_.push_back({d, c, k});
+      const ClusterMeasurement* m = &clusters[c];
+      if (propagated && mature && !size_consistent(t, *m)) continue;
+      ClusterMeasurement with_prior;
+      if (propagated && mature && !(m->radius_valid && m->height_valid)) {
+        with_prior = *m;
+        const Eigen::Vector2d prior = t.size.size();
+        estimate_center(config_.measurement, &prior, &with_prior);
+        m = &with_prior;
+      }
+      Eigen::Vector3d delta = m->center - reference;
+      if (m->covariance(2, 2) >= unseen_var) delta.z() = 0.0;
+      double d = delta.norm();
+      if (propagated && t.lost) {
+        Eigen::Vector3d from_last = m->center - t.last_measured;
+        if (m->covariance(2, 2) >= unseen_var) from_last.z() = 0.0;
+        if (from_last.norm() <= reacquire_gate) d = std::min(d, std::max(from_last.norm(), gate));
+      }
+      if (d <= gate || (propagated && t.lost && d <= reacquire_gate)) pairs_.push_back({d, c, k});
     }
   }
   std::sort(pairs_.begin(), pairs_.end(), [](const Pair& a, const Pair& b) {
@@ -66,7 +104,9 @@ void Tracker::update(double stamp, const std::vector<ClusterMeasurement>& cluste
       estimate_center(config_.measurement, &prior, &m);
     }
     t.filter.update(m.center, m.covariance);
+    t.filter.limit_horizontal_speed(config_.max_speed_mps);
     t.size.update(m.size, stamp, m.radius_valid, m.height_valid);
+    if (stamp - t.last_seen_s > config_.doubt_after_lost_s) t.classification.doubt();
     t.lost = false;
     t.last_seen_s = stamp;
     t.last_measured = m.center;
@@ -96,8 +136,7 @@ void Tracker::update(double stamp, const std::vector<ClusterMeasurement>& cluste
   for (int c = 0; c < static_cast<int>(clusters.size()); ++c) {
     if ((*track_of_cluster)[c] != -1) continue;
     const ClusterMeasurement& m = clusters[c];
-    ConstantVelocityKalman filter(config_.kalman, m.center, stamp);
-    filter.update(m.center, m.covariance);  // the start covariance is the measurement's
+    ManoeuvreFilter filter(config_.kalman, m.center, m.covariance, stamp);
     Track t{next_id_++,
             filter,
             SizeFilter(config_.kalman, m.size, stamp),

@@ -11,7 +11,11 @@ namespace {
 ClusterMeasurement at(const Eigen::Vector3d& p, double stamp) {
   ClusterMeasurement m;
   m.center = p;
+  m.mean = p;
   m.size = {0.25, 0.9};
+  m.radius_seen = 0.25;
+  m.z_bottom = p.z() - 0.9;
+  m.z_top = p.z() + 0.9;
   m.footprint = {stamp, p, {0.25, 0.25, 0.9}};
   m.point_count = 100;
   return m;

@@ -27,18 +27,32 @@ double leg_distance(double tau, double L, double v, double r) {
 }  // namespace
 
 ScriptedFlight::ScriptedFlight(const sim::World& world, const FlightOptions& o) : options_(o) {
+  for (double c = o.clearance_m; c >= o.min_clearance_m - 1e-9; c -= 0.1) {
+    try {
+      plan(world, c);
+      clearance_m_ = c;
+      return;
+    } catch (const std::runtime_error&) {
+      if (c - 0.1 < o.min_clearance_m - 1e-9) throw;
+    }
+  }
+  throw std::runtime_error("ScriptedFlight: no collision-free path from start to goal");
+}
+
+void ScriptedFlight::plan(const sim::World& world, double clearance_m) {
+  const FlightOptions& o = options_;
   const sim::Aabb& b = world.bounds();
   const double g = o.grid_m;
   const int nx = static_cast<int>((b.max.x() - b.min.x()) / g) + 1;
   const int ny = static_cast<int>((b.max.y() - b.min.y()) / g) + 1;
   auto cell_xy = [&](int i, int j) { return Eigen::Vector2d(b.min.x() + i * g, b.min.y() + j * g); };
   auto clear_at = [&](const Eigen::Vector2d& xy) {
-    if (xy.x() < b.min.x() + o.clearance_m || xy.x() > b.max.x() - o.clearance_m ||
-        xy.y() < b.min.y() + o.clearance_m || xy.y() > b.max.y() - o.clearance_m) {
+    if (xy.x() < b.min.x() + clearance_m || xy.x() > b.max.x() - clearance_m ||
+        xy.y() < b.min.y() + clearance_m || xy.y() > b.max.y() - clearance_m) {
       return false;
     }
     for (double z : {o.height_m - o.height_wave_m, o.height_m + o.height_wave_m}) {
-      if (world.static_signed_distance(Eigen::Vector3d(xy.x(), xy.y(), z)) < o.clearance_m) return false;
+      if (world.static_signed_distance(Eigen::Vector3d(xy.x(), xy.y(), z)) < clearance_m) return false;
     }
     return true;
   };
@@ -137,6 +151,9 @@ ScriptedFlight::ScriptedFlight(const sim::World& world, const FlightOptions& o) 
   }
   leg.push_back(corners.back());
   path_ = leg;
+  arc_.clear();
+  leg_end_arc_.clear();
+  leg_start_time_.clear();
   if (o.return_leg) path_.insert(path_.end(), leg.rbegin() + 1, leg.rend());
   arc_.assign(path_.size(), 0.0);
   for (std::size_t k = 1; k < path_.size(); ++k) arc_[k] = arc_[k - 1] + (path_[k] - path_[k - 1]).norm();

@@ -18,7 +18,9 @@ struct FlightOptions {
   double speed_mps = 1.5;
   double height_m = 1.2;
   double height_wave_m = 0.1;   // amplitude of a slow height change
-  double clearance_m = 0.8;     // from static obstacles, at flight height
+  double clearance_m = 0.8;     // from static obstacles, at flight height (lowered in 0.1 m steps to
+                                // min_clearance_m when no path keeps it)
+  double min_clearance_m = 0.3;
   double grid_m = 0.2;          // of the path search
   double yaw_sway_rad = 0.25;   // amplitude of the heading sway
   double yaw_sway_hz = 0.15;
@@ -32,6 +34,8 @@ class ScriptedFlight {
   // Throws std::runtime_error when no path exists.
   ScriptedFlight(const sim::World& world, const FlightOptions& options);
 
+  double clearance_m() const { return clearance_m_; }  // the clearance the path keeps
+
   double duration_s() const { return duration_s_; }
   double length_m() const { return total_length_m_; }
   // T_world_body at t (clamped to [0, duration]).
@@ -41,7 +45,10 @@ class ScriptedFlight {
   Eigen::Vector2d point_at_arc(double s) const;
   double heading_at_arc(double s, double leg_start, double leg_end) const;
 
+  void plan(const sim::World& world, double clearance_m);
+
   FlightOptions options_;
+  double clearance_m_ = 0.0;
   std::vector<Eigen::Vector2d> path_;  // dense polyline, start .. goal (.. start)
   std::vector<double> arc_;            // cumulative length
   std::vector<double> leg_end_arc_;    // arc length where each leg ends

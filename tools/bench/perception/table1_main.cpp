@@ -40,6 +40,7 @@ struct Options {
   FlightOptions flight;
   double gate_m = 0.6;              // matching distance, obstacle centre to true agent centre
   int visible_min_points = 100;     // raw points (pixel stride 2: ~400 pixels) on an agent to be visible
+  double visible_min_fraction = 0.3;  // and this share of the points its whole silhouette would give
   double visible_margin_m = 0.1;    // a point within this of an agent's surface is on it
   double grace_s = 0.7;             // visible (and moving) this long before a tracker must report it (t_h + delta + 0.1)
   double moving_speed_mps = 0.2;    // an agent faster than this (v_d) is moving
@@ -47,6 +48,8 @@ struct Options {
   double agent_cluster_share = 0.5; // a cluster with this share of its points on agents is an agent's
   int max_frames = 0;               // 0: the whole flight
   std::string trace;                // CSV of every scored agent-frame and false positive (ours)
+  bool no_baseline = false;         // skip the baseline (for quick parameter studies)
+  std::vector<std::uint32_t> dump_tracks;  // print every frame of these track ids (ours) to stderr
 };
 
 // Which true agents are visible and eligible, from the points the camera really returned.
@@ -54,9 +57,15 @@ class Visibility {
  public:
   explicit Visibility(const Options& o) : o_(o) {}
 
+  // The points the camera returned on each agent, against what its whole silhouette (nothing in
+  // front, no image border) would give at this distance: an agent is visible when enough of it
+  // is seen to say where its body is, not when a sliver shows at the border.
   std::vector<eval::TruthAgent> update(double t, const std::vector<sim::AgentState>& agents,
-                                       const std::vector<Eigen::Vector3f>& raw_points) {
+                                       const std::vector<Eigen::Vector3f>& raw_points,
+                                       const Eigen::Isometry3d& T_world_camera, const PinholeCamera& camera,
+                                       int pixel_stride, double ground_cut_z) {
     std::vector<eval::TruthAgent> out(agents.size());
+    const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
     for (std::size_t i = 0; i < agents.size(); ++i) {
       const sim::AgentState& a = agents[i];
       const Eigen::Vector3f lo = (a.position - a.semi_axes).cast<float>() - Eigen::Vector3f::Constant(o_.visible_margin_m);
@@ -64,10 +73,19 @@ class Visibility {
       int on = 0;
       for (const Eigen::Vector3f& p : raw_points) {
         if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
-        if (a.signed_distance(p.cast<double>()) <= o_.visible_margin_m && ++on >= o_.visible_min_points) break;
+        if (a.signed_distance(p.cast<double>()) <= o_.visible_margin_m) ++on;
+      }
+      const double z = (T_camera_world * a.position).z();
+      double expected = 1e12;
+      if (z > 0.3) {
+        const double width_px = camera.fx * 2.0 * a.semi_axes.x() / z;
+        const double bottom = std::max(a.position.z() - a.semi_axes.z(), ground_cut_z);
+        const double height_px = camera.fy * std::max(0.0, a.position.z() + a.semi_axes.z() - bottom) / z;
+        const double area = (a.shape == sim::AgentShape::kCylinder ? 1.0 : M_PI / 4.0) * width_px * height_px;
+        expected = area / (pixel_stride * pixel_stride);
       }
       State& s = state_[i];
-      const bool visible = on >= o_.visible_min_points;
+      const bool visible = on >= o_.visible_min_points && on >= o_.visible_min_fraction * expected;
       if (visible) {
         if (!s.ever || t - s.last_visible > o_.visibility_gap_s) {
           s.since = t;
@@ -181,8 +199,11 @@ int main(int argc, char** argv) {
   app.add_option("--set", o.overrides, "perception parameter override key=value (repeatable)");
   app.add_option("--speed", o.flight.speed_mps, "vehicle speed along the path, m/s");
   app.add_option("--gate", o.gate_m, "matching gate, m");
+  app.add_option("--visible-fraction", o.visible_min_fraction, "share of its silhouette an agent must show to count");
   app.add_option("--max-frames", o.max_frames, "stop each flight after this many frames (0: all)");
   app.add_option("--trace", o.trace, "write a CSV of every scored agent-frame and false positive of ours");
+  app.add_flag("--no-baseline", o.no_baseline, "skip the baseline (quick parameter studies)");
+  app.add_option("--dump-track", o.dump_tracks, "print every frame of these track ids to stderr")->delimiter(',');
   CLI11_PARSE(app, argc, argv);
 
   kestrel::Config file = kestrel::Config::from_file(o.config);
@@ -225,13 +246,31 @@ int main(int argc, char** argv) {
       }
       const DepthImageView view = run.render(k);
       const FrameStatus s_ours = ours.process(view, intrinsics);
-      const FrameStatus s_base = base.process(view, intrinsics);
+      const FrameStatus s_base = o.no_baseline ? FrameStatus::kOk : base.process(view, intrinsics);
       if (s_ours != FrameStatus::kOk || s_base != FrameStatus::kOk) continue;
       ++frames;
       total_wall.push_back(ours.health().last.total_ms);
       total_cpu.push_back(ours.health().last_cpu.total_ms);
       const std::vector<sim::AgentState> agents = run.world().agent_states(t);
-      const auto truth = visibility.update(t, agents, ours.raw_points());
+      for (const ClusterInfo& c : ours.clusters()) {
+        if (std::find(o.dump_tracks.begin(), o.dump_tracks.end(), c.track_id) == o.dump_tracks.end()) continue;
+        const ClusterMeasurement& m = c.measurement;
+        double nearest = 1e9;
+        for (const sim::AgentState& a : agents) nearest = std::min(nearest, (a.position - m.center).head<2>().norm());
+        const Track* tr = nullptr;
+        for (const Track& x : ours.tracks()) if (x.id == c.track_id) tr = &x;
+        std::fprintf(stderr,
+                     "t %.3f track %u pts %u c (%.2f %.2f %.2f) r %.2f z [%.2f %.2f] blk L%d R%d T%d B%d gnd %d votes %u/%u "
+                     "occ %u out %u vote %d class %d agent_d %.2f track_size (%.2f %.2f) v (%.2f %.2f)\n",
+                     t, c.track_id, m.point_count, m.center.x(), m.center.y(), m.center.z(), m.radius_seen, m.z_bottom,
+                     m.z_top, m.blocked_left, m.blocked_right, m.blocked_top, m.blocked_bottom, m.grounded,
+                     c.votes.dynamic_votes, c.votes.voters, c.votes.occluded, c.votes.outside_fov, static_cast<int>(c.vote),
+                     tr ? static_cast<int>(tr->classification.current()) : -1, nearest, tr ? tr->size.size().x() : 0.0,
+                     tr ? tr->size.size().y() : 0.0, tr ? tr->filter.velocity().x() : 0.0, tr ? tr->filter.velocity().y() : 0.0);
+      }
+      const auto truth = visibility.update(t, agents, ours.raw_points(), ours.T_world_camera(), intrinsics,
+                                           config.projection.pixel_stride,
+                                           config.projection.floor_z_m + config.projection.ground_cut_m);
       eval::FrameMatch match;
       std::vector<const Obstacle*> sources;
       const auto hyps = hypotheses(ours, false, &sources);
@@ -295,11 +334,15 @@ int main(int argc, char** argv) {
           if (match.hypothesis_kind[h] == eval::FrameMatch::Kind::kFalsePositive) row("FP", -1, static_cast<int>(h));
         }
       }
-      for (eval::MotEvaluator* e : {&base_eval, &seed_base}) e->add_frame(truth, hypotheses(base));
+      if (!o.no_baseline) {
+        for (eval::MotEvaluator* e : {&base_eval, &seed_base}) e->add_frame(truth, hypotheses(base));
+      }
       const auto so = static_clusters(ours, agents, false, o);
-      const auto sb = static_clusters(base, agents, true, o);
       for (eval::MotEvaluator* e : {&ours_eval, &seed_ours}) e->add_static_clusters(so.first, so.second);
-      for (eval::MotEvaluator* e : {&base_eval, &seed_base}) e->add_static_clusters(sb.first, sb.second);
+      if (!o.no_baseline) {
+        const auto sb = static_clusters(base, agents, true, o);
+        for (eval::MotEvaluator* e : {&base_eval, &seed_base}) e->add_static_clusters(sb.first, sb.second);
+      }
     }
     for (const auto& [name, value] : ours.health().counters()) counters[name] += value;
     JsonObject j;
@@ -326,7 +369,8 @@ int main(int argc, char** argv) {
   setup.add("scenario", o.scenario).add("agents", static_cast<std::uint64_t>(agent_count))
       .add("frames", frames).add("flight_length_m", flight_length).add("flight_time_s", flight_time)
       .add("speed_mps", o.flight.speed_mps).add("gate_m", o.gate_m)
-      .add("visible_min_points", o.visible_min_points).add("grace_s", o.grace_s)
+      .add("visible_min_points", o.visible_min_points).add("visible_min_fraction", o.visible_min_fraction)
+      .add("grace_s", o.grace_s)
       .add("config", o.config);
   const Percentiles w = summarize(total_wall), c = summarize(total_cpu);
   latency.add("total_wall_p50_ms", w.p50).add("total_wall_p99_ms", w.p99)

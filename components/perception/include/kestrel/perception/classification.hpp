@@ -19,9 +19,15 @@ class ClassState {
   PointClass current() const { return final_; }  // kUnknown until the first final class
   bool is_final() const { return final_ != PointClass::kUnknown; }
   PointClass last_result() const { return last_; }
+  // A track found again after being lost may have been found on something else: its dynamic
+  // class must be earned again by the votes (the paper's rule) until it is re-confirmed.
+  void doubt() { doubted_ = true; }
 
  private:
+  bool sticks() const { return final_ == PointClass::kDynamic && !doubted_; }
+
   PointClass final_ = PointClass::kUnknown;
+  bool doubted_ = false;
   PointClass run_ = PointClass::kUnknown;
   PointClass last_ = PointClass::kUnknown;
   double run_start_s_ = 0.0;

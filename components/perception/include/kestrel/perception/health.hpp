@@ -32,9 +32,9 @@ const char* to_string(FrameStatus status);
 struct StageTimes {
   double project_ms = 0.0;   // checks, pose, back-projection, reference copy
   double filter_ms = 0.0;    // voxel grid
-  double cluster_ms = 0.0;   // DBSCAN and cluster measurement
+  double cluster_ms = 0.0;   // DBSCAN, merged-cluster splits, cluster measurement
   double track_ms = 0.0;     // propagation, association, update
-  double classify_ms = 0.0;  // voting and class consistency
+  double classify_ms = 0.0;  // voting (every filtered point) and tallies, class consistency
   double output_ms = 0.0;    // scan and obstacles
   double total_ms = 0.0;
 };
@@ -50,6 +50,8 @@ struct PerceptionHealth {
   std::uint64_t odometry_invalid = 0;
   std::uint64_t odometry_resets = 0;  // odometry stamp jumped back > time_reset_s: buffer cleared
   std::uint64_t tracks_created = 0;
+  std::uint64_t clusters_split = 0;
+  std::uint64_t manoeuvres = 0;      // track updates whose innovation showed a manoeuvre  // merged clusters a dynamic track's body was split out of
 
   StageTimes last;      // wall-clock times of the last processed frame
   StageTimes last_cpu;  // the same in this thread's CPU time (what the stages cost on a busy machine)

@@ -19,6 +19,12 @@ struct KalmanConfig {
   double vertical_accel_noise_mps2 = 0.2;  // and vertical (walkers and furniture stay on the floor)
   double measurement_noise_m = 0.05;       // sigma of a measured centre, per axis
   double initial_velocity_sigma_mps = 1.0; // a new track's velocity is 0 +- this
+  // The manoeuvre model of ManoeuvreFilter (motion_filter.hpp): a second constant-velocity
+  // model with this much horizontal white acceleration (0: no second model), entered at
+  // manoeuvre_rate_per_s and left at manoeuvre_end_rate_per_s (Markov switching rates).
+  double manoeuvre_accel_mps2 = 6.0;
+  double manoeuvre_rate_per_s = 0.5;
+  double manoeuvre_end_rate_per_s = 4.0;
   double size_noise_m_per_sqrt_s = 0.05;   // random walk of the size
   double size_measurement_noise_m = 0.05;
 };
@@ -29,11 +35,26 @@ class ConstantVelocityKalman {
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
   ConstantVelocityKalman(const KalmanConfig& config, const Eigen::Vector3d& position, double stamp_s);
+  // Starting from a measurement with its own covariance (a cut-off cluster is uncertain).
+  ConstantVelocityKalman(const KalmanConfig& config, const Eigen::Vector3d& position,
+                         const Eigen::Matrix3d& position_covariance, double stamp_s);
 
   // Propagates to stamp_s; a stamp at or before the filter's is a no-op.
   void predict(double stamp_s);
   void update(const Eigen::Vector3d& measured_position, const Eigen::Matrix3d& measurement_covariance);
   void update(const Eigen::Vector3d& measured_position);  // with the configured noise
+  // Gaussian log-likelihood of a measurement against the current (predicted) state.
+  double log_likelihood(const Eigen::Vector3d& measured_position, const Eigen::Matrix3d& measurement_covariance) const;
+
+  // Raw state, for mixing several models (ManoeuvreFilter).
+  const Vector6d& state() const { return x_; }
+  const Matrix6d& covariance() const { return P_; }
+  void set_state(const Vector6d& x, const Matrix6d& P) {
+    x_ = x;
+    P_ = P;
+  }
+  // The horizontal white acceleration of this model (m/s^2); the config's by default.
+  void set_horizontal_accel_noise(double accel_mps2) { config_.accel_noise_mps2 = accel_mps2; }
 
   Eigen::Vector3d position() const { return x_.head<3>(); }
   Eigen::Vector3d velocity() const { return x_.tail<3>(); }

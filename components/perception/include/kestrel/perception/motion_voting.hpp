@@ -54,6 +54,10 @@ struct ReferenceFrame {
   std::vector<std::uint16_t> depth_mm;  // width * height, row-major
 };
 
+// One point's vote before its cluster is known: occluded points wait for their cluster's track
+// to tell whether the occluder was the track's own body.
+enum class PointVote : std::uint8_t { kOutside, kOccluded, kStatic, kDynamic };
+
 struct VoteResult {
   std::uint32_t points = 0;         // points offered
   std::uint32_t outside_fov = 0;    // not seen by the reference camera
@@ -78,7 +82,16 @@ class MotionVoter {
   VoteResult vote(const std::vector<Eigen::Vector3f>& points_world, const std::vector<std::uint32_t>& indices,
                   double delta_s, const Footprint* own_footprint);
 
+  // The same in two steps, as the pipeline uses it: every point once per frame (votes and,
+  // for occluded points, the occluder's world position), then per cluster.
+  void vote_points(const std::vector<Eigen::Vector3f>& points_world, double delta_s, std::vector<PointVote>* votes,
+                   std::vector<Eigen::Vector3f>* occluders);
+  VoteResult tally(const std::vector<Eigen::Vector3f>& points_world, const std::vector<std::uint32_t>& indices,
+                   const std::vector<PointVote>& votes, const std::vector<Eigen::Vector3f>& occluders, double delta_s,
+                   const Footprint* own_footprint);
+
  private:
+  PointVote vote_point(const Eigen::Vector3f& p_world, double radius, Eigen::Vector3f* occluder) const;
   bool any_reference_within(const Eigen::Vector3d& p_ref_camera, const Eigen::Vector3f& p_world, double radius) const;
 
   struct KdIndex;
@@ -86,6 +99,8 @@ class MotionVoter {
   const ReferenceFrame* reference_ = nullptr;
   Eigen::Isometry3d T_camera_world_ = Eigen::Isometry3d::Identity();
   std::unique_ptr<KdIndex> kd_;
+  std::vector<PointVote> scratch_votes_;
+  std::vector<Eigen::Vector3f> scratch_occluders_;
 };
 
 }  // namespace kestrel::perception

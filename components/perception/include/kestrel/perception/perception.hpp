@@ -1,5 +1,6 @@
 // The perception pipeline of paper §III, one depth frame at a time, without DDS:
 //   depth image + odometry -> points (world) -> voxel filter -> DBSCAN clusters
+//   -> dynamic tracks split their bodies out of merged clusters
 //   -> occlusion-aware KF tracking -> dynamic/static voting against the frame delta earlier
 //   -> moving ellipsoids (ObstacleArray) and the classified scan (Scan) for the map server.
 //
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "kestrel/common/camera.hpp"
+#include "kestrel/perception/cluster_split.hpp"
 #include "kestrel/perception/dbscan.hpp"
 #include "kestrel/perception/health.hpp"
 #include "kestrel/perception/motion_voting.hpp"
@@ -89,6 +91,11 @@ class Perception {
   std::vector<std::uint32_t> voxel_counts_;
   std::vector<Eigen::Vector2f> voxel_z_;
   std::vector<int> labels_;
+  std::vector<std::vector<std::uint32_t>> member_lists_;
+  std::vector<BodyPrior> bodies_;
+  const ReferenceFrame* reference_ = nullptr;  // this frame's, or null
+  std::vector<PointVote> point_votes_;         // per filtered point
+  std::vector<Eigen::Vector3f> occluders_;
   std::vector<ClusterInfo> clusters_;
   std::vector<ClusterMeasurement> measurements_;
   std::vector<int> track_of_cluster_;

@@ -9,6 +9,7 @@
 
 #include "kestrel/common/config.hpp"
 #include "kestrel/perception/cluster_measurement.hpp"
+#include "kestrel/perception/cluster_split.hpp"
 #include "kestrel/perception/dbscan.hpp"
 #include "kestrel/perception/depth_projection.hpp"
 #include "kestrel/perception/motion_voting.hpp"
@@ -50,6 +51,7 @@ struct PerceptionConfig {
   ProjectionConfig projection;
   VoxelFilterConfig filter;
   DbscanConfig cluster;
+  SplitConfig split;
   MeasurementConfig measurement;  // floor, cut and voxel size copied from the stages above
   TrackerConfig tracking;
   ClassifyConfig classify;

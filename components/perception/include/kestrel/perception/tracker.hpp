@@ -6,7 +6,12 @@
 // associated tracks, start a track for every unassociated cluster, and mark unassociated
 // tracks lost: they keep propagating (so an occluded agent is found again where it went,
 // not where it was) and are dropped once lost for longer than lost_timeout_s (t_d).
-// The gate of a lost track widens by gate_growth_mps per second lost.
+// A mature track (min_hits_for_prior) only takes clusters of its own size: a walker's track
+// must not slide onto the box it merged with, or a pillar it passed.
+// The gate of a lost track widens by gate_growth_mps per second lost around its prediction;
+// it may also be re-acquired anywhere within max_speed_mps x time lost of where it was last
+// seen (a walker who turned behind an occluder), counted at no less than the gate's distance,
+// so a cluster on the prediction still wins.
 //
 // Association::kPreviousFrame is the paper's comparison baseline (Eppenberger et al. /
 // Lin et al.): clusters are matched to the previous frame's cluster centres, without
@@ -30,6 +35,7 @@
 #include "kestrel/perception/classification.hpp"
 #include "kestrel/perception/cluster_measurement.hpp"
 #include "kestrel/perception/kalman.hpp"
+#include "kestrel/perception/motion_filter.hpp"
 #include "kestrel/perception/types.hpp"
 
 namespace kestrel::perception {
@@ -39,6 +45,11 @@ struct TrackerConfig {
   Association association = Association::kPropagated;
   double gate_m = 0.6;            // largest centre distance of an association
   double gate_growth_mps = 1.0;   // added to a lost track's gate per second lost
+  double max_speed_mps = 2.5;     // a lost track is also sought this fast from where it was last seen;
+                                  // no track moves faster (the filter's velocity is capped)
+  double doubt_after_lost_s = 0.2;  // found again after this long lost: its dynamic class is doubted
+  double size_gate_ratio = 0.5;   // a mature track takes no cluster whose size differs by more than
+  double size_gate_margin_m = 0.15;  // ratio x its own size + margin (0 ratio: no size gate)
   double lost_timeout_s = 1.0;    // t_d
   double history_s = 1.0;         // how far back a track's footprints reach
   int min_hits_for_prior = 5;     // a track seen this often lends its size to a cut-off cluster
@@ -48,7 +59,7 @@ struct TrackerConfig {
 
 struct Track {
   std::uint32_t id = 0;
-  ConstantVelocityKalman filter;
+  ManoeuvreFilter filter;
   SizeFilter size;
   double first_seen_s = 0.0;
   double last_seen_s = 0.0;
@@ -73,8 +84,11 @@ class Tracker {
   void update(double stamp_s, const std::vector<ClusterMeasurement>& clusters, std::vector<int>* track_of_cluster);
 
   std::vector<Track>& tracks() { return tracks_; }
+  // Whether a cluster's size fits a mature track's (a cut-off cluster may only be smaller).
+  bool size_consistent(const Track& track, const ClusterMeasurement& m) const;
   const std::vector<Track>& tracks() const { return tracks_; }
   std::uint64_t tracks_created() const { return next_id_ - 1; }
+
   void clear() { tracks_.clear(); }
 
  private:
