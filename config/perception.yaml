@@ -41,8 +41,6 @@ cluster:
   split_merged: true     # a dynamic track seen last frame splits its predicted body out of a cluster it merged into (a walker touching a box)
   split_margin_m: 0.15   # [0, 2] m: added to the body's radius and half height when claiming points
   split_min_dynamic_share: 0.3  # [0, 1]: only a claimed part with this share of its voters voting dynamic is split off (a prediction resting on a pillar carves nothing out of it)
-  vote_split_dynamic_votes: 15  # [1, inf): a cluster with this many dynamic votes ...
-  vote_split_static_votes: 40   # [1, inf): ... and this many static ones has the body around its dynamic points split off (a walker merged before its track was dynamic)
 
 measurement:
   method: visibility_aware     # visibility_aware (centre corrected for the unseen back, the cut-off feet and cut-off sides) | centroid (the plain mean of the points, as the baseline)
@@ -61,12 +59,12 @@ tracking:
   size_gate_margin_m: 0.15     # [0, 5] m
   lost_timeout_s: 1.0          # [0, 10] s: t_d, a track unseen for longer is dropped
   history_s: 1.0               # [0, 10] s: footprints kept in a track's history H (the map Re-Frees them once it is dynamic)
-  accel_noise_mps2: 1.0        # [0.001, 100] m/s^2: horizontal white-noise acceleration of the constant-velocity model (small = conservative)
+  accel_noise_mps2: 0.5        # [0.001, 100] m/s^2: horizontal white-noise acceleration of the conservative constant-velocity model
   vertical_accel_noise_mps2: 0.2  # [0.001, 100] m/s^2: the same vertically (what walks stays on the floor)
   measurement_noise_m: 0.05    # [0.0001, 10] m: sigma of a measured centre seen whole, per axis
   min_hits_for_prior: 5        # [1, 1000]: a track seen this many times lends its size to a cluster cut off by the border or an occluder
   initial_velocity_sigma_mps: 1.0  # [0.001, 100] m/s: sigma of a new track's (zero) velocity
-  manoeuvre_accel_mps2: 6.0    # [0, 1000] m/s^2: horizontal white acceleration of the second, manoeuvre model of the IMM (turns, stops, bounces); 0: the conservative model alone
+  manoeuvre_accel_mps2: 4.0    # [0, 1000] m/s^2: horizontal white acceleration of the second, manoeuvre model of the IMM (turns, stops, bounces); 0: the conservative model alone
   manoeuvre_rate_per_s: 0.5    # [0, 100] 1/s: rate of switching into the manoeuvre model
   manoeuvre_end_rate_per_s: 4.0  # [0, 100] 1/s: rate of switching back
   size_noise_m_per_sqrt_s: 0.05    # [0, 10] m/sqrt(s): random walk of the size (radius, half height)
@@ -77,8 +75,8 @@ classify:
   reference_delay_s: 0.3        # [0.01, 5] s: delta (= xi), age of the reference frame voted against
   reference_tolerance_s: 0.05   # [0, 5] s, < reference_delay_s: the nearest buffered frame to t - delta must be this close, else no vote this frame
   dynamic_speed_mps: 0.2        # [0.001, 10] m/s: v_d, a point whose nearest reference point is farther than v_d * delta votes dynamic
-  votes_abs: 100                # [1, inf): l_abs, a cluster with at least this many dynamic votes is dynamic
-  votes_rel: 0.8                # [0, 1]: l_rel, or with at least this share of its voters voting dynamic
+  votes_abs: 300                # [1, inf): l_abs, a cluster with at least this many dynamic votes is dynamic (paper: 100; here a vote is a 0.1 m voxel, a whole walker casts ~200, and 100 let a walker merged with a pillar make the pillar dynamic)
+  votes_rel: 0.5                # [0, 1]: l_rel, or with at least this share of its voters voting dynamic (paper: 0.8; a walker moving sideways at 1 m/s overlaps its old surface over ~30 % of its width, whose points vote static; static clusters stay below 5 %)
   horizon_s: 0.3                # [0, 10] s: t_h, a class is final only after every vote over this long agreed
   min_voters: 10                # [1, inf): fewer points able to vote: this frame's vote is undecided
   sticky_dynamic: true          # a track once final dynamic stays dynamic (a person who stops will walk on); false: the paper's rule, static again after t_h of static votes

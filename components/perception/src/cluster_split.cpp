@@ -88,44 +88,4 @@ int split_merged_clusters(const std::vector<Eigen::Vector3f>& points, const std:
   return splits;
 }
 
-int split_by_votes(const std::vector<Eigen::Vector3f>& points, const std::vector<PointVote>& votes,
-                   const SplitConfig& config, std::vector<std::vector<std::uint32_t>>* clusters) {
-  if (!config.enabled) return 0;
-  int splits = 0;
-  const std::size_t original = clusters->size();
-  std::vector<double> reach;
-  for (std::size_t c = 0; c < original; ++c) {
-    const std::vector<std::uint32_t>& members = (*clusters)[c];
-    int dynamic = 0, still = 0;
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
-    for (std::uint32_t i : members) {
-      if (votes[i] == PointVote::kStatic) ++still;
-      if (votes[i] != PointVote::kDynamic) continue;
-      ++dynamic;
-      mean += points[i].cast<double>();
-      z_lo = std::min<double>(z_lo, points[i].z());
-      z_hi = std::max<double>(z_hi, points[i].z());
-    }
-    if (dynamic < config.vote_split_dynamic_votes || still < config.vote_split_static_votes) continue;
-    mean /= dynamic;
-    reach.clear();
-    for (std::uint32_t i : members) {
-      if (votes[i] == PointVote::kDynamic) reach.push_back((points[i].cast<double>() - mean).head<2>().norm());
-    }
-    std::nth_element(reach.begin(), reach.begin() + static_cast<long>(0.9 * (reach.size() - 1)), reach.end());
-    const double radius = std::clamp(reach[static_cast<std::size_t>(0.9 * (reach.size() - 1))], 0.15,
-                                     config.max_body_radius_m);
-    // The legs may vote static (they swing back): the body reaches down to the floor side.
-    const double bottom = z_lo - 0.5, top = z_hi;
-    BodyPrior body{Eigen::Vector3d(mean.x(), mean.y(), 0.5 * (bottom + top)), radius, 0.5 * (top - bottom)};
-    std::vector<std::vector<std::uint32_t>> one = {members};
-    if (split_merged_clusters(points, votes, {body}, config, &one) == 0) continue;
-    ++splits;
-    (*clusters)[c] = std::move(one[0]);
-    for (std::size_t k = 1; k < one.size(); ++k) clusters->push_back(std::move(one[k]));
-  }
-  return splits;
-}
-
 }  // namespace kestrel::perception

@@ -153,7 +153,6 @@ FrameStatus Perception::process(const DepthImageView& depth, const PinholeCamera
   }
   if (reference_ != nullptr) {
     health_.clusters_split += split_merged_clusters(voxels_, point_votes_, bodies_, config_.split, &member_lists_);
-    health_.clusters_split += split_by_votes(voxels_, point_votes_, config_.split, &member_lists_);
   }
   const int n_clusters = static_cast<int>(member_lists_.size());
   clusters_.resize(n_clusters);

@@ -45,8 +45,6 @@ PerceptionConfig load_perception_config(const kestrel::Config& cfg) {
   c.split.margin_m = cfg.get_double("cluster.split_margin_m", 0.0, 2.0);
   c.split.min_points = c.cluster.min_points;
   c.split.min_dynamic_share = cfg.get_double("cluster.split_min_dynamic_share", 0.0, 1.0);
-  c.split.vote_split_dynamic_votes = cfg.get_int("cluster.vote_split_dynamic_votes", 1);
-  c.split.vote_split_static_votes = cfg.get_int("cluster.vote_split_static_votes", 1);
 
   MeasurementConfig& m = c.measurement;
   m.method = cfg.get_choice("measurement.method", {"visibility_aware", "centroid"}) == "centroid"

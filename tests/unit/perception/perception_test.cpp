@@ -79,12 +79,12 @@ const Track* track_by_id(const Perception& p, std::uint32_t id) {
 
 }  // namespace
 
-TEST(Perception, ShippedConfigurationHoldsThePapersValues) {
+TEST(Perception, ShippedConfigurationHoldsThePapersTimesAndSpeed) {
+  // l_abs and l_rel differ from the paper's 100 / 0.8 on purpose (votes are cast per voxel
+  // here; config/perception.yaml and the README say why), the rest are §V's.
   const PerceptionConfig c = shipped_config();
   EXPECT_DOUBLE_EQ(c.classify.reference_delay_s, 0.3);       // xi
   EXPECT_DOUBLE_EQ(c.classify.voting.dynamic_speed_mps, 0.2);  // v_d
-  EXPECT_EQ(c.classify.votes_abs, 100);                      // l_abs
-  EXPECT_DOUBLE_EQ(c.classify.votes_rel, 0.8);               // l_rel
   EXPECT_DOUBLE_EQ(c.classify.horizon_s, 0.3);               // t_h
   EXPECT_EQ(c.tracking.association, TrackerConfig::Association::kPropagated);
 }

@@ -7,8 +7,7 @@
 // track's own cluster, the rest stays one cluster — but only if the claimed part is moving:
 // at least min_dynamic_share of its points able to vote (motion_voting.hpp) voted dynamic. A
 // prediction resting on a pillar therefore cannot carve a ghost out of it, and without votes
-// (no reference frame yet) nothing is split. A walker that merged before its track was
-// dynamic is found from the votes alone: split_by_votes.
+// (no reference frame yet) nothing is split.
 #pragma once
 
 #include <cstdint>
@@ -31,12 +30,6 @@ struct SplitConfig {
   double margin_m = 0.15;  // added to the body's radius and half height
   int min_points = 5;      // a part smaller than this is not split off (and a rest that small joins the body)
   double min_dynamic_share = 0.3;  // of the claimed part's voters, to split it off
-  // Vote-guided split, for a walker merged before it had a dynamic track: a cluster with at
-  // least this many dynamic votes and at least static_votes static ones gets a body estimated
-  // from its dynamic points (their mean, their 90th-percentile horizontal reach) split off.
-  int vote_split_dynamic_votes = 15;
-  int vote_split_static_votes = 40;
-  double max_body_radius_m = 0.6;
 };
 
 // clusters: member lists (indices into points), changed in place; new clusters are appended.
@@ -44,9 +37,5 @@ struct SplitConfig {
 int split_merged_clusters(const std::vector<Eigen::Vector3f>& points, const std::vector<PointVote>& votes,
                           const std::vector<BodyPrior>& bodies, const SplitConfig& config,
                           std::vector<std::vector<std::uint32_t>>* clusters);
-
-// The vote-guided split over every cluster (after split_merged_clusters). Returns the splits.
-int split_by_votes(const std::vector<Eigen::Vector3f>& points, const std::vector<PointVote>& votes,
-                   const SplitConfig& config, std::vector<std::vector<std::uint32_t>>* clusters);
 
 }  // namespace kestrel::perception
