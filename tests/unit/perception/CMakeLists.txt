@@ -6,6 +6,9 @@ kestrel_gtest(NAME test_perception
     voxel_filter_test.cpp
     dbscan_test.cpp
     kalman_test.cpp
+    motion_filter_test.cpp
+    cluster_measurement_test.cpp
+    cluster_split_test.cpp
     tracker_test.cpp
     motion_voting_test.cpp
     perception_test.cpp

@@ -124,3 +124,45 @@ TEST(Tracker, HistoryKeepsTheFootprintsOfTheLastHistorySeconds) {
   EXPECT_NE(t.footprint_at(20 / 30.0), nullptr);
   EXPECT_EQ(t.footprint_at(0.1), nullptr);
 }
+
+TEST(Tracker, AMatureTrackTakesNoClusterOfAnotherSize) {
+  TrackerConfig config;
+  Tracker tracker(config);
+  std::vector<int> toc;
+  for (int k = 0; k <= 10; ++k) tracker.update(k / 30.0, {at({0, 0, 0.9}, k / 30.0)}, &toc);
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  // A walker-sized track meets a 1.2 m wide, 3 m tall cluster right where it is predicted.
+  ClusterMeasurement pillar = at({0.05, 0, 1.5}, 11 / 30.0);
+  pillar.radius_seen = 0.6;
+  pillar.z_bottom = 0.0;
+  pillar.z_top = 3.0;
+  EXPECT_FALSE(tracker.size_consistent(tracker.tracks()[0], pillar));
+  tracker.update(11 / 30.0, {pillar}, &toc);
+  EXPECT_TRUE(tracker.tracks()[0].lost);
+  EXPECT_EQ(tracker.tracks().size(), 2u);
+  // Cut off at a side it may look smaller, not bigger.
+  ClusterMeasurement cut = at({0.0, 0, 0.9}, 12 / 30.0);
+  cut.radius_seen = 0.1;
+  cut.radius_valid = false;
+  EXPECT_TRUE(tracker.size_consistent(tracker.tracks()[0], cut));
+  cut.radius_seen = 0.7;
+  EXPECT_FALSE(tracker.size_consistent(tracker.tracks()[0], cut));
+}
+
+TEST(Tracker, ALostTrackThatTurnedIsFoundWithinMaxSpeedOfWhereItWasLastSeen) {
+  TrackerConfig config;
+  config.gate_growth_mps = 0.0;  // only the re-acquisition gate can find it
+  config.max_speed_mps = 2.0;
+  Tracker tracker(config);
+  std::vector<int> toc;
+  // Walks +x at 1 m/s for 1 s, is hidden 0.4 s during which it turned back.
+  for (int k = 0; k <= 30; ++k) tracker.update(k / 30.0, {at({k / 30.0, 0, 0.9}, k / 30.0)}, &toc);
+  const std::uint32_t id = tracker.tracks()[0].id;
+  for (int k = 31; k <= 42; ++k) tracker.update(k / 30.0, {}, &toc);
+  // Reappears at x = 0.8: 1.6 m behind its prediction (beyond the 0.6 m gate), 0.2 m from
+  // where it was last seen (within 0.6 + 2.0 x 0.4 s).
+  tracker.update(43 / 30.0, {at({0.8, 0, 0.9}, 43 / 30.0)}, &toc);
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_EQ(tracker.tracks()[0].id, id);
+  EXPECT_FALSE(tracker.tracks()[0].lost);
+}
