@@ -62,7 +62,9 @@ tracking:
   accel_noise_mps2: 0.5        # [0.001, 100] m/s^2: horizontal white-noise acceleration of the conservative constant-velocity model
   vertical_accel_noise_mps2: 0.2  # [0.001, 100] m/s^2: the same vertically (what walks stays on the floor)
   measurement_noise_m: 0.05    # [0.0001, 10] m: sigma of a measured centre seen whole, per axis
-  min_hits_for_prior: 5        # [1, 1000]: a track seen this many times lends its size to a cluster cut off by the border or an occluder
+  min_hits_for_prior: 5        # [1, 1000]: a track seen this many times ...
+  min_whole_views: 3           # [0, 1000]: ... and this many times whole (nothing cut off) knows its size: it lends it to a cluster cut off by the border or an occluder, and takes no cluster of another size
+  motion_gate_speed_mps: 0.5   # [0, 50] m/s: a lost track faster than this is not found again on a cluster whose points vote static (under 10 % of at least 20 voters); 0: off
   initial_velocity_sigma_mps: 1.0  # [0.001, 100] m/s: sigma of a new track's (zero) velocity
   manoeuvre_accel_mps2: 4.0    # [0, 1000] m/s^2: horizontal white acceleration of the second, manoeuvre model of the IMM (turns, stops, bounces); 0: the conservative model alone
   manoeuvre_rate_per_s: 0.5    # [0, 100] 1/s: rate of switching into the manoeuvre model

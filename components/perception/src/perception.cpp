@@ -146,7 +146,7 @@ FrameStatus Perception::process(const DepthImageView& depth, const PinholeCamera
   bodies_.clear();
   for (const Track& t : tracker_.tracks()) {
     if (t.lost || t.classification.current() != PointClass::kDynamic ||
-        t.hits < static_cast<std::uint32_t>(config_.tracking.min_hits_for_prior)) {
+        !t.size_known(config_.tracking.min_hits_for_prior, config_.tracking.min_whole_views)) {
       continue;
     }
     bodies_.push_back({t.filter.position_at(stamp), t.size.size().x(), t.size.size().y()});
@@ -170,6 +170,10 @@ FrameStatus Perception::process(const DepthImageView& depth, const PinholeCamera
   for (int c = 0; c < n_clusters; ++c) {
     measurements_[c] = measure_cluster(voxels_, voxel_counts_, voxel_z_, clusters_[c].members, origin, stamp,
                                        config_.measurement, &view);
+    for (std::uint32_t i : clusters_[c].members) {
+      measurements_[c].voters += point_votes_[i] == PointVote::kStatic || point_votes_[i] == PointVote::kDynamic;
+      measurements_[c].dynamic_votes += point_votes_[i] == PointVote::kDynamic;
+    }
     clusters_[c].measurement = measurements_[c];
   }
   const Stamp t3 = Stamp::now();

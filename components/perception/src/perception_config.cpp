@@ -75,6 +75,8 @@ PerceptionConfig load_perception_config(const kestrel::Config& cfg) {
   t.kalman.vertical_accel_noise_mps2 = cfg.get_double("tracking.vertical_accel_noise_mps2", 1e-3, 100.0);
   t.kalman.measurement_noise_m = cfg.get_double("tracking.measurement_noise_m", 1e-4, 10.0);
   t.min_hits_for_prior = cfg.get_int("tracking.min_hits_for_prior", 1, 1000);
+  t.min_whole_views = cfg.get_int("tracking.min_whole_views", 0, 1000);
+  t.motion_gate_speed_mps = cfg.get_double("tracking.motion_gate_speed_mps", 0.0, 50.0);
   t.kalman.manoeuvre_accel_mps2 = cfg.get_double("tracking.manoeuvre_accel_mps2", 0.0, 1000.0);
   t.kalman.manoeuvre_rate_per_s = cfg.get_double("tracking.manoeuvre_rate_per_s", 0.0, 100.0);
   t.kalman.manoeuvre_end_rate_per_s = cfg.get_double("tracking.manoeuvre_end_rate_per_s", 0.0, 100.0);

@@ -57,10 +57,16 @@ void Tracker::update(double stamp, const std::vector<ClusterMeasurement>& cluste
     const double gate = config_.gate_m + (propagated ? config_.gate_growth_mps * lost_s : 0.0);
     // A lost track may also have turned: anywhere within max_speed of where it was last seen.
     const double reacquire_gate = config_.gate_m + config_.max_speed_mps * lost_s;
-    const bool mature = t.hits >= static_cast<std::uint32_t>(config_.min_hits_for_prior);
+    const bool mature = t.size_known(config_.min_hits_for_prior, config_.min_whole_views);
+    // Only a lost track is held to it: a walker half hidden at an occluder's edge can vote
+    // static (its visible sliver lies where its body was), but a track found again after a gap
+    // must be found on something that moves.
+    const bool moving = t.lost && config_.motion_gate_speed_mps > 0.0 &&
+                        t.filter.velocity().head<2>().norm() > config_.motion_gate_speed_mps;
     for (int c = 0; c < static_cast<int>(clusters.size()); ++c) {
       const ClusterMeasurement* m = &clusters[c];
       if (propagated && mature && !size_consistent(t, *m)) continue;
+      if (propagated && moving && m->voters >= 20 && m->dynamic_votes < 0.1 * m->voters) continue;
       ClusterMeasurement with_prior;
       if (propagated && mature && !(m->radius_valid && m->height_valid)) {
         with_prior = *m;
@@ -99,7 +105,7 @@ void Tracker::update(double stamp, const std::vector<ClusterMeasurement>& cluste
     }
     ClusterMeasurement m = clusters[t.cluster];
     const bool whole = m.radius_valid && m.height_valid;
-    if (!whole && t.hits >= static_cast<std::uint32_t>(config_.min_hits_for_prior)) {
+    if (!whole && t.size_known(config_.min_hits_for_prior, config_.min_whole_views)) {
       const Eigen::Vector2d prior = t.size.size();
       estimate_center(config_.measurement, &prior, &m);
     }
@@ -112,6 +118,7 @@ void Tracker::update(double stamp, const std::vector<ClusterMeasurement>& cluste
     t.last_measured = m.center;
     t.point_count = m.point_count;
     ++t.hits;
+    if (whole) ++t.whole_views;
     t.history.push_back(m.footprint);
   }
 
@@ -144,6 +151,7 @@ void Tracker::update(double stamp, const std::vector<ClusterMeasurement>& cluste
             stamp,
             false,
             1,
+            (m.radius_valid && m.height_valid) ? 1u : 0u,
             c,
             m.center,
             m.point_count,

@@ -55,6 +55,9 @@ struct ClusterMeasurement {
   bool grounded = false;
   bool blocked_left = false, blocked_right = false, blocked_top = false, blocked_bottom = false;
   bool radius_valid = true, height_valid = true;    // the size seen is the size (nothing cut off)
+  // Motion evidence from this frame's point votes (motion_voting.hpp), before the track is known:
+  // points able to vote, and of them those voting dynamic (0 / 0 without a reference frame).
+  std::uint32_t voters = 0, dynamic_votes = 0;
 };
 
 // The frame a cluster was seen in, for the silhouette checks.

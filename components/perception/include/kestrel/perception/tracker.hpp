@@ -6,8 +6,9 @@
 // associated tracks, start a track for every unassociated cluster, and mark unassociated
 // tracks lost: they keep propagating (so an occluded agent is found again where it went,
 // not where it was) and are dropped once lost for longer than lost_timeout_s (t_d).
-// A mature track (min_hits_for_prior) only takes clusters of its own size: a walker's track
-// must not slide onto the box it merged with, or a pillar it passed.
+// A track whose size is known (min_hits_for_prior, min_whole_views) only takes clusters of its
+// own size, and a moving track found again after a gap none whose points vote static: a
+// walker's track must not slide onto the box it merged with, or a pillar it passed.
 // The gate of a lost track widens by gate_growth_mps per second lost around its prediction;
 // it may also be re-acquired anywhere within max_speed_mps x time lost of where it was last
 // seen (a walker who turned behind an occluder), counted at no less than the gate's distance,
@@ -52,7 +53,11 @@ struct TrackerConfig {
   double size_gate_margin_m = 0.15;  // ratio x its own size + margin (0 ratio: no size gate)
   double lost_timeout_s = 1.0;    // t_d
   double history_s = 1.0;         // how far back a track's footprints reach
-  int min_hits_for_prior = 5;     // a track seen this often lends its size to a cut-off cluster
+  int min_hits_for_prior = 5;     // a track seen this often, and whole (nothing cut off) at least
+                                  // min_whole_views times, lends its size to a cut-off cluster
+  int min_whole_views = 3;
+  double motion_gate_speed_mps = 0.5;  // a lost track faster than this takes no cluster whose
+                                       // points vote static (under 10 % dynamic of >= 20 voters)
   KalmanConfig kalman;
   MeasurementConfig measurement;  // to re-estimate a cut-off cluster's centre with the track's size
 };
@@ -65,6 +70,7 @@ struct Track {
   double last_seen_s = 0.0;
   bool lost = false;
   std::uint32_t hits = 0;          // frames with an associated cluster
+  std::uint32_t whole_views = 0;   // of those, with nothing cut off (the size seen is the size)
   int cluster = -1;                // this frame's cluster index, -1 when lost
   Eigen::Vector3d last_measured = Eigen::Vector3d::Zero();
   std::uint32_t point_count = 0;   // of the last associated cluster
@@ -73,6 +79,9 @@ struct Track {
   Eigen::Vector3d heading = Eigen::Vector3d::UnitX();  // ellipsoid x axis (world, horizontal)
 
   const Footprint* footprint_at(double stamp_s) const;  // exact stamp, or nullptr
+  bool size_known(int min_hits, int min_whole_views) const {
+    return hits >= static_cast<std::uint32_t>(min_hits) && whole_views >= static_cast<std::uint32_t>(min_whole_views);
+  }
 };
 
 class Tracker {
