@@ -38,9 +38,10 @@ filter:
 cluster:
   eps_m: 0.25     # [0.01, 5] m, >= filter.voxel_size_m: DBSCAN neighbourhood radius
   min_points: 5   # [1, 1000]: DBSCAN core-point threshold (itself included); non-core points far from any core point are noise, dropped
-  split_merged: true     # a dynamic track seen last frame splits its predicted body out of a cluster it merged into (a walker touching a box)
+  split_merged: true     # a dynamic track splits its predicted body out of a cluster it merged into (a walker touching a box)
   split_margin_m: 0.15   # [0, 2] m: added to the body's radius and half height when claiming points
   split_min_dynamic_share: 0.3  # [0, 1]: only a claimed part with this share of its voters voting dynamic is split off (a prediction resting on a pillar carves nothing out of it)
+  split_max_lost_s: 0.5  # [0, 10] s: a track lost up to this long still claims its body (the merge is what lost it)
 
 measurement:
   method: visibility_aware     # visibility_aware (centre corrected for the unseen back, the cut-off feet and cut-off sides) | centroid (the plain mean of the points, as the baseline)

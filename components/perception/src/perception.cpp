@@ -145,7 +145,9 @@ FrameStatus Perception::process(const DepthImageView& depth, const PinholeCamera
   // Dynamic tracks seen last frame claim their bodies out of merged clusters.
   bodies_.clear();
   for (const Track& t : tracker_.tracks()) {
-    if (t.lost || t.classification.current() != PointClass::kDynamic ||
+    // Lost tracks too, for a while: the merge itself is what lost them (a merged cluster fits
+    // no walker's size); the moving check keeps a coasting prediction from carving a wall.
+    if (stamp - t.last_seen_s > config_.split.max_lost_s || t.classification.current() != PointClass::kDynamic ||
         !t.size_known(config_.tracking.min_hits_for_prior, config_.tracking.min_whole_views)) {
       continue;
     }

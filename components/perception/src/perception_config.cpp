@@ -45,6 +45,7 @@ PerceptionConfig load_perception_config(const kestrel::Config& cfg) {
   c.split.margin_m = cfg.get_double("cluster.split_margin_m", 0.0, 2.0);
   c.split.min_points = c.cluster.min_points;
   c.split.min_dynamic_share = cfg.get_double("cluster.split_min_dynamic_share", 0.0, 1.0);
+  c.split.max_lost_s = cfg.get_double("cluster.split_max_lost_s", 0.0, 10.0);
 
   MeasurementConfig& m = c.measurement;
   m.method = cfg.get_choice("measurement.method", {"visibility_aware", "centroid"}) == "centroid"

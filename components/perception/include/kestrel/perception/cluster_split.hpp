@@ -1,7 +1,7 @@
 // Track-guided splitting of merged clusters (an addition to paper §III-A). DBSCAN joins a
 // walker to whatever it touches — the box it walks past, a wall, another walker — and the
-// merged cluster's centroid, votes and extent then belong to neither. A dynamic track that
-// was seen last frame knows where its body is now (the filter's prediction and its size):
+// merged cluster's centroid, votes and extent then belong to neither. A dynamic track seen
+// within the last max_lost_s knows where its body is now (the filter's prediction and its size):
 // the points of a cluster inside that body (radius + margin horizontally, half height +
 // margin vertically; the nearest body when several claim a point) are split off as the
 // track's own cluster, the rest stays one cluster — but only if the claimed part is moving:
@@ -30,6 +30,7 @@ struct SplitConfig {
   double margin_m = 0.15;  // added to the body's radius and half height
   int min_points = 5;      // a part smaller than this is not split off (and a rest that small joins the body)
   double min_dynamic_share = 0.3;  // of the claimed part's voters, to split it off
+  double max_lost_s = 0.5;         // a track lost up to this long still claims its body
 };
 
 // clusters: member lists (indices into points), changed in place; new clusters are appended.
