@@ -213,7 +213,7 @@ int main(int argc, char** argv) {
   std::ifstream camera_probe(o.camera_config);
   if (!camera_probe) o.camera_config.clear();
 
-  eval::MotEvaluator ours_eval(o.gate_m), base_eval(o.gate_m), ours_with_lost(o.gate_m);
+  eval::MotEvaluator ours_eval(o.gate_m), base_eval(o.gate_m), ours_with_lost(o.gate_m), paper_eval(o.gate_m);
   std::ofstream trace;
   if (!o.trace.empty()) {
     trace.open(o.trace);
@@ -231,6 +231,11 @@ int main(int argc, char** argv) {
     PerceptionConfig config = base_config;
     config.T_body_camera = run.camera_config().T_body_camera;  // the camera the simulator renders
     Perception ours(config), base(baseline_of(config));
+    // Kestrel with the paper's §V vote thresholds, to show what they do with per-voxel votes.
+    PerceptionConfig paper_config = config;
+    paper_config.classify.votes_abs = 100;
+    paper_config.classify.votes_rel = 0.8;
+    Perception paper(paper_config);
     eval::MotEvaluator seed_ours(o.gate_m), seed_base(o.gate_m);
     Visibility visibility(o);
     const PinholeCamera& intrinsics = run.camera_config().intrinsics;
@@ -243,11 +248,13 @@ int main(int argc, char** argv) {
       for (const StampedPose& p : run.odometry_until(t + 0.02)) {
         ours.add_odometry(p);
         base.add_odometry(p);
+        paper.add_odometry(p);
       }
       const DepthImageView view = run.render(k);
       const FrameStatus s_ours = ours.process(view, intrinsics);
       const FrameStatus s_base = o.no_baseline ? FrameStatus::kOk : base.process(view, intrinsics);
-      if (s_ours != FrameStatus::kOk || s_base != FrameStatus::kOk) continue;
+      const FrameStatus s_paper = o.no_baseline ? FrameStatus::kOk : paper.process(view, intrinsics);
+      if (s_ours != FrameStatus::kOk || s_base != FrameStatus::kOk || s_paper != FrameStatus::kOk) continue;
       ++frames;
       total_wall.push_back(ours.health().last.total_ms);
       total_cpu.push_back(ours.health().last_cpu.total_ms);
@@ -336,12 +343,15 @@ int main(int argc, char** argv) {
       }
       if (!o.no_baseline) {
         for (eval::MotEvaluator* e : {&base_eval, &seed_base}) e->add_frame(truth, hypotheses(base));
+        paper_eval.add_frame(truth, hypotheses(paper));
       }
       const auto so = static_clusters(ours, agents, false, o);
       for (eval::MotEvaluator* e : {&ours_eval, &seed_ours}) e->add_static_clusters(so.first, so.second);
       if (!o.no_baseline) {
         const auto sb = static_clusters(base, agents, true, o);
         for (eval::MotEvaluator* e : {&base_eval, &seed_base}) e->add_static_clusters(sb.first, sb.second);
+        const auto sp = static_clusters(paper, agents, false, o);
+        paper_eval.add_static_clusters(sp.first, sp.second);
       }
     }
     for (const auto& [name, value] : ours.health().counters()) counters[name] += value;
@@ -358,7 +368,7 @@ int main(int argc, char** argv) {
   }
 
   const eval::MotSummary ours = ours_eval.summary(), base = base_eval.summary();
-  const eval::MotSummary coasting = ours_with_lost.summary();
+  const eval::MotSummary coasting = ours_with_lost.summary(), paper_thresholds = paper_eval.summary();
   JsonObject counters_json;
   for (const auto& [name, value] : counters) counters_json.add(name, value);
   JsonObject paper, targets, setup, latency;
@@ -377,7 +387,8 @@ int main(int argc, char** argv) {
       .add("total_cpu_p50_ms", c.p50).add("total_cpu_p99_ms", c.p99);
   JsonObject root;
   root.add("benchmark", "perception_table1").add("setup", setup).add("ours", summary_json(ours))
-      .add("baseline", summary_json(base)).add("ours_with_lost_tracks", summary_json(coasting)).add("paper", paper).add("targets", targets)
+      .add("baseline", summary_json(base)).add("ours_with_lost_tracks", summary_json(coasting))
+      .add("ours_with_paper_vote_thresholds", summary_json(paper_thresholds)).add("paper", paper).add("targets", targets)
       .add("per_seed", per_seed).add("latency_in_this_run", latency).add("counters", counters_json);
 
   ::mkdir(o.out.c_str(), 0755);
@@ -392,6 +403,10 @@ int main(int argc, char** argv) {
      << fmt("%.3f", ours.velocity_error_mean_mps) << "** | **" << fmt("%.1f %%", 100 * ours.mota) << "** | **"
      << fmt("%.3f", ours.recall) << "** | **" << fmt("%.2f %%", 100 * ours.false_dynamic_share) << "** | **"
      << ours.id_switches << "** |\n"
+     << "| Kestrel with the paper's l_abs 100 / l_rel 0.8 | " << fmt("%.3f", paper_thresholds.position_error_mean_m) << " | "
+     << fmt("%.3f", paper_thresholds.velocity_error_mean_mps) << " | " << fmt("%.1f %%", 100 * paper_thresholds.mota)
+     << " | " << fmt("%.3f", paper_thresholds.recall) << " | " << fmt("%.2f %%", 100 * paper_thresholds.false_dynamic_share)
+     << " | " << paper_thresholds.id_switches << " |\n"
      << "| baseline, same frames | " << fmt("%.3f", base.position_error_mean_m) << " | "
      << fmt("%.3f", base.velocity_error_mean_mps) << " | " << fmt("%.1f %%", 100 * base.mota) << " | "
      << fmt("%.3f", base.recall) << " | " << fmt("%.2f %%", 100 * base.false_dynamic_share) << " | "
