@@ -56,7 +56,7 @@ tracking:
   gate_growth_mps: 1.0         # [0, 10] m/s: a lost track's gate around its prediction grows by this per second lost
   max_speed_mps: 2.5           # [0, 50] m/s: a lost track may also be re-acquired this fast from where it was last seen (it turned while hidden); no track is faster (its velocity is capped)
   doubt_after_lost_s: 0.2      # [0, 10] s: a track found again after being lost this long must earn its dynamic class again (it may have been found on something else)
-  size_gate_ratio: 0.5         # [0, 10]: a mature track takes no cluster whose radius or half height differs from its own by more than this share + size_gate_margin_m (a cut-off cluster may be smaller); 0: no size gate
+  size_gate_ratio: 0.5         # [0, 10]: a track whose size is known takes no cluster whose radius or half height differs from its own by more than this share + size_gate_margin_m (a cut-off cluster may be smaller); 0: no size gate
   size_gate_margin_m: 0.15     # [0, 5] m
   lost_timeout_s: 1.0          # [0, 10] s: t_d, a track unseen for longer is dropped
   history_s: 1.0               # [0, 10] s: footprints kept in a track's history H (the map Re-Frees them once it is dynamic)

@@ -6,9 +6,9 @@
 //
 //   bench_perception_latency [--scenario paper_table1] [--seed 1] [--frames 0] [--cpu 0] [--out report/perception]
 #include <sched.h>
-#include <sys/stat.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
       .add("kdtree_over_image_classify_cpu_p50", classify_ratio)
       .add("kdtree_over_image_total_cpu_p50", total_ratio)
       .add("target", JsonObject().add("total_p50_ms", 8.0).add("total_p99_ms", 15.0));
-  ::mkdir(out.c_str(), 0755);
+  std::filesystem::create_directories(out);
   std::ofstream(out + "/latency.json") << root.str() << "\n";
 
   std::printf("%zu frames of %s (seed %u), 848x480, pinned to cpu %d; %.0f raw points, %.0f filtered, %.0f clusters (medians)\n",

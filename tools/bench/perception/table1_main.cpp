@@ -7,10 +7,10 @@
 //
 // Writes <out>/table1.json and <out>/table1.md. How a track is matched to an agent and which
 // agent-frames count is defined in mot_eval.hpp and printed into the Markdown.
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -391,7 +391,7 @@ int main(int argc, char** argv) {
       .add("ours_with_paper_vote_thresholds", summary_json(paper_thresholds)).add("paper", paper).add("targets", targets)
       .add("per_seed", per_seed).add("latency_in_this_run", latency).add("counters", counters_json);
 
-  ::mkdir(o.out.c_str(), 0755);
+  std::filesystem::create_directories(o.out);
   std::ofstream(o.out + "/table1.json") << root.str() << "\n";
 
   std::ostringstream md;

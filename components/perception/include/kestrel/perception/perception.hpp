@@ -1,16 +1,18 @@
 // The perception pipeline of paper §III, one depth frame at a time, without DDS:
-//   depth image + odometry -> points (world) -> voxel filter -> DBSCAN clusters
-//   -> dynamic tracks split their bodies out of merged clusters
-//   -> occlusion-aware KF tracking -> dynamic/static voting against the frame delta earlier
+//   depth image + odometry -> points (world, ground cut) -> voxel filter
+//   -> every filtered point votes against the frame delta earlier (motion_voting.hpp)
+//   -> DBSCAN clusters -> dynamic tracks split their bodies out of merged clusters
+//   -> visibility-aware cluster measurement -> occlusion-aware IMM tracking
+//   -> per-cluster vote tallies and the class over t_h
 //   -> moving ellipsoids (ObstacleArray) and the classified scan (Scan) for the map server.
 //
 // Feed odometry (T_world_body at its stamp, typically 100 Hz) with add_odometry() and frames
 // with process(). A frame is processed only if it is sound — its size matches the camera,
 // its stamp is after the previous frame's, its pose can be interpolated, its depth has
 // returns and is not garbage; otherwise it is counted under its FrameStatus and skipped,
-// and the state is left as it was. A stamp more than frame.time_reset_s backwards (a
-// restarted simulator or replay) clears tracks, references and odometry. Nothing in a
-// frame's content makes it throw.
+// and the state is left as it was. A frame stamp more than frame.time_reset_s backwards (a
+// restarted simulator or replay) clears tracks and reference frames, an odometry stamp that
+// far back clears the odometry buffer. Nothing in a frame's content makes it throw.
 //
 // The outputs of the last processed frame stay valid until the next process() call.
 // Not thread safe: one thread owns a Perception.

@@ -1,6 +1,7 @@
 // Occlusion-aware multi-object tracking (paper §III-A).
 //
-// Every frame: propagate every track's Kalman filter to the frame's stamp first, then
+// Every frame: propagate every track's motion filter (an IMM of conservative and manoeuvre
+// constant-velocity Kalman filters, motion_filter.hpp) to the frame's stamp first, then
 // associate the clusters' measured centres to the propagated centres — greedy global
 // nearest neighbour over all pairs within the gate, closest pair first — update the
 // associated tracks, start a track for every unassociated cluster, and mark unassociated
