@@ -11,16 +11,18 @@ limits:
 
 search:                          # §IV-A dynamic-obstacle kinodynamic A*
   acc_samples_per_axis: 5        # accelerations per axis in [-a_m, a_m] (|a| <= a_m kept); odd, range [3, 11]
-  primitive_durations_s: [0.3]   # durations of every motion primitive, s; each in (0, 5]
-  rho: 10.0                      # ρ, weight of time in ∫|u|^2 + ρT, m^2/s^4 per s; range [1e-3, 1e6]
+  primitive_durations_s: [0.4, 0.8]  # durations of every motion primitive, s; each in (0, 5]
+  rho: 30.0                      # ρ, weight of time in ∫|u|^2 + ρT, m^2/s^4 per s; range [1e-3, 1e6]
   heuristic_weight: 5.0          # multiplies the OBVP heuristic (> 1: faster, less optimal); range [1, 100]
-  resolution_m: 0.2              # voxel that merges search nodes, m; range [0.01, 5]
-  time_resolution_s: 0.4         # time slot that merges search nodes (0: merge across time), s; range [0, 10]
+  resolution_m: 0.3              # voxel that merges search nodes, m; range [0.01, 5]
+  time_resolution_s: 0.0         # time slot that merges search nodes (0: merge across time; > 0 multiplies the nodes), s; range [0, 10]
   horizon_m: 4.5                 # a node this far from the start ends the search, m; range [0.5, 100]
-  goal_tolerance_m: 0.2          # a node this close to the goal ends the search, m; range [0.01, 5]
+  goal_tolerance_m: 0.2          # a node this close to a local target ends the search, m; range [0.01, 5]
+  shot_distance_m: 100.0         # to the final goal (at rest) the analytic expansion is tried from nodes this close (default: from every node; the refinement below finds cruise-then-brake paths), m; range [0.01, 100]
+  shot_refinement_expansions: 20 # after the first complete path, expand this many more nodes and keep the cheapest; range [0, 1e6]
   check_step_m: 0.1              # spacing of collision samples along a primitive, m; range [0.01, 1]
-  max_expansions: 3000           # nodes expanded before giving up; range [1, 1e7]
-  max_nodes: 60000               # node pool size; range [2, 1e7]
+  max_expansions: 400            # nodes expanded before giving up (bounds a failing search's time); range [1, 1e7]
+  max_nodes: 30000               # node pool size; range [2, 1e7]
   dynamic_clearance_m: 0.0       # added to every ellipsoid semi-axis in the search (paper: 0), m; range [0, 5]
   use_moving_obstacles: true     # false: ablation without ellipsoid checks in the search
 
@@ -29,6 +31,8 @@ map:
   timeout_s: 0.5                 # a local map older than this stops planning (brake if moving), s; range [0.01, 60]
   bounds_min_m: [-1000.0, -1000.0, 0.0]   # goals outside these world bounds are refused, m
   bounds_max_m: [1000.0, 1000.0, 10.0]
+  bounds_margin_m: 0.3           # the vehicle keeps this far inside the bounds horizontally (walkers turn at the walls); goals beyond are refused, m; range [0, 100]
+  bound_predictions: true        # moving obstacles are predicted to stop at these bounds (the room's walls), not walk through
 
 optimization:                    # §IV-B ESDF-free B-spline optimisation, J = J_s + λ_f J_f + λ_c J_c + λ_d J_d
   control_points: 20             # N_c (paper: 20); range [7, 200]
@@ -55,6 +59,8 @@ check:                           # final collision check (§V "with enough clear
   time_step_s: 0.02              # sample spacing in time (chords between samples are traversed exactly), s; range [0.001, 0.5]
   dynamic_clearance_m: 0.05      # added to every semi-axis for the check, m; range [0, 5]
   prediction_horizon_s: 3.0      # constant-velocity predictions are used this far ahead of now (search, J_d, check), s; range [0.1, 60]
+  hold_s: 1.0                    # a trajectory ending at rest holds its end point: the hold is checked this long after the end, s; range [0, 60]
+  prediction_growth_mps: 0.0     # every semi-axis grows this much per second after the obstacle's stamp (prediction uncertainty; paper: 0), m/s; range [0, 10]
   use_moving_obstacles: true     # false: the check ignores moving ellipsoids (diagnostics only)
 
 replan:
@@ -68,17 +74,19 @@ goal:
   speed_tolerance_mps: 0.3       # ... and below this speed, m/s; range [0.01, 10]
 
 local_target:
-  distance_m: 4.0                # farther goals are approached through a local target this far ahead (<= search.horizon_m), m; range [0.5, 100]
-  speed_mps: 2.5                 # speed at the local target, toward the goal (<= max_velocity_mps), m/s; range [0, 20]
+  distance_m: 4.0                # farther goals are approached through a local target this far ahead, reached at any velocity (<= search.horizon_m), m; range [0.5, 100]
 
 emergency:
   timeout_s: 0.3                 # trajectory predicted to collide and no safe plan for this long: brake, s; range [0, 10]
   brake_deceleration_mps2: 4.0   # deceleration of the brake trajectory, m/s^2; range [0.1, 50]
+  escape_horizon_m: 1.5          # unsafe and no plan reaches the (local) goal: try one that only gets this far away (0 disables), m; range [0, 100]
+  escape_shrink_m: 0.15          # ... then one that also makes every semi-axis this much thinner, before braking (<= perception's margin; 0 disables), m; range [0, 2]
 
 odometry:
   timeout_s: 0.2                 # odometry older than this stops planning (brake if moving), s; range [0.01, 10]
 
-obstacles:                       # repair of degenerate moving ellipsoids
+obstacles:                       # the moving ellipsoids as perception sends them
+  inflation_m: 0.35              # what perception added to every semi-axis (vehicle radius + margin); a centre keeps (semi-axis - this) from the map bounds, m; range [0, 5]
   min_semi_axis_m: 0.2           # zero, negative or tiny semi-axes become this, m; range [0.01, 10]
   max_speed_mps: 15.0            # faster (or non-finite) velocities are taken as unknown (held still), m/s; range [0.1, 100]
 

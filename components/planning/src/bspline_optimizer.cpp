@@ -119,8 +119,8 @@ OptimizerResult BsplineOptimizer::optimize(const OptimizerInput& in) {
   param.epsilon_rel = 0.0;
   param.past = cfg.cost_tolerance > 0.0 ? 3 : 0;
   param.delta = cfg.cost_tolerance;
-  param.linesearch = LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_STRONG_WOLFE;
-  param.max_linesearch = 30;
+  param.linesearch = LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_WOLFE;
+  param.max_linesearch = 20;
 
   for (int round = 0; round < cfg.max_rounds; ++round) {
     out.rounds = round + 1;
@@ -128,8 +128,28 @@ OptimizerResult BsplineOptimizer::optimize(const OptimizerInput& in) {
     // Anchors for whatever the control polygon now crosses.
     const std::size_t anchors_before = anchors.size();
     if (in.grid) build_static_anchors(q, kDegree, kDegree, *in.grid, cfg.anchors, astar_.get(), &anchors);
+    // The flight box (map bounds, altitude band) is six planes: a control point that left it gets
+    // an anchor on the plane it crossed (the curve stays in the convex hull of its control points,
+    // so keeping them inside keeps the curve inside).
+    const Eigen::Vector3d box_lo(in.check.box_min_xy.x(), in.check.box_min_xy.y(), in.check.min_altitude_m);
+    const Eigen::Vector3d box_hi(in.check.box_max_xy.x(), in.check.box_max_xy.y(), in.check.max_altitude_m);
+    for (int i = first; i <= last; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        const bool below = q[i][k] < box_lo[k], above = q[i][k] > box_hi[k];
+        if (!below && !above) continue;
+        Eigen::Vector3d dir = Eigen::Vector3d::Zero();
+        dir[k] = below ? -1.0 : 1.0;
+        bool has = false;
+        for (const Anchor& a : anchors) has = has || (a.index == i && a.direction == dir);
+        if (has) continue;
+        Eigen::Vector3d point = q[i];
+        point[k] = below ? box_lo[k] + cfg.anchors.clearance_m : box_hi[k] - cfg.anchors.clearance_m;
+        anchors.push_back({i, point, dir});
+      }
+    }
     // The last round hit the map although no new stretch needed anchors: push harder.
-    if (round > 0 && out.check.hit == CheckResult::Hit::kStatic && anchors.size() == anchors_before)
+    if (round > 0 && (out.check.hit == CheckResult::Hit::kStatic || out.check.hit == CheckResult::Hit::kOutOfBox) &&
+        anchors.size() == anchors_before)
       lambda_static *= cfg.weight_growth;
     // Moving-obstacle pairs near each free control point at its own time.
     pairs.clear();
@@ -140,8 +160,8 @@ OptimizerResult BsplineOptimizer::optimize(const OptimizerInput& in) {
         if (t_i > obs.horizon_end()) continue;
         for (std::size_t j = 0; j < obs.size(); ++j) {
           const Eigen::Vector3d c = obs[j].center_at(t_i);
-          const double reach = obs[j].radius + cfg.dynamic_pair_margin_m;
-          if ((q[i] - c).squaredNorm() < reach * reach) pairs.push_back({i, c, obs[j].theta});
+          const double reach = obs[j].radius_at(t_i) + cfg.dynamic_pair_margin_m;
+          if ((q[i] - c).squaredNorm() < reach * reach) pairs.push_back({i, c, obs[j].theta_at(t_i)});
         }
       }
     }
@@ -154,7 +174,7 @@ OptimizerResult BsplineOptimizer::optimize(const OptimizerInput& in) {
     Eigen::VectorXd g(x.size());
     obj(x, g);
     param.epsilon = std::max(1e-9, cfg.gradient_tolerance * g.norm());
-    LBFGSpp::LBFGSSolver<double, LBFGSpp::LineSearchNocedalWright> solver(param);
+    LBFGSpp::LBFGSSolver<double, LBFGSpp::LineSearchBacktracking> solver(param);
     double fx = 0.0;
     try {
       out.iterations += solver.minimize(obj, x, fx);
@@ -168,7 +188,11 @@ OptimizerResult BsplineOptimizer::optimize(const OptimizerInput& in) {
 
     t0 = std::chrono::steady_clock::now();
     const UniformBspline curve(q, kDegree, dt, in.start_time_s);
-    out.check = check_trajectory(curve, curve.start_time(), curve.end_time(), in.grid, in.check_obstacles, in.check);
+    // A trajectory that ends at rest holds its end point: that hold is checked too. One that ends
+    // moving (a local target) is replaced long before its end, or braked out of.
+    const bool ends_at_rest = curve.velocity(curve.end_time()).norm() < 0.1;
+    out.check = check_trajectory(curve, curve.start_time(), curve.end_time() + (ends_at_rest ? in.hold_check_s : 0.0),
+                                 in.grid, in.check_obstacles, in.check);
     out.check_ms += ms_since(t0);
     const bool feasible = out.check.max_speed_mps <= speed_limit && out.check.max_acceleration_mps2 <= accel_limit;
     if (out.check.collision_free() && feasible) {

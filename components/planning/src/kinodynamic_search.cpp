@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <stdexcept>
 #include <string>
@@ -48,10 +49,13 @@ void KinodynamicSearchConfig::validate() const {
   require(time_resolution_s >= 0.0, "time_resolution_s", "must be >= 0");
   require(horizon_m > 0.0, "horizon_m", "must be positive");
   require(goal_tolerance_m > 0.0, "goal_tolerance_m", "must be positive");
+  require(shot_distance_m > 0.0, "shot_distance_m", "must be positive");
+  require(shot_refinement_expansions >= 0, "shot_refinement_expansions", "must be >= 0");
   require(check_step_m > 0.0, "check_step_m", "must be positive");
   require(max_expansions > 0, "max_expansions", "must be positive");
   require(max_nodes > 1, "max_nodes", "must be > 1");
   require(min_altitude_m < max_altitude_m, "min_altitude_m", "must be below max_altitude_m");
+  require((box_min_xy.array() < box_max_xy.array()).all(), "box_min_xy", "must be below box_max_xy");
 }
 
 struct KinodynamicSearch::Impl {
@@ -129,22 +133,81 @@ KinodynamicSearch::~KinodynamicSearch() = default;
 
 namespace {
 
+// The grid's bitsets read in place (the search's hot loop; LocalGrid's own queries are out of
+// line). Same voxel convention as LocalGrid.
+struct GridView {
+  const mapping::LocalGrid* grid = nullptr;
+  Eigen::Vector3d origin;
+  double inv_res = 1.0;
+  int nx = 0, ny = 0, nz = 0;
+  const uint8_t* inflated = nullptr;
+  const uint8_t* unknown = nullptr;
+  bool unknown_is_occupied = false;
+
+  GridView(const mapping::LocalGrid* g, bool unknown_occ) : grid(g), unknown_is_occupied(unknown_occ) {
+    if (!g) return;
+    origin = g->origin();
+    inv_res = 1.0 / g->resolution();
+    nx = g->size().x();
+    ny = g->size().y();
+    nz = g->size().z();
+    inflated = g->inflated_bits().data();
+    unknown = g->unknown_bits().data();
+  }
+  // False outside the grid (or for NaN).
+  bool index(const Eigen::Vector3d& p, Eigen::Vector3i* i) const {
+    const Eigen::Vector3d r = (p - origin) * inv_res;
+    if (!(r.x() >= 0.0 && r.y() >= 0.0 && r.z() >= 0.0 && r.x() < nx && r.y() < ny && r.z() < nz)) return false;
+    *i = Eigen::Vector3i(static_cast<int>(r.x()), static_cast<int>(r.y()), static_cast<int>(r.z()));
+    return true;
+  }
+  bool inside(const Eigen::Vector3i& i) const {
+    return i.x() >= 0 && i.y() >= 0 && i.z() >= 0 && i.x() < nx && i.y() < ny && i.z() < nz;
+  }
+  bool blocked(const Eigen::Vector3i& i) const {
+    const std::size_t b = static_cast<std::size_t>(i.x()) +
+                          static_cast<std::size_t>(nx) * (static_cast<std::size_t>(i.y()) +
+                                                          static_cast<std::size_t>(ny) * static_cast<std::size_t>(i.z()));
+    if ((inflated[b >> 3] >> (b & 7)) & 1) return true;
+    return unknown_is_occupied && ((unknown[b >> 3] >> (b & 7)) & 1);
+  }
+};
+
 struct Checker {
   const KinodynamicSearchConfig& cfg;
   const SearchRequest& req;
+  GridView view;
 
-  bool static_free(const Eigen::Vector3d& p) const {
-    if (!(p.z() >= cfg.min_altitude_m && p.z() <= cfg.max_altitude_m)) return false;
+  Checker(const KinodynamicSearchConfig& c, const SearchRequest& r)
+      : cfg(c), req(r), view(r.grid, c.unknown_is_occupied) {}
+
+  // The sample's voxel (*idx receives it).
+  bool static_free(const Eigen::Vector3d& p, Eigen::Vector3i* idx) const {
+    if (!(p.z() >= cfg.min_altitude_m && p.z() <= cfg.max_altitude_m && p.x() >= cfg.box_min_xy.x() &&
+          p.x() <= cfg.box_max_xy.x() && p.y() >= cfg.box_min_xy.y() && p.y() <= cfg.box_max_xy.y()))
+      return false;
     if (!req.grid) return true;
-    Eigen::Vector3i idx;
-    if (!req.grid->index_of(p, &idx)) return false;  // the local map cannot vouch for it
-    if (req.grid->inflated(idx)) return false;
-    return !(cfg.unknown_is_occupied && req.grid->unknown(idx));
+    if (!view.index(p, idx)) return false;  // the local map cannot vouch for it
+    return !view.blocked(*idx);
   }
-  // The chord between two consecutive samples, voxel by voxel (exact traversal), so that no
-  // inflated voxel corner slips between samples.
-  bool chord_free(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
-    return !req.grid || req.grid->segment_free(a, b, cfg.unknown_is_occupied);
+  // The chord between two consecutive free samples, so that no inflated voxel corner slips
+  // between them. Samples are at most a voxel apart per axis; when their voxels differ in more
+  // than one axis, every voxel of the box they span is required free (a superset of those the
+  // chord crosses); farther apart, the exact traversal decides.
+  bool chord_free(const Eigen::Vector3d& a, const Eigen::Vector3i& ia, const Eigen::Vector3d& b,
+                  const Eigen::Vector3i& ib) const {
+    if (!req.grid) return true;
+    const Eigen::Vector3i d = ib - ia;
+    const Eigen::Vector3i ad = d.cwiseAbs();
+    if (ad.sum() <= 1) return true;
+    if (ad.maxCoeff() > 1) return req.grid->segment_free(a, b, cfg.unknown_is_occupied);
+    for (int x = 0; x <= ad.x(); ++x)
+      for (int y = 0; y <= ad.y(); ++y)
+        for (int z = 0; z <= ad.z(); ++z) {
+          const Eigen::Vector3i v(ia.x() + x * d.x(), ia.y() + y * d.y(), ia.z() + z * d.z());
+          if (v != ia && v != ib && view.inside(v) && view.blocked(v)) return false;
+        }
+    return true;
   }
   bool dynamic_free(const Eigen::Vector3d& p, double t_abs, const std::vector<int>* subset) const {
     if (!cfg.check_dynamic || !req.obstacles) return true;
@@ -156,11 +219,14 @@ struct Checker {
     const double length = v0.norm() * tau + 0.5 * a.norm() * tau * tau;
     const int k_max = std::max(1, static_cast<int>(std::ceil(length / cfg.check_step_m)));
     Eigen::Vector3d prev = p0;
+    Eigen::Vector3i prev_idx(0, 0, 0), idx(0, 0, 0);
+    if (req.grid) view.index(p0, &prev_idx);
     for (int k = 1; k <= k_max; ++k) {
       const double s = tau * k / k_max;
       const Eigen::Vector3d p = p0 + v0 * s + 0.5 * a * s * s;
-      if (!static_free(p) || !chord_free(prev, p)) return 1;
+      if (!static_free(p, &idx) || !chord_free(prev, prev_idx, p, idx)) return 1;
       prev = p;
+      prev_idx = idx;
       if (!dynamic_free(p, req.start_time_s + t_rel + s, subset)) return 2;
     }
     return 0;
@@ -187,6 +253,7 @@ SearchResult KinodynamicSearch::search(const SearchRequest& req) {
   const double inv_res = 1.0 / cfg.resolution_m;
   const double inv_time_res = cfg.time_resolution_s > 0.0 ? 1.0 / cfg.time_resolution_s : 0.0;
   const double tau_max = *std::max_element(cfg.primitive_durations_s.begin(), cfg.primitive_durations_s.end());
+  const double horizon = req.horizon_m > 0.0 ? req.horizon_m : cfg.horizon_m;
 
   auto key_of = [&](const Eigen::Vector3d& p, double t) {
     const Eigen::Vector3d r = (p - req.start_position) * inv_res;
@@ -199,6 +266,11 @@ SearchResult KinodynamicSearch::search(const SearchRequest& req) {
   };
   auto heuristic = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
     const double t_min = (req.goal_position - p).norm() / cfg.max_velocity_mps;
+    if (req.free_end_velocity) {
+      const double t = obvp_free_end_optimal_duration(p, v, req.goal_position, cfg.rho, t_min);
+      if (!(t > 0.0)) return 0.0;
+      return cfg.heuristic_weight * (obvp_free_end_effort(p, v, req.goal_position, t) + cfg.rho * t);
+    }
     const double t = obvp_optimal_duration(p, v, req.goal_position, req.goal_velocity, cfg.rho, t_min);
     if (!(t > 0.0)) return 0.0;
     return cfg.heuristic_weight *
@@ -208,20 +280,50 @@ SearchResult KinodynamicSearch::search(const SearchRequest& req) {
   // durations are tried when the optimal one is too fast) and every sample checked.
   auto try_shot = [&](const Impl::Node& n, ObvpCubic* out) {
     const double t_min = (req.goal_position - n.p).norm() / cfg.max_velocity_mps;
-    double t = obvp_optimal_duration(n.p, n.v, req.goal_position, req.goal_velocity, cfg.rho, t_min);
+    double t = req.free_end_velocity
+                   ? obvp_free_end_optimal_duration(n.p, n.v, req.goal_position, cfg.rho, t_min)
+                   : obvp_optimal_duration(n.p, n.v, req.goal_position, req.goal_velocity, cfg.rho, t_min);
     if (!(t > 1e-3)) return false;
-    // Slower cubics until one respects the limits (up to ~2.5x the optimal duration).
-    for (int attempt = 0; attempt < 20; ++attempt, t *= 1.05) {
-      const ObvpCubic c = obvp_fixed_duration(n.p, n.v, req.goal_position, req.goal_velocity, t, cfg.rho);
+    auto cubic = [&](double dur) {
+      return req.free_end_velocity ? obvp_free_end_fixed_duration(n.p, n.v, req.goal_position, dur, cfg.rho)
+                                   : obvp_fixed_duration(n.p, n.v, req.goal_position, req.goal_velocity, dur, cfg.rho);
+    };
+    // |a| is linear in time (its ends bound it); |v| is sampled.
+    auto within_limits = [&](const ObvpCubic& c) {
+      const double dur = c.duration_s;
       if (c.acceleration(0.0).norm() > cfg.max_acceleration_mps2 * 1.05 ||
-          c.acceleration(t).norm() > cfg.max_acceleration_mps2 * 1.05)
-        continue;
-      const double length_bound = t * std::max({n.v.norm(), req.goal_velocity.norm(), cfg.max_velocity_mps});
+          c.acceleration(dur).norm() > cfg.max_acceleration_mps2 * 1.05)
+        return false;
+      const int k_max = std::max(8, static_cast<int>(std::ceil(dur * cfg.max_velocity_mps / cfg.check_step_m)));
+      for (int k = 1; k <= k_max; ++k)
+        if (c.velocity(dur * k / k_max).norm() > cfg.max_velocity_mps * (1.0 + 1e-6)) return false;
+      return true;
+    };
+    // Slower cubics until one respects the limits (up to ~2.5x the optimal duration), then
+    // bisection back toward the fastest one that does.
+    double t_bad = 0.0;
+    bool found = false;
+    for (int attempt = 0; attempt < 20 && !found; ++attempt) {
+      found = within_limits(cubic(t));
+      if (!found) {
+        t_bad = t;
+        t *= 1.05;
+      }
+    }
+    if (!found) return false;
+    if (t_bad > 0.0) {
+      for (int k = 0; k < 5; ++k) {
+        const double mid = 0.5 * (t_bad + t);
+        if (within_limits(cubic(mid)))
+          t = mid;
+        else
+          t_bad = mid;
+      }
+    }
+    {
+      const ObvpCubic c = cubic(t);
+      const double length_bound = t * std::max({n.v.norm(), c.velocity(t).norm(), cfg.max_velocity_mps});
       const int k_max = std::max(4, static_cast<int>(std::ceil(length_bound / cfg.check_step_m)));
-      bool speed_ok = true;
-      for (int k = 1; k <= k_max && speed_ok; ++k)
-        speed_ok = c.velocity(t * k / k_max).norm() <= cfg.max_velocity_mps * (1.0 + 1e-6);
-      if (!speed_ok) continue;
       if (cfg.check_dynamic && req.obstacles) {
         const Eigen::Vector3d mid = 0.5 * (n.p + req.goal_position);
         const double radius = 0.5 * (req.goal_position - n.p).norm() + length_bound;
@@ -229,18 +331,20 @@ SearchResult KinodynamicSearch::search(const SearchRequest& req) {
       }
       bool free = true;
       Eigen::Vector3d prev = n.p;
+      Eigen::Vector3i prev_idx(0, 0, 0), idx(0, 0, 0);
+      if (req.grid) checker.view.index(n.p, &prev_idx);
       for (int k = 1; k <= k_max && free; ++k) {
         const double s = t * k / k_max;
         const Eigen::Vector3d p = c.position(s);
-        free = checker.static_free(p) && checker.chord_free(prev, p) &&
+        free = checker.static_free(p, &idx) && checker.chord_free(prev, prev_idx, p, idx) &&
                checker.dynamic_free(p, req.start_time_s + n.t + s, &m.shot_subset);
         prev = p;
+        prev_idx = idx;
       }
       if (!free) return false;  // a slower cubic runs along nearly the same curve: give up here
       *out = c;
       return true;
     }
-    return false;
   };
   auto extract = [&](int idx, KinodynamicPath* path) {
     std::vector<int> chain;
@@ -256,6 +360,11 @@ SearchResult KinodynamicSearch::search(const SearchRequest& req) {
 
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  double best_total = std::numeric_limits<double>::infinity();
+  int best_node = -1;
+  ObvpCubic best_shot;
+  bool best_has_shot = false;
+  int refine_left = -1;  // expansions left to look for a cheaper complete path (-1: none found yet)
   {
     Impl::Node start;
     start.p = req.start_position;
@@ -278,19 +387,35 @@ SearchResult KinodynamicSearch::search(const SearchRequest& req) {
     ++result.expansions;
     const Impl::Node cur = m.nodes[idx];
 
-    if ((cur.p - req.goal_position).norm() <= cfg.goal_tolerance_m && idx != 0) {
-      extract(idx, &result.path);
-      result.status = SearchStatus::kReachedGoal;
-      break;
+    const double to_goal = (cur.p - req.goal_position).norm();
+    // Complete paths: a local target reached within tolerance, or the analytic expansion. The
+    // first one found need not be the cheapest (a single cubic cannot accelerate hard and then
+    // cruise), so up to shot_refinement_expansions more nodes are expanded for a cheaper one.
+    bool complete_here = false;
+    if (req.free_end_velocity && to_goal <= cfg.goal_tolerance_m && idx != 0) {
+      complete_here = true;
+      if (cur.g < best_total) {
+        best_total = cur.g;
+        best_node = idx;
+        best_has_shot = false;
+      }
+    } else {
+      ObvpCubic shot;
+      if ((req.free_end_velocity || to_goal <= cfg.shot_distance_m) && try_shot(cur, &shot)) {
+        complete_here = true;
+        if (cur.g + shot.cost < best_total) {
+          best_total = cur.g + shot.cost;
+          best_node = idx;
+          best_shot = shot;
+          best_has_shot = true;
+        }
+      }
     }
-    ObvpCubic shot;
-    if (try_shot(cur, &shot)) {
-      extract(idx, &result.path);
-      result.path.shot = shot;
-      result.status = SearchStatus::kReachedGoal;
-      break;
-    }
-    if ((cur.p - req.start_position).norm() >= cfg.horizon_m) {
+    if (complete_here && refine_left < 0) refine_left = cfg.shot_refinement_expansions;
+    if (refine_left == 0) break;
+    if (refine_left > 0) {
+      --refine_left;
+    } else if ((cur.p - req.start_position).norm() >= horizon) {
       extract(idx, &result.path);
       result.status = SearchStatus::kReachedHorizon;
       break;
@@ -349,6 +474,11 @@ SearchResult KinodynamicSearch::search(const SearchRequest& req) {
       }
     }
     (void)full;
+  }
+  if (best_node >= 0) {
+    extract(best_node, &result.path);
+    if (best_has_shot) result.path.shot = best_shot;
+    result.status = SearchStatus::kReachedGoal;
   }
   result.nodes = static_cast<int>(m.nodes.size());
   return result;

@@ -115,20 +115,29 @@ ObvpCubic obvp_fixed_duration(const Eigen::Vector3d& p0, const Eigen::Vector3d& 
   return out;
 }
 
-double obvp_optimal_duration(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, const Eigen::Vector3d& p1,
-                             const Eigen::Vector3d& v1, double rho, double min_duration_s) {
+namespace {
+
+// Effort of the form k3 a / T^3 - k2 b / T^2 + k1 c / T (a, b, c from the boundary states);
+// returns the T >= t_min minimising effort + rho T. Its stationarity condition
+// rho T^4 - k1 c T^2 + 2 k2 b T - 3 k3 a = 0 is a depressed quartic.
+struct EffortForm {
+  double a, b, c;     // |dp|^2-like, dp·v-like, |v|^2-like
+  double k3, k2, k1;  // fixed end: 12, 12, 4; free end velocity: 3, 6, 3
+  double operator()(double t) const { return k3 * a / (t * t * t) - k2 * b / (t * t) + k1 * c / t; }
+};
+
+double optimal_duration(const EffortForm& e, double rho, double min_duration_s) {
   if (!(rho > 0.0)) throw std::invalid_argument("obvp: rho must be positive");
-  const Coeffs c = coeffs(p0, v0, p1, v1);
   const double t_min = std::max(0.0, min_duration_s);
-  if (c.c3 == 0.0 && c.c1 == 0.0) return t_min;
-  // rho T^4 - 4 c1 T^2 + 24 c2 T - 36 c3 = 0, divided by rho.
+  if (e.a == 0.0 && e.c == 0.0) return t_min;
+  const double qa = -e.k1 * e.c, qb = 2.0 * e.k2 * e.b, qc = -3.0 * e.k3 * e.a;
   std::array<double, 4> roots{};
-  const int n = depressed_quartic_roots(-4.0 * c.c1 / rho, 24.0 * c.c2 / rho, -36.0 * c.c3 / rho, &roots);
+  const int n = depressed_quartic_roots(qa / rho, qb / rho, qc / rho, &roots);
   double best_t = 0.0;
   double best_cost = std::numeric_limits<double>::infinity();
   auto consider = [&](double t) {
     if (!(t > 0.0) || t < t_min) return;
-    const double cost = effort(c, t) + rho * t;
+    const double cost = e(t) + rho * t;
     if (cost < best_cost) {
       best_cost = cost;
       best_t = t;
@@ -137,8 +146,8 @@ double obvp_optimal_duration(const Eigen::Vector3d& p0, const Eigen::Vector3d& v
   for (int i = 0; i < n; ++i) {
     double t = roots[i];
     for (int k = 0; k < 2 && t > 0.0; ++k) {  // Newton polish on the quartic
-      const double f = rho * t * t * t * t - 4.0 * c.c1 * t * t + 24.0 * c.c2 * t - 36.0 * c.c3;
-      const double df = 4.0 * rho * t * t * t - 8.0 * c.c1 * t + 24.0 * c.c2;
+      const double f = rho * t * t * t * t + qa * t * t + qb * t + qc;
+      const double df = 4.0 * rho * t * t * t + 2.0 * qa * t + qb;
       if (df == 0.0) break;
       t -= f / df;
     }
@@ -148,9 +157,46 @@ double obvp_optimal_duration(const Eigen::Vector3d& p0, const Eigen::Vector3d& v
   if (best_cost == std::numeric_limits<double>::infinity()) {
     // Cannot happen for c3 > 0 (the quartic is negative at 0 and positive at infinity); keep a
     // finite answer regardless.
-    best_t = std::max(t_min, std::sqrt(std::sqrt(36.0 * c.c3 / rho)));
+    best_t = std::max(t_min, std::sqrt(std::sqrt(-qc / rho)));
   }
   return best_t;
+}
+
+}  // namespace
+
+double obvp_optimal_duration(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, const Eigen::Vector3d& p1,
+                             const Eigen::Vector3d& v1, double rho, double min_duration_s) {
+  const Coeffs c = coeffs(p0, v0, p1, v1);
+  return optimal_duration({c.c3, c.c2, c.c1, 12.0, 12.0, 4.0}, rho, min_duration_s);
+}
+
+double obvp_free_end_effort(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, const Eigen::Vector3d& p1,
+                            double duration_s) {
+  if (!(duration_s > 0.0)) throw std::invalid_argument("obvp: duration must be positive");
+  const double t = duration_s;
+  return 3.0 * (p1 - p0 - v0 * t).squaredNorm() / (t * t * t);
+}
+
+ObvpCubic obvp_free_end_fixed_duration(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0,
+                                       const Eigen::Vector3d& p1, double duration_s, double rho) {
+  if (!(duration_s > 0.0)) throw std::invalid_argument("obvp: duration must be positive");
+  const double t = duration_s;
+  const Eigen::Vector3d d = p1 - p0 - v0 * t;
+  ObvpCubic out;
+  out.duration_s = t;
+  out.coefficients.col(0) = p0;
+  out.coefficients.col(1) = v0;
+  out.coefficients.col(2) = 1.5 * d / (t * t);
+  out.coefficients.col(3) = -0.5 * d / (t * t * t);
+  out.cost = 3.0 * d.squaredNorm() / (t * t * t) + rho * t;
+  return out;
+}
+
+double obvp_free_end_optimal_duration(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0,
+                                      const Eigen::Vector3d& p1, double rho, double min_duration_s) {
+  const Eigen::Vector3d dp = p1 - p0;
+  // 3 |dp - v0 T|^2 / T^3 = 3 |dp|^2 / T^3 - 6 dp·v0 / T^2 + 3 |v0|^2 / T
+  return optimal_duration({dp.squaredNorm(), dp.dot(v0), v0.squaredNorm(), 3.0, 6.0, 3.0}, rho, min_duration_s);
 }
 
 ObvpCubic obvp_optimal(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, const Eigen::Vector3d& p1,

@@ -27,6 +27,8 @@ void PlannerConfig::validate() const {
   require(cost_clearance_m >= 0.0, "cost_clearance_m", "must be >= 0");
   require(check_clearance_m >= 0.0, "check_clearance_m", "must be >= 0");
   require(prediction_horizon_s > 0.0, "prediction_horizon_s", "must be positive");
+  require(prediction_growth_mps >= 0.0, "prediction_growth_mps", "must be >= 0");
+  require(hold_check_s >= 0.0, "hold_check_s", "must be >= 0");
 }
 
 Planner::Planner(const PlannerConfig& config)
@@ -38,10 +40,20 @@ PlanResult Planner::plan(const PlanRequest& req) {
   PlanResult out;
   const double horizon_end = req.now_s + config_.prediction_horizon_s;
   static const std::vector<MovingEllipsoid> kNone;
-  const std::vector<MovingEllipsoid>& ellipsoids = req.obstacles ? *req.obstacles : kNone;
-  const PredictedObstacles search_obstacles(ellipsoids, config_.search_clearance_m, horizon_end);
-  const PredictedObstacles cost_obstacles(ellipsoids, config_.cost_clearance_m, horizon_end);
-  const PredictedObstacles check_obstacles(ellipsoids, config_.check_clearance_m, horizon_end);
+  std::vector<MovingEllipsoid> shrunk;
+  if (req.obstacle_shrink_m > 0.0 && req.obstacles) {
+    shrunk = *req.obstacles;
+    for (MovingEllipsoid& e : shrunk) e.semi_axes = (e.semi_axes.array() - req.obstacle_shrink_m).max(0.05);
+  }
+  const std::vector<MovingEllipsoid>& ellipsoids =
+      req.obstacle_shrink_m > 0.0 && req.obstacles ? shrunk : (req.obstacles ? *req.obstacles : kNone);
+  const double g = config_.prediction_growth_mps;
+  const Eigen::Vector3d& blo = req.prediction_bounds_min;
+  const Eigen::Vector3d& bhi = req.prediction_bounds_max;
+  const double infl = req.obstacle_inflation_m - req.obstacle_shrink_m;
+  const PredictedObstacles search_obstacles(ellipsoids, config_.search_clearance_m, horizon_end, g, blo, bhi, infl);
+  const PredictedObstacles cost_obstacles(ellipsoids, config_.cost_clearance_m, horizon_end, g, blo, bhi, infl);
+  const PredictedObstacles check_obstacles(ellipsoids, config_.check_clearance_m, horizon_end, g, blo, bhi, infl);
 
   SearchRequest sreq;
   sreq.start_time_s = req.start_time_s;
@@ -50,6 +62,8 @@ PlanResult Planner::plan(const PlanRequest& req) {
   sreq.start_acceleration = req.start.acceleration;
   sreq.goal_position = req.goal_position;
   sreq.goal_velocity = req.goal_velocity;
+  sreq.free_end_velocity = req.free_end_velocity;
+  sreq.horizon_m = req.search_horizon_m;
   sreq.grid = req.grid;
   sreq.obstacles = &search_obstacles;
   const SearchResult sres = search_.search(sreq);
@@ -79,9 +93,11 @@ PlanResult Planner::plan(const PlanRequest& req) {
   oin.cost_obstacles = &cost_obstacles;
   oin.check_obstacles = &check_obstacles;
   oin.check = config_.check;
+  oin.hold_check_s = config_.hold_check_s;  // a trajectory ending at rest holds there: check the hold too
   const OptimizerResult ores = optimizer_.optimize(oin);
   out.optimizer_rounds = ores.rounds;
   out.optimizer_iterations = ores.iterations;
+  out.optimizer_evaluations = ores.evaluations;
   out.check = ores.check;
   out.check_ms = ores.check_ms;
   out.optimize_ms = ms_between(t_search, clock::now()) - ores.check_ms;  // fit + anchors + L-BFGS

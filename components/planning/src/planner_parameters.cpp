@@ -18,8 +18,6 @@ PlannerParameters load_planner_parameters(const Config& root) {
   auto& s = p.search;
   s.max_velocity_mps = v_max;
   s.max_acceleration_mps2 = a_max;
-  s.min_altitude_m = z_min;
-  s.max_altitude_m = z_max;
   s.acc_samples_per_axis = root.get_int("search.acc_samples_per_axis", 3, 11);
   if (s.acc_samples_per_axis % 2 == 0) root.fail("search.acc_samples_per_axis", "must be odd");
   s.primitive_durations_s = root.get<std::vector<double>>("search.primitive_durations_s");
@@ -32,6 +30,8 @@ PlannerParameters load_planner_parameters(const Config& root) {
   s.time_resolution_s = root.get_double("search.time_resolution_s", 0.0, 10.0);
   s.horizon_m = root.get_double("search.horizon_m", 0.5, 100.0);
   s.goal_tolerance_m = root.get_double("search.goal_tolerance_m", 0.01, 5.0);
+  s.shot_distance_m = root.get_double("search.shot_distance_m", 0.01, 100.0);
+  s.shot_refinement_expansions = root.get_int("search.shot_refinement_expansions", 0, 1000000);
   s.check_step_m = root.get_double("search.check_step_m", 0.01, 1.0);
   s.max_expansions = root.get_int("search.max_expansions", 1, 10000000);
   s.max_nodes = root.get_int("search.max_nodes", 2, 10000000);
@@ -45,8 +45,19 @@ PlannerParameters load_planner_parameters(const Config& root) {
   const std::vector<double> bmax = root.get_doubles("map.bounds_max_m", 3);
   r.bounds_min_m = Eigen::Vector3d(bmin[0], bmin[1], bmin[2]);
   r.bounds_max_m = Eigen::Vector3d(bmax[0], bmax[1], bmax[2]);
+  r.bound_predictions = root.get<bool>("map.bound_predictions");
   if (!(r.bounds_min_m.array() < r.bounds_max_m.array()).all())
     root.fail("map.bounds_min_m", "must be below map.bounds_max_m on every axis");
+  // The flight box: the map bounds less a margin horizontally (walkers turn at the walls), the
+  // altitude band within them vertically.
+  const double margin = root.get_double("map.bounds_margin_m", 0.0, 100.0);
+  s.box_min_xy = r.bounds_min_m.head<2>().array() + margin;
+  s.box_max_xy = r.bounds_max_m.head<2>().array() - margin;
+  if (!(s.box_min_xy.array() < s.box_max_xy.array()).all()) root.fail("map.bounds_margin_m", "leaves no room inside the bounds");
+  s.min_altitude_m = std::max(z_min, r.bounds_min_m.z());
+  s.max_altitude_m = std::min(z_max, r.bounds_max_m.z());
+  if (!(s.min_altitude_m < s.max_altitude_m))
+    root.fail("limits.min_altitude_m", "the altitude band does not overlap map.bounds_min_m/bounds_max_m in z");
 
   auto& o = p.optimizer;
   o.max_velocity_mps = v_max;
@@ -73,12 +84,16 @@ PlannerParameters load_planner_parameters(const Config& root) {
 
   auto& c = p.check;
   c.time_step_s = root.get_double("check.time_step_s", 0.001, 0.5);
-  c.min_altitude_m = z_min;
-  c.max_altitude_m = z_max;
+  c.min_altitude_m = s.min_altitude_m;
+  c.max_altitude_m = s.max_altitude_m;
+  c.box_min_xy = s.box_min_xy;
+  c.box_max_xy = s.box_max_xy;
   c.unknown_is_occupied = unknown_is_occupied;
   c.check_dynamic = root.get<bool>("check.use_moving_obstacles");
   p.check_clearance_m = root.get_double("check.dynamic_clearance_m", 0.0, 5.0);
   p.prediction_horizon_s = root.get_double("check.prediction_horizon_s", 0.1, 60.0);
+  p.prediction_growth_mps = root.get_double("check.prediction_growth_mps", 0.0, 10.0);
+  p.hold_check_s = root.get_double("check.hold_s", 0.0, 60.0);
 
   r.period_s = root.get_double("replan.period_s", 0.01, 10.0);
   r.latency_s = root.get_double("replan.latency_s", 0.0, 0.99);
@@ -87,13 +102,14 @@ PlannerParameters load_planner_parameters(const Config& root) {
   r.goal_tolerance_m = root.get_double("goal.tolerance_m", 0.01, 10.0);
   r.goal_speed_tolerance_mps = root.get_double("goal.speed_tolerance_mps", 0.01, 10.0);
   r.local_target_distance_m = root.get_double("local_target.distance_m", 0.5, 100.0);
-  r.local_target_speed_mps = root.get_double("local_target.speed_mps", 0.0, 20.0);
-  if (r.local_target_speed_mps > v_max) root.fail("local_target.speed_mps", "must not exceed limits.max_velocity_mps");
   if (r.local_target_distance_m > s.horizon_m) root.fail("local_target.distance_m", "must not exceed search.horizon_m");
   r.emergency_timeout_s = root.get_double("emergency.timeout_s", 0.0, 10.0);
   r.brake_deceleration_mps2 = root.get_double("emergency.brake_deceleration_mps2", 0.1, 50.0);
+  r.escape_horizon_m = root.get_double("emergency.escape_horizon_m", 0.0, 100.0);
+  r.escape_shrink_m = root.get_double("emergency.escape_shrink_m", 0.0, 2.0);
   r.odometry_timeout_s = root.get_double("odometry.timeout_s", 0.01, 10.0);
   r.obstacles.min_semi_axis_m = root.get_double("obstacles.min_semi_axis_m", 0.01, 10.0);
+  r.obstacles.inflation_m = root.get_double("obstacles.inflation_m", 0.0, 5.0);
   r.obstacles.max_speed_mps = root.get_double("obstacles.max_speed_mps", 0.1, 100.0);
   r.yaw.enabled = root.get<bool>("yaw.enabled");
   r.yaw.max_rate_radps = root.get_double("yaw.max_rate_radps", 0.01, 20.0);

@@ -1,21 +1,44 @@
 #include "kestrel/planning/predicted_obstacles.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace kestrel::planning {
 
+Eigen::Matrix3d PredictedObstacles::Item::theta_at(double t) const {
+  const Eigen::Vector3d a = axes_at(t);
+  return rotation * a.cwiseProduct(a).cwiseInverse().asDiagonal() * rotation.transpose();
+}
+
 PredictedObstacles::PredictedObstacles(const std::vector<MovingEllipsoid>& ellipsoids, double extra_clearance_m,
-                                       double horizon_end_s)
+                                       double horizon_end_s, double growth_mps, const Eigen::Vector3d& bounds_min,
+                                       const Eigen::Vector3d& bounds_max, double body_inflation_m)
     : horizon_end_s_(horizon_end_s) {
   items_.reserve(ellipsoids.size());
   for (const MovingEllipsoid& e : ellipsoids) {
-    const Eigen::Vector3d axes = e.semi_axes.array() + extra_clearance_m;
     Item item;
     item.position = e.position;
     item.velocity = e.velocity;
     item.stamp = e.stamp;
-    item.theta = e.rotation * axes.cwiseProduct(axes).cwiseInverse().asDiagonal() * e.rotation.transpose();
-    item.radius = axes.maxCoeff();
+    item.rotation = e.rotation;
+    item.axes = (e.semi_axes.array() + extra_clearance_m).max(1e-3);
+    item.growth = std::max(0.0, growth_mps);
+    // The centre keeps its body radius from the walls; one already outside stays where it is
+    // measured (never teleported in).
+    const double body = std::max(0.0, std::min(e.semi_axes.x(), e.semi_axes.y()) - body_inflation_m);
+    Eigen::Vector3d lo = bounds_min, hi = bounds_max;
+    lo.head<2>().array() += body;
+    hi.head<2>().array() -= body;
+    hi = hi.cwiseMax(lo);
+    item.lo = lo.cwiseMin(e.position);
+    item.hi = hi.cwiseMax(e.position);
+    item.speed = e.velocity.norm();
+    item.bound_time = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) {
+      const double vk = e.velocity[k];
+      if (vk > 0.0 && item.hi[k] < 1e299) item.bound_time = std::min(item.bound_time, e.stamp + (item.hi[k] - e.position[k]) / vk);
+      if (vk < 0.0 && item.lo[k] > -1e299) item.bound_time = std::min(item.bound_time, e.stamp + (item.lo[k] - e.position[k]) / vk);
+    }
     items_.push_back(item);
   }
 }
@@ -50,14 +73,24 @@ void PredictedObstacles::near(const Eigen::Vector3d& center, double radius, doub
   if (t1 < t0) return;
   for (std::size_t j = 0; j < items_.size(); ++j) {
     const Item& it = items_[j];
-    // Closest approach of the centre's segment c(t0)..c(t1) to `center`.
-    const Eigen::Vector3d a = it.center_at(t0);
-    const Eigen::Vector3d ab = it.center_at(t1) - a;
-    const double len2 = ab.squaredNorm();
-    double s = len2 > 0.0 ? (center - a).dot(ab) / len2 : 0.0;
-    s = std::clamp(s, 0.0, 1.0);
-    const double reach = radius + it.radius;
-    if ((a + s * ab - center).squaredNorm() <= reach * reach) out->push_back(static_cast<int>(j));
+    const double reach = radius + it.radius_at(t1);
+    const Eigen::Vector3d a = it.position + (t0 - it.stamp) * it.velocity;
+    const Eigen::Vector3d b = it.position + (t1 - it.stamp) * it.velocity;
+    const Eigen::Vector3d ca = a.cwiseMax(it.lo).cwiseMin(it.hi), cb = b.cwiseMax(it.lo).cwiseMin(it.hi);
+    double d2;
+    if (ca == a && cb == b) {
+      // Unclamped: closest approach of the centre's segment to `center`.
+      const Eigen::Vector3d ab = b - a;
+      const double len2 = ab.squaredNorm();
+      const double s = len2 > 0.0 ? std::clamp((center - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      d2 = (a + s * ab - center).squaredNorm();
+    } else {
+      // Clamped per axis, each coordinate stays monotone in t: the path lies in the box its
+      // clamped end points span.
+      const Eigen::Vector3d lo = ca.cwiseMin(cb), hi = ca.cwiseMax(cb);
+      d2 = (center - center.cwiseMax(lo).cwiseMin(hi)).squaredNorm();
+    }
+    if (d2 <= reach * reach) out->push_back(static_cast<int>(j));
   }
 }
 

@@ -37,14 +37,16 @@ void ReplanConfig::validate() const {
   require(goal_speed_tolerance_mps > 0.0, "goal_speed_tolerance_mps", "must be positive");
   require(no_replan_distance_m >= 0.0, "no_replan_distance_m", "must be >= 0");
   require(local_target_distance_m > 0.5, "local_target_distance_m", "must be > 0.5 m");
-  require(local_target_speed_mps >= 0.0, "local_target_speed_mps", "must be >= 0");
   require(emergency_timeout_s >= 0.0, "emergency_timeout_s", "must be >= 0");
   require(brake_deceleration_mps2 > 0.0, "brake_deceleration_mps2", "must be positive");
+  require(escape_shrink_m >= 0.0, "escape_shrink_m", "must be >= 0");
+  require(escape_horizon_m >= 0.0, "escape_horizon_m", "must be >= 0");
   require(odometry_timeout_s > 0.0, "odometry_timeout_s", "must be positive");
   require(map_timeout_s > 0.0, "map_timeout_s", "must be positive");
   require(all_finite(bounds_min_m) && all_finite(bounds_max_m) && (bounds_min_m.array() < bounds_max_m.array()).all(),
           "bounds_min_m", "must be finite and below bounds_max_m on every axis");
   require(obstacles.min_semi_axis_m > 0.0, "obstacles.min_semi_axis_m", "must be positive");
+  require(obstacles.inflation_m >= 0.0, "obstacles.inflation_m", "must be >= 0");
   require(obstacles.max_speed_mps > 0.0, "obstacles.max_speed_mps", "must be positive");
   yaw.validate();
 }
@@ -52,8 +54,6 @@ void ReplanConfig::validate() const {
 ReplanFsm::ReplanFsm(const PlannerConfig& planner, const ReplanConfig& replan)
     : planner_config_(planner), config_(replan), planner_(planner) {
   config_.validate();
-  require(config_.local_target_speed_mps <= planner.search.max_velocity_mps, "local_target_speed_mps",
-          "must not exceed the velocity limit");
   require(config_.local_target_distance_m < planner.search.horizon_m + 1e-9, "local_target_distance_m",
           "must not exceed the search horizon");
 }
@@ -78,6 +78,10 @@ bool ReplanFsm::goal_refused(const Eigen::Vector3d& g, const mapping::LocalGrid*
     return true;
   }
   const auto& s = planner_config_.search;
+  if ((g.head<2>().array() < s.box_min_xy.array()).any() || (g.head<2>().array() > s.box_max_xy.array()).any()) {
+    *why = "goal refused: outside the flight box (map bounds less their margin)";
+    return true;
+  }
   if (g.z() < s.min_altitude_m || g.z() > s.max_altitude_m) {
     *why = "goal refused: outside the altitude band";
     return true;
@@ -87,6 +91,13 @@ bool ReplanFsm::goal_refused(const Eigen::Vector3d& g, const mapping::LocalGrid*
     return true;
   }
   return false;
+}
+
+Eigen::Vector3d ReplanFsm::prediction_min() const {
+  return config_.bound_predictions ? config_.bounds_min_m : Eigen::Vector3d::Constant(-1e300);
+}
+Eigen::Vector3d ReplanFsm::prediction_max() const {
+  return config_.bound_predictions ? config_.bounds_max_m : Eigen::Vector3d::Constant(1e300);
 }
 
 bool ReplanFsm::trajectory_moving(double t) const {
@@ -124,18 +135,20 @@ ReplanFsm::Start ReplanFsm::plan_start(const FsmInputs& in, bool from_odometry) 
 }
 
 Eigen::Vector3d ReplanFsm::local_target(const Eigen::Vector3d& from, const mapping::LocalGrid* grid,
-                                        Eigen::Vector3d* velocity) const {
+                                        bool* is_goal) const {
   const Eigen::Vector3d goal = *goal_;
   const Eigen::Vector3d d = goal - from;
   const double dist = d.norm();
-  velocity->setZero();
-  if (dist <= config_.local_target_distance_m) return goal;
+  *is_goal = dist <= config_.local_target_distance_m;
+  if (*is_goal) return goal;
   const Eigen::Vector3d dir = d / dist;
   const auto& s = planner_config_.search;
   double reach = config_.local_target_distance_m;
   auto point = [&](double r) {
     Eigen::Vector3d p = from + dir * r;
     p.z() = std::clamp(p.z(), s.min_altitude_m + 0.1, s.max_altitude_m - 0.1);
+    p.x() = std::clamp(p.x(), std::max(s.box_min_xy.x(), -1e9) + 0.1, std::min(s.box_max_xy.x(), 1e9) - 0.1);
+    p.y() = std::clamp(p.y(), std::max(s.box_min_xy.y(), -1e9) + 0.1, std::min(s.box_max_xy.y(), 1e9) - 0.1);
     return p;
   };
   if (grid) {
@@ -143,7 +156,6 @@ Eigen::Vector3d ReplanFsm::local_target(const Eigen::Vector3d& from, const mappi
     while (reach > 1.0 && !grid->inside(point(reach))) reach -= step;
     while (reach > 1.0 && grid->inflated(point(reach))) reach -= step;
   }
-  *velocity = dir * config_.local_target_speed_mps;
   return point(reach);
 }
 
@@ -158,13 +170,22 @@ void ReplanFsm::brake(const FsmInputs& in, const std::string& why, StepOutput* o
   if (!current_ && !(in.odometry && all_finite(in.odometry->position) && all_finite(in.odometry->velocity)))
     return;  // nothing commanded and nothing known: the flight controller keeps holding
   const Start s = plan_start(in, !current_);
-  Trajectory t = brake_trajectory(s.state, s.time_s, config_.brake_deceleration_mps2);
+  const PredictedObstacles predicted(obstacles_, planner_config_.check_clearance_m,
+                                     in.now_s + planner_config_.prediction_horizon_s,
+                                     planner_config_.prediction_growth_mps, prediction_min(), prediction_max(),
+                                     config_.obstacles.inflation_m);
+  const mapping::LocalGrid* grid =
+      in.grid && std::isfinite(in.grid_stamp_s) && in.now_s - in.grid_stamp_s <= config_.map_timeout_s ? in.grid
+                                                                                                   : nullptr;
+  Trajectory t = evasive_brake_trajectory(s.state, s.time_s, config_.brake_deceleration_mps2, grid, predicted,
+                                          planner_config_.check, planner_config_.search.max_velocity_mps);
   if (config_.yaw.enabled) t.yaw_control_points.assign(t.control_points.size(), s.yaw);
   publish(std::move(t), out);
   current_is_brake_ = true;
   unsafe_ = false;
+  last_brake_s_ = in.now_s;
+  if (status_.state != PlannerState::kEmergencyStop) ++status_.emergency_stops;
   status_.state = PlannerState::kEmergencyStop;
-  ++status_.emergency_stops;
 }
 
 StepOutput ReplanFsm::step(const FsmInputs& in) {
@@ -254,12 +275,16 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
 
   // Is what we are flying still safe?
   const PredictedObstacles check_obstacles(obstacles_, planner_config_.check_clearance_m,
-                                           now + planner_config_.prediction_horizon_s);
+                                           now + planner_config_.prediction_horizon_s,
+                                           planner_config_.prediction_growth_mps, prediction_min(), prediction_max(),
+                                     config_.obstacles.inflation_m);
   CheckResult current_check;
   bool tracking_lost = false;
   if (current_) {
     const UniformBspline spline = current_->position_spline();
-    current_check = check_trajectory(spline, now, spline.end_time(), grid, &check_obstacles, planner_config_.check);
+    const bool ends_at_rest = spline.velocity(spline.end_time()).norm() < 0.1;
+    current_check = check_trajectory(spline, now, spline.end_time() + (ends_at_rest ? planner_config_.hold_check_s : 0.0),
+                                     grid, &check_obstacles, planner_config_.check);
     const bool unsafe = !current_check.collision_free();
     if (unsafe && !unsafe_) unsafe_since_s_ = now;
     unsafe_ = unsafe;
@@ -296,11 +321,35 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
   req.now_s = now;
   req.start_time_s = start.time_s;
   req.start = start.state;
-  req.goal_position = local_target(start.state.position, grid, &req.goal_velocity);
+  bool is_goal = false;
+  req.goal_position = local_target(start.state.position, grid, &is_goal);
+  req.free_end_velocity = !is_goal;
   req.grid = grid;
   req.obstacles = &obstacles_;
+  req.prediction_bounds_min = prediction_min();
+  req.prediction_bounds_max = prediction_max();
+  req.obstacle_inflation_m = config_.obstacles.inflation_m;
   status_.local_target = req.goal_position;
   PlanResult res = planner_.plan(req);
+  const bool in_trouble = unsafe_ || status_.state == PlannerState::kEmergencyStop;
+  for (int attempt = 0; attempt < 2 && !res.success && in_trouble; ++attempt) {
+    PlanRequest escape = req;
+    escape.search_horizon_m = config_.escape_horizon_m;
+    escape.obstacle_shrink_m = attempt == 1 ? config_.escape_shrink_m : 0.0;
+    if (escape.search_horizon_m <= 0.0 && escape.obstacle_shrink_m <= 0.0) continue;
+    PlanResult next = planner_.plan(escape);
+    next.search_ms += res.search_ms;
+    next.optimize_ms += res.optimize_ms;
+    next.check_ms += res.check_ms;
+    next.total_ms += res.total_ms;
+    if (next.success) {
+      reason += attempt == 0 ? " (escape)" : " (escape with a thinner margin)";
+      ++status_.escapes;
+    } else {
+      next.failure = res.failure + "; escape: " + next.failure;
+    }
+    res = std::move(next);
+  }
   last_plan_attempt_s_ = now;
   ++status_.replans;
   status_.search_ms = res.search_ms;
@@ -331,6 +380,9 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
                                spline.end_time() - now <= stop_time + config_.emergency_timeout_s;
       if (out_of_time) brake(in, "no safe plan in time (" + res.failure + ")", &out);
       else if (ends_moving) brake(in, "trajectory ends moving and no new plan (" + res.failure + ")", &out);
+    } else if (status_.state == PlannerState::kEmergencyStop && unsafe_ && now - last_brake_s_ >= config_.period_s) {
+      // Still braking into trouble: choose the evasive manoeuvre again with what is known now.
+      brake(in, "still unsafe and no plan (" + res.failure + ")", &out);
     }
   }
   out.plan = std::move(res);

@@ -12,6 +12,8 @@ void TrajectoryCheckConfig::validate() const {
     throw std::invalid_argument("TrajectoryCheckConfig.time_step_s: must be in (0, 0.5] s");
   if (!(min_altitude_m < max_altitude_m))
     throw std::invalid_argument("TrajectoryCheckConfig.min_altitude_m: must be below max_altitude_m");
+  if (!(box_min_xy.array() < box_max_xy.array()).all())
+    throw std::invalid_argument("TrajectoryCheckConfig.box_min_xy: must be below box_max_xy");
 }
 
 std::string CheckResult::describe() const {
@@ -26,8 +28,9 @@ std::string CheckResult::describe() const {
       std::snprintf(buf, sizeof buf, "moving obstacle %d at t=%.3f s (%.2f, %.2f, %.2f)", obstacle, time_s,
                     position.x(), position.y(), position.z());
       return buf;
-    case Hit::kAltitude:
-      std::snprintf(buf, sizeof buf, "altitude band left at t=%.3f s (z=%.2f)", time_s, position.z());
+    case Hit::kOutOfBox:
+      std::snprintf(buf, sizeof buf, "flight box (map bounds, altitude band) left at t=%.3f s (%.2f, %.2f, %.2f)",
+                    time_s, position.x(), position.y(), position.z());
       return buf;
   }
   return "?";
@@ -37,8 +40,9 @@ CheckResult check_trajectory(const UniformBspline& traj, double from_s, double t
                              const mapping::LocalGrid* grid, const PredictedObstacles* obstacles,
                              const TrajectoryCheckConfig& cfg, bool stop_at_first_hit) {
   CheckResult out;
+  // Before the start nothing is commanded by this trajectory; after its end it holds its last
+  // point (clamped semantics), and that hold is checked like any other motion.
   from_s = std::max(from_s, traj.start_time());
-  to_s = std::min(to_s, traj.end_time());
   if (to_s < from_s) return out;
   const int steps = std::max(1, static_cast<int>(std::ceil((to_s - from_s) / cfg.time_step_s)));
   Eigen::Vector3d prev = traj.position(from_s);
@@ -47,13 +51,15 @@ CheckResult check_trajectory(const UniformBspline& traj, double from_s, double t
     const Eigen::Vector3d p = traj.position(t);
     const Eigen::Vector3d chord_start = prev;
     prev = p;
-    out.max_speed_mps = std::max(out.max_speed_mps, traj.velocity(t).norm());
-    out.max_acceleration_mps2 = std::max(out.max_acceleration_mps2, traj.acceleration(t).norm());
+    if (t <= traj.end_time()) {
+      out.max_speed_mps = std::max(out.max_speed_mps, traj.velocity(t).norm());
+      out.max_acceleration_mps2 = std::max(out.max_acceleration_mps2, traj.acceleration(t).norm());
+    }
     if (!out.collision_free()) continue;
     CheckResult::Hit hit = CheckResult::Hit::kNone;
     int which = -1;
-    if (!(p.z() >= cfg.min_altitude_m && p.z() <= cfg.max_altitude_m)) {
-      hit = CheckResult::Hit::kAltitude;
+    if (!cfg.inside_box(p)) {
+      hit = CheckResult::Hit::kOutOfBox;
     } else if (grid) {
       Eigen::Vector3i idx;
       // The sample's voxel, and every voxel of the chord from the previous sample (exact

@@ -6,4 +6,6 @@ kestrel_gtest(NAME test_planning
     test_kinodynamic_search.cpp
     test_optimizer.cpp
     test_replan_fsm.cpp
+    test_planner_parameters.cpp
+    test_predicted_obstacles.cpp
   LIBS kestrel_planning)

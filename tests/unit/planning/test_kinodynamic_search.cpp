@@ -67,7 +67,8 @@ TEST(KinodynamicSearch, OpenSpaceEndsWithTheAnalyticExpansion) {
   const SearchResult r = search.search(req);
   ASSERT_EQ(r.status, SearchStatus::kReachedGoal);
   EXPECT_TRUE(r.path.shot.has_value());
-  EXPECT_EQ(r.expansions, 1);  // the shot from the start node is free
+  // The shot from the start node is free; the refinement expands a few more nodes for a cheaper path.
+  EXPECT_LE(r.expansions, 1 + config().shot_refinement_expansions + 1);
   EXPECT_LT((r.path.position_at(r.path.duration()) - req.goal_position).norm(), 1e-9);
   for (double t = 0.0; t <= r.path.duration(); t += 0.01) {
     Vector3d p, v, a;
@@ -181,6 +182,40 @@ TEST(KinodynamicSearch, TimeOriginIsTheStartTimeForEverySearch) {
   const SearchResult again = search.search(req);
   EXPECT_EQ(first.expansions, again.expansions);
   EXPECT_NEAR(first.path.duration(), again.path.duration(), 1e-12);
+}
+
+}  // namespace
+}  // namespace kestrel::planning
+
+namespace kestrel::planning {
+namespace {
+
+TEST(KinodynamicSearch, RefinementFindsAFasterStartThanTheFirstCubic) {
+  // From rest to a local target 4 m ahead (any arrival velocity): the first complete path is the
+  // single free-end cubic, whose end speed 3 d / (2 T) must stay under v_max = 2.5 m/s, so
+  // T = 2.4 s; accelerating hard with a primitive first and then closing with a cubic is cheaper
+  // in ∫|u|^2 + ρT and faster.
+  KinodynamicSearchConfig cfg;
+  cfg.max_acceleration_mps2 = 4.0;
+  cfg.min_altitude_m = 0.2;
+  cfg.max_altitude_m = 3.0;
+  SearchRequest req;
+  req.start_position = Eigen::Vector3d(0, 0, 1);
+  req.goal_position = Eigen::Vector3d(4, 0, 1);
+  req.free_end_velocity = true;
+  cfg.shot_refinement_expansions = 0;
+  KinodynamicSearch first(cfg);
+  const SearchResult single = first.search(req);
+  ASSERT_EQ(single.status, SearchStatus::kReachedGoal);
+  EXPECT_TRUE(single.path.primitives.empty());
+  EXPECT_NEAR(single.path.duration(), 2.4, 0.05);  // end speed 3 d / (2 T) = 2.5 m/s
+  cfg.shot_refinement_expansions = 20;
+  KinodynamicSearch refined_search(cfg);
+  const SearchResult refined = refined_search.search(req);
+  ASSERT_EQ(refined.status, SearchStatus::kReachedGoal);
+  EXPECT_FALSE(refined.path.primitives.empty());
+  EXPECT_LT(refined.path.duration(), single.path.duration() - 0.05);
+  EXPECT_LT((refined.path.position_at(refined.path.duration()) - req.goal_position).norm(), 1e-9);
 }
 
 }  // namespace

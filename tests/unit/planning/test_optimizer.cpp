@@ -119,10 +119,15 @@ TEST(TrajectoryChecker, ChecksMovingEllipsoidsAtTheSameTime) {
   // Beyond the prediction horizon the meeting is not judged.
   const PredictedObstacles short_horizon(meet, 0.0, 10.5);
   EXPECT_TRUE(check_trajectory(b, 10.0, b.end_time(), nullptr, &short_horizon, check_config()).collision_free());
-  // The altitude band.
+  // The flight box: the altitude band and the map bounds.
   TrajectoryCheckConfig low = check_config();
   low.max_altitude_m = 0.9;
-  EXPECT_EQ(check_trajectory(b, 10.0, b.end_time(), nullptr, nullptr, low).hit, CheckResult::Hit::kAltitude);
+  EXPECT_EQ(check_trajectory(b, 10.0, b.end_time(), nullptr, nullptr, low).hit, CheckResult::Hit::kOutOfBox);
+  TrajectoryCheckConfig narrow = check_config();
+  narrow.box_max_xy = Eigen::Vector2d(1.5, 10.0);  // the map ends at x = 1.5: left at t = 10.75 s
+  const CheckResult out = check_trajectory(b, 10.0, b.end_time(), nullptr, nullptr, narrow);
+  ASSERT_EQ(out.hit, CheckResult::Hit::kOutOfBox);
+  EXPECT_NEAR(out.time_s, 10.75, 0.02 + 1e-9);
 }
 
 TEST(BsplineOptimizer, PushesControlPointsOutOfAPredictedEllipsoid) {

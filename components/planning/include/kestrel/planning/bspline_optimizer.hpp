@@ -33,7 +33,7 @@ namespace kestrel::planning {
 struct BsplineOptimizerConfig {
   double max_velocity_mps = 2.5;        // v_m in J_f
   double max_acceleration_mps2 = 3.0;   // a_m in J_f
-  double lambda_feasibility = 1.0;      // λ_f
+  double lambda_feasibility = 1000.0;   // λ_f
   double lambda_static = 1.0e5;         // λ_c
   double lambda_dynamic = 1.0e4;        // λ_d
   double dynamic_pair_margin_m = 1.0;   // (i, j) enters J_d when |Q_i - c_j(t_i)| < radius_j + margin
@@ -56,6 +56,7 @@ struct OptimizerInput {
   const PredictedObstacles* cost_obstacles = nullptr;   // with the J_d clearance
   const PredictedObstacles* check_obstacles = nullptr;  // with the checker's clearance
   TrajectoryCheckConfig check;
+  double hold_check_s = 0.0;  // ending at rest: the check covers [start, end + hold_check_s] (the end held)
 };
 
 struct OptimizerResult {

@@ -12,6 +12,7 @@
 namespace kestrel::planning {
 
 struct ObstacleSanitizeConfig {
+  double inflation_m = 0.35;      // what perception adds to every semi-axis (vehicle radius + margin)
   double min_semi_axis_m = 0.2;   // a zero, negative or tiny axis becomes this
   double max_speed_mps = 15.0;    // a faster (or non-finite) velocity is treated as unknown
 };

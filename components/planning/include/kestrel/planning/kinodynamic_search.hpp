@@ -4,13 +4,17 @@
 // p(s) = p + v s + a s^2 / 2 for every sampled acceleration a (|a| <= a_max, a grid of
 // acc_samples_per_axis values per axis) and every duration in primitive_durations_s. Edge cost
 // (|a|^2 + rho) tau, so a path costs ∫|u|^2 + rho T (eq. 2); the heuristic is
-// heuristic_weight * J(T*) of the closed-form OBVP to the goal (obvp.hpp). From every popped node
-// the OBVP cubic to the goal is tried (analytic expansion); the search also ends when a node is
-// horizon_m from the start (the path to it is returned) or within goal_tolerance_m of the goal.
+// heuristic_weight * J(T*) of the closed-form OBVP to the goal (obvp.hpp; with the end velocity
+// free for a local target, fixed for the final goal). The OBVP cubic to the goal is tried from
+// every popped node (analytic expansion; for a goal at rest only within shot_distance_m of it,
+// since a cubic cannot cruise and then brake, and primitives can); a local target is also
+// reached by a node within goal_tolerance_m. After the first complete path, up to
+// shot_refinement_expansions more nodes are expanded and the cheapest complete path is kept
+// (total ∫|u|^2 + ρT). Without one, the search ends at the first node horizon_m from the start.
 // Nodes are merged by (voxel of resolution_m, time slot of time_resolution_s).
 //
 // A primitive is valid when its samples (every check_step_m along it) stay inside the local grid,
-// in the altitude band, out of inflated (and, if configured, unknown) voxels, and out of every
+// in the flight box (map bounds and altitude band), out of inflated (and, if configured, unknown) voxels, and out of every
 // moving ellipsoid at the same time (eq. 3): sample time t0 + t_node + s against c_j(t0 + t_node + s).
 // The time origin is the start state's time start_time_s, set for every search (static ones too).
 //
@@ -32,18 +36,22 @@ struct KinodynamicSearchConfig {
   double max_velocity_mps = 2.5;
   double max_acceleration_mps2 = 3.0;
   int acc_samples_per_axis = 5;                    // odd, >= 3: {-a_max, ..., 0, ..., a_max}
-  std::vector<double> primitive_durations_s = {0.3};
-  double rho = 10.0;                               // time weight in ∫|u|^2 + rho T, m^2/s^4
+  std::vector<double> primitive_durations_s = {0.4, 0.8};
+  double rho = 30.0;                               // time weight in ∫|u|^2 + rho T, m^2/s^4
   double heuristic_weight = 5.0;                   // >= 1; > 1 trades optimality for speed
-  double resolution_m = 0.2;                       // node merging voxel
-  double time_resolution_s = 0.4;                  // node merging time slot; 0 merges across time
+  double resolution_m = 0.3;                       // node merging voxel
+  double time_resolution_s = 0.0;                  // node merging time slot; 0 merges across time
   double horizon_m = 4.5;                          // a node this far from the start ends the search
-  double goal_tolerance_m = 0.2;                   // a node this close to the goal ends the search
+  double goal_tolerance_m = 0.2;                   // a node this close to a local target ends the search
+  double shot_distance_m = 100.0;                   // shots to a goal at rest start only this close to it
+  int shot_refinement_expansions = 20;             // expansions after the first complete path, for a cheaper one
   double check_step_m = 0.1;                       // spacing of collision samples along a primitive
-  int max_expansions = 3000;
-  int max_nodes = 60000;
-  double min_altitude_m = 0.3;
+  int max_expansions = 400;
+  int max_nodes = 30000;
+  double min_altitude_m = 0.3;                     // the flight box: z in [min, max] ...
   double max_altitude_m = 2.7;
+  Eigen::Vector2d box_min_xy = Eigen::Vector2d::Constant(-1e300);  // ... and x, y in [box_min_xy, box_max_xy]
+  Eigen::Vector2d box_max_xy = Eigen::Vector2d::Constant(1e300);
   bool unknown_is_occupied = false;
   bool check_dynamic = true;                       // false: ablation without moving-ellipsoid checks
   void validate() const;                           // throws std::invalid_argument naming the field
@@ -56,6 +64,8 @@ struct SearchRequest {
   Eigen::Vector3d start_acceleration = Eigen::Vector3d::Zero();
   Eigen::Vector3d goal_position = Eigen::Vector3d::Zero();
   Eigen::Vector3d goal_velocity = Eigen::Vector3d::Zero();
+  bool free_end_velocity = false;  // a local target: arrive at any velocity (goal_velocity unused)
+  double horizon_m = 0.0;          // > 0: replaces the configured horizon (an escape ends nearer)
   const mapping::LocalGrid* grid = nullptr;           // nullptr: no static map and no bounds
   const PredictedObstacles* obstacles = nullptr;      // nullptr: none
 };

@@ -37,4 +37,14 @@ double obvp_optimal_duration(const Eigen::Vector3d& p0, const Eigen::Vector3d& v
 ObvpCubic obvp_optimal(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, const Eigen::Vector3d& p1,
                        const Eigen::Vector3d& v1, double rho, double min_duration_s = 0.0);
 
+// The same with the end velocity free (a local target on the way to a farther goal): the optimal
+// input then vanishes at T, u(t) = 3 d (1 - t/T) / T^2 with d = p1 - p0 - v0 T, so
+//   ∫|u|^2 = 3 |d|^2 / T^3,  and dJ/dT = 0 is rho T^4 - 3 |v0|^2 T^2 + 12 dp·v0 T - 9 |dp|^2 = 0.
+double obvp_free_end_effort(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, const Eigen::Vector3d& p1,
+                            double duration_s);
+ObvpCubic obvp_free_end_fixed_duration(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0,
+                                       const Eigen::Vector3d& p1, double duration_s, double rho);
+double obvp_free_end_optimal_duration(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0,
+                                      const Eigen::Vector3d& p1, double rho, double min_duration_s = 0.0);
+
 }  // namespace kestrel::planning

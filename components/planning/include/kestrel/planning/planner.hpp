@@ -36,6 +36,8 @@ struct PlannerConfig {
   double cost_clearance_m = 0.15;     // ... in J_d
   double check_clearance_m = 0.05;    // ... in the final check
   double prediction_horizon_s = 3.0;  // moving-obstacle predictions are used this far ahead of now
+  double prediction_growth_mps = 0.0;  // semi-axes grow this much per second of prediction
+  double hold_check_s = 1.0;           // the end point, held, is checked this long after the end
   void validate() const;              // throws std::invalid_argument naming the field
 };
 
@@ -45,8 +47,19 @@ struct PlanRequest {
   BoundaryState start;
   Eigen::Vector3d goal_position = Eigen::Vector3d::Zero();
   Eigen::Vector3d goal_velocity = Eigen::Vector3d::Zero();
+  bool free_end_velocity = false;  // a local target: any arrival velocity
   const mapping::LocalGrid* grid = nullptr;
   const std::vector<MovingEllipsoid>* obstacles = nullptr;  // sanitised (input_checks.hpp)
+  // Subtracted from every semi-axis before the clearances are added (an escape plan that gives
+  // up part of perception's safety margin); semi-axes never drop below 0.05 m.
+  double obstacle_shrink_m = 0.0;
+  // > 0: the search may end at any node this far from the start (an escape out of the way when
+  // the goal cannot be reached now), instead of the configured horizon.
+  double search_horizon_m = 0.0;
+  // Predicted obstacle centres stay inside this box (prediction_bounds_min.x <= max.x to enable).
+  Eigen::Vector3d prediction_bounds_min = Eigen::Vector3d::Constant(-1e300);
+  Eigen::Vector3d prediction_bounds_max = Eigen::Vector3d::Constant(1e300);
+  double obstacle_inflation_m = 0.0;  // what perception added to the semi-axes (for the wall inset)
 };
 
 struct PlanResult {
@@ -57,6 +70,7 @@ struct PlanResult {
   int search_expansions = 0;
   int optimizer_rounds = 0;
   int optimizer_iterations = 0;
+  int optimizer_evaluations = 0;  // cost evaluations (L-BFGS line searches included)
   CheckResult check;
   double search_ms = 0.0, optimize_ms = 0.0, check_ms = 0.0, total_ms = 0.0;
 };

@@ -2,7 +2,13 @@
 // §IV-B eq. 10). Each obstacle moves at constant velocity: c_j(t) = p_j + (t - stamp_j) v_j,
 // and p collides with it at t when (p - c_j(t))^T Θ_j (p - c_j(t)) <= 1. The semi-axes given are
 // already inflated (vehicle radius + margin, perception's job); extra_clearance_m is added to
-// each of them here (a checker's extra safety).
+// each of them here (a checker's extra safety), and growth_mps * (t - stamp_j) more at time t:
+// the prediction's uncertainty grows with how far ahead it reaches (a walker may turn).
+// With bounds set, a predicted centre never leaves the bounds box, inset horizontally by the
+// obstacle's own body radius (its smaller horizontal semi-axis less body_inflation_m, the
+// inflation perception added): a walker heading into the room's walls stops there rather than
+// walking on through them — and may then turn in any direction at its speed, so from the moment
+// it reaches the bounds its semi-axes also grow by |v| per second (what it can reach).
 //
 // Predictions are trusted up to horizon_end_s (absolute time): queries at a later time see no
 // obstacle. The search, the optimiser and the checker share one horizon so that what one
@@ -12,6 +18,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <limits>
 #include <vector>
 
@@ -25,14 +32,28 @@ class PredictedObstacles {
     Eigen::Vector3d position;  // centre at `stamp`
     Eigen::Vector3d velocity;
     double stamp;
-    Eigen::Matrix3d theta;  // R diag(1 / (a + clearance)^2) R^T
-    double radius;          // largest semi-axis + clearance: a bounding sphere
-    Eigen::Vector3d center_at(double t) const { return position + (t - stamp) * velocity; }
+    Eigen::Matrix3d rotation;  // world <- ellipsoid axes
+    Eigen::Vector3d axes;      // semi-axes + clearance at `stamp`
+    double growth;             // m of semi-axis per s after `stamp`
+    Eigen::Vector3d lo, hi;    // the centre stays in [lo, hi]
+    double bound_time;         // when the centre reaches [lo, hi]'s boundary (+inf: never)
+    double speed;              // |velocity|
+    Eigen::Vector3d center_at(double t) const {
+      return (position + (t - stamp) * velocity).cwiseMax(lo).cwiseMin(hi);
+    }
+    double growth_at(double t) const {
+      return growth * std::max(0.0, t - stamp) + (t > bound_time ? speed * (t - bound_time) : 0.0);
+    }
+    Eigen::Vector3d axes_at(double t) const { return axes.array() + growth_at(t); }
+    double radius_at(double t) const { return axes.maxCoeff() + growth_at(t); }
+    Eigen::Matrix3d theta_at(double t) const;  // R diag(1 / axes_at(t)^2) R^T
   };
 
   PredictedObstacles() = default;
   PredictedObstacles(const std::vector<MovingEllipsoid>& ellipsoids, double extra_clearance_m,
-                     double horizon_end_s = std::numeric_limits<double>::infinity());
+                     double horizon_end_s = std::numeric_limits<double>::infinity(), double growth_mps = 0.0,
+                     const Eigen::Vector3d& bounds_min = Eigen::Vector3d::Constant(-1e300),
+                     const Eigen::Vector3d& bounds_max = Eigen::Vector3d::Constant(1e300), double body_inflation_m = 0.0);
 
   std::size_t size() const { return items_.size(); }
   bool empty() const { return items_.empty(); }
@@ -40,15 +61,17 @@ class PredictedObstacles {
   double horizon_end() const { return horizon_end_s_; }
 
   double mahalanobis_sq(std::size_t j, const Eigen::Vector3d& p, double t) const {
-    const Eigen::Vector3d d = p - items_[j].center_at(t);
-    return d.dot(items_[j].theta * d);
+    const Item& it = items_[j];
+    const Eigen::Vector3d local = it.rotation.transpose() * (p - it.center_at(t));
+    return local.cwiseQuotient(it.axes_at(t)).squaredNorm();
   }
   // True if p is inside (<= 1) obstacle j at t; false after the horizon.
   bool collides(std::size_t j, const Eigen::Vector3d& p, double t) const {
     if (t > horizon_end_s_) return false;
     const Eigen::Vector3d d = p - items_[j].center_at(t);
-    if (d.squaredNorm() > items_[j].radius * items_[j].radius) return false;
-    return d.dot(items_[j].theta * d) <= 1.0;
+    const double r = items_[j].radius_at(t);
+    if (d.squaredNorm() > r * r) return false;
+    return mahalanobis_sq(j, p, t) <= 1.0;
   }
   // Any obstacle (or any of `subset`); *which (if given) receives the first one hit.
   bool collides(const Eigen::Vector3d& p, double t, int* which = nullptr) const;

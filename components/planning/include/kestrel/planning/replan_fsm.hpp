@@ -5,15 +5,20 @@
 //                              ^   |                 |  replan every period_s, and at once when the
 //                              |   | (goal invalid)  |  current trajectory is predicted to collide
 //                              |   v                 v  (map or moving ellipsoid at its own time)
-//                              | FAILED      EMERGENCY_STOP: brake trajectory when no safe plan was
+//                              | FAILED      EMERGENCY_STOP: (evasive) brake when no safe plan was
 //                              |                found within emergency_timeout_s of the trajectory
 //                              +-- plan ------------+ becoming unsafe, or when the inputs go bad
+//
+// While the current trajectory is unsafe and no plan reaches the (local) goal, escape plans are
+// tried before braking: one that only needs to get escape_horizon_m away, then one that also gives
+// up escape_shrink_m of the obstacles' inflation. A walker keeps walking into a vehicle that
+// stopped, so moving out of the way is the safer act.
 //
 // Each plan starts from the state on the current trajectory latency_s ahead of now (so the new
 // trajectory joins the old one continuously when it takes over at its start time), or from
 // odometry when there is no trajectory or the vehicle has drifted more than max_tracking_error_m.
 // A goal farther than local_target_distance_m is approached through a local target on the way
-// (inside the map, out of inflated voxels), reached with local_target_speed_mps toward the goal.
+// (inside the map, out of inflated voxels), reached at whatever velocity is best (free end).
 //
 // Bad input never produces a trajectory through an obstacle and never throws: a goal that is not
 // finite, outside the map bounds or (when the map covers it) inside an inflated voxel is refused
@@ -56,13 +61,21 @@ struct ReplanConfig {
   double goal_speed_tolerance_mps = 0.3;  // ... and below this speed
   double no_replan_distance_m = 1.0;     // no periodic replans this close to the goal while safe
   double local_target_distance_m = 4.0;  // farther goals are approached through a local target
-  double local_target_speed_mps = 2.0;   // speed at a local target, toward the goal
   double emergency_timeout_s = 0.3;      // unsafe and no safe plan for this long: brake
   double brake_deceleration_mps2 = 4.0;
+  // Escape: while the trajectory is unsafe and no plan reaches the (local) goal, a plan that only
+  // gets escape_horizon_m away is tried, then one that also gives up escape_shrink_m of the
+  // obstacles' inflation, before braking in place — a walker keeps walking into a vehicle that
+  // stopped. 0 disables either.
+  double escape_horizon_m = 1.5;
+  double escape_shrink_m = 0.15;
   double odometry_timeout_s = 0.2;
   double map_timeout_s = 0.5;
-  Eigen::Vector3d bounds_min_m = Eigen::Vector3d(-1e3, -1e3, 0.0);  // goals must lie inside
+  Eigen::Vector3d bounds_min_m = Eigen::Vector3d(-1e3, -1e3, 0.0);  // the map: goals must lie inside
   Eigen::Vector3d bounds_max_m = Eigen::Vector3d(1e3, 1e3, 10.0);
+  // Predict moving obstacles as stopping at the map bounds (the room's walls) instead of walking
+  // through them.
+  bool bound_predictions = true;
   ObstacleSanitizeConfig obstacles;
   YawConfig yaw;
   void validate() const;
@@ -94,6 +107,7 @@ struct PlannerStatusReport {
   double search_ms = 0.0, optimize_ms = 0.0, check_ms = 0.0, total_ms = 0.0;  // last replan
   std::string last_failure;
   uint32_t bad_odometry = 0, stale_map = 0, repaired_obstacles = 0, rejected_goals = 0, emergency_stops = 0;
+  uint32_t escapes = 0;  // escape plans flown
 };
 
 struct StepOutput {
@@ -125,10 +139,13 @@ class ReplanFsm {
   };
   Start plan_start(const FsmInputs& in, bool from_odometry) const;
   bool goal_refused(const Eigen::Vector3d& goal, const mapping::LocalGrid* grid, std::string* why) const;
-  Eigen::Vector3d local_target(const Eigen::Vector3d& from, const mapping::LocalGrid* grid, Eigen::Vector3d* velocity) const;
+  // The goal, or a point local_target_distance_m toward it; *is_goal tells which.
+  Eigen::Vector3d local_target(const Eigen::Vector3d& from, const mapping::LocalGrid* grid, bool* is_goal) const;
   void publish(Trajectory t, StepOutput* out);
   void brake(const FsmInputs& in, const std::string& why, StepOutput* out);
   bool trajectory_moving(double t) const;
+  Eigen::Vector3d prediction_min() const;
+  Eigen::Vector3d prediction_max() const;
 
   PlannerConfig planner_config_;
   ReplanConfig config_;
@@ -140,6 +157,7 @@ class ReplanFsm {
   std::optional<Trajectory> current_;
   bool current_is_brake_ = false;
   double last_plan_attempt_s_ = -1e300;
+  double last_brake_s_ = -1e300;
   double unsafe_since_s_ = 0.0;  // when the current trajectory was first found unsafe
   bool unsafe_ = false;
   std::vector<MovingEllipsoid> obstacles_;

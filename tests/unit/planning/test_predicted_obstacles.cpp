@@ -1,0 +1,138 @@
+// Constant-velocity prediction of moving ellipsoids, with the map-bounds rule (a walker stops at
+// the walls, keeping its body radius, and may turn there at its speed), the growth term, the
+// candidate filter and the evasive brake that uses them.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "kestrel/planning/brake.hpp"
+#include "kestrel/planning/predicted_obstacles.hpp"
+
+namespace kestrel::planning {
+namespace {
+
+using Eigen::Vector3d;
+
+MovingEllipsoid sphere(const Vector3d& p, const Vector3d& v, double r, double stamp) {
+  MovingEllipsoid e;
+  e.position = p;
+  e.velocity = v;
+  e.semi_axes = Vector3d(r, r, r);
+  e.stamp = stamp;
+  return e;
+}
+
+TEST(PredictedObstacles, ConstantVelocityAndTheEllipsoidMetric) {
+  MovingEllipsoid e = sphere(Vector3d(1, 2, 1), Vector3d(1, 0, 0), 0.5, 10.0);
+  e.semi_axes = Vector3d(1.0, 0.5, 2.0);
+  const PredictedObstacles obs({e}, 0.0);
+  EXPECT_LT((obs[0].center_at(12.0) - Vector3d(3, 2, 1)).norm(), 1e-12);
+  // (0.5/1)^2 + (0.25/0.5)^2 = 0.5 at t = 12 s from the centre (3, 2, 1).
+  EXPECT_NEAR(obs.mahalanobis_sq(0, Vector3d(3.5, 2.25, 1), 12.0), 0.5, 1e-12);
+  EXPECT_TRUE(obs.collides(Vector3d(3.5, 2.25, 1), 12.0));
+  EXPECT_FALSE(obs.collides(Vector3d(3.5, 2.25, 1), 10.0));
+  // Extra clearance on every axis: 0.5 / 1.5 along x alone.
+  const PredictedObstacles grown({e}, 0.5);
+  EXPECT_NEAR(grown.mahalanobis_sq(0, Vector3d(3.75, 2, 1), 12.0), 0.25, 1e-12);
+  // Beyond the horizon nothing collides.
+  const PredictedObstacles short_horizon({e}, 0.0, 11.0);
+  EXPECT_FALSE(short_horizon.collides(Vector3d(3, 2, 1), 12.0));
+  // Linear growth of the semi-axes with prediction time.
+  const PredictedObstacles uncertain({e}, 0.0, 1e9, 0.25);
+  EXPECT_NEAR(uncertain[0].axes_at(12.0).x(), 1.5, 1e-12);
+}
+
+TEST(PredictedObstacles, WalkersStopAtTheBoundsKeepingTheirBodyRadiusAndMayTurnThere) {
+  // A walker of body radius 0.3 (inflated by 0.35 to 0.65) heads for the wall x = 10 at 2 m/s.
+  const std::vector<MovingEllipsoid> walker = {sphere(Vector3d(8, 0, 0.9), Vector3d(2, 0, 0), 0.65, 0.0)};
+  const PredictedObstacles obs(walker, 0.0, 1e9, 0.0, Vector3d(-10, -10, 0), Vector3d(10, 10, 3), 0.35);
+  // Its centre reaches x = 9.7 at t = 0.85 s and stays there.
+  EXPECT_NEAR(obs[0].bound_time, 0.85, 1e-12);
+  EXPECT_NEAR(obs[0].center_at(0.5).x(), 9.0, 1e-12);
+  EXPECT_NEAR(obs[0].center_at(3.0).x(), 9.7, 1e-12);
+  // From then on it may come back at its speed: the semi-axes grow by 2 m per second.
+  EXPECT_NEAR(obs[0].radius_at(0.5), 0.65, 1e-12);
+  EXPECT_NEAR(obs[0].radius_at(1.35), 0.65 + 1.0, 1e-12);
+  // So a point 1.2 m beside the wall spot is unsafe 0.5 s after the walker arrives, not before
+  // (when the walker passes it at 1.39 m).
+  EXPECT_FALSE(obs.collides(Vector3d(9.7, 1.2, 0.9), 0.5));
+  EXPECT_TRUE(obs.collides(Vector3d(9.7, 1.2, 0.9), 1.35));
+  // Without bounds the prediction walks through the wall.
+  const PredictedObstacles free_walk(walker, 0.0);
+  EXPECT_NEAR(free_walk[0].center_at(3.0).x(), 14.0, 1e-12);
+  EXPECT_FALSE(free_walk.collides(Vector3d(9.7, 1.2, 0.9), 1.35));
+}
+
+TEST(PredictedObstacles, CandidateFilterNeverMissesACollision) {
+  // Every obstacle that collides with some point of a ball during a window is among near().
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-6.0, 6.0), uv(-2.0, 2.0), ur(0.3, 1.0);
+  std::vector<MovingEllipsoid> raw;
+  for (int i = 0; i < 60; ++i)
+    raw.push_back(sphere(Vector3d(u(rng), u(rng), 1.0), Vector3d(uv(rng), uv(rng), 0.0), ur(rng), 0.0));
+  const PredictedObstacles obs(raw, 0.1, 1e9, 0.1, Vector3d(-5, -5, -10), Vector3d(5, 5, 10), 0.2);
+  std::vector<int> near;
+  for (int trial = 0; trial < 100; ++trial) {
+    const Vector3d c(u(rng) * 0.8, u(rng) * 0.8, 1.0);
+    const double radius = 1.0, t0 = 0.5, t1 = 1.3;
+    obs.near(c, radius, t0, t1, &near);
+    for (std::size_t j = 0; j < obs.size(); ++j) {
+      bool hit = false;
+      for (double t = t0; t <= t1 && !hit; t += 0.02)
+        for (int k = 0; k < 50 && !hit; ++k) {
+          const double a = 2 * M_PI * k / 50;
+          hit = obs.collides(j, c + radius * Vector3d(std::cos(a), std::sin(a), 0.0) * (k % 2 ? 1.0 : 0.5), t);
+        }
+      if (hit) {
+        EXPECT_NE(std::find(near.begin(), near.end(), static_cast<int>(j)), near.end()) << j;
+      }
+    }
+  }
+}
+
+TEST(EvasiveBrake, StepsAsideFromAWalkerInsteadOfStoppingInItsWay) {
+  // Hovering vehicle; a walker 2.5 m away on the -y side comes straight at it at 1.5 m/s.
+  BoundaryState s;
+  s.position = Vector3d(0, 0, 1.2);
+  const std::vector<MovingEllipsoid> walker = {sphere(Vector3d(0, -2.5, 1.2), Vector3d(0, 1.5, 0), 0.65, 0.0)};
+  const PredictedObstacles obs(walker, 0.05);
+  TrajectoryCheckConfig box;
+  box.min_altitude_m = 0.5;
+  box.max_altitude_m = 2.0;
+  const Trajectory t = evasive_brake_trajectory(s, 0.0, 4.0, nullptr, obs, box, 2.5);
+  const UniformBspline b = t.position_spline();
+  double worst = 1e9;
+  for (double ts = 0.0; ts <= 2.5; ts += 0.02) worst = std::min(worst, obs.mahalanobis_sq(0, b.position(ts), ts));
+  EXPECT_GT(worst, 1.0);  // it gets out of the way
+  EXPECT_LT(b.velocity(b.end_time()).norm(), 1e-9);  // and ends at rest
+  EXPECT_LT((b.position(0.0) - s.position).norm(), 1e-12);
+  // A plain brake would have stayed in the walker's path.
+  const UniformBspline stay = brake_trajectory(s, 0.0, 4.0).position_spline();
+  double stay_worst = 1e9;
+  for (double ts = 0.0; ts <= 2.5; ts += 0.02)
+    stay_worst = std::min(stay_worst, obs.mahalanobis_sq(0, stay.position(ts), ts));
+  EXPECT_LT(stay_worst, 1.0);
+}
+
+TEST(EvasiveBrake, KeepsTheStartStateAndComesToRest) {
+  BoundaryState s;
+  s.position = Vector3d(1, 2, 1.2);
+  s.velocity = Vector3d(2.0, 0.5, 0.0);
+  s.acceleration = Vector3d(-1.0, 0.5, 0.0);
+  const PredictedObstacles none;
+  TrajectoryCheckConfig box;
+  const Trajectory t = evasive_brake_trajectory(s, 5.0, 4.0, nullptr, none, box, 2.5);
+  const UniformBspline b = t.position_spline();
+  EXPECT_LT((b.position(5.0) - s.position).norm(), 1e-12);
+  EXPECT_LT((b.velocity(5.0) - s.velocity).norm(), 1e-9);
+  EXPECT_LT((b.acceleration(5.0) - s.acceleration).norm(), 1e-7);
+  EXPECT_LT(b.velocity(b.end_time()).norm(), 1e-9);
+  // Nothing around: the straight brake, along the velocity.
+  const Vector3d stop = b.position(b.end_time()) - s.position;
+  EXPECT_GT(stop.normalized().dot(s.velocity.normalized()), 0.95);
+}
+
+}  // namespace
+}  // namespace kestrel::planning
