@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "closed_loop.hpp"
 #include "kestrel/common/config.hpp"
@@ -21,6 +22,15 @@
 namespace {
 
 using namespace kestrel;
+
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  double a = 0, b = 0, c = 0;
+  in >> a >> b >> c;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f %.2f %.2f", a, b, c);
+  return buf;
+}
 
 // The scenario's vehicle and world bounds are the planner's limits and goal bounds.
 planning::PlannerParameters for_scenario(planning::PlannerParameters p, const sim::World& world, double z_min,
@@ -105,6 +115,7 @@ int main(int argc, char** argv) {
     cfg.finish();
     std::filesystem::create_directories(out_dir + "/pictures");
 
+    const std::string load_before = load_average();
     std::vector<bench::ConfigurationResult> results;
     const std::vector<std::string> variants = ablation ? std::vector<std::string>{"full", "no_dynamic_terms"}
                                                        : std::vector<std::string>{"full"};
@@ -151,11 +162,13 @@ int main(int argc, char** argv) {
     ctx.tracker = "perfect tracker sampling the published B-splines (no quadrotor model on main yet)";
     ctx.min_altitude_m = z_min;
     ctx.max_altitude_m = z_max;
-    ctx.inflation_m = 0.2 + opt.inflation_margin_m;  // the scenarios' vehicle radius (0.2 m) + margin
+    ctx.inflation_m = 0.2 + opt.inflation_margin_m;
+    ctx.load_average = load_before + " / " + load_average() + " on " + std::to_string(std::thread::hardware_concurrency()) + " cores";  // the scenarios' vehicle radius (0.2 m) + margin
     std::ostringstream notes;
     notes << "Planner steps at " << opt.step_hz << " Hz with the true agent ellipsoids and velocities (constant-"
           << "velocity prediction) and a 10x10x4 m grid at 0.1 m rasterised from the true static world; timings "
-          << "are per replan attempt on one core; the no_dynamic_terms variant keeps the final check.";
+          << "are per replan attempt, single-threaded: wall clock (the planner's own timers) and the thread's CPU "
+          << "time for the whole planner step; the no_dynamic_terms variant keeps the final check.";
     ctx.notes = notes.str();
     std::ofstream(out_dir + "/results.json") << bench::to_json(results, ctx);
     std::ofstream(out_dir + "/results.md") << bench::to_markdown(results, ctx);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 
 #include "kestrel/mapping/local_grid.hpp"
@@ -13,6 +14,13 @@ namespace kestrel::bench {
 namespace {
 
 using Eigen::Vector3d;
+
+// CPU time of this thread: what a replan costs on one core, whatever else the machine runs.
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
 
 // The local grid around `center`, rasterised from the world's static obstacles.
 std::unique_ptr<mapping::LocalGrid> make_grid(const sim::World& world, const Vector3d& center,
@@ -126,12 +134,15 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
     in.grid = grid.get();
     in.grid_stamp_s = t;
     in.obstacles = &obstacles;
+    const double cpu0 = thread_cpu_ms();
     const planning::StepOutput out = fsm.step(in);
+    const double cpu1 = thread_cpu_ms();
     if (out.plan) {
       r.search_ms.push_back(out.plan->search_ms);
       r.optimize_ms.push_back(out.plan->optimize_ms);
       r.check_ms.push_back(out.plan->check_ms);
       r.total_ms.push_back(out.plan->total_ms);
+      r.step_cpu_ms.push_back(cpu1 - cpu0);
       r.replan_points.push_back(p);
       if (opt.verbose && out.plan->total_ms > 4.0)
         std::printf("    t=%6.2f SLOW replan %.2f ms: search %.2f (%d exp, %s) opt %.2f (%d rounds, %d it, %d ev) check %.2f %s\n", t,

@@ -41,7 +41,8 @@ struct LoopResult {
   double min_clearance_agents_m = 1e9;
   double min_clearance_static_m = 1e9;
   int replans = 0, failures = 0, emergency_stops = 0;
-  std::vector<double> search_ms, optimize_ms, check_ms, total_ms;  // per replan attempt
+  std::vector<double> search_ms, optimize_ms, check_ms, total_ms;  // per replan attempt (wall clock)
+  std::vector<double> step_cpu_ms;  // thread CPU time of each planner step that replanned
   std::vector<Eigen::Vector3d> flown;
   std::vector<double> flown_t;
   std::vector<Eigen::Vector3d> replan_points, collision_points, emergency_points;

@@ -15,12 +15,12 @@ struct Summary {
   int replans = 0, failures = 0;
   double t_arrive = 0, l_traj = 0, v_mean = 0, v_max = 0;  // means over reached runs; v_max: max
   double min_clear_agents = 1e9, min_clear_static = 1e9;
-  Percentiles search, optimize, check, total;
+  Percentiles search, optimize, check, total, cpu;
 };
 
 Summary summarize_runs(const std::vector<LoopResult>& runs) {
   Summary s;
-  std::vector<double> search, optimize, check, total;
+  std::vector<double> search, optimize, check, total, cpu;
   for (const LoopResult& r : runs) {
     ++s.runs;
     s.successes += r.success();
@@ -42,6 +42,7 @@ Summary summarize_runs(const std::vector<LoopResult>& runs) {
     optimize.insert(optimize.end(), r.optimize_ms.begin(), r.optimize_ms.end());
     check.insert(check.end(), r.check_ms.begin(), r.check_ms.end());
     total.insert(total.end(), r.total_ms.begin(), r.total_ms.end());
+    cpu.insert(cpu.end(), r.step_cpu_ms.begin(), r.step_cpu_ms.end());
   }
   if (s.reached) {
     s.t_arrive /= s.reached;
@@ -52,6 +53,7 @@ Summary summarize_runs(const std::vector<LoopResult>& runs) {
   s.optimize = summarize(optimize);
   s.check = summarize(check);
   s.total = summarize(total);
+  s.cpu = summarize(cpu);
   return s;
 }
 
@@ -103,6 +105,7 @@ std::string to_json(const std::vector<ConfigurationResult>& results, const Repor
   o << "  \"altitude_band_m\": [" << num(ctx.min_altitude_m, 2) << ", " << num(ctx.max_altitude_m, 2) << "],\n";
   o << "  \"obstacle_inflation_m\": " << num(ctx.inflation_m, 3) << ",\n";
   o << "  \"notes\": \"" << escape(ctx.notes) << "\",\n";
+  o << "  \"load_average\": \"" << escape(ctx.load_average) << "\",\n";
   o << "  \"configurations\": [\n";
   for (std::size_t c = 0; c < results.size(); ++c) {
     const ConfigurationResult& cr = results[c];
@@ -116,7 +119,8 @@ std::string to_json(const std::vector<ConfigurationResult>& results, const Repor
       << ", \"v_max_flown_mps\": " << num(s.v_max) << ", \"min_clearance_agents_m\": " << num(s.min_clear_agents)
       << ", \"min_clearance_static_m\": " << num(s.min_clear_static) << ",\n       \"search_ms\": " << pct_json(s.search)
       << ",\n       \"t_opt_ms\": " << pct_json(s.optimize) << ",\n       \"check_ms\": " << pct_json(s.check)
-      << ",\n       \"replan_total_ms\": " << pct_json(s.total) << "},\n";
+      << ",\n       \"replan_total_ms\": " << pct_json(s.total) << ",\n       \"replan_step_cpu_ms\": " << pct_json(s.cpu)
+      << "},\n";
     o << "     \"runs\": [\n";
     for (std::size_t i = 0; i < cr.runs.size(); ++i) {
       const LoopResult& r = cr.runs[i];
@@ -141,18 +145,19 @@ std::string to_markdown(const std::vector<ConfigurationResult>& results, const R
   o << "Tracker: " << ctx.tracker << ". Altitude band " << num(ctx.min_altitude_m, 1) << "–"
     << num(ctx.max_altitude_m, 1) << " m; obstacles inflated by " << num(ctx.inflation_m, 2)
     << " m; collisions judged against the true agents and static world with the vehicle sphere. "
-    << ctx.notes << "\n\n";
+    << ctx.notes << " Load average (1/5/15 min) before / after: " << ctx.load_average << ".\n\n";
   o << "| scenario | variant | success | collisions | min clearance agents / static (m) | t_arrive (s) | l_traj (m) | "
-       "v_mean (m/s) | v_max flown | t_opt p50 / p99 (ms) | replan p50 / p99 (ms) | search p50 / p99 | check p50 / p99 "
-       "| emergency stops | failed replans |\n";
-  o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "v_mean (m/s) | v_max flown | t_opt p50 / p99 (ms) | replan p50 / p99 (ms) | replan CPU p50 / p99 (ms) | "
+       "search p50 / p99 | check p50 / p99 | emergency stops | failed replans |\n";
+  o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ConfigurationResult& cr : results) {
     const Summary s = summarize_runs(cr.runs);
     o << "| " << cr.scenario << " | " << cr.variant << " | " << s.successes << "/" << s.runs << " | " << s.collisions
       << " | " << num(s.min_clear_agents, 2) << " / " << (s.min_clear_static > 1e8 ? "–" : num(s.min_clear_static, 2))
       << " | " << num(s.t_arrive, 2) << " | " << num(s.l_traj, 1) << " | " << num(s.v_mean, 2) << " | "
       << num(s.v_max, 2) << " | " << num(s.optimize.p50, 3) << " / " << num(s.optimize.p99, 2) << " | "
-      << num(s.total.p50, 3) << " / " << num(s.total.p99, 2) << " | " << num(s.search.p50, 3) << " / "
+      << num(s.total.p50, 3) << " / " << num(s.total.p99, 2) << " | " << num(s.cpu.p50, 3) << " / "
+      << num(s.cpu.p99, 2) << " | " << num(s.search.p50, 3) << " / "
       << num(s.search.p99, 2) << " | " << num(s.check.p50, 3) << " / " << num(s.check.p99, 2) << " | "
       << s.emergency_stops << " | " << s.failures << "/" << s.replans << " |\n";
   }

@@ -20,6 +20,7 @@ struct ReportContext {
   std::string notes;
   double min_altitude_m = 0.0, max_altitude_m = 0.0;
   double inflation_m = 0.0;
+  std::string load_average;  // /proc/loadavg before and after: the machine is shared
 };
 
 std::string to_json(const std::vector<ConfigurationResult>& results, const ReportContext& ctx);
