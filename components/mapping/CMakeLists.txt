@@ -1,5 +1,30 @@
 # kestrel_mapping: the map server's library (no DDS). The planner-facing LocalGrid, the dense
 # local occupancy map with ray casting and Re-Free, and the global OctoMap with .bt persistence.
+# OctoMap is private: no public header includes it.
+find_package(octomap REQUIRED)
+
 kestrel_library(NAME kestrel_mapping
-  SOURCES src/local_grid.cpp src/bit_rows.cpp
-  PUBLIC_LIBS kestrel_common Eigen3::Eigen)
+  SOURCES
+    src/local_grid.cpp src/bit_rows.cpp src/params.cpp src/scan_rays.cpp src/local_map.cpp
+    src/worker_pool.cpp src/bt_format.cpp src/global_map.cpp src/async_global_map.cpp src/map_server_config.cpp src/map_server.cpp
+  PUBLIC_LIBS kestrel_common Eigen3::Eigen Threads::Threads
+  PRIVATE_LIBS ${OCTOMAP_LIBRARIES})
+target_include_directories(kestrel_mapping SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_include_directories(kestrel_mapping PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
+# Truth-fed inputs for tests and benchmarks (needs the simulator library).
+if(TARGET kestrel_sim_world)
+  add_subdirectory(sim_feed)
+endif()
+
+# The process kestrel-map: message conversions (a library: the integration test's programs and
+# the unit tests use them too) and the thin shell around MapServer.
+if(TARGET kestrel_runtime)
+  add_library(kestrel_mapping_msgs STATIC process/map_messages.cpp)
+  target_include_directories(kestrel_mapping_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/process)
+  target_compile_options(kestrel_mapping_msgs PRIVATE ${KESTREL_WARNINGS})
+  target_link_libraries(kestrel_mapping_msgs PUBLIC kestrel_mapping kestrel_runtime)
+  kestrel_executable(NAME kestrel-map
+    SOURCES main.cpp process/map_process.cpp
+    LIBS kestrel_mapping_msgs kestrel_runtime spdlog::spdlog)
+endif()

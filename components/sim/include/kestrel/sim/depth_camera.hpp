@@ -14,8 +14,9 @@
 //
 // Speed: static obstacles are culled through the world's BVH against the view frustum (cut
 // at max range), agents by their bounding boxes; each survivor is projected to a pixel
-// rectangle and drawn front to back into a depth buffer. Results equal per-pixel ray casting
-// through World::raycast and the brute force over all primitives exactly (same kernels).
+// rectangle and drawn front to back into a depth buffer with kernels prepared for the pose
+// (one division per pixel for a box). The result equals the brute force over all primitives
+// bit for bit, and per-pixel World::raycast to rounding (~1e-15 relative).
 //
 // Thread safety: render() is const and may run concurrently on distinct DepthFrames. The World
 // must outlive the camera.
@@ -53,10 +54,11 @@ struct DepthCameraConfig {
   StereoNoise noise;
   Eigen::Isometry3d T_body_camera = camera_extrinsic(Eigen::Vector3d(0.1, 0.0, 0.0), 0.0, 0.0, 0.0);
 
-  // Reads and checks the keys of config/sim_camera.yaml from c (see that file); the caller
-  // calls c.finish(). Throws ConfigError naming the key.
+  // Reads and checks the keys of the `camera` section of config/sim.yaml from c (see that file);
+  // the caller calls finish(). Throws ConfigError naming the key.
   static DepthCameraConfig from_config(const Config& c);
-  static DepthCameraConfig load(const std::string& path);  // from_config + finish
+  // The `camera` section of a kestrel-sim parameter file (config/sim.yaml), checked strictly.
+  static DepthCameraConfig load(const std::string& path);
   // Throws std::invalid_argument naming the first bad field.
   void validate() const;
 };
@@ -64,7 +66,7 @@ struct DepthCameraConfig {
 enum class RenderMethod {
   kRasterize,   // BVH frustum culling + per-primitive pixel rectangles (the fast path)
   kRayCast,     // World::raycast per pixel (BVH traversal per ray)
-  kBruteForce,  // every primitive for every pixel: the reference
+  kBruteForce,  // every primitive for every pixel, the same kernels: the reference
 };
 
 struct DepthFrame {
