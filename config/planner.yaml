@@ -80,6 +80,7 @@ emergency:
   timeout_s: 0.3                 # trajectory predicted to collide and no safe plan for this long: brake, s; range [0, 10]
   brake_deceleration_mps2: 4.0   # deceleration of the brake trajectory, m/s^2; range [0.1, 50]
   escape_horizon_m: 1.5          # unsafe and no plan reaches the (local) goal: try one that only gets this far away (0 disables), m; range [0, 100]
+  escape_max_expansions: 100     # search budget of each escape attempt (bounds a bad step's time); range [1, 1e7]
   escape_shrink_m: 0.15          # ... then one that also makes every semi-axis this much thinner, before braking (<= perception's margin; 0 disables), m; range [0, 2]
 
 odometry:

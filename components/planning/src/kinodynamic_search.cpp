@@ -254,6 +254,7 @@ SearchResult KinodynamicSearch::search(const SearchRequest& req) {
   const double inv_time_res = cfg.time_resolution_s > 0.0 ? 1.0 / cfg.time_resolution_s : 0.0;
   const double tau_max = *std::max_element(cfg.primitive_durations_s.begin(), cfg.primitive_durations_s.end());
   const double horizon = req.horizon_m > 0.0 ? req.horizon_m : cfg.horizon_m;
+  const int max_expansions = req.max_expansions > 0 ? std::min(req.max_expansions, cfg.max_expansions) : cfg.max_expansions;
 
   auto key_of = [&](const Eigen::Vector3d& p, double t) {
     const Eigen::Vector3d r = (p - req.start_position) * inv_res;
@@ -420,7 +421,7 @@ SearchResult KinodynamicSearch::search(const SearchRequest& req) {
       result.status = SearchStatus::kReachedHorizon;
       break;
     }
-    if (result.expansions >= cfg.max_expansions) break;
+    if (result.expansions >= max_expansions) break;
 
     const std::vector<int>* subset = nullptr;
     if (cfg.check_dynamic && req.obstacles) {

@@ -64,6 +64,7 @@ PlanResult Planner::plan(const PlanRequest& req) {
   sreq.goal_velocity = req.goal_velocity;
   sreq.free_end_velocity = req.free_end_velocity;
   sreq.horizon_m = req.search_horizon_m;
+  sreq.max_expansions = req.search_max_expansions;
   sreq.grid = req.grid;
   sreq.obstacles = &search_obstacles;
   const SearchResult sres = search_.search(sreq);

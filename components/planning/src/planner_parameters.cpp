@@ -107,6 +107,7 @@ PlannerParameters load_planner_parameters(const Config& root) {
   r.brake_deceleration_mps2 = root.get_double("emergency.brake_deceleration_mps2", 0.1, 50.0);
   r.escape_horizon_m = root.get_double("emergency.escape_horizon_m", 0.0, 100.0);
   r.escape_shrink_m = root.get_double("emergency.escape_shrink_m", 0.0, 2.0);
+  r.escape_max_expansions = root.get_int("emergency.escape_max_expansions", 1, 10000000);
   r.odometry_timeout_s = root.get_double("odometry.timeout_s", 0.01, 10.0);
   r.obstacles.min_semi_axis_m = root.get_double("obstacles.min_semi_axis_m", 0.01, 10.0);
   r.obstacles.inflation_m = root.get_double("obstacles.inflation_m", 0.0, 5.0);

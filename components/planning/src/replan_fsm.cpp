@@ -41,6 +41,7 @@ void ReplanConfig::validate() const {
   require(brake_deceleration_mps2 > 0.0, "brake_deceleration_mps2", "must be positive");
   require(escape_shrink_m >= 0.0, "escape_shrink_m", "must be >= 0");
   require(escape_horizon_m >= 0.0, "escape_horizon_m", "must be >= 0");
+  require(escape_max_expansions > 0, "escape_max_expansions", "must be positive");
   require(odometry_timeout_s > 0.0, "odometry_timeout_s", "must be positive");
   require(map_timeout_s > 0.0, "map_timeout_s", "must be positive");
   require(all_finite(bounds_min_m) && all_finite(bounds_max_m) && (bounds_min_m.array() < bounds_max_m.array()).all(),
@@ -336,6 +337,7 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
     PlanRequest escape = req;
     escape.search_horizon_m = config_.escape_horizon_m;
     escape.obstacle_shrink_m = attempt == 1 ? config_.escape_shrink_m : 0.0;
+    escape.search_max_expansions = config_.escape_max_expansions;
     if (escape.search_horizon_m <= 0.0 && escape.obstacle_shrink_m <= 0.0) continue;
     PlanResult next = planner_.plan(escape);
     next.search_ms += res.search_ms;

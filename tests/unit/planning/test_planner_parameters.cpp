@@ -83,6 +83,7 @@ TEST(PlannerParameters, TheShippedValuesAreTheLibraryDefaults) {
   EXPECT_EQ(p.replan.brake_deceleration_mps2, r.brake_deceleration_mps2);
   EXPECT_EQ(p.replan.escape_horizon_m, r.escape_horizon_m);
   EXPECT_EQ(p.replan.escape_shrink_m, r.escape_shrink_m);
+  EXPECT_EQ(p.replan.escape_max_expansions, r.escape_max_expansions);
   EXPECT_EQ(p.replan.odometry_timeout_s, r.odometry_timeout_s);
   EXPECT_EQ(p.replan.map_timeout_s, r.map_timeout_s);
   EXPECT_EQ(p.replan.bound_predictions, r.bound_predictions);

@@ -66,6 +66,7 @@ struct SearchRequest {
   Eigen::Vector3d goal_velocity = Eigen::Vector3d::Zero();
   bool free_end_velocity = false;  // a local target: arrive at any velocity (goal_velocity unused)
   double horizon_m = 0.0;          // > 0: replaces the configured horizon (an escape ends nearer)
+  int max_expansions = 0;          // > 0: replaces the configured budget
   const mapping::LocalGrid* grid = nullptr;           // nullptr: no static map and no bounds
   const PredictedObstacles* obstacles = nullptr;      // nullptr: none
 };

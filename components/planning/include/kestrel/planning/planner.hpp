@@ -56,6 +56,7 @@ struct PlanRequest {
   // > 0: the search may end at any node this far from the start (an escape out of the way when
   // the goal cannot be reached now), instead of the configured horizon.
   double search_horizon_m = 0.0;
+  int search_max_expansions = 0;  // > 0: a smaller search budget (escapes)
   // Predicted obstacle centres stay inside this box (prediction_bounds_min.x <= max.x to enable).
   Eigen::Vector3d prediction_bounds_min = Eigen::Vector3d::Constant(-1e300);
   Eigen::Vector3d prediction_bounds_max = Eigen::Vector3d::Constant(1e300);

@@ -69,6 +69,7 @@ struct ReplanConfig {
   // stopped. 0 disables either.
   double escape_horizon_m = 1.5;
   double escape_shrink_m = 0.15;
+  int escape_max_expansions = 100;  // search budget of each escape attempt (keeps a bad step's time bounded)
   double odometry_timeout_s = 0.2;
   double map_timeout_s = 0.5;
   Eigen::Vector3d bounds_min_m = Eigen::Vector3d(-1e3, -1e3, 0.0);  // the map: goals must lie inside
