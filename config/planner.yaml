@@ -29,7 +29,7 @@ search:                          # §IV-A dynamic-obstacle kinodynamic A*
 map:
   unknown_is_occupied: false     # treat never-observed voxels as obstacles (search, anchors, checks)
   timeout_s: 0.5                 # a local map older than this stops planning (brake if moving), s; range [0.01, 60]
-  bounds_min_m: [-1000.0, -1000.0, 0.0]   # goals outside these world bounds are refused, m
+  bounds_min_m: [-1000.0, -1000.0, 0.0]   # the map (room) in world coordinates: goals outside are refused, the flight box lies inside, predictions stop at it, m
   bounds_max_m: [1000.0, 1000.0, 10.0]
   bounds_margin_m: 0.3           # the vehicle keeps this far inside the bounds horizontally (walkers turn at the walls); goals beyond are refused, m; range [0, 100]
   bound_predictions: true        # moving obstacles are predicted to stop at these bounds (the room's walls), not walk through
@@ -80,8 +80,8 @@ emergency:
   timeout_s: 0.3                 # trajectory predicted to collide and no safe plan for this long: brake, s; range [0, 10]
   brake_deceleration_mps2: 4.0   # deceleration of the brake trajectory, m/s^2; range [0.1, 50]
   escape_horizon_m: 1.5          # unsafe and no plan reaches the (local) goal: try one that only gets this far away (0 disables), m; range [0, 100]
-  escape_max_expansions: 100     # search budget of each escape attempt (bounds a bad step's time); range [1, 1e7]
   escape_shrink_m: 0.15          # ... then one that also makes every semi-axis this much thinner, before braking (<= perception's margin; 0 disables), m; range [0, 2]
+  escape_max_expansions: 100     # search budget of each escape attempt (bounds a bad step's time); range [1, 1e7]
 
 odometry:
   timeout_s: 0.2                 # odometry older than this stops planning (brake if moving), s; range [0.01, 10]

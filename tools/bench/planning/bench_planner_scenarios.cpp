@@ -106,9 +106,13 @@ int main(int argc, char** argv) {
   app.add_option("--max-altitude", z_max, "flight band ceiling, m (2.0: no flying over the 1.8 m agents)");
   app.add_option("--inflation-margin", opt.inflation_margin_m, "added to the vehicle radius for inflation, m");
   app.add_flag("--verbose", opt.verbose, "print every failed replan and emergency stop");
+  std::string tracker = "quadrotor";
+  app.add_option("--tracker", tracker, "the vehicle: quadrotor (sim dynamics + PX4-like controller) or perfect")
+      ->check(CLI::IsMember({"quadrotor", "perfect"}));
   CLI11_PARSE(app, argc, argv);
 
   try {
+    opt.tracker = tracker == "perfect" ? bench::LoopOptions::Tracker::kPerfect : bench::LoopOptions::Tracker::kQuadrotor;
     Config cfg = Config::from_file(config_path);
     for (const std::string& s : sets) cfg.apply_override(s);
     const planning::PlannerParameters base = planning::load_planner_parameters(cfg);
@@ -141,11 +145,11 @@ int main(int argc, char** argv) {
             draw(world, r, variant,
                  out_dir + "/pictures/" + name + "_" + variant + "_seed" + std::to_string(world.seed()) + ".png");
           std::printf("%-22s %-17s seed %3u: %-14s t=%5.1f s l=%5.1f m v=%4.2f m/s coll=%d clr=%5.2f m replans=%d "
-                      "fail=%d estop=%d\n",
+                      "fail=%d estop=%d track=%.2f m\n",
                       name.c_str(), variant.c_str(), world.seed(), r.end_reason.substr(0, 14).c_str(), r.t_arrive_s,
                       r.l_traj_m, r.v_mean_mps, r.collision_episodes,
                       std::min(r.min_clearance_agents_m, r.min_clearance_static_m), r.replans, r.failures,
-                      r.emergency_stops);
+                      r.emergency_stops, r.max_tracking_error_m);
           std::fflush(stdout);
           r.flown.clear();
           r.flown_t.clear();
@@ -159,7 +163,11 @@ int main(int argc, char** argv) {
     }
     bench::ReportContext ctx;
     ctx.config_path = config_path;
-    ctx.tracker = "perfect tracker sampling the published B-splines (no quadrotor model on main yet)";
+    ctx.tracker = tracker == "perfect"
+                      ? "perfect tracker (the vehicle is the published B-spline)"
+                      : "kestrel_sim_vehicle quadrotor (thrust/attitude lags, drag) flown by its PX4-like position "
+                        "controller from p/v/a/yaw setpoints sampled from the published B-splines at 100 Hz, physics "
+                        "at 200 Hz";
     ctx.min_altitude_m = z_min;
     ctx.max_altitude_m = z_max;
     ctx.inflation_m = 0.2 + opt.inflation_margin_m;

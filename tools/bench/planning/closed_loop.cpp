@@ -8,6 +8,8 @@
 
 #include "kestrel/mapping/local_grid.hpp"
 #include "kestrel/planning/replan_fsm.hpp"
+#include "kestrel/sim/position_controller.hpp"
+#include "kestrel/sim/quadrotor.hpp"
 #include "kestrel/sim/truth.hpp"
 
 namespace kestrel::bench {
@@ -45,6 +47,100 @@ std::unique_ptr<mapping::LocalGrid> make_grid(const sim::World& world, const Vec
   return grid;
 }
 
+// The vehicle: the quadrotor behind the position controller, or the spline itself.
+class Vehicle {
+ public:
+  Vehicle(const sim::World& world, const LoopOptions& opt) : opt_(opt) {
+    if (opt.tracker == LoopOptions::Tracker::kQuadrotor) {
+      sim::QuadrotorParams qp;
+      sim::PositionControllerParams cp;
+      cp.hover_thrust = qp.hover_thrust();
+      quad_ = std::make_unique<sim::Quadrotor>(qp, world.start(), world.spec().start_yaw_rad);
+      ctrl_ = std::make_unique<sim::PositionController>(cp);
+      sim::QuadrotorCommand hover;  // airborne at the start: hold it there until a plan comes
+      hover.thrust = qp.hover_thrust();
+      hover.yaw_rad = world.spec().start_yaw_rad;
+      quad_->set_command(hover);
+      hold_ = world.start();
+    }
+    p_ = world.start();
+  }
+  // Advances to t following `spline` (nullptr: hold the start).
+  void advance_to(double t, const planning::Trajectory* traj) {
+    if (!quad_) {
+      if (traj) {
+        const planning::UniformBspline s = traj->position_spline();
+        p_ = s.position(t);
+        v_ = s.velocity(t);
+      }
+      t_ = t;
+      return;
+    }
+    while (t_ + 1e-9 < t) {
+      const double dt = std::min(kPhysicsDt, t - t_);
+      if (sample_due_ <= t_ + 1e-9) {  // 100 Hz setpoints, as the fc bridge sends them
+        setpoint_ = sim::TrajectorySetpoint{};
+        if (traj) {
+          const planning::UniformBspline s = traj->position_spline();
+          setpoint_.position_m = s.position(t_);
+          setpoint_.velocity_mps = s.velocity(t_);
+          setpoint_.acceleration_mps2 = s.acceleration(t_);
+          if (const auto yaw = traj->yaw_spline()) {
+            setpoint_.yaw_rad = yaw->evaluate(t_);
+            setpoint_.yaw_rate_radps = yaw->evaluate(t_, 1);
+          }
+          tracking_error_ = std::max(tracking_error_, (s.position(t_) - quad_->state().position_m).norm());
+        } else {
+          setpoint_.position_m = hold_;
+        }
+        sample_due_ += kSetpointDt;
+      }
+      const sim::QuadrotorState& st = quad_->state();
+      sim::ControllerInput in;
+      in.position_m = st.position_m;
+      in.velocity_mps = st.velocity_mps;
+      in.acceleration_mps2 = st.acceleration_mps2;
+      in.yaw_rad = st.yaw_rad;
+      sim::ControllerOutput out;
+      if (ctrl_->update(in, setpoint_, dt, out)) {
+        sim::QuadrotorCommand cmd;
+        cmd.thrust = out.thrust_world.norm();
+        cmd.thrust_direction_world =
+            cmd.thrust > 1e-9 ? Eigen::Vector3d(out.thrust_world / cmd.thrust) : Eigen::Vector3d::UnitZ();
+        cmd.yaw_rad = out.yaw_rad;
+        cmd.yaw_rate_radps = out.yaw_rate_radps;
+        quad_->set_command(cmd);
+      }
+      quad_->step(dt);
+      t_ += dt;
+      substeps_.push_back({t_, quad_->state().position_m, quad_->state().velocity_mps});
+    }
+    p_ = quad_->state().position_m;
+    v_ = quad_->state().velocity_mps;
+  }
+  const Vector3d& position() const { return p_; }
+  const Vector3d& velocity() const { return v_; }
+  double yaw() const { return quad_ ? quad_->state().yaw_rad : 0.0; }
+  double tracking_error() const { return tracking_error_; }
+  struct Sample {
+    double t;
+    Vector3d p, v;
+  };
+  std::vector<Sample> take_substeps() { return std::move(substeps_); }
+
+ private:
+  static constexpr double kPhysicsDt = 0.005;
+  static constexpr double kSetpointDt = 0.01;
+  LoopOptions opt_;
+  std::unique_ptr<sim::Quadrotor> quad_;
+  std::unique_ptr<sim::PositionController> ctrl_;
+  sim::TrajectorySetpoint setpoint_;
+  Vector3d hold_ = Vector3d::Zero();
+  double t_ = 0.0, sample_due_ = 0.0, tracking_error_ = 0.0;
+  Vector3d p_ = Vector3d::Zero(), v_ = Vector3d::Zero();
+  std::vector<Sample> substeps_;
+};
+
 }  // namespace
 
 LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParameters& params,
@@ -55,17 +151,14 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
   planning::ReplanFsm fsm(params.planner, params.replan);
   fsm.set_goal(world.goal());
 
-  std::vector<planning::Trajectory> published;  // the tracker keeps the latest that has started
+  std::vector<planning::Trajectory> published;  // the vehicle follows the latest that has started
   std::size_t active = 0;
-  auto position_at = [&](double t, Vector3d* p, Vector3d* v) {
+  auto active_at = [&](double t) -> const planning::Trajectory* {
     while (active + 1 < published.size() && published[active + 1].start_time_s <= t + 1e-12) ++active;
-    if (published.empty()) return false;
-    const planning::UniformBspline s = published[active].position_spline();
-    *p = s.position(t);
-    *v = s.velocity(t);
-    return true;
+    return published.empty() ? nullptr : &published[active];
   };
 
+  Vehicle vehicle(world, opt);
   Vector3d p = world.start(), v = Vector3d::Zero();
   const double dt = 1.0 / opt.step_hz;
   const int sub = std::max(1, static_cast<int>(std::round(opt.truth_hz / opt.step_hz)));
@@ -76,6 +169,27 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
   const double duration = world.spec().duration_s;
   r.flown.push_back(p);
   r.flown_t.push_back(0.0);
+  auto judge = [&](double tj, const Vector3d& pj, const Vector3d& vj) {
+    r.l_traj_m += (pj - p).norm();
+    p = pj;
+    v = vj;
+    r.v_max_flown_mps = std::max(r.v_max_flown_mps, v.norm());
+    const sim::SphereClearance c = sim::sphere_clearance(world, p, tj, opt.vehicle_radius_m);
+    r.min_clearance_agents_m = std::min(r.min_clearance_agents_m, c.agents_m);
+    r.min_clearance_static_m = std::min(r.min_clearance_static_m, c.static_m);
+    if (c.in_collision && !in_collision) {
+      ++r.collision_episodes;
+      r.collision_points.push_back(p);
+      if (opt.verbose) {
+        const sim::AgentState a = c.agent_index >= 0 ? world.agent(c.agent_index).state(tj) : sim::AgentState{};
+        std::printf("    t=%6.2f COLLISION agent %d (clearance %.2f m) vehicle (%.2f %.2f) v=(%.2f %.2f) agent (%.2f %.2f) "
+                    "v=(%.2f %.2f)\n",
+                    tj, c.agent_index, c.min_m, p.x(), p.y(), v.x(), v.y(), a.position.x(), a.position.y(),
+                    a.velocity.x(), a.velocity.y());
+      }
+    }
+    in_collision = c.in_collision;
+  };
 
   for (int k = 0;; ++k) {
     const double t = k * dt;
@@ -83,31 +197,21 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
       r.end_reason = "time out";
       break;
     }
-    // Judge the motion since the last step against the truth.
+    // Fly from the last step to this one and judge the motion against the truth.
     if (k > 0) {
-      for (int j = 1; j <= sub; ++j) {
-        const double tj = t - dt + dt * j / sub;
-        Vector3d pj, vj;
-        if (!position_at(tj, &pj, &vj)) continue;
-        r.l_traj_m += (pj - p).norm();
-        p = pj;
-        v = vj;
-        r.v_max_flown_mps = std::max(r.v_max_flown_mps, v.norm());
-        const sim::SphereClearance c = sim::sphere_clearance(world, p, tj, opt.vehicle_radius_m);
-        r.min_clearance_agents_m = std::min(r.min_clearance_agents_m, c.agents_m);
-        r.min_clearance_static_m = std::min(r.min_clearance_static_m, c.static_m);
-        if (c.in_collision && !in_collision) {
-          ++r.collision_episodes;
-          r.collision_points.push_back(p);
-          if (opt.verbose) {
-            const sim::AgentState a = c.agent_index >= 0 ? world.agent(c.agent_index).state(tj) : sim::AgentState{};
-            std::printf("    t=%6.2f COLLISION agent %d (clearance %.2f m) vehicle (%.2f %.2f) v=(%.2f %.2f) agent (%.2f %.2f) "
-                        "v=(%.2f %.2f)\n",
-                        tj, c.agent_index, c.min_m, p.x(), p.y(), v.x(), v.y(), a.position.x(), a.position.y(),
-                        a.velocity.x(), a.velocity.y());
-          }
+      if (opt.tracker == LoopOptions::Tracker::kPerfect) {
+        for (int j = 1; j <= sub; ++j) {
+          const double tj = t - dt + dt * j / sub;
+          vehicle.advance_to(tj, active_at(tj));
+          if (!published.empty()) judge(tj, vehicle.position(), vehicle.velocity());
         }
-        in_collision = c.in_collision;
+      } else {
+        // The setpoints come from whichever trajectory is active at each physics step.
+        for (int j = 1; j <= sub; ++j) {
+          const double tj = t - dt + dt * j / sub;
+          vehicle.advance_to(tj, active_at(tj));
+        }
+        for (const Vehicle::Sample& s : vehicle.take_substeps()) judge(s.t, s.p, s.v);
       }
       r.flown.push_back(p);
       r.flown_t.push_back(t);
@@ -130,6 +234,7 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
     odom.stamp_s = t;
     odom.position = p;
     odom.velocity = v;
+    odom.yaw_rad = vehicle.yaw();
     in.odometry = odom;
     in.grid = grid.get();
     in.grid_stamp_s = t;
@@ -181,6 +286,7 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
   r.failures = static_cast<int>(st.failures);
   r.emergency_stops = static_cast<int>(st.emergency_stops);
   if (r.reached && r.t_arrive_s > 0.0) r.v_mean_mps = r.l_traj_m / r.t_arrive_s;
+  r.max_tracking_error_m = vehicle.tracking_error();
   return r;
 }
 

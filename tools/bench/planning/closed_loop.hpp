@@ -1,6 +1,9 @@
 // One closed-loop flight of the planner library through a simulated world (Table II harness):
-// the replan state machine gets, at every step, odometry from a perfect tracker that samples the
-// published B-splines (each takes over at its start time, as the fc bridge does), the true agent
+// the replan state machine gets, at every step, odometry from the vehicle following the published
+// B-splines (each takes over at its start time, as the fc bridge does) — either the simulator's
+// quadrotor (kestrel_sim_vehicle: translational dynamics with attitude/thrust lags and drag,
+// flown by the PX4-like position controller from position/velocity/acceleration setpoints
+// sampled at 100 Hz, physics at 200 Hz) or a perfect tracker that is the spline — the true agent
 // ellipsoids inflated by the vehicle radius and a margin with their true current velocity (the
 // paper's "obstacles known", constant-velocity prediction), and a 10 x 10 x 4 m local grid at
 // 0.1 m rasterised from the true static world around the vehicle (re-centred as it moves, as
@@ -18,6 +21,8 @@
 namespace kestrel::bench {
 
 struct LoopOptions {
+  enum class Tracker { kQuadrotor, kPerfect };
+  Tracker tracker = Tracker::kQuadrotor;
   double step_hz = 30.0;          // planner steps (new obstacle information each step)
   double truth_hz = 300.0;        // clearance / collision judging and path length
   double vehicle_radius_m = 0.2;  // the judged sphere (scenario's vehicle radius when given)
@@ -38,6 +43,7 @@ struct LoopResult {
   double l_traj_m = 0.0;
   double v_mean_mps = 0.0;
   double v_max_flown_mps = 0.0;
+  double max_tracking_error_m = 0.0;  // vehicle vs the active spline
   double min_clearance_agents_m = 1e9;
   double min_clearance_static_m = 1e9;
   int replans = 0, failures = 0, emergency_stops = 0;

@@ -14,6 +14,7 @@ struct Summary {
   int runs = 0, successes = 0, reached = 0, collisions = 0, runs_with_collision = 0, emergency_stops = 0;
   int replans = 0, failures = 0;
   double t_arrive = 0, l_traj = 0, v_mean = 0, v_max = 0;  // means over reached runs; v_max: max
+  double tracking = 0;  // max over runs
   double min_clear_agents = 1e9, min_clear_static = 1e9;
   Percentiles search, optimize, check, total, cpu;
 };
@@ -32,6 +33,7 @@ Summary summarize_runs(const std::vector<LoopResult>& runs) {
     s.min_clear_agents = std::min(s.min_clear_agents, r.min_clearance_agents_m);
     s.min_clear_static = std::min(s.min_clear_static, r.min_clearance_static_m);
     s.v_max = std::max(s.v_max, r.v_max_flown_mps);
+    s.tracking = std::max(s.tracking, r.max_tracking_error_m);
     if (r.reached) {
       ++s.reached;
       s.t_arrive += r.t_arrive_s;
@@ -116,7 +118,8 @@ std::string to_json(const std::vector<ConfigurationResult>& results, const Repor
       << ", \"emergency_stops\": " << s.emergency_stops << ", \"replans\": " << s.replans
       << ", \"failed_replans\": " << s.failures << ",\n       \"t_arrive_s\": " << num(s.t_arrive)
       << ", \"l_traj_m\": " << num(s.l_traj) << ", \"v_mean_mps\": " << num(s.v_mean)
-      << ", \"v_max_flown_mps\": " << num(s.v_max) << ", \"min_clearance_agents_m\": " << num(s.min_clear_agents)
+      << ", \"v_max_flown_mps\": " << num(s.v_max) << ", \"max_tracking_error_m\": " << num(s.tracking)
+      << ", \"min_clearance_agents_m\": " << num(s.min_clear_agents)
       << ", \"min_clearance_static_m\": " << num(s.min_clear_static) << ",\n       \"search_ms\": " << pct_json(s.search)
       << ",\n       \"t_opt_ms\": " << pct_json(s.optimize) << ",\n       \"check_ms\": " << pct_json(s.check)
       << ",\n       \"replan_total_ms\": " << pct_json(s.total) << ",\n       \"replan_step_cpu_ms\": " << pct_json(s.cpu)
@@ -128,6 +131,7 @@ std::string to_json(const std::vector<ConfigurationResult>& results, const Repor
         << ", \"reached\": " << (r.reached ? "true" : "false") << ", \"collision_episodes\": " << r.collision_episodes
         << ", \"t_arrive_s\": " << num(r.t_arrive_s) << ", \"l_traj_m\": " << num(r.l_traj_m)
         << ", \"v_mean_mps\": " << num(r.v_mean_mps) << ", \"v_max_flown_mps\": " << num(r.v_max_flown_mps)
+        << ", \"max_tracking_error_m\": " << num(r.max_tracking_error_m)
         << ", \"min_clearance_agents_m\": " << num(r.min_clearance_agents_m)
         << ", \"min_clearance_static_m\": " << num(r.min_clearance_static_m) << ", \"replans\": " << r.replans
         << ", \"failed_replans\": " << r.failures << ", \"emergency_stops\": " << r.emergency_stops
