@@ -1,5 +1,5 @@
-# kestrel_perception: the perception library of paper §III (no DDS). The process
-# (kestrel-perception, main.cpp) comes with the DDS runtime.
+# kestrel_perception: the perception library of paper §III (no DDS), and kestrel-perception,
+# the process around it (main.cpp + process/, the only files here that see DDS types).
 kestrel_library(NAME kestrel_perception
   SOURCES
     src/pose_buffer.cpp
@@ -17,3 +17,14 @@ kestrel_library(NAME kestrel_perception
     src/health.cpp
     src/perception.cpp
   PUBLIC_LIBS kestrel_common Eigen3::Eigen)
+
+if(TARGET kestrel_runtime)
+  # Message conversions: a library of their own so the integration test's programs use them too.
+  add_library(kestrel_perception_msgs STATIC process/perception_messages.cpp)
+  target_include_directories(kestrel_perception_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/process)
+  target_compile_options(kestrel_perception_msgs PRIVATE ${KESTREL_WARNINGS})
+  target_link_libraries(kestrel_perception_msgs PUBLIC kestrel_perception kestrel_runtime)
+  kestrel_executable(NAME kestrel-perception
+    SOURCES main.cpp process/perception_process.cpp
+    LIBS kestrel_perception_msgs kestrel_runtime spdlog::spdlog Threads::Threads)
+endif()
