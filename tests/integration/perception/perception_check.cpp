@@ -1,0 +1,589 @@
+// kestrel-test-perception-check: judges a running kestrel-perception from real topics against
+// kestrel-sim's sim/truth (perception issue: the process's integration test).
+//
+// It arms the vehicle and takes it off to --takeoff-m through kestrel-fc-bridge
+// (vehicle/command), waits until it hovers, then watches for --duration seconds:
+//   camera/depth/image_rect_raw   stamps (the reference for rate and stamp checks)
+//   perception/obstacles          stamps, reception times, the obstacles
+//   perception/scan               decoded with kestrel-map's own conversion; geometry
+//   sim/truth                     vehicle pose and agents (interpolated to each depth stamp)
+//   system/health                 perception's counters and timings
+// and checks, printing one ok/FAIL line each (exit 0 only if all pass):
+//   - obstacles arrive for >= 95 % of the depth frames of the window, every obstacles and scan
+//     header.stamp is the stamp of a depth image, exactly (ns), and stamps increase;
+//   - every agent that has been wholly in view (its box above the ground cut inside the image,
+//     front within 4.7 m) for >= 1 s is reported as a final, confirmed dynamic obstacle within
+//     0.6 m of its true centre in >= --min-recall of those frames, with mean position error
+//     <= --max-mean-error-m and 95th percentile <= --max-p95-error-m; the mean velocity error
+//     >= 0.6 s after the agent's last turn <= --max-velocity-error-mps; at most 2 identity
+//     switches (the track matched to an agent changing);
+//   - confirmed dynamic obstacles farther than 1 m from every agent (the box, the post, ghosts)
+//     in <= 1 % of the frames;
+//   - every scan decodes with kestrel-map's from_msg, all its points are within max_range_m of
+//     its sensor_origin (kestrel-map marks them: hits), and sensor_origin is within 5 cm of the
+//     true camera centre;
+//   - perception's health: no frame dropped as garbage, wrong size or bad encoding, and under
+//     5 % of the window's images dropped for any reason.
+// Latencies (depth stamp -> obstacles received) and perception's "total" timing are printed,
+// not judged (the machine is shared).
+#include <spdlog/spdlog.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <thread>
+#include <vector>
+
+#include "kestrel/common/camera.hpp"
+#include "kestrel/common/stats.hpp"
+#include "kestrel/runtime/component.hpp"
+#include "kestrel/runtime/convert.hpp"
+#include "kestrel/runtime/pubsub.hpp"
+#include "kestrel_msgs/msg/Health.h"
+#include "kestrel_msgs/msg/ObstacleArray.h"
+#include "kestrel_msgs/msg/Scan.h"
+#include "kestrel_msgs/msg/SimTruth.h"
+#include "kestrel_msgs/msg/VehicleCommand.h"
+#include "kestrel_msgs/msg/VehicleCommandAck.h"
+#include "kestrel_msgs/msg/VehicleStatus.h"
+#include "map_messages.hpp"
+#include "sensor_msgs/msg/Image.h"
+
+using namespace kestrel::runtime;
+namespace VC = kestrel_msgs::msg::VehicleCommand_Constants;
+namespace OC = kestrel_msgs::msg::Obstacle_Constants;
+
+namespace {
+
+struct Options {
+  double takeoff_m = 1.2, duration_s = 12.0, timeout_s = 60.0;
+  double min_recall = 0.95, max_mean_error_m = 0.10, max_p95_error_m = 0.3, max_velocity_error_mps = 0.3;
+  Eigen::Vector3d camera_translation_m{0.1, 0.0, 0.0};
+};
+
+struct AgentSample {
+  std::uint32_t id;
+  Eigen::Vector3d position, velocity, semi_axes;
+};
+struct TruthSample {
+  std::int64_t stamp_ns;
+  Eigen::Vector3d position;
+  Eigen::Quaterniond orientation;
+  double speed;
+  std::vector<AgentSample> agents;
+};
+struct SeenObstacle {
+  std::uint32_t id;
+  bool confirmed_dynamic;  // dynamic, final, not lost: what the planner and the map act on
+  Eigen::Vector3d position, velocity;
+};
+struct ObstacleFrame {
+  std::int64_t stamp_ns, received_ns;
+  std::vector<SeenObstacle> obstacles;
+};
+struct ScanRecord {
+  std::int64_t stamp_ns;
+  std::string decode_error;
+  Eigen::Vector3d origin;
+  std::size_t points = 0, beyond_range = 0;
+};
+
+double seconds(std::int64_t ns) { return 1e-9 * static_cast<double>(ns); }
+
+class Checker {
+ public:
+  Checker(Node& node, Options o)
+      : node_(node),
+        o_(std::move(o)),
+        camera_(kestrel::PinholeCamera::d455_848x480()),
+        T_body_camera_(kestrel::camera_extrinsic(o_.camera_translation_m, 0.0, 0.0, 0.0)),
+        command_pub_(node, kestrel::topics::vehicle_command),
+        status_(node, kestrel::topics::vehicle_status),
+        ack_sub_(node, kestrel::topics::vehicle_command_ack,
+                 Subscriber<kestrel_msgs::msg::VehicleCommandAck>::Callback(
+                     [this](const kestrel_msgs::msg::VehicleCommandAck& m, const SampleMeta&) {
+                       std::lock_guard<std::mutex> l(mutex_);
+                       acks_.push_back(m);
+                     }),
+                 SubscriberOptions{Delivery::Immediate, 0}),
+        depth_sub_(node, kestrel::topics::depth_image,
+                   Subscriber<sensor_msgs::msg::Image>::Callback(
+                       [this](const sensor_msgs::msg::Image& m, const SampleMeta&) {
+                         std::lock_guard<std::mutex> l(mutex_);
+                         depth_stamps_.push_back(to_ns(m.header().stamp()));
+                       }),
+                   SubscriberOptions{Delivery::Immediate, 0}),
+        obstacles_sub_(node, kestrel::topics::perception_obstacles,
+                       Subscriber<kestrel_msgs::msg::ObstacleArray>::Callback(
+                           [this](const kestrel_msgs::msg::ObstacleArray& m, const SampleMeta& meta) {
+                             on_obstacles(m, meta);
+                           }),
+                       SubscriberOptions{Delivery::Immediate, 0}),
+        scan_sub_(node, kestrel::topics::perception_scan,
+                  Subscriber<kestrel_msgs::msg::Scan>::Callback(
+                      [this](const kestrel_msgs::msg::Scan& m, const SampleMeta&) { on_scan(m); }),
+                  SubscriberOptions{Delivery::Immediate, 0}),
+        truth_sub_(node, kestrel::topics::sim_truth,
+                   Subscriber<kestrel_msgs::msg::SimTruth>::Callback(
+                       [this](const kestrel_msgs::msg::SimTruth& m, const SampleMeta&) { on_truth(m); }),
+                   SubscriberOptions{Delivery::Immediate, 0}),
+        health_sub_(node, kestrel::topics::health,
+                    Subscriber<kestrel_msgs::msg::Health>::Callback(
+                        [this](const kestrel_msgs::msg::Health& h, const SampleMeta&) { on_health(h); }),
+                    SubscriberOptions{Delivery::Immediate, 0}) {
+    thread_ = std::thread([this] {
+      int code = 1;
+      try {
+        code = run();
+      } catch (const std::exception& e) {
+        spdlog::error("{}", e.what());
+      }
+      std::fflush(stdout);
+      node_.request_stop(code);
+    });
+  }
+  ~Checker() {
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  // ---- collection (Fast DDS threads) ----
+
+  void on_obstacles(const kestrel_msgs::msg::ObstacleArray& m, const SampleMeta& meta) {
+    ObstacleFrame f{to_ns(m.header().stamp()), meta.reception_stamp_ns, {}};
+    for (const auto& o : m.obstacles()) {
+      f.obstacles.push_back({o.id(), o.classification() == OC::CLASS_DYNAMIC && o.class_final() && !o.lost(),
+                             from_msg(o.position()), from_msg(o.velocity())});
+    }
+    std::lock_guard<std::mutex> l(mutex_);
+    if (m.header().frame_id() != "world") ++wrong_frame_id_;
+    obstacles_.push_back(std::move(f));
+  }
+
+  void on_scan(const kestrel_msgs::msg::Scan& m) {
+    ScanRecord r;
+    r.stamp_ns = to_ns(m.header().stamp());
+    kestrel::mapping::Scan scan;  // what kestrel-map makes of it
+    r.decode_error = kestrel::mapping::msgs::from_msg(m, &scan);
+    if (r.decode_error.empty()) {
+      r.origin = scan.sensor_origin_m;
+      r.points = scan.points_m.size();
+      for (const Eigen::Vector3f& p : scan.points_m) {
+        r.beyond_range += !((p.cast<double>() - scan.sensor_origin_m).norm() <= scan.max_range_m);
+      }
+    }
+    std::lock_guard<std::mutex> l(mutex_);
+    if (m.header().frame_id() != "world") ++wrong_frame_id_;
+    scans_.push_back(std::move(r));
+  }
+
+  void on_truth(const kestrel_msgs::msg::SimTruth& m) {
+    TruthSample s;
+    s.stamp_ns = to_ns(m.header().stamp());
+    s.position = from_msg(m.vehicle_pose().position());
+    s.orientation = from_msg(m.vehicle_pose().orientation());
+    s.speed = from_msg(m.vehicle_velocity()).norm();
+    for (const auto& a : m.agents()) s.agents.push_back({a.id(), from_msg(a.position()), from_msg(a.velocity()), from_msg(a.semi_axes())});
+    std::lock_guard<std::mutex> l(mutex_);
+    if (truth_.empty() || s.stamp_ns > truth_.back().stamp_ns) truth_.push_back(std::move(s));
+  }
+
+  void on_health(const kestrel_msgs::msg::Health& h) {
+    if (h.component_name() != "perception") return;
+    std::lock_guard<std::mutex> l(mutex_);
+    health_ = h;
+    if (watching_) {
+      for (const auto& t : h.timings()) {
+        if (t.name() == "total" && t.samples() > 0) {
+          total_p50_.push_back(t.p50_ms());
+          total_p99_.push_back(t.p99_ms());
+        }
+        if (t.name() == "total_cpu" && t.samples() > 0) cpu_p50_.push_back(t.p50_ms());
+      }
+    }
+  }
+
+  // ---- the flight ----
+
+  bool wait(const std::function<bool()>& pred, double timeout_s, const char* what) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (!node_.stop_requested() && std::chrono::steady_clock::now() < end) {
+      if (pred()) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    if (!pred()) std::printf("FAIL timed out after %.0f s waiting for %s\n", timeout_s, what);
+    return pred();
+  }
+
+  bool command(std::uint8_t code, float altitude = 0.0F) {
+    const std::uint32_t id = next_id_++;
+    kestrel_msgs::msg::VehicleCommand c;
+    c.header().stamp(to_time_msg(now_ns()));
+    c.request_id(id);
+    c.command(code);
+    c.altitude_m(altitude);
+    command_pub_.publish(c);
+    std::optional<kestrel_msgs::msg::VehicleCommandAck> ack;
+    wait(
+        [&] {
+          std::lock_guard<std::mutex> l(mutex_);
+          for (const auto& a : acks_)
+            if (a.request_id() == id) ack = a;
+          return ack.has_value();
+        },
+        15.0, "a command ack");
+    if (!ack) return false;
+    spdlog::info("command {} -> result {}: {}", code, ack->result(), ack->message());
+    return ack->result() == 0;
+  }
+
+  std::optional<TruthSample> latest_truth() {
+    std::lock_guard<std::mutex> l(mutex_);
+    if (truth_.empty()) return std::nullopt;
+    return truth_.back();
+  }
+
+  std::map<std::string, std::uint64_t> counters() {
+    std::map<std::string, std::uint64_t> c;
+    std::lock_guard<std::mutex> l(mutex_);
+    if (health_)
+      for (const auto& k : health_->counters()) c[k.name()] = k.value();
+    return c;
+  }
+
+  int run() {
+    if (!wait([&] { return status_.get() && status_.get()->link_up() && latest_truth(); }, 30.0,
+              "the flight-controller link and sim/truth")) {
+      return 1;
+    }
+    if (o_.takeoff_m > 0.0) {
+      if (!command(VC::ARM) || !command(VC::TAKEOFF, static_cast<float>(o_.takeoff_m))) return 1;
+      if (!wait([&] {
+            auto t = latest_truth();
+            return t && t->position.z() > o_.takeoff_m - 0.1 && t->speed < 0.2;
+          }, 30.0, "the vehicle to hover")) {
+        return 1;
+      }
+    }
+    if (!wait([&] { return counters().count("frames_processed") > 0; }, 10.0, "perception's health")) return 1;
+    const auto c0 = counters();
+    const std::int64_t t0 = now_ns();
+    {
+      std::lock_guard<std::mutex> l(mutex_);
+      watching_ = true;
+    }
+    spdlog::info("hovering; watching for {:.0f} s", o_.duration_s);
+    std::this_thread::sleep_for(std::chrono::duration<double>(o_.duration_s));
+    // Frames stamped up to the end of the window may still be on their way.
+    const std::int64_t t1 = now_ns();
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1200));  // one more health report
+    const auto c1 = counters();
+    std::lock_guard<std::mutex> l(mutex_);
+    watching_ = false;
+    return judge(t0, t1, c0, c1);
+  }
+
+  // ---- judging ----
+
+  std::optional<TruthSample> truth_at(std::int64_t stamp_ns) const {
+    auto it = std::lower_bound(truth_.begin(), truth_.end(), stamp_ns,
+                               [](const TruthSample& s, std::int64_t t) { return s.stamp_ns < t; });
+    if (it == truth_.end() || it == truth_.begin()) return std::nullopt;
+    const TruthSample& b = *it;
+    const TruthSample& a = *(it - 1);
+    if (b.stamp_ns - a.stamp_ns > 100'000'000 || a.agents.size() != b.agents.size()) return std::nullopt;
+    const double s = static_cast<double>(stamp_ns - a.stamp_ns) / static_cast<double>(b.stamp_ns - a.stamp_ns);
+    TruthSample r = a;
+    r.stamp_ns = stamp_ns;
+    r.position = a.position + s * (b.position - a.position);
+    r.orientation = a.orientation.slerp(s, b.orientation);
+    for (std::size_t i = 0; i < a.agents.size(); ++i) {
+      r.agents[i].position = a.agents[i].position + s * (b.agents[i].position - a.agents[i].position);
+      // The velocity of the nearer sample: at a turn interpolating would invent a slow walker.
+      r.agents[i].velocity = s < 0.5 ? a.agents[i].velocity : b.agents[i].velocity;
+    }
+    return r;
+  }
+
+  Eigen::Isometry3d T_world_camera(const TruthSample& t) const {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = t.orientation.normalized().toRotationMatrix();
+    T.translation() = t.position;
+    return T * T_body_camera_;
+  }
+
+  // Wholly in view: every corner of the agent's box from 0.3 m up (the ground cut is 0.15 m)
+  // inside the image, its front between 0.5 and 4.7 m deep (perception's range is 0.3..5 m).
+  bool in_view(const AgentSample& a, const Eigen::Isometry3d& T_world_camera) const {
+    const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
+    const double z_lo = std::max(0.3, a.position.z() - a.semi_axes.z()), z_hi = a.position.z() + a.semi_axes.z();
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d corner(a.position.x() + ((k & 1) ? a.semi_axes.x() : -a.semi_axes.x()),
+                                   a.position.y() + ((k & 2) ? a.semi_axes.y() : -a.semi_axes.y()), (k & 4) ? z_hi : z_lo);
+      double u = 0, v = 0;
+      if (!camera_.project(T_camera_world * corner, &u, &v) || u < 0 || v < 0 || u > camera_.width - 1 ||
+          v > camera_.height - 1) {
+        return false;
+      }
+    }
+    const double front = (T_camera_world * a.position).z() - a.semi_axes.x();
+    return front >= 0.5 && front <= 4.7;
+  }
+
+  int judge(std::int64_t t0, std::int64_t t1, const std::map<std::string, std::uint64_t>& c0,
+            std::map<std::string, std::uint64_t> c1) {
+    int fail = 0;
+    const auto line = [&](bool ok, const char* fmt, auto... args) {
+      std::printf("%s ", ok ? "ok  " : "FAIL");
+      std::printf(fmt, args...);
+      std::printf("\n");
+      fail |= !ok;
+    };
+    const double window_s = seconds(t1 - t0);
+    const std::set<std::int64_t> depth(depth_stamps_.begin(), depth_stamps_.end());
+    const auto in_window = [&](std::int64_t s) { return s >= t0 && s < t1; };
+
+    // Rate and stamps.
+    const long n_depth = std::count_if(depth_stamps_.begin(), depth_stamps_.end(), in_window);
+    long n_obstacles = 0, not_depth = 0, not_increasing = 0;
+    std::vector<double> latency_ms;
+    for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+      const ObstacleFrame& f = obstacles_[i];
+      not_depth += depth.count(f.stamp_ns) == 0;
+      not_increasing += i > 0 && f.stamp_ns <= obstacles_[i - 1].stamp_ns;
+      if (in_window(f.stamp_ns)) {
+        ++n_obstacles;
+        latency_ms.push_back(1e-6 * static_cast<double>(f.received_ns - f.stamp_ns));
+      }
+    }
+    line(n_depth > 0 && n_obstacles >= 0.95 * n_depth,
+         "perception/obstacles for %ld of %ld depth frames in %.1f s (%.1f Hz vs depth %.1f Hz; want >= 95 %%)",
+         n_obstacles, n_depth, window_s, n_obstacles / window_s, n_depth / window_s);
+    line(!obstacles_.empty() && not_depth == 0 && not_increasing == 0 && wrong_frame_id_ == 0,
+         "obstacles header.stamp: %ld of %zu not a depth image's stamp, %ld not increasing; %d outputs not in frame world",
+         not_depth, obstacles_.size(), not_increasing, wrong_frame_id_);
+    const kestrel::Percentiles lat = kestrel::summarize(latency_ms);
+    std::printf("info depth stamp -> obstacles received: p50 %.1f ms, p99 %.1f ms, max %.1f ms (%zu frames)\n", lat.p50,
+                lat.p99, lat.max, lat.count);
+
+    // Detection against the truth.
+    std::map<std::uint32_t, std::optional<std::int64_t>> in_view_since;
+    std::map<std::uint32_t, std::vector<std::int64_t>> turns;  // truth stamps where an agent's velocity reversed
+    for (std::size_t i = 1; i < truth_.size(); ++i) {
+      for (std::size_t k = 0; k < truth_[i].agents.size() && k < truth_[i - 1].agents.size(); ++k) {
+        if (truth_[i].agents[k].velocity.dot(truth_[i - 1].agents[k].velocity) < 0.5 * truth_[i].agents[k].velocity.squaredNorm())
+          turns[truth_[i].agents[k].id].push_back(truth_[i].stamp_ns);
+      }
+    }
+    long eligible = 0, matched = 0, no_truth = 0, frames_scored = 0, false_frames = 0, false_reports = 0;
+    std::vector<double> pos_err, vel_err, vel_err_all;
+    std::map<std::uint32_t, std::uint32_t> last_track;
+    std::map<std::uint32_t, int> switches;
+    std::set<std::uint32_t> false_tracks;
+    for (const ObstacleFrame& f : obstacles_) {
+      const std::optional<TruthSample> t = truth_at(f.stamp_ns);
+      if (!t) {
+        no_truth += in_window(f.stamp_ns);
+        continue;
+      }
+      const Eigen::Isometry3d T = T_world_camera(*t);
+      const bool scored = in_window(f.stamp_ns);
+      frames_scored += scored;
+      for (const AgentSample& a : t->agents) {
+        auto& since = in_view_since[a.id];
+        if (!in_view(a, T)) {
+          since.reset();
+          continue;
+        }
+        if (!since) since = f.stamp_ns;
+        if (!scored || seconds(f.stamp_ns - *since) < 1.0) continue;
+        ++eligible;
+        const SeenObstacle* best = nullptr;
+        double best_d = 0.6;
+        for (const SeenObstacle& o : f.obstacles) {
+          const double d = (o.position - a.position).norm();
+          if (o.confirmed_dynamic && d < best_d) best = &o, best_d = d;
+        }
+        if (best == nullptr) continue;
+        ++matched;
+        pos_err.push_back(best_d);
+        if (last_track.count(a.id) && last_track[a.id] != best->id) ++switches[a.id];
+        last_track[a.id] = best->id;
+        const auto& tr = turns[a.id];
+        auto it = std::upper_bound(tr.begin(), tr.end(), f.stamp_ns);
+        const bool steady = it == tr.begin() || seconds(f.stamp_ns - *(it - 1)) >= 0.6;
+        vel_err_all.push_back((best->velocity - a.velocity).norm());
+        if (steady) vel_err.push_back((best->velocity - a.velocity).norm());
+      }
+      if (!scored) continue;
+      bool any_false = false;
+      for (const SeenObstacle& o : f.obstacles) {
+        if (!o.confirmed_dynamic) continue;
+        bool near_agent = false;
+        for (const AgentSample& a : t->agents) near_agent |= (o.position - a.position).head<2>().norm() <= 1.0;
+        if (!near_agent) {
+          any_false = true;
+          ++false_reports;
+          false_tracks.insert(o.id);
+        }
+      }
+      false_frames += any_false;
+    }
+    const double recall = eligible > 0 ? static_cast<double>(matched) / eligible : 0.0;
+    line(eligible >= 10 * window_s && recall >= o_.min_recall,
+         "walkers wholly in view >= 1 s: %ld agent-frames, %ld reported as confirmed dynamic within 0.6 m (recall %.3f, "
+         "want >= %.2f); %ld frames without truth",
+         eligible, matched, recall, o_.min_recall, no_truth);
+    const kestrel::Percentiles pe = kestrel::summarize(pos_err);
+    const double p95 = kestrel::percentile(pos_err, 0.95);
+    line(!pos_err.empty() && pe.mean <= o_.max_mean_error_m && p95 <= o_.max_p95_error_m,
+         "position error: mean %.3f m, median %.3f, p95 %.3f, max %.3f (want mean <= %.2f, p95 <= %.2f)", pe.mean, pe.p50,
+         p95, pe.max, o_.max_mean_error_m, o_.max_p95_error_m);
+    const kestrel::Percentiles ve = kestrel::summarize(vel_err);
+    line(!vel_err.empty() && ve.mean <= o_.max_velocity_error_mps,
+         "velocity error >= 0.6 s after a turn: mean %.3f m/s, median %.3f, p90 %.3f over %zu (want mean <= %.2f)", ve.mean,
+         ve.p50, kestrel::percentile(vel_err, 0.9), ve.count, o_.max_velocity_error_mps);
+    std::printf("info velocity error over every matched frame, turns included: mean %.3f m/s, p90 %.3f\n",
+                kestrel::summarize(vel_err_all).mean, kestrel::percentile(vel_err_all, 0.9));
+    int total_switches = 0;
+    std::string tracks;
+    for (const auto& [id, track] : last_track) {
+      total_switches += switches[id];
+      tracks += " agent " + std::to_string(id) + ": track " + std::to_string(track) + ", " + std::to_string(switches[id]) +
+                " switches;";
+    }
+    line(total_switches <= 2, "identity switches: %d (want <= 2);%s", total_switches, tracks.c_str());
+    line(frames_scored > 0 && false_frames <= 0.01 * frames_scored,
+         "confirmed dynamic obstacles > 1 m from every walker: in %ld of %ld frames (%ld reports, %zu tracks; want <= 1 %%)",
+         false_frames, frames_scored, false_reports, false_tracks.size());
+
+    // Scans as kestrel-map reads them.
+    long n_scans = 0, scan_not_depth = 0, undecodable = 0, origin_off = 0, with_misses = 0, empty_scans = 0;
+    double worst_origin = 0.0;
+    std::string first_error;
+    for (const ScanRecord& s : scans_) {
+      scan_not_depth += depth.count(s.stamp_ns) == 0;
+      if (!in_window(s.stamp_ns)) continue;
+      ++n_scans;
+      if (!s.decode_error.empty()) {
+        ++undecodable;
+        if (first_error.empty()) first_error = s.decode_error;
+        continue;
+      }
+      with_misses += s.beyond_range > 0;
+      empty_scans += s.points == 0;
+      if (auto t = truth_at(s.stamp_ns)) {
+        const double d = (s.origin - T_world_camera(*t).translation()).norm();
+        worst_origin = std::max(worst_origin, d);
+        origin_off += d > 0.05;
+      }
+    }
+    line(n_scans >= 0.95 * n_depth && scan_not_depth == 0 && undecodable == 0,
+         "perception/scan for %ld of %ld depth frames; %ld stamps not a depth image's; %ld not decodable by kestrel-map %s",
+         n_scans, n_depth, scan_not_depth, undecodable, first_error.c_str());
+    line(n_scans > 0 && with_misses == 0 && empty_scans < n_scans,
+         "scan points beyond max_range_m of sensor_origin (kestrel-map would not mark them): in %ld of %ld scans", with_misses,
+         n_scans);
+    line(n_scans > 0 && origin_off == 0, "scan sensor_origin vs the true camera centre: worst %.3f m (want <= 0.05)",
+         worst_origin);
+
+    // Perception's own health over the window.
+    const auto delta = [&](const char* k) {
+      const auto a = c0.find(k);
+      return static_cast<long>(c1[k] - (a == c0.end() ? 0 : a->second));
+    };
+    const long images = delta("images_received");
+    const long dropped = delta("frames_dropped") + delta("dropped_unprocessed") + delta("dropped_no_camera_info") +
+                         delta("dropped_bad_encoding");
+    line(delta("dropped_garbage_depth") == 0 && delta("dropped_image_size_mismatch") == 0 &&
+             delta("dropped_bad_encoding") == 0 && images > 0 && dropped <= 0.05 * images,
+         "perception health over the window: %ld images, %ld processed, %ld dropped (unprocessed %ld, pose %ld, other %ld)",
+         images, delta("frames_processed"), dropped, delta("dropped_unprocessed"),
+         delta("dropped_pose_too_new") + delta("dropped_pose_too_old") + delta("dropped_pose_gap") +
+             delta("dropped_no_odometry"),
+         dropped - delta("dropped_unprocessed"));
+    if (!total_p50_.empty()) {
+      std::printf("info perception \"total\" per frame: median of the per-second p50 %.2f ms, of p99 %.2f ms, worst p99 "
+                  "%.2f ms; thread CPU p50 %.2f ms (%zu health reports)\n",
+                  kestrel::percentile(total_p50_, 0.5), kestrel::percentile(total_p99_, 0.5),
+                  *std::max_element(total_p99_.begin(), total_p99_.end()),
+                  cpu_p50_.empty() ? 0.0 : kestrel::percentile(cpu_p50_, 0.5), total_p50_.size());
+    }
+    std::fflush(stdout);
+    return fail;
+  }
+
+  Node& node_;
+  Options o_;
+  kestrel::PinholeCamera camera_;
+  Eigen::Isometry3d T_body_camera_;
+  Publisher<kestrel_msgs::msg::VehicleCommand> command_pub_;
+  Latest<kestrel_msgs::msg::VehicleStatus> status_;
+  std::mutex mutex_;
+  std::vector<kestrel_msgs::msg::VehicleCommandAck> acks_;
+  std::vector<std::int64_t> depth_stamps_;
+  std::vector<ObstacleFrame> obstacles_;
+  std::vector<ScanRecord> scans_;
+  std::vector<TruthSample> truth_;
+  std::optional<kestrel_msgs::msg::Health> health_;
+  bool watching_ = false;
+  std::vector<double> total_p50_, total_p99_, cpu_p50_;
+  int wrong_frame_id_ = 0;
+  std::atomic<std::uint32_t> next_id_{static_cast<std::uint32_t>(::getpid()) * 1000U};
+  Subscriber<kestrel_msgs::msg::VehicleCommandAck> ack_sub_;
+  Subscriber<sensor_msgs::msg::Image> depth_sub_;
+  Subscriber<kestrel_msgs::msg::ObstacleArray> obstacles_sub_;
+  Subscriber<kestrel_msgs::msg::Scan> scan_sub_;
+  Subscriber<kestrel_msgs::msg::SimTruth> truth_sub_;
+  Subscriber<kestrel_msgs::msg::Health> health_sub_;
+  std::thread thread_;
+};
+
+double parse(const std::string& s, const char* flag) {
+  try {
+    return std::stod(s);
+  } catch (const std::exception&) {
+    throw kestrel::ConfigError(std::string(flag) + " " + s + ": expected a number");
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string takeoff = "1.2", duration = "12", recall = "0.95", mean_err = "0.10", p95_err = "0.3", vel_err = "0.3",
+              camera = "0.1,0.0,0.0";
+  ComponentSpec spec;
+  spec.name = "test-perception-check";
+  spec.summary = "Judges kestrel-perception's topics against sim/truth (integration test)";
+  spec.has_config = false;
+  spec.extra_flags = {{"--takeoff-m", "hover height; 0: stay on the ground (default 1.2)", &takeoff},
+                      {"--duration", "seconds watched while hovering (default 12)", &duration},
+                      {"--min-recall", "share of in-view agent-frames reported as dynamic (default 0.95)", &recall},
+                      {"--max-mean-error-m", "mean position error bound (default 0.10)", &mean_err},
+                      {"--max-p95-error-m", "95th percentile position error bound (default 0.3)", &p95_err},
+                      {"--max-velocity-error-mps", "mean steady velocity error bound (default 0.3)", &vel_err},
+                      {"--camera", "camera optical centre in the body frame x,y,z (default 0.1,0.0,0.0)", &camera}};
+  spec.start = [&](Node& node, const kestrel::Config&) {
+    Options o;
+    o.takeoff_m = parse(takeoff, "--takeoff-m");
+    o.duration_s = parse(duration, "--duration");
+    o.min_recall = parse(recall, "--min-recall");
+    o.max_mean_error_m = parse(mean_err, "--max-mean-error-m");
+    o.max_p95_error_m = parse(p95_err, "--max-p95-error-m");
+    o.max_velocity_error_mps = parse(vel_err, "--max-velocity-error-mps");
+    double x = 0, y = 0, z = 0;
+    if (std::sscanf(camera.c_str(), "%lf,%lf,%lf", &x, &y, &z) != 3) throw kestrel::ConfigError("--camera: expected x,y,z");
+    o.camera_translation_m = Eigen::Vector3d(x, y, z);
+    return std::make_shared<Checker>(node, o);
+  };
+  return run_component(argc, argv, spec);
+}
