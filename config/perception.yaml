@@ -11,7 +11,7 @@ camera:
   rpy_rad: [0.0, 0.0, 0.0]        # roll, pitch, yaw of the camera's forward axis from the body's, rad, each [-pi, pi]; +pitch looks down
 
 pose:
-  max_gap_s: 0.05   # [0.001, 1] s: widest odometry bracket a frame's pose may be interpolated across; wider -> frame dropped (pose_gap)
+  max_gap_s: 0.05   # [0.001, 1] s: widest odometry bracket a frame's pose may be interpolated across; wider -> frame dropped (pose_gap). kestrel-perception also waits at most this long for the odometry sample after a frame's stamp
   history_s: 2.0    # [0.1, 60] s: odometry kept for lookups
 
 frame:

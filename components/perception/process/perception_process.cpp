@@ -88,13 +88,14 @@ PerceptionProcess::~PerceptionProcess() {
   const Percentiles total = total_ms_.summarize();
   const Percentiles cpu = cpu_ms_.summarize();
   const Percentiles lag = stamp_to_publish_ms_.summarize();
+  const Percentiles arrival = arrival_age_ms_.summarize();  // the worker has stopped; the subscriptions are gone
   const PerceptionHealth& h = perception_.health();
   spdlog::info("at exit: {} images, {} frames processed, {} dropped by the pipeline, {} unprocessed, {} without "
                "camera_info; per frame total p50 {:.2f} / p99 {:.2f} / max {:.2f} ms (thread CPU p50 {:.2f} / p99 {:.2f} "
-               "ms), depth stamp -> published p50 {:.2f} / p99 {:.2f} ms over {} frames",
+               "ms), depth stamp -> image here p50 {:.2f} / p99 {:.2f} ms -> published p50 {:.2f} / p99 {:.2f} ms over {} frames",
                node_.health().counter("images_received"), h.frames_processed, h.dropped_total(),
                node_.health().counter("dropped_unprocessed"), node_.health().counter("dropped_no_camera_info"), total.p50,
-               total.p99, total.max, cpu.p50, cpu.p99, lag.p50, lag.p99, total.count);
+               total.p99, total.max, cpu.p50, cpu.p99, arrival.p50, arrival.p99, lag.p50, lag.p99, total.count);
 }
 
 // ---- DDS threads: copy, count, never wait for the pipeline ----
@@ -102,6 +103,10 @@ PerceptionProcess::~PerceptionProcess() {
 void PerceptionProcess::on_image(const sensor_msgs::msg::Image& msg) {
   runtime::Health& h = node_.health();
   h.count("images_received");
+  // How old a frame is when it reaches us: the camera's (simulator's) render and transport share
+  // of the depth-to-obstacles latency.
+  const double age_ms = 1e-6 * static_cast<double>(runtime::now_ns() - runtime::to_ns(msg.header().stamp()));
+  h.record_ms("depth_age_on_arrival", age_ms);
   const std::string why = msgs::depth_encoding_problem(msg);
   if (!why.empty()) {
     error("dropped_bad_encoding", "depth image " + stamp_text(runtime::to_ns(msg.header().stamp())) + ": " + why);
@@ -110,6 +115,7 @@ void PerceptionProcess::on_image(const sensor_msgs::msg::Image& msg) {
   bool overwritten = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    arrival_age_ms_.add(age_ms);
     if (!camera_) {
       h.count("dropped_no_camera_info");
       return;

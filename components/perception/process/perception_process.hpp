@@ -81,6 +81,7 @@ class PerceptionProcess {
   Frame mailbox_;
   std::vector<StampedPose> odometry_queue_;
   std::optional<PinholeCamera> camera_;
+  SampleWindow arrival_age_ms_{1 << 16};  // depth stamp -> image received, for the exit summary
 
   std::mutex error_mutex_;
   double last_error_steady_s_ = -1e300;

@@ -354,6 +354,8 @@ class Checker {
 
     // Rate and stamps.
     const long n_depth = std::count_if(depth_stamps_.begin(), depth_stamps_.end(), in_window);
+    long depth_repeats = 0;  // kestrel-sim renders from its newest physics state: a stalled physics thread repeats a stamp
+    for (std::size_t i = 1; i < depth_stamps_.size(); ++i) depth_repeats += depth_stamps_[i] <= depth_stamps_[i - 1];
     long n_obstacles = 0, not_depth = 0, not_increasing = 0;
     std::vector<double> latency_ms;
     for (std::size_t i = 0; i < obstacles_.size(); ++i) {
@@ -371,6 +373,8 @@ class Checker {
     line(!obstacles_.empty() && not_depth == 0 && not_increasing == 0 && wrong_frame_id_ == 0,
          "obstacles header.stamp: %ld of %zu not a depth image's stamp, %ld not increasing; %d outputs not in frame world",
          not_depth, obstacles_.size(), not_increasing, wrong_frame_id_);
+    std::printf("info depth stream: %zu images, %ld with a stamp not after the previous one\n", depth_stamps_.size(),
+                depth_repeats);
     const kestrel::Percentiles lat = kestrel::summarize(latency_ms);
     std::printf("info depth stamp -> obstacles received: p50 %.1f ms, p99 %.1f ms, max %.1f ms (%zu frames)\n", lat.p50,
                 lat.p99, lat.max, lat.count);
@@ -388,7 +392,12 @@ class Checker {
     std::vector<double> pos_err, vel_err, vel_err_all;
     std::map<std::uint32_t, std::uint32_t> last_track;
     std::map<std::uint32_t, int> switches;
-    std::set<std::uint32_t> false_tracks;
+    struct FalseTrack {
+      int frames = 0;
+      Eigen::Vector3d first, last;
+      double nearest_agent_m = 1e9;
+    };
+    std::map<std::uint32_t, FalseTrack> false_tracks;
     for (const ObstacleFrame& f : obstacles_) {
       const std::optional<TruthSample> t = truth_at(f.stamp_ns);
       if (!t) {
@@ -428,12 +437,15 @@ class Checker {
       bool any_false = false;
       for (const SeenObstacle& o : f.obstacles) {
         if (!o.confirmed_dynamic) continue;
-        bool near_agent = false;
-        for (const AgentSample& a : t->agents) near_agent |= (o.position - a.position).head<2>().norm() <= 1.0;
-        if (!near_agent) {
+        double nearest = 1e9;
+        for (const AgentSample& a : t->agents) nearest = std::min(nearest, (o.position - a.position).head<2>().norm());
+        if (nearest > 1.0) {
           any_false = true;
           ++false_reports;
-          false_tracks.insert(o.id);
+          FalseTrack& ft = false_tracks[o.id];
+          if (ft.frames++ == 0) ft.first = o.position;
+          ft.last = o.position;
+          ft.nearest_agent_m = std::min(ft.nearest_agent_m, nearest);
         }
       }
       false_frames += any_false;
@@ -465,6 +477,11 @@ class Checker {
     line(frames_scored > 0 && false_frames <= 0.01 * frames_scored,
          "confirmed dynamic obstacles > 1 m from every walker: in %ld of %ld frames (%ld reports, %zu tracks; want <= 1 %%)",
          false_frames, frames_scored, false_reports, false_tracks.size());
+    for (const auto& [id, ft] : false_tracks) {
+      std::printf("info   track %u: %d frames from (%.2f, %.2f, %.2f) to (%.2f, %.2f, %.2f), nearest walker %.2f m\n", id,
+                  ft.frames, ft.first.x(), ft.first.y(), ft.first.z(), ft.last.x(), ft.last.y(), ft.last.z(),
+                  ft.nearest_agent_m);
+    }
 
     // Scans as kestrel-map reads them.
     long n_scans = 0, scan_not_depth = 0, undecodable = 0, origin_off = 0, with_misses = 0, empty_scans = 0;
