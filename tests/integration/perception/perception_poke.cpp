@@ -247,12 +247,16 @@ class Poke {
     }
     settle();
     // 6. An odometry pause: frames ahead of the odometry overwrite each other, then frames in the gap.
+    // The burst is made first so it goes out well within the worker's 50 ms wait.
     pause_odometry_ = true;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     const std::int64_t pause_ns = now_ns();
-    for (int i = 0; i < 6; ++i) {
-      const std::int64_t s = send(Kind::kGood, pause_ns + i * 5'000'000);
-      sent_good_.erase(s);
+    std::vector<sensor_msgs::msg::Image> burst;
+    for (int i = 0; i < 6; ++i) burst.push_back(make_image(Kind::kGood, pause_ns + i * 5'000'000, &rng_));
+    for (const auto& image : burst) {
+      image_pub_.publish(image);
+      info_pub_.publish(camera_info(to_ns(image.header().stamp()), info_fx_));
+      sent_.insert(to_ns(image.header().stamp()));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     pause_odometry_ = false;
