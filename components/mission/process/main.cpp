@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
         return std::make_shared<kestrel::mission::MissionProcess>(node, config, report_dir);
       },
       true,
-      {{"--report-dir", "where the report folder goes (overrides report_dir)", &report_dir}}};
+      {{"--report-dir", "where the report folder goes (overrides report_dir)", &report_dir}},
+      "kestrel-mission"};
   return kestrel::runtime::run_component(argc, argv, spec);
 }

@@ -80,6 +80,7 @@ MissionParams MissionParams::from_config(const Config& c, const std::string& rep
   p.command_timeout_s = c.get_double("command_timeout_s", 0.5, 120.0);
   p.health_timeout_s = c.get_double("health_timeout_s", 1.5, 60.0);
   p.perception_gate_m = c.get_double("perception_gate_m", 0.1, 5.0);
+  p.hover_s = c.get_double("hover_s", 0.0, 3600.0);
   p.report_dir = c.get<std::string>("report_dir");
   if (!report_dir_flag.empty()) p.report_dir = report_dir_flag;
   return p;
@@ -300,16 +301,29 @@ void MissionProcess::tick() {
         geometry_msgs::msg::PoseStamped goal;
         goal.header().stamp(runtime::to_time_msg(runtime::now_ns()));
         goal.header().frame_id("world");
-        goal.pose().position(runtime::to_point(world_->goal()));
+        // Hovering: the goal is where the vehicle took off to, held for hover_s.
+        const Eigen::Vector3d target = params_.hover_s > 0 ? from_msg(truth_->vehicle_pose().position()) : world_->goal();
+        goal.pose().position(runtime::to_point(target));
         goal.pose().orientation().w(1.0);
         goal_pub_.publish(goal);
         record_.start_flight(truth_->sim_time_s());
-        spdlog::info("goal sent: ({:.1f}, {:.1f}, {:.1f})", world_->goal().x(), world_->goal().y(), world_->goal().z());
+        if (params_.hover_s > 0) {
+          spdlog::info("holding ({:.1f}, {:.1f}, {:.1f}) for {:.0f} s", target.x(), target.y(), target.z(), params_.hover_s);
+        } else {
+          spdlog::info("goal sent: ({:.1f}, {:.1f}, {:.1f})", target.x(), target.y(), target.z());
+        }
         go(Phase::Fly);
       }
       break;
     case Phase::Fly:
-      if (truth_->goal_reached()) {
+      if (params_.hover_s > 0) {
+        if (in_phase > params_.hover_s) {
+          record_.end_flight(truth_->sim_time_s());
+          outcome_ = "held position for " + std::to_string(static_cast<int>(params_.hover_s)) + " s";
+          send(VC::LAND);
+          go(Phase::Land);
+        }
+      } else if (truth_->goal_reached()) {
         record_.end_flight(truth_->sim_time_s());
         outcome_ = "goal reached";
         send(VC::LAND);
@@ -366,7 +380,11 @@ void MissionProcess::write_report() {
   r.flight = record_.summary();
   r.outcome = outcome_;
   if (r.flight.collisions > 0 && outcome_ == "goal reached") r.outcome = "goal reached with collisions";
-  r.success = r.flight.goal_reached && r.flight.collisions == 0 && outcome_ == "goal reached";
+  if (params_.hover_s > 0) {
+    r.success = r.flight.collisions == 0 && outcome_.rfind("held position", 0) == 0;
+  } else {
+    r.success = r.flight.goal_reached && r.flight.collisions == 0 && outcome_ == "goal reached";
+  }
   r.perception = perception_.summary();
   r.timings_ms["replan (search + optimise + check)"] = summarize(replan_ms_);
   r.timings_ms["replan: search"] = summarize(search_ms_);

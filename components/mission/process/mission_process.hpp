@@ -47,6 +47,9 @@ struct MissionParams {
   double command_timeout_s = 10.0;
   double health_timeout_s = 3.0;
   double perception_gate_m = 1.0;
+  // > 0: instead of flying to the goal, hold the start position this long (the planner keeps it
+  // safe: the corridor_person dodge test); success is then zero collisions over the hold.
+  double hover_s = 0.0;
   std::string report_dir;
   static MissionParams from_config(const Config& c, const std::string& report_dir_flag);
 };

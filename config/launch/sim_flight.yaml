@@ -1,0 +1,23 @@
+description: The whole stack flying a simulated scenario - sim, perception, map server, planner, flight-controller bridge, and the mission that flies it and writes the report.
+args:
+  scenario: crossing
+  seed: "0"              # 0: the scenario file's own seed
+  report_dir: report
+  fc_port: "14580"       # the simulated autopilot's MAVLink port (PX4 SITL's)
+  bridge_port: "14540"   # the bridge's MAVLink port
+processes:
+  - name: sim
+    command: [kestrel-sim, --scenario, "${scenario}", --seed, "${seed}",
+              --set, "link.bind_port=${fc_port}", --set, "link.remote_port=${bridge_port}"]
+  - name: fc_bridge
+    command: [kestrel-fc-bridge, --set, "link.udp.bind_port=${bridge_port}", --set, "link.udp.remote_port=${fc_port}"]
+  - name: perception
+    command: [kestrel-perception]
+  - name: map
+    command: [kestrel-map]
+  - name: planner
+    command: [kestrel-planner]
+  - name: mission
+    command: [kestrel-mission, --report-dir, "${report_dir}"]
+    exit_with: true
+    delay_s: 1.0
