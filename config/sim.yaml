@@ -6,6 +6,7 @@ physics_rate_hz: 500.0     # physics, autopilot and MAVLink endpoint step rate, 
 truth_rate_hz: 30.0        # sim/truth rate, Hz [1, 200] (collisions are judged at the physics rate)
 vehicle_radius_m: 0.2      # the vehicle as a sphere for collisions and clearance, m [0.01, 2]
 goal_tolerance_m: 0.5      # sim/truth goal_reached within this distance of the goal, m [0.05, 10]
+agents_start: offboard     # agents walk from start-up (at_start) or from the vehicle's first OFFBOARD (offboard)
 link:                      # MAVLink on UDP, as PX4 SITL's offboard link
   bind_address: 0.0.0.0
   bind_port: 14580         # the autopilot listens here

@@ -30,8 +30,12 @@ foreach(pkg IN LISTS KESTREL_IDL_PACKAGES)
   endforeach()
   add_custom_command(
     OUTPUT ${pkg_outputs}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${out_dir}
-    COMMAND ${FASTDDSGEN} -typeros2 -cs -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${out_dir} ${pkg_idl_rel}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${out_dir} ${CMAKE_CURRENT_BINARY_DIR}/fastddsgen_tmp/${pkg}
+    # Its own temporary folder: fastddsgen's default one in /tmp is shared by every run on the
+    # machine, and two concurrent runs (two packages, or two build trees) mix their preprocessed
+    # input - seen as a header including another checkout's Pose.h.
+    COMMAND ${FASTDDSGEN} -typeros2 -cs -replace -t ${CMAKE_CURRENT_BINARY_DIR}/fastddsgen_tmp/${pkg}
+            -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${out_dir} ${pkg_idl_rel}
             > ${out_dir}/fastddsgen.log
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     DEPENDS ${KESTREL_ALL_IDL}

@@ -3,6 +3,7 @@ args:
   scenario: crossing
   seed: "0"              # 0: the scenario file's own seed
   report_dir: report
+  hover_s: "0"           # > 0: hold the start position this long instead of flying to the goal
   fc_port: "14580"       # the simulated autopilot's MAVLink port (PX4 SITL's)
   bridge_port: "14540"   # the bridge's MAVLink port
 processes:
@@ -18,6 +19,6 @@ processes:
   - name: planner
     command: [kestrel-planner]
   - name: mission
-    command: [kestrel-mission, --report-dir, "${report_dir}"]
+    command: [kestrel-mission, --report-dir, "${report_dir}", --set, "hover_s=${hover_s}"]
     exit_with: true
     delay_s: 1.0

@@ -132,6 +132,7 @@ void MissionProcess::on_truth(const kestrel_msgs::msg::SimTruth& t) {
   }
   truth_ = t;
   truth_offset_s_ = to_seconds(t.header().stamp()) - t.sim_time_s();
+  if (t.agents_moving()) agents_offset_s_ = t.sim_time_s() - t.agents_time_s();
   TruthPoint p;
   p.t_s = t.sim_time_s();
   p.position_m = from_msg(t.vehicle_pose().position());
@@ -158,8 +159,12 @@ void MissionProcess::on_obstacles(const kestrel_msgs::msg::ObstacleArray& o, con
     }
   }
   if (t - last_ellipse_s_ >= 1.0) last_ellipse_s_ = t;
+  // The agents' own clock (they stand still until the simulator starts it).
+  const double t_agents = agents_offset_s_ ? t - *agents_offset_s_ : 0.0;
+  const bool moving = agents_offset_s_ && t_agents >= 0.0;
   std::vector<TrueAgent> agents;
-  for (const auto& a : world_->agent_states(t)) agents.push_back({a.position, a.velocity});
+  for (const auto& a : world_->agent_states(std::max(0.0, t_agents)))
+    agents.push_back({a.position, moving ? a.velocity : Eigen::Vector3d::Zero()});
   perception_.add_frame(seen, agents);
 }
 
@@ -418,8 +423,10 @@ void MissionProcess::write_report() {
         o.flown_path.push_back(p.position_m);
         o.flown_stamps_s.push_back(p.t_s);
       }
-      o.window_begin_s = pts.empty() ? 0.0 : pts.front().t_s;
-      o.window_end_s = pts.empty() ? 10.0 : pts.back().t_s;
+      // The agents are drawn on their own clock over the flight.
+      const double to_agents = agents_offset_s_.value_or(0.0);
+      o.window_begin_s = pts.empty() ? 0.0 : std::max(0.0, pts.front().t_s - to_agents);
+      o.window_end_s = pts.empty() ? 10.0 : std::max(0.0, pts.back().t_s - to_agents);
       o.replan_markers = replan_points_;
       o.ellipses = seen_obstacles_;
       for (std::size_t i = 1; i < pts.size(); ++i)

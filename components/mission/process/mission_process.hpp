@@ -83,6 +83,7 @@ class MissionProcess {
   // What the stack and the simulator say.
   std::optional<kestrel_msgs::msg::SimTruth> truth_;
   double truth_offset_s_ = 0.0;  // stamp (s since epoch) - sim time
+  std::optional<double> agents_offset_s_;  // sim time - the agents' clock, once they walk
   std::unique_ptr<sim::World> world_;
   std::optional<kestrel_msgs::msg::VehicleStatus> vehicle_;
   std::optional<kestrel_msgs::msg::PlannerStatus> planner_;

@@ -45,6 +45,8 @@ void fill_truth(const World& world, const TruthSample& s, double vehicle_radius_
   msg->scenario(scenario);
   msg->seed(world.seed());
   msg->sim_time_s(s.t_s);
+  msg->agents_time_s(s.agents_t_s);
+  msg->agents_moving(s.agents_moving);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = s.q_world_body.toRotationMatrix();
   T.translation() = s.position_m;
@@ -53,7 +55,7 @@ void fill_truth(const World& world, const TruthSample& s, double vehicle_radius_
   msg->vehicle_acceleration(to_vector3(s.acceleration_mps2));
   msg->vehicle_radius_m(static_cast<float>(vehicle_radius_m));
   msg->armed(s.armed);
-  auto states = world.agent_states(s.t_s);
+  auto states = world.agent_states(s.agents_t_s);
   msg->agents().clear();
   msg->agents().reserve(states.size());
   for (std::size_t i = 0; i < states.size(); ++i) {
@@ -62,7 +64,7 @@ void fill_truth(const World& world, const TruthSample& s, double vehicle_radius_
     a.shape(states[i].shape == AgentShape::kCylinder ? kestrel_msgs::msg::AgentTruth_Constants::SHAPE_CYLINDER
                                                           : kestrel_msgs::msg::AgentTruth_Constants::SHAPE_ELLIPSOID);
     a.position(to_point(states[i].position));
-    a.velocity(to_vector3(states[i].velocity));
+    a.velocity(to_vector3(s.agents_moving ? states[i].velocity : Eigen::Vector3d::Zero()));
     a.semi_axes(to_vector3(states[i].semi_axes));
     msg->agents().push_back(a);
   }

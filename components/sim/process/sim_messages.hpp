@@ -24,6 +24,9 @@ sensor_msgs::msg::CameraInfo make_camera_info(const PinholeCamera& camera, int64
 // What the simulator knows is true at one instant.
 struct TruthSample {
   double t_s = 0.0;
+  // The agents' own clock: they stand still at their t = 0 places (velocity 0) until it runs.
+  double agents_t_s = 0.0;
+  bool agents_moving = false;
   int64_t stamp_ns = 0;
   Eigen::Vector3d position_m, velocity_mps, acceleration_mps2;
   Eigen::Quaterniond q_world_body;

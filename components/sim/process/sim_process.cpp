@@ -63,6 +63,9 @@ SimProcessParams SimProcessParams::from_config(const Config& c, const std::strin
   p.truth_rate_hz = c.get_double("truth_rate_hz", 1.0, 200.0);
   p.vehicle_radius_m = c.get_double("vehicle_radius_m", 0.01, 2.0);
   p.goal_tolerance_m = c.get_double("goal_tolerance_m", 0.05, 10.0);
+  p.agents_start = c.get_choice("agents_start", {"at_start", "offboard"}) == "at_start"
+                       ? SimProcessParams::AgentsStart::kAtStart
+                       : SimProcessParams::AgentsStart::kOffboard;
   Config link = c.child("link");
   p.link.bind_address = link.get<std::string>("bind_address");
   p.link.bind_port = static_cast<uint16_t>(link.get_int("bind_port", 1, 65535));
@@ -124,6 +127,7 @@ void SimProcess::physics_loop() {
   double min_clearance = std::numeric_limits<double>::infinity();
   uint32_t collisions = 0;
   bool was_in_collision = false;
+  std::optional<double> agents_origin_s;  // sim time at which the agents' clock started
   while (!stop_) {
     // Sim time is wall time: after a stall (the machine did not schedule us) the steps that are
     // due run back to back, so time_boot, agents and stamps never fall behind the wall clock.
@@ -141,8 +145,14 @@ void SimProcess::physics_loop() {
 
       // Judge the step against the true world: the vehicle as a sphere, every agent where it is now.
       const double t = autopilot_.time_s();
+      if (!agents_origin_s && (params_.agents_start == SimProcessParams::AgentsStart::kAtStart ||
+                               autopilot_.mode() == FlightMode::kOffboard)) {
+        agents_origin_s = t;
+        spdlog::info("agents start walking at t={:.2f} s", t);
+      }
+      const double agents_t = agents_origin_s ? t - *agents_origin_s : 0.0;
       const QuadrotorState& s = autopilot_.quadrotor().state();
-      SphereClearance c = sphere_clearance(world_, s.position_m, t, params_.vehicle_radius_m);
+      SphereClearance c = sphere_clearance(world_, s.position_m, agents_t, params_.vehicle_radius_m);
       min_clearance = std::min(min_clearance, c.min_m);
       if (c.in_collision && !was_in_collision) {
         ++collisions;
@@ -156,6 +166,8 @@ void SimProcess::physics_loop() {
       {
         std::lock_guard<std::mutex> lock(mutex_);
         truth_.t_s = t;
+        truth_.agents_t_s = agents_t;
+        truth_.agents_moving = agents_origin_s.has_value();
         truth_.stamp_ns = start_system_ns_ + static_cast<int64_t>(std::llround(t * 1e9));
         truth_.position_m = s.position_m;
         truth_.velocity_mps = s.velocity_mps;
@@ -200,7 +212,7 @@ void SimProcess::camera_loop() {
     T_world_body.linear() = s.q_world_body.toRotationMatrix();
     T_world_body.translation() = s.position_m;
     const int64_t t0 = monotonic_ns();
-    camera_.render_from_body(T_world_body, s.t_s, &frame);
+    camera_.render_from_body(T_world_body, s.t_s, &frame, false, s.agents_t_s);
     node_.health().record_ms("render", 1e-6 * static_cast<double>(monotonic_ns() - t0));
     fill_depth_image(frame, s.stamp_ns, &image);
     depth_pub_.publish(image);

@@ -36,6 +36,11 @@ struct SimProcessParams {
   double truth_rate_hz = 30.0;
   double vehicle_radius_m = 0.2;
   double goal_tolerance_m = 0.5;
+  // When the agents start walking: at start-up, or when the vehicle first enters OFFBOARD (the
+  // stack takes control), so a scenario's encounters happen at the same point of every flight
+  // however long start-up and take-off took.
+  enum class AgentsStart { kAtStart, kOffboard };
+  AgentsStart agents_start = AgentsStart::kOffboard;
   mavlink::UdpLinkConfig link;
 
   // scenario_flag / seed_flag (command line) win over the file when not empty.

@@ -290,12 +290,12 @@ void DepthCamera::render_true(const Eigen::Isometry3d& T_world_camera, double t,
 }
 
 void DepthCamera::render(const Eigen::Isometry3d& T_world_camera, double t, DepthFrame* frame, bool keep_true_depth,
-                         RenderMethod method) const {
+                         RenderMethod method, std::optional<double> agents_t) const {
   const PinholeCamera& cam = config_.intrinsics;
   const std::size_t n = static_cast<std::size_t>(cam.width) * cam.height;
   frame->width = cam.width;
   frame->height = cam.height;
-  render_true(T_world_camera, t, method, frame);
+  render_true(T_world_camera, agents_t.value_or(t), method, frame);
   const std::vector<double>& z = frame->scratch;
   if (keep_true_depth) {
     frame->true_depth_m.resize(n);
@@ -337,8 +337,8 @@ void DepthCamera::render(const Eigen::Isometry3d& T_world_camera, double t, Dept
 }
 
 void DepthCamera::render_from_body(const Eigen::Isometry3d& T_world_body, double t, DepthFrame* frame,
-                                   bool keep_true_depth) const {
-  render(T_world_body * config_.T_body_camera, t, frame, keep_true_depth);
+                                   bool keep_true_depth, std::optional<double> agents_t) const {
+  render(T_world_body * config_.T_body_camera, t, frame, keep_true_depth, RenderMethod::kRasterize, agents_t);
 }
 
 std::vector<uint16_t> DepthCamera::render(const Eigen::Isometry3d& T_world_camera, double t) const {

@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,12 +84,14 @@ class DepthCamera {
   DepthCamera(const World& world, DepthCameraConfig config);
   const DepthCameraConfig& config() const { return config_; }
 
-  // The view from T_world_camera (optical frame) at time t, into *frame (buffers reused).
+  // The view from T_world_camera (optical frame) at time t, into *frame (buffers reused). The
+  // agents stand where they are at agents_t when given (the process holds them until the stack
+  // flies), else at t; the noise is always keyed on t, so it changes every frame.
   void render(const Eigen::Isometry3d& T_world_camera, double t, DepthFrame* frame, bool keep_true_depth = false,
-              RenderMethod method = RenderMethod::kRasterize) const;
+              RenderMethod method = RenderMethod::kRasterize, std::optional<double> agents_t = std::nullopt) const;
   // The same from the vehicle's pose and the configured extrinsic.
   void render_from_body(const Eigen::Isometry3d& T_world_body, double t, DepthFrame* frame,
-                        bool keep_true_depth = false) const;
+                        bool keep_true_depth = false, std::optional<double> agents_t = std::nullopt) const;
   std::vector<uint16_t> render(const Eigen::Isometry3d& T_world_camera, double t) const;
 
   // Depths beyond this are reported as no surface (+inf) and never return: max range plus five
