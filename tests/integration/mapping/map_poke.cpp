@@ -209,6 +209,7 @@ int main(int argc, char** argv) {
         return std::make_shared<Poke>(node, mode == "prior", save_path);
       },
       false,
-      {{"--mode", "feed (default) or prior", &mode}, {"--save-path", "where the good SAVE writes", &save_path}}};
+      {{"--mode", "feed (default) or prior", &mode}, {"--save-path", "where the good SAVE writes", &save_path}},
+      "kestrel-test-map-poke"};
   return runtime::run_component(argc, argv, spec);
 }
