@@ -1,0 +1,1 @@
+kestrel_gtest(NAME test_system_table SOURCES test_system_table.cpp LIBS kestrel_bench_system)

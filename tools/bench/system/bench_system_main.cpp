@@ -1,0 +1,150 @@
+// kestrel-bench-system: the system benchmark (closed-loop issue, item 3). Flies every scenario x
+// seed x variant in real time through the whole stack, one `kestrel launch
+// config/launch/sim_flight.yaml` per flight (sim, fc_bridge, perception, map, planner, mission
+// as separate processes over DDS), reads each flight's report.json and writes one table:
+// success rate, collisions, minimum clearance, mean speed, time to goal, latency depth stamp ->
+// obstacles -> trajectory (p50/p99), replan time, CPU and memory per process.
+//
+// Variants, in the same run:
+//   perception       the stack as it flies (perception in the loop)
+//   truth_obstacles  the planner fed the simulator's true agents instead of perception (upper bound)
+//   no_dynamic       no dynamic handling: the planner ignores moving obstacles and the map keeps
+//                    everything it sees (no Re-Free) - the ablation
+//
+//   build/bin/kestrel-bench-system [--scenarios all|a,b] [--seeds 20] [--variants ...] [--out report/system]
+// Not part of CI: 10 scenarios x 20 seeds x 3 variants is ~7 hours of real-time flight.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <iomanip>
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "system_table.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Launch arguments that make each variant (config/launch/sim_flight.yaml).
+const std::map<std::string, std::vector<std::string>> kVariants = {
+    {"perception", {"obstacles=perception", "dynamic=true"}},
+    {"truth_obstacles", {"obstacles=truth", "dynamic=true"}},
+    {"no_dynamic", {"obstacles=perception", "dynamic=false"}},
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::string load_average() {
+  std::ifstream f("/proc/loadavg");
+  std::string a, b, c;
+  f >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Every scenario x seed x variant, flown in real time through the whole stack", "kestrel-bench-system"};
+  std::string scenarios_arg = "all", variants_arg = "perception,truth_obstacles,no_dynamic", out = "report/system";
+  int seeds = 20, first_seed = 1, domain = 160;
+  double flight_timeout_s = 300.0;
+  app.add_option("--scenarios", scenarios_arg, "all, or names in config/scenarios, comma separated")->capture_default_str();
+  app.add_option("--seeds", seeds, "seeds per scenario and variant")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--first-seed", first_seed, "seeds are first-seed, first-seed + 1, ...")->capture_default_str();
+  app.add_option("--variants", variants_arg, "perception, truth_obstacles, no_dynamic")->capture_default_str();
+  app.add_option("--out", out, "output folder (system.json, system.md, one folder per flight)")->capture_default_str();
+  app.add_option("--flight-timeout", flight_timeout_s, "a flight still running after this is stopped, s")->capture_default_str();
+  app.add_option("--domain", domain, "ROS_DOMAIN_ID of the flights")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  const std::string source = KESTREL_SOURCE_DIR;
+  std::error_code ec;
+  const std::string bin = fs::read_symlink("/proc/self/exe", ec).parent_path().string();
+  std::vector<std::string> scenarios;
+  if (scenarios_arg == "all") {
+    for (const auto& e : fs::directory_iterator(source + "/config/scenarios"))
+      if (e.path().extension() == ".yaml") scenarios.push_back(e.path().stem().string());
+    std::sort(scenarios.begin(), scenarios.end());
+  } else {
+    scenarios = split(scenarios_arg);
+  }
+  for (const auto& s : scenarios) {
+    if (!fs::exists(source + "/config/scenarios/" + s + ".yaml")) {
+      std::cerr << "kestrel-bench-system: no scenario '" << s << "' in config/scenarios\n";
+      return 2;
+    }
+  }
+  const std::vector<std::string> variants = split(variants_arg);
+  for (const auto& v : variants) {
+    if (!kVariants.count(v)) {
+      std::cerr << "kestrel-bench-system: unknown variant '" << v << "' (perception, truth_obstacles, no_dynamic)\n";
+      return 2;
+    }
+  }
+
+  const std::string load_before = load_average();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<kestrel::bench::FlightResult> flights;
+  const int total = static_cast<int>(scenarios.size() * variants.size()) * seeds;
+  int n = 0;
+  for (const auto& scenario : scenarios) {
+    for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
+      for (const auto& variant : variants) {
+        const std::string dir = out + "/" + variant;
+        fs::create_directories(dir);
+        const std::string log = dir + "/" + scenario + "_seed" + std::to_string(seed) + ".log";
+        std::string cmd = "ROS_DOMAIN_ID=" + std::to_string(domain) + " timeout -s INT -k 20 " +
+                          std::to_string(static_cast<int>(flight_timeout_s)) + " " + bin + "/kestrel launch " + source +
+                          "/config/launch/sim_flight.yaml --arg scenario=" + scenario +
+                          " --arg seed=" + std::to_string(seed) + " --arg report_dir=" + dir;
+        for (const auto& a : kVariants.at(variant)) cmd += " --arg " + a;
+        cmd += " > " + log + " 2>&1";
+        ++n;
+        std::fprintf(stderr, "[bench] %d/%d %s seed %d %s ... ", n, total, scenario.c_str(), seed, variant.c_str());
+        const int rc = std::system(cmd.c_str());
+        if (WIFSIGNALED(rc) && (WTERMSIG(rc) == SIGINT || WTERMSIG(rc) == SIGQUIT)) return 130;
+        auto f = kestrel::bench::read_flight(dir + "/" + scenario + "_seed" + std::to_string(seed) + "/report.json",
+                                             scenario, variant, static_cast<uint32_t>(seed));
+        std::fprintf(stderr, "%s: %s\n", f.success ? "success" : "FAILURE", f.outcome.c_str());
+        flights.push_back(f);
+      }
+    }
+  }
+  const double hours = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 3600.0;
+  const auto rows = kestrel::bench::fold(flights);
+  std::ostringstream pre;
+  char when[64];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(when, sizeof(when), "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  pre << "Run " << when << ", " << seeds << " seeds (" << first_seed << ".." << first_seed + seeds - 1 << ") per scenario "
+      << "and variant, flown in real time through `kestrel launch config/launch/sim_flight.yaml`; " << flights.size()
+      << " flights in " << std::fixed << std::setprecision(2) << hours << " h on " << sysconf(_SC_NPROCESSORS_ONLN)
+      << " cores; load average before / after " << load_before << " / " << load_average()
+      << ". Success = goal reached with zero collisions, judged by sim/truth. Latencies: median of the flights' p50, "
+         "worst flight's p99.";
+  std::ostringstream fields;
+  fields << "  \"seeds\": " << seeds << ", \"first_seed\": " << first_seed << ", \"hours\": " << hours
+         << ", \"load_before\": \"" << load_before << "\", \"load_after\": \"" << load_average() << "\",\n";
+  std::ofstream(out + "/system.json") << kestrel::bench::to_json(rows, flights, fields.str());
+  std::ofstream(out + "/system.md") << kestrel::bench::to_markdown(rows, pre.str());
+  std::cout << kestrel::bench::to_markdown(rows, pre.str());
+  std::cerr << "[bench] wrote " << out << "/system.json and " << out << "/system.md\n";
+  return 0;
+}
