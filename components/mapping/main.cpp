@@ -15,5 +15,5 @@ int main(int argc, char** argv) {
        [](kestrel::runtime::Node& node, const kestrel::Config& config) {
          return std::make_shared<kestrel::mapping::MapProcess>(node, config);
        },
-       /*has_config=*/true, /*extra_flags=*/{}});
+       /*has_config=*/true, /*extra_flags=*/{}, "kestrel-map"});
 }

@@ -36,8 +36,8 @@ std::string host_name() {
 // The XML file for a profile name ("shm", "udp") or a path given directly.
 std::string profile_path(const NodeOptions& o) {
   namespace fs = std::filesystem;
-  if (o.dds_profile.find('/') != std::string::npos || o.dds_profile.size() > 4 &&
-      o.dds_profile.compare(o.dds_profile.size() - 4, 4, ".xml") == 0) {
+  if (o.dds_profile.find('/') != std::string::npos ||
+      (o.dds_profile.size() > 4 && o.dds_profile.compare(o.dds_profile.size() - 4, 4, ".xml") == 0)) {
     return o.dds_profile;
   }
   return (fs::path(o.config_dir) / "dds" / (o.dds_profile + ".xml")).string();

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
       },
       true,
       {{"--scenario", "scenario name (config/scenarios) or file; overrides the parameter file", &scenario},
-       {"--seed", "world and motion seed; overrides the parameter file", &seed}}};
+       {"--seed", "world and motion seed; overrides the parameter file", &seed}},
+      "kestrel-sim"};
   return kestrel::runtime::run_component(argc, argv, spec);
 }

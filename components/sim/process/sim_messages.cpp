@@ -76,4 +76,31 @@ void fill_truth(const World& world, const TruthSample& s, double vehicle_radius_
   msg->goal_reached(s.goal_reached);
 }
 
+void fill_true_obstacles(const World& world, const TruthSample& s, uint32_t frame_index,
+                         kestrel_msgs::msg::ObstacleArray* msg) {
+  msg->header().stamp(to_time_msg(s.stamp_ns));
+  msg->header().frame_id(kWorldFrame);
+  msg->frame_index(frame_index);
+  auto states = world.agent_states(s.agents_t_s);
+  msg->obstacles().clear();
+  msg->obstacles().reserve(states.size());
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    // A cylinder as the smallest ellipsoid containing it, as the planner would get it.
+    const MovingEllipsoid e = states[i].moving_ellipsoid(0.0);
+    kestrel_msgs::msg::Obstacle o;
+    o.id(static_cast<uint32_t>(i));
+    o.classification(kestrel_msgs::msg::Obstacle_Constants::CLASS_DYNAMIC);
+    o.class_final(true);
+    o.lost(false);
+    o.position(to_point(e.position));
+    o.velocity(to_vector3(s.agents_moving ? e.velocity : Eigen::Vector3d::Zero()));
+    o.semi_axes(to_vector3(e.semi_axes));
+    o.inflation_m(0.0f);
+    o.orientation(runtime::to_quaternion(Eigen::Quaterniond(e.rotation)));
+    o.age_s(s.agents_t_s);
+    o.point_count(0);
+    msg->obstacles().push_back(o);
+  }
+}
+
 }  // namespace kestrel::sim

@@ -7,6 +7,7 @@
 
 #include "kestrel/sim/depth_camera.hpp"
 #include "kestrel/sim/world.hpp"
+#include "kestrel_msgs/msg/ObstacleArray.h"
 #include "kestrel_msgs/msg/SimTruth.h"
 #include "sensor_msgs/msg/CameraInfo.h"
 #include "sensor_msgs/msg/Image.h"
@@ -39,5 +40,9 @@ struct TruthSample {
 };
 void fill_truth(const World& world, const TruthSample& s, double vehicle_radius_m, const std::string& scenario,
                 kestrel_msgs::msg::SimTruth* msg);
+// Every agent as a final, dynamic, never-lost obstacle at the agents' time of s, stamped like the
+// depth frame of the same instant: what a perfect perception would publish.
+void fill_true_obstacles(const World& world, const TruthSample& s, uint32_t frame_index,
+                         kestrel_msgs::msg::ObstacleArray* msg);
 
 }  // namespace kestrel::sim

@@ -92,6 +92,7 @@ SimProcess::SimProcess(runtime::Node& node, const Config& config, const std::str
       depth_pub_(node, topics::depth_image),
       info_pub_(node, topics::depth_camera_info),
       truth_pub_(node, topics::sim_truth),
+      obstacles_pub_(node, topics::sim_obstacles),
       start_system_ns_(system_now_ns()) {
   truth_.q_world_body = autopilot_.quadrotor().state().q_world_body;
   truth_.position_m = autopilot_.quadrotor().state().position_m;
@@ -203,6 +204,8 @@ void SimProcess::camera_loop() {
   int64_t next_ns = monotonic_ns() + period_ns;
   DepthFrame frame;
   sensor_msgs::msg::Image image;
+  kestrel_msgs::msg::ObstacleArray obstacles;
+  uint32_t frame_index = 0;
   while (!stop_) {
     sleep_until_monotonic(next_ns);
     next_ns += period_ns;
@@ -217,6 +220,8 @@ void SimProcess::camera_loop() {
     fill_depth_image(frame, s.stamp_ns, &image);
     depth_pub_.publish(image);
     info_pub_.publish(make_camera_info(camera_.config().intrinsics, s.stamp_ns));
+    fill_true_obstacles(world_, s, frame_index++, &obstacles);
+    obstacles_pub_.publish(obstacles);
   }
 }
 

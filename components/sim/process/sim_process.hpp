@@ -69,6 +69,7 @@ class SimProcess {
   runtime::Publisher<sensor_msgs::msg::Image> depth_pub_;
   runtime::Publisher<sensor_msgs::msg::CameraInfo> info_pub_;
   runtime::Publisher<kestrel_msgs::msg::SimTruth> truth_pub_;
+  runtime::Publisher<kestrel_msgs::msg::ObstacleArray> obstacles_pub_;  // sim/obstacles, per depth frame
   int64_t start_system_ns_;
   mutable std::mutex mutex_;  // guards truth_
   TruthSample truth_;

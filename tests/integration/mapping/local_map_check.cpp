@@ -175,6 +175,7 @@ int main(int argc, char** argv) {
        {"--rate", "expected rate, Hz (default 20; tolerance 2)", &rate},
        {"--box-min", "the static box's lower corner x,y,z (m)", &box_min},
        {"--box-max", "its upper corner x,y,z (m)", &box_max},
-       {"--camera", "the camera's optical centre x,y,z (m)", &camera}}};
+       {"--camera", "the camera's optical centre x,y,z (m)", &camera}},
+      "kestrel-test-local-map-check"};
   return runtime::run_component(argc, argv, spec);
 }

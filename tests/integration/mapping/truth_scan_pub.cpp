@@ -154,6 +154,7 @@ int main(int argc, char** argv) {
       false,
       {{"--sim-config", "kestrel-sim's parameter file (its camera: section gives the mount)", &sim_config},
        {"--sim-set", "one override of that file, as kestrel-sim's --set (e.g. camera.extrinsic.translation_m=[0.1,0,1])",
-        &sim_set}}};
+        &sim_set}},
+      "kestrel-test-truth-scan-pub"};
   return runtime::run_component(argc, argv, spec);
 }

@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
                       {"--rate-hz", "frames per second", &rate},
                       {"--width", "image width", &width},
                       {"--height", "image height", &height},
-                      {"--match-timeout", "seconds to wait for a subscriber", &match_timeout}}};
+                      {"--match-timeout", "seconds to wait for a subscriber", &match_timeout}},
+      "kestrel-test-image-pub"};
   return run_component(argc, argv, spec);
 }

@@ -105,6 +105,7 @@ int main(int argc, char** argv) {
                      false,
                      {{"--frames", "frames expected", &frames},
                       {"--idle-timeout", "give up after this many seconds without a frame", &idle_timeout},
-                      {"--json", "write a JSON summary here", &json}}};
+                      {"--json", "write a JSON summary here", &json}},
+      "kestrel-test-image-sub"};
   return run_component(argc, argv, spec);
 }

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
                        config.child("limits").get<int>("count");
                        node.every(std::chrono::duration<double>(1.0 / rate), [] {});
                        return std::shared_ptr<void>();
-                     }};
+                     },
+                     true, {}, "kestrel-test-params"};
   return run_component(argc, argv, spec);
 }
