@@ -1,6 +1,8 @@
 # The paper's second flight (§V): a man walking across the flight course at about 2 m/s among
 # plenty of static obstacles; the drone reached 2.5 m/s. He patrols a lane at x = 15 m across the
-# whole area, crossing the course every 7 s; the drawn obstacles keep clear of his lane.
+# whole area; the drawn obstacles keep clear of his lane. The agents start walking when the stack
+# takes control (kestrel-sim agents_start), and the vehicle reaches his lane ~7 s after the goal
+# is sent: he is timed to be crossing the course then (y = 0.8 m, walking to -y, at t = 8.6 s).
 name: crossing
 description: "A person crossing the course at 2 m/s among 40 static obstacles, 30x16x3 m"
 seed: 1
@@ -32,7 +34,7 @@ agents:
     - shape: ellipsoid
       size: [0.6, 0.6, 1.8]
       motion: waypoints
-      waypoints: [{xy: [15.0, 7.0]}, {xy: [15.0, -7.0]}]
+      waypoints: [{xy: [15.0, -4.0]}, {xy: [15.0, 7.0]}, {xy: [15.0, -7.0]}]
       speed_mps: 2.0
       dwell_s: 0.0
-      cyclic: false
+      cyclic: true
