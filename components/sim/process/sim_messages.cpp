@@ -45,6 +45,8 @@ void fill_truth(const World& world, const TruthSample& s, double vehicle_radius_
   msg->scenario(scenario);
   msg->seed(world.seed());
   msg->sim_time_s(s.t_s);
+  msg->agents_time_s(s.agents_t_s);
+  msg->agents_moving(s.agents_moving);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = s.q_world_body.toRotationMatrix();
   T.translation() = s.position_m;
@@ -53,7 +55,7 @@ void fill_truth(const World& world, const TruthSample& s, double vehicle_radius_
   msg->vehicle_acceleration(to_vector3(s.acceleration_mps2));
   msg->vehicle_radius_m(static_cast<float>(vehicle_radius_m));
   msg->armed(s.armed);
-  auto states = world.agent_states(s.t_s);
+  auto states = world.agent_states(s.agents_t_s);
   msg->agents().clear();
   msg->agents().reserve(states.size());
   for (std::size_t i = 0; i < states.size(); ++i) {
@@ -62,7 +64,7 @@ void fill_truth(const World& world, const TruthSample& s, double vehicle_radius_
     a.shape(states[i].shape == AgentShape::kCylinder ? kestrel_msgs::msg::AgentTruth_Constants::SHAPE_CYLINDER
                                                           : kestrel_msgs::msg::AgentTruth_Constants::SHAPE_ELLIPSOID);
     a.position(to_point(states[i].position));
-    a.velocity(to_vector3(states[i].velocity));
+    a.velocity(to_vector3(s.agents_moving ? states[i].velocity : Eigen::Vector3d::Zero()));
     a.semi_axes(to_vector3(states[i].semi_axes));
     msg->agents().push_back(a);
   }
@@ -72,6 +74,33 @@ void fill_truth(const World& world, const TruthSample& s, double vehicle_radius_
   msg->collisions(s.collisions);
   msg->goal(to_point(world.goal()));
   msg->goal_reached(s.goal_reached);
+}
+
+void fill_true_obstacles(const World& world, const TruthSample& s, uint32_t frame_index,
+                         kestrel_msgs::msg::ObstacleArray* msg) {
+  msg->header().stamp(to_time_msg(s.stamp_ns));
+  msg->header().frame_id(kWorldFrame);
+  msg->frame_index(frame_index);
+  auto states = world.agent_states(s.agents_t_s);
+  msg->obstacles().clear();
+  msg->obstacles().reserve(states.size());
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    // A cylinder as the smallest ellipsoid containing it, as the planner would get it.
+    const MovingEllipsoid e = states[i].moving_ellipsoid(0.0);
+    kestrel_msgs::msg::Obstacle o;
+    o.id(static_cast<uint32_t>(i));
+    o.classification(kestrel_msgs::msg::Obstacle_Constants::CLASS_DYNAMIC);
+    o.class_final(true);
+    o.lost(false);
+    o.position(to_point(e.position));
+    o.velocity(to_vector3(s.agents_moving ? e.velocity : Eigen::Vector3d::Zero()));
+    o.semi_axes(to_vector3(e.semi_axes));
+    o.inflation_m(0.0f);
+    o.orientation(runtime::to_quaternion(Eigen::Quaterniond(e.rotation)));
+    o.age_s(s.agents_t_s);
+    o.point_count(0);
+    msg->obstacles().push_back(o);
+  }
 }
 
 }  // namespace kestrel::sim
