@@ -633,6 +633,7 @@ int main(int argc, char** argv) {
               camera = "0.1,0.0,0.0";
   ComponentSpec spec;
   spec.name = "test-perception-check";
+  spec.binary = "kestrel-test-perception-check";
   spec.summary = "Judges kestrel-perception's topics against sim/truth (integration test)";
   spec.has_config = false;
   spec.extra_flags = {{"--takeoff-m", "hover height; 0: stay on the ground (default 1.2)", &takeoff},

@@ -370,6 +370,7 @@ class Poke {
 int main(int argc, char** argv) {
   ComponentSpec spec;
   spec.name = "test-perception-poke";
+  spec.binary = "kestrel-test-perception-poke";
   spec.summary = "Feeds kestrel-perception bad input and judges its health (integration test)";
   spec.has_config = false;
   spec.start = [](Node& node, const kestrel::Config&) { return std::make_shared<Poke>(node); };

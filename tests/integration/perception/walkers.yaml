@@ -12,7 +12,7 @@ args:
 processes:
   - name: sim
     command: [kestrel-sim, --scenario, "${tests_dir}/walkers_ahead.yaml", --set, "link.bind_port=${fc_port}",
-              --set, "link.remote_port=${bridge_port}"]
+              --set, "link.remote_port=${bridge_port}", --set, "agents_start=at_start"]
   - name: bridge
     command: [kestrel-fc-bridge, --set, "link.udp.bind_port=${bridge_port}", --set, "link.udp.remote_port=${fc_port}",
               --set, "failsafe.ground_link.source=none"]
