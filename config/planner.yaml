@@ -6,8 +6,8 @@
 limits:
   max_velocity_mps: 2.5          # v_m: speed limit of search, J_f and checks; range [0.1, 20]
   max_acceleration_mps2: 3.0     # a_m: acceleration limit, same users; range [0.1, 30]
-  min_altitude_m: 0.3            # flight band in world z (search, checks, goal validation); range [-100, 100]
-  max_altitude_m: 2.7            # above min_altitude_m; range [-100, 100]
+  min_altitude_m: 0.5            # flight band in world z (search, checks, goal validation); range [-100, 100]
+  max_altitude_m: 2.0            # above min_altitude_m; a 1.8 m walker inflated by 0.35 m reaches 2.15 m, so no plan passes over people; range [-100, 100]
 
 search:                          # §IV-A dynamic-obstacle kinodynamic A*
   acc_samples_per_axis: 5        # accelerations per axis in [-a_m, a_m] (|a| <= a_m kept); odd, range [3, 11]
@@ -84,10 +84,12 @@ emergency:
   escape_max_expansions: 100     # search budget of each escape attempt (bounds a bad step's time); range [1, 1e7]
 
 odometry:
-  timeout_s: 0.2                 # odometry older than this stops planning (brake if moving), s; range [0.01, 10]
+  timeout_s: 0.2                 # odometry (its stamp) older than this stops planning (brake if moving); also the age limit of vehicle/setpoint, s; range [0.01, 10]
 
-obstacles:                       # the moving ellipsoids as perception sends them
-  inflation_m: 0.35              # what perception added to every semi-axis (vehicle radius + margin); a centre keeps (semi-axis - this) from the map bounds, m; range [0, 5]
+obstacles:                       # the moving ellipsoids (perception/obstacles)
+  required: true                 # a missing or stale obstacle list stops planning (brake if moving); false only where nothing publishes obstacles (tests without perception)
+  timeout_s: 0.3                 # an obstacle list whose depth stamp is older than this is stale, s; range [0.01, 60]
+  inflation_m: 0.35              # every semi-axis is inflated by this (vehicle radius + margin), or by the message's inflation_m when larger; a centre keeps (semi-axis - this) from the map bounds, m; range [0, 5]
   min_semi_axis_m: 0.2           # zero, negative or tiny semi-axes become this, m; range [0.01, 10]
   max_speed_mps: 15.0            # faster (or non-finite) velocities are taken as unknown (held still), m/s; range [0.1, 100]
 
@@ -95,3 +97,8 @@ yaw:
   enabled: true                  # publish yaw control points facing the direction of travel
   max_rate_radps: 1.5            # yaw rate limit between control points, rad/s; range [0.01, 20]
   min_speed_mps: 0.3             # below this horizontal speed the heading is kept, m/s; range [0, 10]
+
+process:                         # kestrel-planner's loop
+  step_rate_hz: 30.0             # the state machine runs this often (checks the current trajectory, replans when due), and on every map, obstacle list and goal; >= 1 / replan.period_s; range [1, 1000]
+  status_rate_hz: 5.0            # planner/status at least this often, and on every replan, Hz; range [2, 100]
+  plan_from_setpoints: true      # read vehicle/setpoint: while the bridge holds, takes off or brakes on its own, plans start from what it commands (no jump when it switches to them)

@@ -1,6 +1,6 @@
 # kestrel_planning: the planner's library (no DDS), paper §IV: dynamic-obstacle kinodynamic
 # search, ESDF-free B-spline optimisation (L-BFGS), final checks and the replan state machine.
-# The kestrel-planner process (main.cpp) comes with the DDS runtime.
+# The kestrel-planner process (main.cpp, process/) is below.
 kestrel_library(NAME kestrel_planning
   SOURCES
     src/uniform_bspline.cpp
@@ -22,3 +22,15 @@ kestrel_library(NAME kestrel_planning
     src/replan_fsm.cpp
     src/planner_parameters.cpp
   PUBLIC_LIBS kestrel_common kestrel_mapping Eigen3::Eigen)
+
+# The process kestrel-planner: message conversions (a library: the integration test's programs
+# and tests use them too) and the thin shell around ReplanFsm.
+if(TARGET kestrel_runtime)
+  add_library(kestrel_planning_msgs STATIC process/planner_messages.cpp)
+  target_include_directories(kestrel_planning_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/process)
+  target_compile_options(kestrel_planning_msgs PRIVATE ${KESTREL_WARNINGS})
+  target_link_libraries(kestrel_planning_msgs PUBLIC kestrel_planning kestrel_runtime)
+  kestrel_executable(NAME kestrel-planner
+    SOURCES main.cpp process/planner_process.cpp
+    LIBS kestrel_planning_msgs kestrel_runtime spdlog::spdlog)
+endif()

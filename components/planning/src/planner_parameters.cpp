@@ -1,5 +1,6 @@
 #include "kestrel/planning/planner_parameters.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace kestrel::planning {
@@ -112,9 +113,21 @@ PlannerParameters load_planner_parameters(const Config& root) {
   r.obstacles.min_semi_axis_m = root.get_double("obstacles.min_semi_axis_m", 0.01, 10.0);
   r.obstacles.inflation_m = root.get_double("obstacles.inflation_m", 0.0, 5.0);
   r.obstacles.max_speed_mps = root.get_double("obstacles.max_speed_mps", 0.1, 100.0);
+  r.obstacles_required = root.get<bool>("obstacles.required");
+  r.obstacles_timeout_s = root.get_double("obstacles.timeout_s", 0.01, 60.0);
   r.yaw.enabled = root.get<bool>("yaw.enabled");
   r.yaw.max_rate_radps = root.get_double("yaw.max_rate_radps", 0.01, 20.0);
   r.yaw.min_speed_mps = root.get_double("yaw.min_speed_mps", 0.0, 10.0);
+
+  auto& pr = out.process;
+  pr.step_rate_hz = root.get_double("process.step_rate_hz", 1.0, 1000.0);
+  if (pr.step_rate_hz * r.period_s < 1.0 - 1e-9)
+    root.fail("process.step_rate_hz", "must be at least 1 / replan.period_s (the replans ride on the steps)");
+  pr.status_rate_hz = root.get_double("process.status_rate_hz", 2.0, 100.0);
+  pr.plan_from_setpoints = root.get<bool>("process.plan_from_setpoints");
+  // Steps come from a timer that wakes a little late now and then; a replan half a step early
+  // keeps the period instead of slipping a whole step.
+  r.period_slack_s = std::min(0.5 / pr.step_rate_hz, 0.5 * r.period_s);
 
   try {
     p.validate();

@@ -44,6 +44,8 @@ void ReplanConfig::validate() const {
   require(escape_max_expansions > 0, "escape_max_expansions", "must be positive");
   require(odometry_timeout_s > 0.0, "odometry_timeout_s", "must be positive");
   require(map_timeout_s > 0.0, "map_timeout_s", "must be positive");
+  require(obstacles_timeout_s > 0.0, "obstacles_timeout_s", "must be positive");
+  require(period_slack_s >= 0.0 && period_slack_s < period_s, "period_slack_s", "must be in [0, period_s)");
   require(all_finite(bounds_min_m) && all_finite(bounds_max_m) && (bounds_min_m.array() < bounds_max_m.array()).all(),
           "bounds_min_m", "must be finite and below bounds_max_m on every axis");
   require(obstacles.min_semi_axis_m > 0.0, "obstacles.min_semi_axis_m", "must be positive");
@@ -107,10 +109,35 @@ bool ReplanFsm::trajectory_moving(double t) const {
   return s.velocity(t).norm() > 0.05 || (s.position(s.end_time()) - s.position(t)).norm() > 0.05;
 }
 
+bool ReplanFsm::follows_commanded(const FsmInputs& in) const {
+  if (!in.commanded || in.commanded->from_planner) return false;
+  const CommandedState& c = *in.commanded;
+  return std::isfinite(c.stamp_s) && all_finite(c.position) && all_finite(c.velocity) && all_finite(c.acceleration) &&
+         std::isfinite(c.yaw_rad) && std::isfinite(c.yaw_rate_radps) &&
+         in.now_s - c.stamp_s <= config_.odometry_timeout_s && c.stamp_s <= in.now_s + config_.odometry_timeout_s;
+}
+
 ReplanFsm::Start ReplanFsm::plan_start(const FsmInputs& in, bool from_odometry) const {
   Start s;
   s.time_s = in.now_s + config_.latency_s;
   s.yaw_rate = 0.0;
+  if (follows_commanded(in)) {
+    // The bridge's own rule (hold, take-off, brake), extrapolated to the start time at constant
+    // acceleration -- except that a decelerating command stops at its slowest point instead of
+    // reversing (a brake ends at rest).
+    const CommandedState& c = *in.commanded;
+    const double dt = std::max(0.0, s.time_s - c.stamp_s);
+    double tau = dt;
+    const double va = c.velocity.dot(c.acceleration);
+    if (va < 0.0) tau = std::min(dt, -va / c.acceleration.squaredNorm());
+    const Eigen::Vector3d v_tau = c.velocity + c.acceleration * tau;
+    s.state.position = c.position + c.velocity * tau + 0.5 * c.acceleration * tau * tau + v_tau * (dt - tau);
+    s.state.velocity = v_tau;
+    s.state.acceleration = tau < dt ? Eigen::Vector3d::Zero() : c.acceleration;
+    s.yaw = c.yaw_rad + c.yaw_rate_radps * dt;
+    s.yaw_rate = c.yaw_rate_radps;
+    return s;
+  }
   if (!from_odometry && current_) {
     const UniformBspline spline = current_->position_spline();
     s.state.position = spline.position(s.time_s);
@@ -170,6 +197,16 @@ void ReplanFsm::brake(const FsmInputs& in, const std::string& why, StepOutput* o
   status_.last_failure = why;
   if (!current_ && !(in.odometry && all_finite(in.odometry->position) && all_finite(in.odometry->velocity)))
     return;  // nothing commanded and nothing known: the flight controller keeps holding
+  if (follows_commanded(in)) {
+    // The bridge is not flying our trajectory but a rule of its own (hold, take-off, its own
+    // brake), which already stops the vehicle: nothing to publish.
+    current_is_brake_ = true;
+    unsafe_ = false;
+    last_brake_s_ = in.now_s;
+    if (status_.state != PlannerState::kEmergencyStop) ++status_.emergency_stops;
+    status_.state = PlannerState::kEmergencyStop;
+    return;
+  }
   const Start s = plan_start(in, !current_);
   const PredictedObstacles predicted(obstacles_, planner_config_.check_clearance_m,
                                      in.now_s + planner_config_.prediction_horizon_s,
@@ -240,10 +277,17 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
     return out;
   }
 
-  if (!odom_ok || !map_ok) {
-    const std::string why = !odom_ok ? "odometry invalid or stale" : "local map missing or stale";
+  const bool obstacles_ok = !config_.obstacles_required ||
+                            (in.obstacles_stamp_s && std::isfinite(*in.obstacles_stamp_s) &&
+                             now - *in.obstacles_stamp_s <= config_.obstacles_timeout_s &&
+                             *in.obstacles_stamp_s <= now + config_.obstacles_timeout_s);
+  if (!odom_ok || !map_ok || !obstacles_ok) {
+    const std::string why = !odom_ok ? "odometry invalid or stale"
+                            : !map_ok ? "local map missing or stale"
+                                      : "moving obstacles missing or stale";
     if (!odom_ok) ++status_.bad_odometry;
     if (!map_ok) ++status_.stale_map;
+    if (!obstacles_ok) ++status_.stale_obstacles;
     if (trajectory_moving(now) && !current_is_brake_) brake(in, why + ": braking", &out);
     status_.last_failure = why;
     out.status = status_;
@@ -289,12 +333,14 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
     const bool unsafe = !current_check.collision_free();
     if (unsafe && !unsafe_) unsafe_since_s_ = now;
     unsafe_ = unsafe;
-    tracking_lost = (odom.position - spline.position(now)).norm() > config_.max_tracking_error_m;
+    // While the bridge flies a rule of its own, plans start from that rule's state anyway.
+    tracking_lost = !follows_commanded(in) &&
+                    (odom.position - spline.position(now)).norm() > config_.max_tracking_error_m;
   } else {
     unsafe_ = false;
   }
 
-  const bool period_due = now - last_plan_attempt_s_ >= config_.period_s - 1e-9;
+  const bool period_due = now - last_plan_attempt_s_ >= config_.period_s - config_.period_slack_s - 1e-9;
   if (reason.empty()) {
     if (status_.state == PlannerState::kPlanning && period_due) {
       reason = "start";

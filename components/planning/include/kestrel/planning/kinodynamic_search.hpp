@@ -48,8 +48,8 @@ struct KinodynamicSearchConfig {
   double check_step_m = 0.1;                       // spacing of collision samples along a primitive
   int max_expansions = 400;
   int max_nodes = 30000;
-  double min_altitude_m = 0.3;                     // the flight box: z in [min, max] ...
-  double max_altitude_m = 2.7;
+  double min_altitude_m = 0.5;                     // the flight box: z in [min, max] ...
+  double max_altitude_m = 2.0;
   Eigen::Vector2d box_min_xy = Eigen::Vector2d::Constant(-1e300);  // ... and x, y in [box_min_xy, box_max_xy]
   Eigen::Vector2d box_max_xy = Eigen::Vector2d::Constant(1e300);
   bool unknown_is_occupied = false;

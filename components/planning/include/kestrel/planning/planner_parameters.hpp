@@ -11,9 +11,17 @@
 
 namespace kestrel::planning {
 
+// The kestrel-planner process's own keys (section `process:`).
+struct ProcessParameters {
+  double step_rate_hz = 30.0;       // the state machine runs this often, and on every map, obstacle list and goal
+  double status_rate_hz = 5.0;      // planner/status at least this often, and on every replan
+  bool plan_from_setpoints = true;  // read vehicle/setpoint: plans join what the bridge commands
+};
+
 struct PlannerParameters {
   PlannerConfig planner;
-  ReplanConfig replan;
+  ReplanConfig replan;  // period_slack_s = half the process's step interval
+  ProcessParameters process;
 };
 
 PlannerParameters load_planner_parameters(const Config& root);

@@ -17,13 +17,16 @@
 // Each plan starts from the state on the current trajectory latency_s ahead of now (so the new
 // trajectory joins the old one continuously when it takes over at its start time), or from
 // odometry when there is no trajectory or the vehicle has drifted more than max_tracking_error_m.
+// When the caller says what the flight controller is commanded (FsmInputs::commanded) and that
+// is not one of this planner's trajectories (the bridge holds, takes off or brakes on its own),
+// plans start from that commanded state instead, so the bridge can switch to them without a jump.
 // A goal farther than local_target_distance_m is approached through a local target on the way
 // (inside the map, out of inflated voxels), reached at whatever velocity is best (free end).
 //
 // Bad input never produces a trajectory through an obstacle and never throws: a goal that is not
 // finite, outside the map bounds or (when the map covers it) inside an inflated voxel is refused
 // (FAILED, the vehicle holds or brakes); non-finite or stale odometry, a missing or stale map
-// stop planning (brake if moving); degenerate ellipsoids are repaired (input_checks.hpp). Every
+// (and, when required, a missing or stale obstacle list) stop planning (brake if moving); degenerate ellipsoids are repaired (input_checks.hpp). Every
 // case is counted and named in the status. Not thread safe.
 #pragma once
 
@@ -72,6 +75,15 @@ struct ReplanConfig {
   int escape_max_expansions = 100;  // search budget of each escape attempt (keeps a bad step's time bounded)
   double odometry_timeout_s = 0.2;
   double map_timeout_s = 0.5;
+  // Moving obstacles: when required, a missing or stale obstacle list (FsmInputs::obstacles_stamp_s
+  // older than obstacles_timeout_s) stops planning like a stale map does. Off by default for
+  // in-process callers that hand over known obstacles (benchmarks, tests); kestrel-planner's
+  // parameter file turns it on.
+  bool obstacles_required = false;
+  double obstacles_timeout_s = 0.3;
+  // A periodic replan is due this much before period_s has passed: absorbs the jitter of a
+  // caller that steps on a timer (kestrel-planner: half its step interval). 0: exact.
+  double period_slack_s = 0.0;
   Eigen::Vector3d bounds_min_m = Eigen::Vector3d(-1e3, -1e3, 0.0);  // the map: goals must lie inside
   Eigen::Vector3d bounds_max_m = Eigen::Vector3d(1e3, 1e3, 10.0);
   // Predict moving obstacles as stopping at the map bounds (the room's walls) instead of walking
@@ -89,12 +101,31 @@ struct Odometry {
   double yaw_rad = 0.0;
 };
 
+// What the flight controller is being commanded right now (kestrel-fc-bridge's vehicle/setpoint).
+// While the bridge flies its own rule (hold, take-off, brake) rather than one of this planner's
+// trajectories, plans start from this state, so the bridge can switch to them without a jump.
+struct CommandedState {
+  double stamp_s = 0.0;  // when the setpoint was commanded
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
+  double yaw_rad = 0.0;
+  double yaw_rate_radps = 0.0;
+  bool from_planner = false;  // a sample of one of this planner's trajectories
+};
+
 struct FsmInputs {
   double now_s = 0.0;
   std::optional<Odometry> odometry;                         // latest received, if any
   const mapping::LocalGrid* grid = nullptr;                 // latest local map, if any
   double grid_stamp_s = 0.0;
   const std::vector<MovingEllipsoid>* obstacles = nullptr;  // latest moving obstacles (stamps inside)
+  // When the latest obstacle list was measured (its depth stamp); nullopt: none received yet.
+  // Only read when ReplanConfig::obstacles_required.
+  std::optional<double> obstacles_stamp_s;
+  // Ignored when older than odometry_timeout_s, or when it samples one of this planner's
+  // trajectories (from_planner: the planner's own trajectory is the exact continuation then).
+  std::optional<CommandedState> commanded;
 };
 
 // Mirrors kestrel_msgs/PlannerStatus (plus input counters the health report carries).
@@ -109,6 +140,7 @@ struct PlannerStatusReport {
   std::string last_failure;
   uint32_t bad_odometry = 0, stale_map = 0, repaired_obstacles = 0, rejected_goals = 0, emergency_stops = 0;
   uint32_t escapes = 0;  // escape plans flown
+  uint32_t stale_obstacles = 0;  // steps with a goal but a missing or stale obstacle list (when required)
 };
 
 struct StepOutput {
@@ -138,7 +170,10 @@ class ReplanFsm {
     BoundaryState state;
     double yaw, yaw_rate;
   };
+  // from_odometry: ignore the current trajectory (none, or the vehicle drifted off it). A fresh
+  // commanded state not sampled from this planner's trajectories takes precedence over both.
   Start plan_start(const FsmInputs& in, bool from_odometry) const;
+  bool follows_commanded(const FsmInputs& in) const;
   bool goal_refused(const Eigen::Vector3d& goal, const mapping::LocalGrid* grid, std::string* why) const;
   // The goal, or a point local_target_distance_m toward it; *is_goal tells which.
   Eigen::Vector3d local_target(const Eigen::Vector3d& from, const mapping::LocalGrid* grid, bool* is_goal) const;

@@ -20,8 +20,8 @@ namespace kestrel::planning {
 
 struct TrajectoryCheckConfig {
   double time_step_s = 0.02;
-  double min_altitude_m = 0.3;  // the flight box: z in [min, max] and x, y in [box_min_xy, box_max_xy]
-  double max_altitude_m = 2.7;
+  double min_altitude_m = 0.5;  // the flight box: z in [min, max] and x, y in [box_min_xy, box_max_xy]
+  double max_altitude_m = 2.0;
   Eigen::Vector2d box_min_xy = Eigen::Vector2d::Constant(-1e300);
   Eigen::Vector2d box_max_xy = Eigen::Vector2d::Constant(1e300);
   bool inside_box(const Eigen::Vector3d& p) const {

@@ -1,0 +1,532 @@
+// kestrel-planner's logic below DDS, with hand-worked values: the message conversions
+// (process/planner_messages.hpp), which setpoints sample the planner's own trajectories
+// (process/published_trajectories.hpp), and what the process adds to the state machine —
+// required obstacles going stale, plans that join the bridge's commanded state, the period
+// slack of a timer-driven caller.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "kestrel/planning/replan_fsm.hpp"
+#include "kestrel/runtime/convert.hpp"
+#include "planner_messages.hpp"
+#include "published_trajectories.hpp"
+
+namespace kestrel::planning {
+namespace {
+
+using Eigen::Vector3d;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const double kHalfSqrt2 = std::sqrt(0.5);
+
+// ------------------------------------------------------------------------------------------
+// Messages
+
+nav_msgs::msg::Odometry odometry_msg() {
+  nav_msgs::msg::Odometry m;
+  m.header().frame_id("world");
+  m.header().stamp(runtime::to_time_msg(100.25));
+  m.pose().pose().position(runtime::to_point(Vector3d(1, 2, 3)));
+  // Yaw +90 degrees: body x (forward) points along world +y.
+  m.pose().pose().orientation().w(kHalfSqrt2);
+  m.pose().pose().orientation().z(kHalfSqrt2);
+  m.twist().twist().linear(runtime::to_vector3(Vector3d(1.0, 0.5, 0.2)));  // body FLU
+  return m;
+}
+
+TEST(PlannerMessages, OdometryVelocityIsRotatedFromTheBodyIntoTheWorld) {
+  Odometry o;
+  ASSERT_EQ(msgs::from_msg(odometry_msg(), &o), "");
+  EXPECT_DOUBLE_EQ(o.stamp_s, 100.25);
+  EXPECT_EQ(o.position, Vector3d(1, 2, 3));
+  // R_z(90°) (1, 0.5, 0.2) = (-0.5, 1, 0.2).
+  EXPECT_LT((o.velocity - Vector3d(-0.5, 1.0, 0.2)).norm(), 1e-12);
+  EXPECT_NEAR(o.yaw_rad, M_PI / 2, 1e-12);
+}
+
+TEST(PlannerMessages, BadOdometryIsRefusedWithAReason) {
+  Odometry o;
+  auto m = odometry_msg();
+  m.pose().pose().position().x(kNaN);
+  EXPECT_NE(msgs::from_msg(m, &o).find("position"), std::string::npos);
+  m = odometry_msg();
+  m.pose().pose().orientation().w(2.0);  // norm 2.12
+  EXPECT_NE(msgs::from_msg(m, &o).find("quaternion"), std::string::npos);
+  m = odometry_msg();
+  m.twist().twist().linear().y(std::numeric_limits<double>::infinity());
+  EXPECT_NE(msgs::from_msg(m, &o).find("velocity"), std::string::npos);
+  m = odometry_msg();
+  m.header().frame_id("odom");
+  EXPECT_NE(msgs::from_msg(m, &o).find("frame"), std::string::npos);
+}
+
+kestrel_msgs::msg::LocalMap map_msg() {
+  // 4 x 3 x 2 voxels of 0.5 m = 24 bits = 3 bytes; voxel (1, 2, 1) occupied and inflated:
+  // bit 1 + 4 * (2 + 3 * 1) = 21 = byte 2, bit 5.
+  kestrel_msgs::msg::LocalMap m;
+  m.header().frame_id("world");
+  m.header().stamp(runtime::to_time_msg(50.5));
+  m.origin(runtime::to_point(Vector3d(-1, -1, 0)));
+  m.resolution_m(0.5f);
+  m.size_x(4);
+  m.size_y(3);
+  m.size_z(2);
+  m.inflation_m(0.25f);
+  m.occupied({0, 0, 1 << 5});
+  m.inflated({0, 0, 1 << 5});
+  m.unknown({0xFF, 0xFF, 0xFF});
+  return m;
+}
+
+TEST(PlannerMessages, LocalMapBecomesTheMappingLibrarysGrid) {
+  std::shared_ptr<const mapping::LocalGrid> grid;
+  double stamp = 0;
+  ASSERT_EQ(msgs::from_msg(map_msg(), 1000, &grid, &stamp), "");
+  ASSERT_TRUE(grid);
+  EXPECT_DOUBLE_EQ(stamp, 50.5);
+  // Voxel (1, 2, 1) spans [-0.5, 0) x [0, 0.5) x [0.5, 1).
+  EXPECT_TRUE(grid->occupied(Vector3d(-0.25, 0.25, 0.75)));
+  EXPECT_TRUE(grid->inflated(Vector3d(-0.25, 0.25, 0.75)));
+  EXPECT_FALSE(grid->inflated(Vector3d(0.25, 0.25, 0.75)));  // voxel (2, 2, 1)
+  EXPECT_FALSE(grid->inflated(Vector3d(-0.25, 0.25, 0.25)));  // voxel (1, 2, 0)
+}
+
+TEST(PlannerMessages, MalformedLocalMapsAreRefusedBeforeAllocating) {
+  std::shared_ptr<const mapping::LocalGrid> grid;
+  double stamp = 0;
+  auto m = map_msg();
+  m.inflated({0, 0});
+  EXPECT_NE(msgs::from_msg(m, 1000, &grid, &stamp).find("expected 3"), std::string::npos);
+  m = map_msg();
+  m.size_z(0);
+  EXPECT_NE(msgs::from_msg(m, 1000, &grid, &stamp).find("empty"), std::string::npos);
+  m = map_msg();
+  m.size_x(1u << 31);  // 2^31 x 3 x 2: refused by the count, nothing allocated
+  m.size_y(1u << 31);
+  EXPECT_NE(msgs::from_msg(m, 1000, &grid, &stamp).find("exceed"), std::string::npos);
+  m = map_msg();
+  m.resolution_m(0.0f);
+  EXPECT_NE(msgs::from_msg(m, 1000, &grid, &stamp).find("resolution"), std::string::npos);
+  m = map_msg();
+  m.origin().y(kNaN);
+  EXPECT_NE(msgs::from_msg(m, 1000, &grid, &stamp).find("origin"), std::string::npos);
+  m = map_msg();
+  EXPECT_NE(msgs::from_msg(m, 23, &grid, &stamp).find("exceed"), std::string::npos);  // 24 > 23
+  EXPECT_FALSE(grid);
+}
+
+kestrel_msgs::msg::Obstacle obstacle(uint8_t classification, double inflation) {
+  kestrel_msgs::msg::Obstacle o;
+  o.classification(classification);
+  o.position(runtime::to_point(Vector3d(3, 4, 0.9)));
+  o.velocity(runtime::to_vector3(Vector3d(-1, 0, 0)));
+  o.semi_axes(runtime::to_vector3(Vector3d(0.3, 0.2, 0.9)));
+  o.inflation_m(static_cast<float>(inflation));
+  o.orientation().w(kHalfSqrt2);
+  o.orientation().z(kHalfSqrt2);
+  return o;
+}
+
+TEST(PlannerMessages, ObstaclesBecomeInflatedMovingEllipsoidsAtTheListsStamp) {
+  namespace C = kestrel_msgs::msg::Obstacle_Constants;
+  kestrel_msgs::msg::ObstacleArray m;
+  m.header().frame_id("world");
+  m.header().stamp(runtime::to_time_msg(20.125));
+  m.obstacles({obstacle(C::CLASS_DYNAMIC, 0.2), obstacle(C::CLASS_STATIC, 0.2), obstacle(C::CLASS_UNKNOWN, 0.5)});
+  msgs::ObstacleList list;
+  ASSERT_EQ(msgs::from_msg(m, 0.35, &list), "");
+  EXPECT_DOUBLE_EQ(list.stamp_s, 20.125);
+  EXPECT_EQ(list.skipped_static, 1);
+  ASSERT_EQ(list.ellipsoids.size(), 2u);
+  const MovingEllipsoid& a = list.ellipsoids[0];
+  EXPECT_DOUBLE_EQ(a.stamp, 20.125);
+  EXPECT_EQ(a.position, Vector3d(3, 4, 0.9));
+  EXPECT_EQ(a.velocity, Vector3d(-1, 0, 0));
+  // max(0.2, 0.35) = 0.35 on every axis (float inflation_m, so not exactly).
+  EXPECT_LT((a.semi_axes - Vector3d(0.65, 0.55, 1.25)).norm(), 1e-12);
+  EXPECT_LT((list.ellipsoids[1].semi_axes - Vector3d(0.8, 0.7, 1.4)).norm(), 1e-7);  // its own 0.5 wins
+  // Yaw 90°: the ellipsoid's x axis along world y.
+  EXPECT_LT((a.rotation.col(0) - Vector3d(0, 1, 0)).norm(), 1e-12);
+  // Centre at t: position + (t - stamp) v.
+  EXPECT_LT((a.center_at(21.125) - Vector3d(2, 4, 0.9)).norm(), 1e-12);
+}
+
+TEST(PlannerMessages, DegenerateObstaclesPassForRepairButBadListsAreRefused) {
+  namespace C = kestrel_msgs::msg::Obstacle_Constants;
+  kestrel_msgs::msg::ObstacleArray m;
+  m.header().stamp(runtime::to_time_msg(20.0));  // empty frame: world
+  auto o = obstacle(C::CLASS_DYNAMIC, kNaN);
+  o.orientation().w(0.0);
+  o.orientation().z(0.0);  // zero quaternion
+  m.obstacles({o});
+  msgs::ObstacleList list;
+  ASSERT_EQ(msgs::from_msg(m, 0.35, &list), "");
+  ASSERT_EQ(list.ellipsoids.size(), 1u);
+  EXPECT_FALSE(list.ellipsoids[0].rotation.allFinite());              // sanitize_obstacles repairs it
+  EXPECT_LT((list.ellipsoids[0].semi_axes - Vector3d(0.65, 0.55, 1.25)).norm(), 1e-12);  // NaN inflation: 0
+  ObstacleSanitizeReport report;
+  const auto repaired = sanitize_obstacles(list.ellipsoids, ObstacleSanitizeConfig{}, &report);
+  EXPECT_EQ(report.repaired_rotation, 1);
+  ASSERT_EQ(repaired.size(), 1u);
+  EXPECT_NEAR(repaired[0].semi_axes.minCoeff(), 1.25, 1e-12);  // the enclosing sphere
+
+  m.header().frame_id("camera_depth_optical_frame");
+  EXPECT_NE(msgs::from_msg(m, 0.35, &list).find("frame"), std::string::npos);
+  m.header().frame_id("world");
+  m.header().stamp(builtin_interfaces::msg::Time{});
+  EXPECT_NE(msgs::from_msg(m, 0.35, &list).find("zero stamp"), std::string::npos);
+}
+
+TEST(PlannerMessages, GoalsInTheWorldFrameOnly) {
+  geometry_msgs::msg::PoseStamped g;
+  g.pose().position(runtime::to_point(Vector3d(5, -2, 1.5)));
+  Vector3d goal;
+  ASSERT_EQ(msgs::from_msg(g, &goal), "");
+  EXPECT_EQ(goal, Vector3d(5, -2, 1.5));
+  g.pose().position().x(kNaN);  // passed on: the state machine refuses it by name
+  EXPECT_EQ(msgs::from_msg(g, &goal), "");
+  EXPECT_TRUE(std::isnan(goal.x()));
+  g.header().frame_id("base_link");
+  EXPECT_NE(msgs::from_msg(g, &goal).find("frame"), std::string::npos);
+}
+
+TEST(PlannerMessages, Setpoints) {
+  namespace C = kestrel_msgs::msg::PositionSetpoint_Constants;
+  kestrel_msgs::msg::PositionSetpoint m;
+  m.header().frame_id("world");
+  m.header().stamp(runtime::to_time_msg(7.5));
+  m.position(runtime::to_point(Vector3d(1, 1, 1)));
+  m.velocity(runtime::to_vector3(Vector3d(0.5, 0, 0)));
+  m.acceleration(runtime::to_vector3(Vector3d(0, 0, -1)));
+  m.yaw(0.3);
+  m.yaw_rate(0.1);
+  m.trajectory_id(12);
+  m.source(C::SOURCE_TRAJECTORY);
+  msgs::Setpoint s;
+  ASSERT_EQ(msgs::from_msg(m, &s), "");
+  EXPECT_TRUE(s.from_trajectory);
+  EXPECT_EQ(s.trajectory_id, 12u);
+  EXPECT_DOUBLE_EQ(s.state.stamp_s, 7.5);
+  EXPECT_EQ(s.state.acceleration, Vector3d(0, 0, -1));
+  EXPECT_FALSE(s.state.from_planner);
+  m.source(C::SOURCE_HOLD);
+  ASSERT_EQ(msgs::from_msg(m, &s), "");
+  EXPECT_FALSE(s.from_trajectory);
+  m.source(9);
+  EXPECT_NE(msgs::from_msg(m, &s).find("source"), std::string::npos);
+  m.source(C::SOURCE_HOLD);
+  m.yaw(kNaN);
+  EXPECT_NE(msgs::from_msg(m, &s).find("non-finite"), std::string::npos);
+}
+
+TEST(PlannerMessages, TrajectoryAndStatusOut) {
+  Trajectory t;
+  t.trajectory_id = 42;
+  t.start_time_s = 1700000000.125;
+  t.knot_span_s = 0.1;
+  t.control_points = {Vector3d(0, 0, 1), Vector3d(1, 0, 1), Vector3d(2, 0, 1), Vector3d(3, 0, 1)};
+  t.yaw_control_points = {0, 0, 0, 0};
+  kestrel_msgs::msg::BsplineTrajectory m;
+  msgs::to_msg(t, 0.0, &m);
+  EXPECT_EQ(m.header().stamp().sec(), 0);  // no obstacles used
+  EXPECT_EQ(m.header().stamp().nanosec(), 0u);
+  EXPECT_EQ(m.header().frame_id(), "world");
+  // Seconds since the epoch as a double carry about 0.24 us of resolution.
+  EXPECT_NEAR(static_cast<double>(runtime::to_ns(m.start_time()) - 1700000000125000000LL), 0.0, 1000.0);
+  EXPECT_EQ(m.trajectory_id(), 42u);
+  EXPECT_EQ(m.degree(), 3);
+  ASSERT_EQ(m.control_points().size(), 4u);
+  EXPECT_EQ(m.control_points()[3].x(), 3.0);
+  EXPECT_EQ(m.yaw_control_points().size(), 4u);
+  msgs::to_msg(t, 1700000000.0625, &m);
+  // The obstacles' depth stamp.
+  EXPECT_NEAR(static_cast<double>(runtime::to_ns(m.header().stamp()) - 1700000000062500000LL), 0.0, 1000.0);
+
+  PlannerStatusReport s;
+  s.state = PlannerState::kEmergencyStop;
+  s.goal = Vector3d(1, 2, 3);
+  s.replans = 7;
+  s.failures = 2;
+  s.total_ms = 1.5;
+  s.last_failure = "no safe plan in time";
+  kestrel_msgs::msg::PlannerStatus st;
+  msgs::to_msg(s, 10.0, &st);
+  EXPECT_EQ(st.state(), kestrel_msgs::msg::PlannerStatus_Constants::EMERGENCY_STOP);
+  EXPECT_EQ(st.goal().z(), 3.0);
+  EXPECT_EQ(st.replans(), 7u);
+  EXPECT_EQ(st.failures(), 2u);
+  EXPECT_EQ(st.total_ms(), 1.5);
+  EXPECT_EQ(st.last_failure(), "no safe plan in time");
+  EXPECT_EQ(st.header().stamp().sec(), 10);
+}
+
+// ------------------------------------------------------------------------------------------
+// Which setpoints fly our trajectories
+
+TEST(PublishedTrajectories, TheNewestOrAnOlderOneUntilTheNewestWasDue) {
+  PublishedTrajectories p(0.1);
+  EXPECT_FALSE(p.flies_ours(true, 1, 0.0));  // nothing published
+  p.add(1, 10.0);
+  p.add(2, 10.1);
+  EXPECT_TRUE(p.flies_ours(true, 2, 10.5));
+  EXPECT_TRUE(p.flies_ours(true, 1, 10.15));   // 2 started 0.05 s ago: the bridge may not have switched
+  EXPECT_FALSE(p.flies_ours(true, 1, 10.25));  // 0.15 s after: 2 was refused
+  EXPECT_FALSE(p.flies_ours(true, 7, 10.15));  // not ours
+  EXPECT_FALSE(p.flies_ours(false, 2, 10.5));  // a hold or brake of the bridge's own
+}
+
+// ------------------------------------------------------------------------------------------
+// The state machine with the process's inputs
+
+PlannerConfig planner_config() {
+  PlannerConfig c;
+  c.search.min_altitude_m = c.check.min_altitude_m = 0.5;
+  c.search.max_altitude_m = c.check.max_altitude_m = 2.0;
+  return c;
+}
+
+ReplanConfig replan_config() {
+  ReplanConfig r;
+  r.bounds_min_m = Vector3d(-10, -10, 0);
+  r.bounds_max_m = Vector3d(20, 10, 3);
+  return r;
+}
+
+struct World {
+  mapping::LocalGrid grid{Vector3d(-5, -5, 0), 0.1, Eigen::Vector3i(200, 100, 30), 0.3};
+  std::vector<MovingEllipsoid> obstacles;
+  double t = 100.0;
+  Odometry odom;
+  World() {
+    odom.position = Vector3d(0, 0, 1);
+    odom.stamp_s = t;
+  }
+  FsmInputs inputs() const {
+    FsmInputs in;
+    in.now_s = t;
+    in.odometry = odom;
+    in.grid = &grid;
+    in.grid_stamp_s = t;
+    in.obstacles = &obstacles;
+    return in;
+  }
+};
+
+TEST(PlannerFsmInputs, RequiredObstaclesMissingOrStaleStopPlanningAndBrake) {
+  ReplanConfig rc = replan_config();
+  rc.obstacles_required = true;
+  rc.obstacles_timeout_s = 0.3;
+  ReplanFsm fsm(planner_config(), rc);
+  World w;
+  fsm.set_goal(Vector3d(8, 0, 1));
+  FsmInputs in = w.inputs();  // no obstacle list yet
+  StepOutput out = fsm.step(in);
+  EXPECT_FALSE(out.trajectory);
+  EXPECT_EQ(out.status.last_failure, "moving obstacles missing or stale");
+  EXPECT_EQ(out.status.stale_obstacles, 1u);
+  EXPECT_EQ(out.status.state, PlannerState::kPlanning);
+
+  in.obstacles_stamp_s = w.t - 0.05;  // fresh
+  out = fsm.step(in);
+  ASSERT_TRUE(out.trajectory) << out.status.last_failure;
+  EXPECT_EQ(out.status.state, PlannerState::kExecuting);
+
+  // 1 s into the flight the list stops coming: 0.31 s after its stamp the vehicle brakes.
+  const Trajectory flying = *out.trajectory;
+  const UniformBspline spline = flying.position_spline();
+  w.t += 1.0;
+  w.odom.position = spline.position(w.t);
+  w.odom.velocity = spline.velocity(w.t);
+  w.odom.stamp_s = w.t;
+  in = w.inputs();
+  in.obstacles_stamp_s = w.t - 0.31;
+  out = fsm.step(in);
+  ASSERT_TRUE(out.trajectory);
+  EXPECT_EQ(out.status.state, PlannerState::kEmergencyStop);
+  EXPECT_EQ(out.status.last_failure, "moving obstacles missing or stale");
+  EXPECT_EQ(out.status.stale_obstacles, 2u);
+  const UniformBspline brake = out.trajectory->position_spline();
+  // Continuous with what was flown at its start, and at rest at its end.
+  EXPECT_LT((brake.position(brake.start_time()) - spline.position(brake.start_time())).norm(), 1e-9);
+  EXPECT_LT((brake.velocity(brake.start_time()) - spline.velocity(brake.start_time())).norm(), 1e-9);
+  EXPECT_LT(brake.velocity(brake.end_time()).norm(), 1e-9);
+}
+
+TEST(PlannerFsmInputs, ObstaclesNotRequiredByDefault) {
+  ReplanFsm fsm(planner_config(), replan_config());
+  World w;
+  fsm.set_goal(Vector3d(8, 0, 1));
+  const StepOutput out = fsm.step(w.inputs());  // no obstacle stamp at all
+  ASSERT_TRUE(out.trajectory) << out.status.last_failure;
+  EXPECT_EQ(out.status.stale_obstacles, 0u);
+}
+
+// Position and velocity at the trajectory's start.
+std::pair<Vector3d, Vector3d> start_state(const Trajectory& t) {
+  const UniformBspline s = t.position_spline();
+  return {s.position(t.start_time_s), s.velocity(t.start_time_s)};
+}
+
+TEST(PlannerFsmInputs, PlansStartFromTheBridgesHoldNotFromOdometry) {
+  ReplanFsm fsm(planner_config(), replan_config());
+  World w;
+  w.odom.position = Vector3d(0.08, -0.05, 0.97);  // the vehicle a few cm off the hold point
+  fsm.set_goal(Vector3d(8, 0, 1));
+  FsmInputs in = w.inputs();
+  CommandedState hold;
+  hold.stamp_s = w.t - 0.01;
+  hold.position = Vector3d(0, 0, 1);
+  hold.yaw_rad = 0.5;
+  in.commanded = hold;
+  const StepOutput out = fsm.step(in);
+  ASSERT_TRUE(out.trajectory) << out.status.last_failure;
+  const auto [p, v] = start_state(*out.trajectory);
+  EXPECT_LT((p - Vector3d(0, 0, 1)).norm(), 1e-9);
+  EXPECT_LT(v.norm(), 1e-9);
+  ASSERT_FALSE(out.trajectory->yaw_control_points.empty());
+  EXPECT_NEAR(out.trajectory->yaw_spline()->evaluate(out.trajectory->start_time_s), 0.5, 1e-9);
+}
+
+TEST(PlannerFsmInputs, CommandedStatesAreExtrapolatedToTheStartTime) {
+  World w;
+  const double latency = ReplanConfig{}.latency_s;  // 0.05 s
+  struct Case {
+    Vector3d v, a;
+    double age_s;
+    Vector3d p_expected, v_expected;
+  };
+  // Take-off climb at 0.7 m/s, 0.02 s old: dt = 0.07 s.
+  // Brake from 2 m/s at 4 m/s^2: dt = 0.05 s -> p + 2 * 0.05 - 2 * 0.05^2 = +0.095 m, v 1.8 m/s.
+  // Brake from 0.1 m/s at 4 m/s^2: stops after 0.025 s at +0.1 * 0.025 - 2 * 0.025^2 = +0.00125 m.
+  const Case cases[] = {
+      {Vector3d(0, 0, 0.7), Vector3d::Zero(), 0.02, Vector3d(0, 0, 1.049), Vector3d(0, 0, 0.7)},
+      {Vector3d(2, 0, 0), Vector3d(-4, 0, 0), 0.0, Vector3d(0.095, 0, 1), Vector3d(1.8, 0, 0)},
+      {Vector3d(0.1, 0, 0), Vector3d(-4, 0, 0), 0.0, Vector3d(0.00125, 0, 1), Vector3d::Zero()},
+  };
+  for (const Case& c : cases) {
+    ReplanFsm fsm(planner_config(), replan_config());
+    fsm.set_goal(Vector3d(8, 0, 1));
+    FsmInputs in = w.inputs();
+    CommandedState cmd;
+    cmd.stamp_s = w.t - c.age_s;
+    cmd.position = Vector3d(0, 0, 1);
+    cmd.velocity = c.v;
+    cmd.acceleration = c.a;
+    in.commanded = cmd;
+    const StepOutput out = fsm.step(in);
+    ASSERT_TRUE(out.trajectory) << out.status.last_failure;
+    EXPECT_DOUBLE_EQ(out.trajectory->start_time_s, w.t + latency);
+    const auto [p, v] = start_state(*out.trajectory);
+    EXPECT_LT((p - c.p_expected).norm(), 1e-9) << p.transpose();
+    EXPECT_LT((v - c.v_expected).norm(), 1e-9) << v.transpose();
+  }
+}
+
+TEST(PlannerFsmInputs, OwnTrajectoryWinsWhileTheBridgeFliesItAndStaleCommandsAreIgnored) {
+  ReplanFsm fsm(planner_config(), replan_config());
+  World w;
+  fsm.set_goal(Vector3d(8, 0, 1));
+  StepOutput out = fsm.step(w.inputs());
+  ASSERT_TRUE(out.trajectory);
+  const Trajectory first = *out.trajectory;
+  const UniformBspline s = first.position_spline();
+
+  // 0.5 s on, the bridge samples our trajectory (from_planner) -- its numbers, 2 cm off, do not
+  // matter: the plan continues our own curve exactly.
+  w.t += 0.5;
+  w.odom.position = s.position(w.t);
+  w.odom.velocity = s.velocity(w.t);
+  w.odom.stamp_s = w.t;
+  FsmInputs in = w.inputs();
+  CommandedState cmd;
+  cmd.stamp_s = w.t;
+  cmd.position = s.position(w.t) + Vector3d(0, 0.02, 0);
+  cmd.velocity = s.velocity(w.t);
+  cmd.from_planner = true;
+  in.commanded = cmd;
+  out = fsm.step(in);
+  ASSERT_TRUE(out.trajectory) << out.status.last_failure;
+  EXPECT_LT((start_state(*out.trajectory).first - s.position(w.t + 0.05)).norm(), 1e-9);
+  const Trajectory second = *out.trajectory;
+
+  // A bridge hold 0.3 s old (odometry timeout 0.2 s) is not trusted either.
+  const UniformBspline s2 = second.position_spline();
+  w.t += 0.1;
+  w.odom.position = s2.position(w.t);
+  w.odom.velocity = s2.velocity(w.t);
+  w.odom.stamp_s = w.t;
+  in = w.inputs();
+  cmd.from_planner = false;
+  cmd.stamp_s = w.t - 0.3;
+  cmd.position = Vector3d(0, 0, 1);
+  cmd.velocity.setZero();
+  in.commanded = cmd;
+  out = fsm.step(in);
+  ASSERT_TRUE(out.trajectory) << out.status.last_failure;
+  EXPECT_LT((start_state(*out.trajectory).first - s2.position(w.t + 0.05)).norm(), 1e-9);
+}
+
+TEST(PlannerFsmInputs, NoBrakeIsPublishedWhileTheBridgeFliesItsOwnRule) {
+  ReplanFsm fsm(planner_config(), replan_config());
+  World w;
+  fsm.set_goal(Vector3d(8, 0, 1));
+  StepOutput out = fsm.step(w.inputs());
+  ASSERT_TRUE(out.trajectory);
+  const UniformBspline s = out.trajectory->position_spline();
+  w.t += 0.5;
+  // Odometry goes stale while the bridge holds on its own (it never started following).
+  FsmInputs in = w.inputs();
+  CommandedState hold;
+  hold.stamp_s = w.t;
+  hold.position = Vector3d(0, 0, 1);
+  in.commanded = hold;
+  out = fsm.step(in);
+  EXPECT_FALSE(out.trajectory);
+  EXPECT_EQ(out.status.state, PlannerState::kEmergencyStop);
+  EXPECT_EQ(out.status.last_failure, "odometry invalid or stale");
+  // The same while the bridge flies our trajectory: a brake joining it is published.
+  ReplanFsm fsm2(planner_config(), replan_config());
+  World w2;
+  fsm2.set_goal(Vector3d(8, 0, 1));
+  ASSERT_TRUE(fsm2.step(w2.inputs()).trajectory);
+  w2.t += 0.5;
+  in = w2.inputs();
+  hold.stamp_s = w2.t;
+  hold.position = s.position(w2.t);
+  hold.velocity = s.velocity(w2.t);
+  hold.from_planner = true;
+  in.commanded = hold;
+  out = fsm2.step(in);
+  ASSERT_TRUE(out.trajectory);
+  EXPECT_EQ(out.status.state, PlannerState::kEmergencyStop);
+  const UniformBspline b = out.trajectory->position_spline();
+  EXPECT_LT((b.position(b.start_time()) - s.position(b.start_time())).norm(), 1e-9);
+}
+
+TEST(PlannerFsmInputs, PeriodSlackLetsATimerDrivenReplanComeHalfAStepEarly) {
+  ReplanConfig rc = replan_config();
+  rc.period_slack_s = 0.5 / 30.0;  // kestrel-planner at 30 Hz steps
+  ReplanFsm fsm(planner_config(), rc);
+  World w;
+  fsm.set_goal(Vector3d(8, 0, 1));
+  StepOutput out = fsm.step(w.inputs());
+  ASSERT_TRUE(out.trajectory);
+  const UniformBspline s = out.trajectory->position_spline();
+  const double t0 = w.t;
+  auto at = [&](double dt) {
+    w.t = t0 + dt;
+    w.odom.position = s.position(w.t);
+    w.odom.velocity = s.velocity(w.t);
+    w.odom.stamp_s = w.t;
+    return w.inputs();
+  };
+  out = fsm.step(at(0.08));  // 0.1 - 0.0167 = 0.0833 s not yet reached
+  EXPECT_FALSE(out.replanned);
+  out = fsm.step(at(0.085));
+  EXPECT_TRUE(out.replanned);
+  EXPECT_EQ(out.reason, "period");
+}
+
+}  // namespace
+}  // namespace kestrel::planning
