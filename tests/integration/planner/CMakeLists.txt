@@ -1,0 +1,17 @@
+# kestrel-planner's tests (enabled by add_subdirectory(planner) in tests/integration/CMakeLists.txt):
+#   test_planner_process           (label unit) message conversions, which setpoints fly our
+#                                  trajectories, the state machine with the process's inputs
+#   integration_planner_flight     kestrel-sim + kestrel-fc-bridge + truth-fed scans + kestrel-map +
+#                                  kestrel-planner through `kestrel launch`; kestrel-test-planner-flight
+#                                  arms, takes off, follows, sends a goal behind a pillar and judges
+#                                  from real topics (latency, continuity, status, truth)
+kestrel_gtest(NAME test_planner_process SOURCES test_planner_process.cpp LIBS kestrel_planning_msgs)
+kestrel_executable(NAME kestrel-test-planner-flight SOURCES planner_flight_main.cpp
+  LIBS kestrel_planning kestrel_runtime spdlog::spdlog)
+
+set(here ${CMAKE_CURRENT_SOURCE_DIR})
+kestrel_script_test(NAME integration_planner_flight DOMAIN 150 TIMEOUT 90
+  COMMAND ${CMAKE_BINARY_DIR}/bin/kestrel launch ${here}/flight.yaml --arg tests_dir=${here}
+          --arg fc_port=24780 --arg bridge_port=24740)
+kestrel_executable(NAME kestrel-test-truth-obstacles-pub SOURCES truth_obstacles_pub.cpp
+  LIBS kestrel_runtime spdlog::spdlog)

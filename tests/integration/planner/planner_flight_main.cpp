@@ -1,0 +1,511 @@
+// kestrel-test-planner-flight: the judge of kestrel-planner's integration test. With kestrel-sim,
+// kestrel-fc-bridge, the truth-fed scans, kestrel-map and kestrel-planner running, it flies the
+// vehicle through the stack's own topics — ARM, TAKEOFF, START_FOLLOWING on vehicle/command,
+// then each goal of --goals on planner/goal — and judges from real topics only:
+//   - the first planner/trajectory of each goal within --latency-limit-ms of the goal's
+//     reception by the planner (its health timing goal_to_trajectory; the end-to-end time from
+//     publication to this program's reception is printed beside it);
+//   - that trajectory starts where the bridge holds (vehicle/setpoint) and the vehicle is
+//     (sim/truth), and ends toward the goal;
+//   - every later trajectory starts on its predecessor (continuity at its start time), stays in
+//     the altitude band, and the bridge refused none (its health counter trajectories_refused);
+//   - planner/status progresses (EXECUTING, replans rising, GOAL_REACHED);
+//   - sim/truth: the vehicle reaches each goal with no collision.
+// It prints the replan times of planner/status (search/optimise/check/total p50/p99) and the
+// latencies. Exit 0 when every check passed, 1 otherwise.
+#include <spdlog/spdlog.h>
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include "kestrel/common/stats.hpp"
+#include "kestrel/planning/trajectory.hpp"
+#include "kestrel/runtime/component.hpp"
+#include "kestrel/runtime/convert.hpp"
+#include "kestrel/runtime/pubsub.hpp"
+#include "kestrel_msgs/msg/BsplineTrajectory.h"
+#include "kestrel_msgs/msg/Health.h"
+#include "kestrel_msgs/msg/PlannerStatus.h"
+#include "kestrel_msgs/msg/PositionSetpoint.h"
+#include "kestrel_msgs/msg/SimTruth.h"
+#include "kestrel_msgs/msg/VehicleCommand.h"
+#include "kestrel_msgs/msg/VehicleCommandAck.h"
+#include "kestrel_msgs/msg/VehicleStatus.h"
+#include "geometry_msgs/msg/PoseStamped.h"
+
+using namespace kestrel::runtime;
+namespace VC = kestrel_msgs::msg::VehicleCommand_Constants;
+namespace PS = kestrel_msgs::msg::PlannerStatus_Constants;
+namespace SP = kestrel_msgs::msg::PositionSetpoint_Constants;
+using Eigen::Vector3d;
+
+namespace {
+
+struct Options {
+  std::vector<Vector3d> goals;
+  double takeoff_m = 1.2;
+  double latency_limit_ms = 100.0;
+  double goal_timeout_s = 25.0;
+  double goal_tolerance_m = 0.5;
+  double min_altitude_m = 0.5, max_altitude_m = 2.0;
+};
+
+struct Received {
+  kestrel::planning::Trajectory trajectory;
+  int64_t reception_ns;
+  int64_t header_stamp_ns;
+};
+
+struct TruthSample {
+  double stamp_s;
+  Vector3d position;
+  double speed;
+  uint32_t collisions;
+  double min_clearance_m;
+};
+
+kestrel::planning::Trajectory trajectory_from_msg(const kestrel_msgs::msg::BsplineTrajectory& m) {
+  kestrel::planning::Trajectory t;
+  t.trajectory_id = m.trajectory_id();
+  t.start_time_s = to_seconds(m.start_time());
+  t.degree = m.degree();
+  t.knot_span_s = m.knot_span_s();
+  for (const auto& p : m.control_points()) t.control_points.push_back(from_msg(p));
+  t.yaw_control_points = m.yaw_control_points();
+  return t;
+}
+
+const kestrel_msgs::msg::Timing* timing(const kestrel_msgs::msg::Health& h, const std::string& name) {
+  for (const auto& t : h.timings())
+    if (t.name() == name) return &t;
+  return nullptr;
+}
+
+uint64_t counter(const kestrel_msgs::msg::Health& h, const std::string& name) {
+  for (const auto& c : h.counters())
+    if (c.name() == name) return c.value();
+  return 0;
+}
+
+class Judge {
+ public:
+  Judge(Node& node, Options o)
+      : node_(node), o_(std::move(o)), command_pub_(node, kestrel::topics::vehicle_command),
+        goal_pub_(node, kestrel::topics::planner_goal), vehicle_(node, kestrel::topics::vehicle_status),
+        truth_sub_(node, kestrel::topics::sim_truth,
+                   Subscriber<kestrel_msgs::msg::SimTruth>::Callback(
+                       [this](const kestrel_msgs::msg::SimTruth& m, const SampleMeta&) {
+                         std::lock_guard<std::mutex> l(mutex_);
+                         truth_.push_back({to_seconds(m.header().stamp()), from_msg(m.vehicle_pose().position()),
+                                           from_msg(m.vehicle_velocity()).norm(), m.collisions(), m.min_clearance_m()});
+                       }),
+                   SubscriberOptions{Delivery::Immediate, 0}),
+        ack_sub_(node, kestrel::topics::vehicle_command_ack,
+                 Subscriber<kestrel_msgs::msg::VehicleCommandAck>::Callback(
+                     [this](const kestrel_msgs::msg::VehicleCommandAck& m, const SampleMeta&) {
+                       std::lock_guard<std::mutex> l(mutex_);
+                       acks_.push_back(m);
+                     }),
+                 SubscriberOptions{Delivery::Immediate, 0}),
+        trajectory_sub_(node, kestrel::topics::planner_trajectory,
+                        Subscriber<kestrel_msgs::msg::BsplineTrajectory>::Callback(
+                            [this](const kestrel_msgs::msg::BsplineTrajectory& m, const SampleMeta& meta) {
+                              std::lock_guard<std::mutex> l(mutex_);
+                              trajectories_.push_back({trajectory_from_msg(m), meta.reception_stamp_ns > 0 ? meta.reception_stamp_ns : now_ns(),
+                                                       to_ns(m.header().stamp())});
+                            }),
+                        SubscriberOptions{Delivery::Immediate, 0}),
+        status_sub_(node, kestrel::topics::planner_status,
+                    Subscriber<kestrel_msgs::msg::PlannerStatus>::Callback(
+                        [this](const kestrel_msgs::msg::PlannerStatus& m, const SampleMeta&) {
+                          std::lock_guard<std::mutex> l(mutex_);
+                          statuses_.push_back(m);
+                        }),
+                    SubscriberOptions{Delivery::Immediate, 0}),
+        setpoint_sub_(node, kestrel::topics::vehicle_setpoint,
+                      Subscriber<kestrel_msgs::msg::PositionSetpoint>::Callback(
+                          [this](const kestrel_msgs::msg::PositionSetpoint& m, const SampleMeta&) {
+                            std::lock_guard<std::mutex> l(mutex_);
+                            setpoints_.push_back(m);
+                          }),
+                      SubscriberOptions{Delivery::Immediate, 0}),
+        health_sub_(node, kestrel::topics::health,
+                    Subscriber<kestrel_msgs::msg::Health>::Callback(
+                        [this](const kestrel_msgs::msg::Health& m, const SampleMeta&) {
+                          std::lock_guard<std::mutex> l(mutex_);
+                          health_[m.component_name()].push_back(m);
+                        }),
+                    SubscriberOptions{Delivery::Immediate, 0}) {
+    thread_ = std::thread([this] {
+      bool ok = false;
+      try {
+        ok = run();
+      } catch (const std::exception& e) {
+        spdlog::error("{}", e.what());
+      }
+      spdlog::info("planner flight: {}", ok ? "PASSED" : "FAILED");
+      node_.request_stop(ok ? 0 : 1);
+    });
+  }
+  ~Judge() {
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  bool wait(const std::function<bool()>& pred, double timeout_s, const std::string& what) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (!node_.stop_requested() && std::chrono::steady_clock::now() < end) {
+      if (pred()) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    const bool ok = pred();
+    if (!ok) spdlog::error("timed out after {} s waiting for {}", timeout_s, what);
+    return ok;
+  }
+  bool check(bool ok, const std::string& what) {
+    if (ok) {
+      spdlog::info("ok: {}", what);
+    } else {
+      spdlog::error("FAILED: {}", what);
+      failed_ = true;
+    }
+    return ok;
+  }
+  std::optional<TruthSample> truth() {
+    std::lock_guard<std::mutex> l(mutex_);
+    if (truth_.empty()) return std::nullopt;
+    return truth_.back();
+  }
+  std::optional<TruthSample> truth_at(double t) {
+    std::lock_guard<std::mutex> l(mutex_);
+    std::optional<TruthSample> best;
+    for (const auto& s : truth_)
+      if (!best || std::abs(s.stamp_s - t) < std::abs(best->stamp_s - t)) best = s;
+    return best;
+  }
+  std::optional<kestrel_msgs::msg::Health> health(const std::string& component) {
+    std::lock_guard<std::mutex> l(mutex_);
+    auto it = health_.find(component);
+    if (it == health_.end() || it->second.empty()) return std::nullopt;
+    return it->second.back();
+  }
+  std::size_t trajectory_count() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return trajectories_.size();
+  }
+  std::optional<kestrel_msgs::msg::PlannerStatus> status() {
+    std::lock_guard<std::mutex> l(mutex_);
+    if (statuses_.empty()) return std::nullopt;
+    return statuses_.back();
+  }
+
+  bool command(uint8_t code, float altitude = 0.0F) {
+    const uint32_t id = next_id_++;
+    kestrel_msgs::msg::VehicleCommand c;
+    c.header().stamp(to_time_msg(now_ns()));
+    c.request_id(id);
+    c.command(code);
+    c.altitude_m(altitude);
+    command_pub_.publish(c);
+    std::optional<kestrel_msgs::msg::VehicleCommandAck> ack;
+    wait([&] {
+      std::lock_guard<std::mutex> l(mutex_);
+      for (const auto& a : acks_)
+        if (a.request_id() == id) ack = a;
+      return ack.has_value();
+    }, 15.0, "a command ack");
+    if (!ack) return false;
+    spdlog::info("command {} -> result {}: {}", static_cast<int>(code), static_cast<int>(ack->result()), ack->message());
+    return ack->result() == 0;
+  }
+
+  bool start_up() {
+    if (!wait([&] { return vehicle_.get() && vehicle_.get()->link_up() && truth(); }, 30.0,
+              "the flight-controller link and sim/truth"))
+      return false;
+    if (!wait([&] { return health("planner") && health("map") && status(); }, 30.0,
+              "planner and map health and planner/status"))
+      return false;
+    const uint8_t state = status()->state();
+    check(state == PS::WAITING_FOR_GOAL, "planner/status WAITING_FOR_GOAL before any goal (" + std::to_string(state) + ")");
+    check(trajectory_count() == 0, "no planner/trajectory before any goal");
+    if (!command(VC::ARM) || !command(VC::TAKEOFF, static_cast<float>(o_.takeoff_m))) return false;
+    if (!wait([&] { auto t = truth(); return t && t->position.z() > o_.takeoff_m - 0.1 && t->speed < 0.2; }, 20.0,
+              "the take-off altitude"))
+      return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(800));  // settle: the bridge holds
+    return command(VC::START_FOLLOWING);
+  }
+
+  // The bridge's last hold setpoint before t (what it flies before it switches to a trajectory).
+  std::optional<kestrel_msgs::msg::PositionSetpoint> hold_before(double t) {
+    std::lock_guard<std::mutex> l(mutex_);
+    std::optional<kestrel_msgs::msg::PositionSetpoint> best;
+    for (const auto& s : setpoints_)
+      if (s.source() != SP::SOURCE_TRAJECTORY && to_seconds(s.header().stamp()) <= t) best = s;
+    return best;
+  }
+
+  bool fly_to(const Vector3d& goal, int leg) {
+    const std::size_t before = trajectory_count();
+    const uint32_t replans_before = status()->replans();
+    geometry_msgs::msg::PoseStamped g;
+    const int64_t sent_ns = now_ns();
+    g.header().stamp(to_time_msg(sent_ns));
+    g.header().frame_id("world");
+    g.pose().position(to_point(goal));
+    g.pose().orientation().w(1.0);
+    goal_pub_.publish(g);
+    spdlog::info("leg {}: goal ({:.2f}, {:.2f}, {:.2f}) sent", leg, goal.x(), goal.y(), goal.z());
+    if (!wait([&] { return trajectory_count() > before; }, 5.0, "the goal's first planner/trajectory")) return false;
+    Received first;
+    {
+      std::lock_guard<std::mutex> l(mutex_);
+      first = trajectories_[before];
+    }
+    const double e2e_ms = 1e-6 * static_cast<double>(first.reception_ns - sent_ns);
+    e2e_ms_.push_back(e2e_ms);
+    spdlog::info("leg {}: first trajectory {} received {:.1f} ms after the goal was published", leg,
+                 first.trajectory.trajectory_id, e2e_ms);
+    const auto spline = first.trajectory.position_spline();
+    const double t0 = spline.start_time();
+    const Vector3d p0 = spline.position(t0), v0 = spline.velocity(t0), p_end = spline.position(spline.end_time());
+    if (const auto hold = hold_before(t0)) {
+      const double d = (p0 - from_msg(hold->position())).norm();
+      check(d < 0.02 && v0.norm() < 0.05, "leg " + std::to_string(leg) + ": first trajectory starts on the bridge's hold (" +
+                                              fmt(d) + " m away, " + fmt(v0.norm()) + " m/s)");
+    } else {
+      check(false, "leg " + std::to_string(leg) + ": a hold setpoint before the first trajectory");
+    }
+    if (const auto tr = truth_at(t0)) {
+      const double d = (p0 - tr->position).norm();
+      check(d < 0.2, "leg " + std::to_string(leg) + ": first trajectory starts at the vehicle (" + fmt(d) + " m from sim/truth)");
+    }
+    const double d_start = (p0 - goal).norm(), d_end = (p_end - goal).norm();
+    check(d_end < 0.05 || d_end < d_start - 1.0, "leg " + std::to_string(leg) + ": first trajectory ends toward the goal (" +
+                                                      fmt(d_start) + " m -> " + fmt(d_end) + " m)");
+
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o_.goal_timeout_s);
+    bool reached = false;
+    while (!node_.stop_requested() && std::chrono::steady_clock::now() < end) {
+      const auto s = status();
+      const auto t = truth();
+      if (s && s->state() == PS::GOAL_REACHED && t && (t->position - goal).norm() < o_.goal_tolerance_m) {
+        reached = true;
+        break;
+      }
+      if (s && (s->state() == PS::FAILED)) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    const auto t = truth();
+    const auto s = status();
+    check(reached, "leg " + std::to_string(leg) + ": GOAL_REACHED and the vehicle within " + fmt(o_.goal_tolerance_m) +
+                       " m of the goal (" + fmt((t->position - goal).norm()) + " m; status " +
+                       std::to_string(s->state()) + " '" + s->last_failure() + "')");
+    check(s->replans() > replans_before, "leg " + std::to_string(leg) + ": replans rose (" +
+                                             std::to_string(replans_before) + " -> " + std::to_string(s->replans()) + ")");
+    return reached;
+  }
+
+  static std::string fmt(double v) {
+    std::ostringstream os;
+    os.precision(3);
+    os << v;
+    return os.str();
+  }
+
+  void judge_streams() {
+    std::vector<Received> trajectories;
+    std::vector<kestrel_msgs::msg::PlannerStatus> statuses;
+    std::vector<TruthSample> truth;
+    {
+      std::lock_guard<std::mutex> l(mutex_);
+      trajectories = trajectories_;
+      statuses = statuses_;
+      truth = truth_;
+    }
+    // Continuity and the altitude band.
+    double worst_jump = 0.0, worst_vjump = 0.0, z_min = 1e9, z_max = -1e9;
+    bool ids_rise = true, stamps_zero = true;
+    for (std::size_t i = 0; i < trajectories.size(); ++i) {
+      const auto& t = trajectories[i].trajectory;
+      const auto s = t.position_spline();
+      for (double x = s.start_time(); x <= s.end_time(); x += 0.02) {
+        z_min = std::min(z_min, s.position(x).z());
+        z_max = std::max(z_max, s.position(x).z());
+      }
+      stamps_zero = stamps_zero && trajectories[i].header_stamp_ns == 0;
+      if (i == 0) continue;
+      const auto& prev = trajectories[i - 1].trajectory;
+      ids_rise = ids_rise && t.trajectory_id == prev.trajectory_id + 1;
+      const auto p = prev.position_spline();
+      const double ts = t.start_time_s;
+      if (ts > p.end_time() + 1.0) continue;  // a new goal after a hold: judged against the hold above
+      worst_jump = std::max(worst_jump, (p.position(ts) - s.position(ts)).norm());
+      worst_vjump = std::max(worst_vjump, (p.velocity(ts) - s.velocity(ts)).norm());
+    }
+    check(trajectories.size() >= 10, std::to_string(trajectories.size()) + " trajectories received");
+    check(ids_rise, "trajectory ids rise by one");
+    check(worst_jump < 0.05 && worst_vjump < 0.1, "each trajectory starts on its predecessor (worst " + fmt(worst_jump) +
+                                                      " m, " + fmt(worst_vjump) + " m/s)");
+    check(z_min >= o_.min_altitude_m - 0.05 && z_max <= o_.max_altitude_m + 0.05,
+          "every trajectory inside the altitude band (z " + fmt(z_min) + " .. " + fmt(z_max) + " m)");
+    check(stamps_zero, "header.stamp 0 on every trajectory (no obstacle list used)");
+    // The bridge flew them all.
+    if (const auto b = health("fc_bridge")) {
+      check(counter(*b, "trajectories_refused") == 0 && counter(*b, "trajectories_accepted") >= trajectories.size() / 2,
+            "kestrel-fc-bridge accepted " + std::to_string(counter(*b, "trajectories_accepted")) + " and refused " +
+                std::to_string(counter(*b, "trajectories_refused")) + " trajectories");
+    } else {
+      check(false, "kestrel-fc-bridge health");
+    }
+    // Status progression.
+    bool saw_executing = false, replans_monotonic = true;
+    for (std::size_t i = 0; i < statuses.size(); ++i) {
+      saw_executing = saw_executing || statuses[i].state() == PS::EXECUTING;
+      if (i > 0 && statuses[i].replans() < statuses[i - 1].replans()) replans_monotonic = false;
+    }
+    check(saw_executing && replans_monotonic, "planner/status went EXECUTING with replans never falling");
+    // Truth.
+    uint32_t collisions = truth.empty() ? 1 : truth.back().collisions;
+    double clearance = truth.empty() ? -1 : truth.back().min_clearance_m;
+    check(collisions == 0, "no collision in sim/truth (" + std::to_string(collisions) + ")");
+    spdlog::info("minimum clearance in sim/truth {:.2f} m", clearance);
+
+    // Measurements.
+    std::vector<double> search, optimize, chk, total;
+    uint32_t last_replans = 0;
+    for (const auto& s : statuses) {
+      if (s.replans() == last_replans) continue;  // a periodic status repeats the last replan's times
+      last_replans = s.replans();
+      search.push_back(s.search_ms());
+      optimize.push_back(s.optimize_ms());
+      chk.push_back(s.check_ms());
+      total.push_back(s.total_ms());
+    }
+    auto pct = [](std::vector<double> v) {
+      const auto p = kestrel::summarize(v);
+      return fmt(p.p50) + " / " + fmt(p.p99) + " / " + fmt(p.max);
+    };
+    spdlog::info("replans seen on planner/status: {} of {}; p50 / p99 / max ms: search {}, optimize {}, check {}, total {}",
+                 total.size(), last_replans, pct(search), pct(optimize), pct(chk), pct(total));
+    spdlog::info("goal -> first trajectory, published -> received here: {} ms (p50 / p99 / max over {} goals)",
+                 pct(e2e_ms_), e2e_ms_.size());
+    if (!trajectories.empty() && trajectories.size() > 1) {
+      const double span = trajectories.back().trajectory.start_time_s - trajectories.front().trajectory.start_time_s;
+      spdlog::info("{} trajectories over {:.1f} s", trajectories.size(), span);
+    }
+    // The planner's own goal-reception-to-trajectory time, from its health.
+    double worst_goal_ms = -1.0;
+    int goal_samples = 0;
+    std::vector<kestrel_msgs::msg::Health> planner_health;
+    {
+      std::lock_guard<std::mutex> l(mutex_);
+      planner_health = health_["planner"];
+    }
+    for (const auto& h : planner_health) {
+      if (const auto* t = timing(h, "goal_to_trajectory"); t && t->samples() > 0) {
+        worst_goal_ms = std::max(worst_goal_ms, t->max_ms());
+        goal_samples += static_cast<int>(t->samples());
+      }
+      if (const auto* t = timing(h, "total"); t && t->samples() > 0)
+        spdlog::info("planner health: {} replans, total p50 {:.2f} p99 {:.2f} max {:.2f} ms", t->samples(), t->p50_ms(),
+                     t->p99_ms(), t->max_ms());
+    }
+    check(goal_samples == static_cast<int>(o_.goals.size()) && worst_goal_ms >= 0.0 &&
+              worst_goal_ms <= o_.latency_limit_ms,
+          "the planner published each goal's first trajectory within " + fmt(o_.latency_limit_ms) +
+              " ms of receiving it (worst " + fmt(worst_goal_ms) + " ms over " + std::to_string(goal_samples) + " goals)");
+  }
+
+  bool run() {
+    if (!start_up()) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    int leg = 0;
+    for (const Vector3d& g : o_.goals) {
+      if (!fly_to(g, ++leg)) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the planner's next health report
+    judge_streams();
+    return !failed_;
+  }
+
+  Node& node_;
+  Options o_;
+  Publisher<kestrel_msgs::msg::VehicleCommand> command_pub_;
+  Publisher<geometry_msgs::msg::PoseStamped> goal_pub_;
+  Latest<kestrel_msgs::msg::VehicleStatus> vehicle_;
+  std::mutex mutex_;
+  std::vector<TruthSample> truth_;
+  std::vector<kestrel_msgs::msg::VehicleCommandAck> acks_;
+  std::vector<Received> trajectories_;
+  std::vector<kestrel_msgs::msg::PlannerStatus> statuses_;
+  std::vector<kestrel_msgs::msg::PositionSetpoint> setpoints_;
+  std::map<std::string, std::vector<kestrel_msgs::msg::Health>> health_;
+  std::vector<double> e2e_ms_;
+  bool failed_ = false;
+  Subscriber<kestrel_msgs::msg::SimTruth> truth_sub_;
+  Subscriber<kestrel_msgs::msg::VehicleCommandAck> ack_sub_;
+  Subscriber<kestrel_msgs::msg::BsplineTrajectory> trajectory_sub_;
+  Subscriber<kestrel_msgs::msg::PlannerStatus> status_sub_;
+  Subscriber<kestrel_msgs::msg::PositionSetpoint> setpoint_sub_;
+  Subscriber<kestrel_msgs::msg::Health> health_sub_;
+  std::atomic<uint32_t> next_id_{static_cast<uint32_t>(::getpid()) * 1000U};
+  std::thread thread_;
+};
+
+// "x,y,z;x,y,z" -> points.
+std::vector<Vector3d> parse_points(const std::string& s) {
+  std::vector<Vector3d> out;
+  std::stringstream all(s);
+  std::string item;
+  while (std::getline(all, item, ';')) {
+    Vector3d p;
+    char c1 = 0, c2 = 0;
+    std::stringstream one(item);
+    if (!(one >> p.x() >> c1 >> p.y() >> c2 >> p.z()) || c1 != ',' || c2 != ',')
+      throw kestrel::ConfigError("--goals: '" + item + "' is not x,y,z");
+    out.push_back(p);
+  }
+  if (out.empty()) throw kestrel::ConfigError("--goals: no goal");
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string goals = "7,0,1.2", takeoff = "1.2", latency = "100", timeout = "25", band = "0.5,2.0";
+  ComponentSpec spec;
+  spec.name = "test-planner-flight";
+  spec.summary = "Flies kestrel-planner's goals through the stack's topics and judges them (integration test)";
+  spec.has_config = false;
+  spec.extra_flags = {{"--goals", "goals flown in turn, \"x,y,z;x,y,z\" (world, m)", &goals},
+                      {"--takeoff-m", "take-off altitude, m", &takeoff},
+                      {"--latency-limit-ms", "goal reception -> first trajectory limit, ms", &latency},
+                      {"--goal-timeout-s", "time to reach each goal, s", &timeout},
+                      {"--altitude-band", "the planner's altitude band \"min,max\", m", &band}};
+  spec.start = [&](Node& node, const kestrel::Config&) {
+    Options o;
+    o.goals = parse_points(goals);
+    o.takeoff_m = std::stod(takeoff);
+    o.latency_limit_ms = std::stod(latency);
+    o.goal_timeout_s = std::stod(timeout);
+    const auto comma = band.find(',');
+    if (comma == std::string::npos) throw kestrel::ConfigError("--altitude-band: not min,max");
+    o.min_altitude_m = std::stod(band.substr(0, comma));
+    o.max_altitude_m = std::stod(band.substr(comma + 1));
+    return std::make_shared<Judge>(node, o);
+  };
+  return run_component(argc, argv, spec);
+}
