@@ -17,43 +17,66 @@ Trajectory hold_trajectory(const Eigen::Vector3d& position, double start_time_s)
   return t;
 }
 
-Trajectory brake_trajectory(const BoundaryState& s, double start_time_s, double decel) {
-  if (!(decel > 0.0)) throw std::invalid_argument("brake_trajectory: deceleration must be positive");
-  const double speed = s.velocity.norm();
-  if (speed < 0.05 && s.acceleration.norm() < 0.05) return hold_trajectory(s.position, start_time_s);
-  // Stopping time of the constant deceleration, plus room for the spline to absorb the jump
-  // from the current acceleration.
-  const double t_stop = speed / decel;
-  const double total = std::max(0.6, 1.5 * t_stop + 0.3);
-  const int n = 12;
-  const double dt = total / (n - 3);
-  const Eigen::Vector3d dir = speed > 1e-9 ? Eigen::Vector3d(s.velocity / speed) : Eigen::Vector3d::Zero();
-  // Knot points of the reference: decelerate at `decel` to rest, then stay.
-  const double stop_dist = speed * t_stop - 0.5 * decel * t_stop * t_stop;
-  std::vector<Eigen::Vector3d> knots(n - 2);
-  for (int k = 0; k < n - 2; ++k) {
-    const double t = std::min(k * dt, t_stop);
-    knots[k] = s.position + dir * (speed * t - 0.5 * decel * t * t);
-  }
-  BoundaryState end;
-  end.position = s.position + dir * stop_dist;
-  Trajectory out;
-  out.start_time_s = start_time_s;
-  out.degree = 3;
-  out.knot_span_s = dt;
-  out.control_points = fit_knot_points(knots, s, end, dt);
-  return out;
-}
-
 namespace {
 
-// A manoeuvre of constant acceleration `push` for push_s, then `decel` against the velocity
-// until rest; returns positions at the knots 0, dt, ... (n - 3) dt and the stop state.
+// A manoeuvre of acceleration `push` for push_s, then `decel` against the velocity until rest.
 struct Manoeuvre {
   Eigen::Vector3d push;
   double push_s;
 };
 
+// The reference's acceleration turns from the current one (and from the push to the brake)
+// linearly over this long rather than at once: a B-spline that starts with the current
+// acceleration cannot follow a step, and its least-squares fit to one overshoots to about twice
+// the step (control-point accelerations of 8 m/s^2 were seen, which the bridge refuses).
+constexpr double kRampS = 0.15;
+constexpr double kStepS = 0.002;
+
+// Integrates the manoeuvre from s and samples it at t = 0, dt, ..., (count - 1) dt; *rest is
+// where it comes to rest.
+void reference_knots(const BoundaryState& s, const Manoeuvre& m, double decel, double dt, int count,
+                     std::vector<Eigen::Vector3d>* knots, Eigen::Vector3d* rest) {
+  knots->assign(count, s.position);
+  Eigen::Vector3d p = s.position, v = s.velocity, a_from = s.acceleration, a = s.acceleration;
+  bool braking = !(m.push_s > 0.0), stopped = false;
+  double t = 0.0, t_phase = 0.0;
+  int next = 1;
+  while ((next < count || !stopped) && t < 30.0) {
+    if (!braking && t >= m.push_s - 1e-12) {
+      braking = true;
+      a_from = a;
+      t_phase = t;
+    }
+    double h = kStepS;
+    if (next < count) h = std::min(h, next * dt - t);
+    if (!braking) h = std::min(h, m.push_s - t);
+    h = std::max(h, 1e-9);
+    if (!stopped) {
+      const double speed = v.norm();
+      const Eigen::Vector3d target =
+          !braking ? m.push : speed > 1e-9 ? Eigen::Vector3d(-decel * v / speed) : Eigen::Vector3d::Zero();
+      const double w = std::min((t - t_phase) / kRampS, 1.0);
+      a = a_from + w * (target - a_from);
+      const Eigen::Vector3d v_next = v + a * h;
+      if (braking && w >= 1.0 && (v_next.dot(v) <= 0.0 || v_next.norm() < 1e-6)) {
+        // Comes to rest within the step: stop where constant deceleration stops.
+        p += v * (speed / (2.0 * decel));
+        v.setZero();
+        a.setZero();
+        stopped = true;
+      } else {
+        p += 0.5 * (v + v_next) * h;
+        v = v_next;
+      }
+    }
+    t += h;
+    while (next < count && t >= next * dt - 1e-9) (*knots)[next++] = p;
+  }
+  *rest = p;
+}
+
+// Position and velocity at t of the same manoeuvre without the ramp (closed form): durations and
+// the speed filter.
 void simulate(const BoundaryState& s, const Manoeuvre& m, double decel, double t, Eigen::Vector3d* p,
               Eigen::Vector3d* v) {
   const double tp = std::min(t, m.push_s);
@@ -78,19 +101,12 @@ double manoeuvre_duration(const BoundaryState& s, const Manoeuvre& m, double dec
   return m.push_s + v.norm() / decel;
 }
 
-Trajectory fit_manoeuvre(const BoundaryState& s, const Manoeuvre& m, double decel, double start_time_s) {
-  const double total = std::max(0.6, manoeuvre_duration(s, m, decel) + 0.3);
-  const int n = 14;
+Trajectory fit_reference(const BoundaryState& s, const Manoeuvre& m, double decel, double start_time_s, double total,
+                         int n) {
   const double dt = total / (n - 3);
-  std::vector<Eigen::Vector3d> knots(n - 2);
-  Eigen::Vector3d p, v;
-  for (int k = 0; k < n - 2; ++k) {
-    simulate(s, m, decel, k * dt, &p, &v);
-    knots[k] = p;
-  }
+  std::vector<Eigen::Vector3d> knots;
   BoundaryState end;
-  simulate(s, m, decel, 1e3, &end.position, &end.velocity);
-  end.velocity.setZero();
+  reference_knots(s, m, decel, dt, n - 2, &knots, &end.position);
   Trajectory out;
   out.start_time_s = start_time_s;
   out.degree = 3;
@@ -99,7 +115,22 @@ Trajectory fit_manoeuvre(const BoundaryState& s, const Manoeuvre& m, double dece
   return out;
 }
 
+Trajectory fit_manoeuvre(const BoundaryState& s, const Manoeuvre& m, double decel, double start_time_s) {
+  const double total = std::max(0.6, manoeuvre_duration(s, m, decel) + kRampS + 0.3);
+  return fit_reference(s, m, decel, start_time_s, total, 14);
+}
+
 }  // namespace
+
+Trajectory brake_trajectory(const BoundaryState& s, double start_time_s, double decel) {
+  if (!(decel > 0.0)) throw std::invalid_argument("brake_trajectory: deceleration must be positive");
+  const double speed = s.velocity.norm();
+  if (speed < 0.05 && s.acceleration.norm() < 0.05) return hold_trajectory(s.position, start_time_s);
+  // Stopping time of the constant deceleration, plus the ramp and room for the spline to settle.
+  const double t_stop = speed / decel;
+  const double total = std::max(0.6, 1.5 * t_stop + kRampS + 0.3);
+  return fit_reference(s, Manoeuvre{Eigen::Vector3d::Zero(), 0.0}, decel, start_time_s, total, 12);
+}
 
 Trajectory evasive_brake_trajectory(const BoundaryState& s, double start_time_s, double decel,
                                     const mapping::LocalGrid* grid, const PredictedObstacles& obstacles,

@@ -5,6 +5,10 @@
 #                                  kestrel-planner through `kestrel launch`; kestrel-test-planner-flight
 #                                  arms, takes off, follows, sends a goal behind a pillar and judges
 #                                  from real topics (latency, continuity, status, truth)
+#   integration_planner_walker     the same with a walker pacing across the flight line, known from
+#                                  truth-fed perception/obstacles (obstacles required); there and
+#                                  back, the obstacle stream cut for 1 s on the way back: brake,
+#                                  report, recover
 kestrel_gtest(NAME test_planner_process SOURCES test_planner_process.cpp LIBS kestrel_planning_msgs)
 kestrel_executable(NAME kestrel-test-planner-flight SOURCES planner_flight_main.cpp
   LIBS kestrel_planning kestrel_runtime spdlog::spdlog)
@@ -15,3 +19,6 @@ kestrel_script_test(NAME integration_planner_flight DOMAIN 150 TIMEOUT 90
           --arg fc_port=24780 --arg bridge_port=24740)
 kestrel_executable(NAME kestrel-test-truth-obstacles-pub SOURCES truth_obstacles_pub.cpp
   LIBS kestrel_runtime spdlog::spdlog)
+kestrel_script_test(NAME integration_planner_walker DOMAIN 151 TIMEOUT 90
+  COMMAND ${CMAKE_BINARY_DIR}/bin/kestrel launch ${here}/walker_flight.yaml --arg tests_dir=${here}
+          --arg fc_port=24781 --arg bridge_port=24741 --arg stop_file=${CMAKE_BINARY_DIR}/planner-walker-obstacles-stop)

@@ -10,7 +10,14 @@
 //   - every later trajectory starts on its predecessor (continuity at its start time), stays in
 //     the altitude band, and the bridge refused none (its health counter trajectories_refused);
 //   - planner/status progresses (EXECUTING, replans rising, GOAL_REACHED);
-//   - sim/truth: the vehicle reaches each goal with no collision.
+//   - sim/truth: the vehicle reaches each goal with no collision;
+//   - with --obstacles yes (perception/obstacles published, obstacles.required): every
+//     trajectory's header.stamp is the stamp of a published obstacle list (0 only for a brake
+//     made without fresh obstacles);
+//   - with --stale-leg N --stop-file F: 1 s into leg N the judge creates F, which stops the
+//     obstacle publisher; the planner must brake (EMERGENCY_STOP, "moving obstacles missing or
+//     stale", health degraded, only brakes published) and the vehicle stop short of the goal;
+//     then F is removed and the planner must recover and reach the goal.
 // It prints the replan times of planner/status (search/optimise/check/total p50/p99) and the
 // latencies. Exit 0 when every check passed, 1 otherwise.
 #include <spdlog/spdlog.h>
@@ -19,6 +26,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -35,6 +45,7 @@
 #include "kestrel/runtime/pubsub.hpp"
 #include "kestrel_msgs/msg/BsplineTrajectory.h"
 #include "kestrel_msgs/msg/Health.h"
+#include "kestrel_msgs/msg/ObstacleArray.h"
 #include "kestrel_msgs/msg/PlannerStatus.h"
 #include "kestrel_msgs/msg/PositionSetpoint.h"
 #include "kestrel_msgs/msg/SimTruth.h"
@@ -58,6 +69,9 @@ struct Options {
   double goal_timeout_s = 25.0;
   double goal_tolerance_m = 0.5;
   double min_altitude_m = 0.5, max_altitude_m = 2.0;
+  bool obstacles = false;
+  int stale_leg = 0;  // 0: none
+  std::string stop_file;
 };
 
 struct Received {
@@ -145,7 +159,14 @@ class Judge {
                           std::lock_guard<std::mutex> l(mutex_);
                           health_[m.component_name()].push_back(m);
                         }),
-                    SubscriberOptions{Delivery::Immediate, 0}) {
+                    SubscriberOptions{Delivery::Immediate, 0}),
+        obstacles_sub_(node, kestrel::topics::perception_obstacles,
+                       Subscriber<kestrel_msgs::msg::ObstacleArray>::Callback(
+                           [this](const kestrel_msgs::msg::ObstacleArray& m, const SampleMeta&) {
+                             std::lock_guard<std::mutex> l(mutex_);
+                             obstacle_stamps_.insert(to_ns(m.header().stamp()));
+                           }),
+                       SubscriberOptions{Delivery::Immediate, 0}) {
     thread_ = std::thread([this] {
       bool ok = false;
       try {
@@ -247,12 +268,12 @@ class Judge {
     return command(VC::START_FOLLOWING);
   }
 
-  // The bridge's last hold setpoint before t (what it flies before it switches to a trajectory).
-  std::optional<kestrel_msgs::msg::PositionSetpoint> hold_before(double t) {
+  // The bridge's last setpoint before t: what it flies when a new trajectory takes over.
+  std::optional<kestrel_msgs::msg::PositionSetpoint> setpoint_before(double t) {
     std::lock_guard<std::mutex> l(mutex_);
     std::optional<kestrel_msgs::msg::PositionSetpoint> best;
     for (const auto& s : setpoints_)
-      if (s.source() != SP::SOURCE_TRAJECTORY && to_seconds(s.header().stamp()) <= t) best = s;
+      if (to_seconds(s.header().stamp()) <= t) best = s;
     return best;
   }
 
@@ -280,12 +301,17 @@ class Judge {
     const auto spline = first.trajectory.position_spline();
     const double t0 = spline.start_time();
     const Vector3d p0 = spline.position(t0), v0 = spline.velocity(t0), p_end = spline.position(spline.end_time());
-    if (const auto hold = hold_before(t0)) {
-      const double d = (p0 - from_msg(hold->position())).norm();
-      check(d < 0.02 && v0.norm() < 0.05, "leg " + std::to_string(leg) + ": first trajectory starts on the bridge's hold (" +
-                                              fmt(d) + " m away, " + fmt(v0.norm()) + " m/s)");
+    if (const auto sp = setpoint_before(t0)) {
+      // Extrapolated over the few milliseconds to the start (a hold: exact).
+      const double dt = t0 - to_seconds(sp->header().stamp());
+      const Vector3d v_sp = from_msg(sp->velocity()), a_sp = from_msg(sp->acceleration());
+      const Vector3d p_sp = from_msg(sp->position()) + v_sp * dt + 0.5 * a_sp * dt * dt;
+      const double d = (p0 - p_sp).norm(), dv = (v0 - (v_sp + a_sp * dt)).norm();
+      check(d < 0.02 && dv < 0.1, "leg " + std::to_string(leg) + ": first trajectory starts on the bridge's setpoint (" +
+                                      fmt(d) + " m, " + fmt(dv) + " m/s away; source " + std::to_string(sp->source()) +
+                                      ", speed " + fmt(v0.norm()) + " m/s)");
     } else {
-      check(false, "leg " + std::to_string(leg) + ": a hold setpoint before the first trajectory");
+      check(false, "leg " + std::to_string(leg) + ": a setpoint before the first trajectory");
     }
     if (const auto tr = truth_at(t0)) {
       const double d = (p0 - tr->position).norm();
@@ -294,6 +320,8 @@ class Judge {
     const double d_start = (p0 - goal).norm(), d_end = (p_end - goal).norm();
     check(d_end < 0.05 || d_end < d_start - 1.0, "leg " + std::to_string(leg) + ": first trajectory ends toward the goal (" +
                                                       fmt(d_start) + " m -> " + fmt(d_end) + " m)");
+
+    if (leg == o_.stale_leg && !stale_phase(goal, leg)) return false;
 
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o_.goal_timeout_s);
     bool reached = false;
@@ -317,6 +345,53 @@ class Judge {
     return reached;
   }
 
+  // Obstacles stop 1 s into the leg: brake, stop, report; then they come back: recover.
+  bool stale_phase(const Vector3d& goal, int leg) {
+    const std::string l = "leg " + std::to_string(leg) + ": ";
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    const std::size_t before = trajectory_count();
+    const auto moving = truth();
+    std::ofstream(o_.stop_file) << "stop\n";
+    const int64_t stop_ns = now_ns();
+    spdlog::info("{}obstacles stopped at {:.1f} m/s", l, moving ? moving->speed : -1.0);
+    const bool braked = wait([&] {
+      const auto s = status();
+      return s && s->state() == PS::EMERGENCY_STOP && s->last_failure() == "moving obstacles missing or stale";
+    }, 3.0, "EMERGENCY_STOP for stale obstacles");
+    check(braked, l + "EMERGENCY_STOP with 'moving obstacles missing or stale' after the obstacles stopped");
+    const int64_t braked_ns = now_ns();
+    const bool stopped = wait([&] { return truth()->speed < 0.1; }, 5.0, "the vehicle to stop");
+    const double d_goal = (truth()->position - goal).norm();
+    check(stopped && d_goal > 0.5, l + "the vehicle stopped short of the goal (" + fmt(d_goal) + " m from it)");
+    const bool degraded = wait([&] {
+      const auto h = health("planner");
+      return h && h->state() == kestrel_msgs::msg::Health_Constants::STATE_DEGRADED &&
+             h->last_error().find("perception/obstacles stale") != std::string::npos;
+    }, 3.0, "planner health degraded");
+    check(degraded, l + "planner health degraded: '" + (health("planner") ? health("planner")->last_error() : "") + "'");
+    // What was published meanwhile: plans made before the list went stale (stamped), then brakes only.
+    int brakes = 0, plans_after = 0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (std::size_t i = before; i < trajectories_.size(); ++i) {
+        const auto sp = trajectories_[i].trajectory.position_spline();
+        const bool at_rest = sp.velocity(sp.end_time()).norm() < 1e-6;
+        if (trajectories_[i].header_stamp_ns == 0 && at_rest) {
+          ++brakes;
+        } else if (trajectories_[i].reception_ns > braked_ns) {
+          ++plans_after;
+        }
+      }
+    }
+    check(brakes >= 1 && plans_after == 0, l + std::to_string(brakes) + " brake(s) and " + std::to_string(plans_after) +
+                                               " plans published while the obstacles were stale");
+    spdlog::info("{}EMERGENCY_STOP reported {:.0f} ms after the obstacles stopped", l, 1e-6 * (braked_ns - stop_ns));
+    std::filesystem::remove(o_.stop_file);
+    const bool recovered = wait([&] { return status()->state() == PS::EXECUTING; }, 3.0, "the planner to recover");
+    check(recovered, l + "EXECUTING again once the obstacles are back");
+    return braked && stopped && recovered;
+  }
+
   static std::string fmt(double v) {
     std::ostringstream os;
     os.precision(3);
@@ -336,7 +411,8 @@ class Judge {
     }
     // Continuity and the altitude band.
     double worst_jump = 0.0, worst_vjump = 0.0, z_min = 1e9, z_max = -1e9;
-    bool ids_rise = true, stamps_zero = true;
+    bool ids_rise = true, stamps_ok = true;
+    int stamped = 0;
     for (std::size_t i = 0; i < trajectories.size(); ++i) {
       const auto& t = trajectories[i].trajectory;
       const auto s = t.position_spline();
@@ -344,7 +420,16 @@ class Judge {
         z_min = std::min(z_min, s.position(x).z());
         z_max = std::max(z_max, s.position(x).z());
       }
-      stamps_zero = stamps_zero && trajectories[i].header_stamp_ns == 0;
+      const int64_t stamp = trajectories[i].header_stamp_ns;
+      if (!o_.obstacles) {
+        stamps_ok = stamps_ok && stamp == 0;
+      } else if (stamp != 0) {
+        ++stamped;
+        std::lock_guard<std::mutex> l(mutex_);
+        stamps_ok = stamps_ok && obstacle_stamps_.count(stamp) == 1 && stamp <= trajectories[i].reception_ns;
+      } else {
+        stamps_ok = stamps_ok && s.velocity(s.end_time()).norm() < 1e-6;  // a brake without fresh obstacles
+      }
       if (i == 0) continue;
       const auto& prev = trajectories[i - 1].trajectory;
       ids_rise = ids_rise && t.trajectory_id == prev.trajectory_id + 1;
@@ -360,7 +445,12 @@ class Judge {
                                                       " m, " + fmt(worst_vjump) + " m/s)");
     check(z_min >= o_.min_altitude_m - 0.05 && z_max <= o_.max_altitude_m + 0.05,
           "every trajectory inside the altitude band (z " + fmt(z_min) + " .. " + fmt(z_max) + " m)");
-    check(stamps_zero, "header.stamp 0 on every trajectory (no obstacle list used)");
+    if (o_.obstacles) {
+      check(stamps_ok && stamped > 0, std::to_string(stamped) + " trajectories stamped with the depth stamp of a published "
+                                      "obstacle list, the others brakes");
+    } else {
+      check(stamps_ok, "header.stamp 0 on every trajectory (no obstacle list used)");
+    }
     // The bridge flew them all.
     if (const auto b = health("fc_bridge")) {
       check(counter(*b, "trajectories_refused") == 0 && counter(*b, "trajectories_accepted") >= trajectories.size() / 2,
@@ -461,6 +551,8 @@ class Judge {
   Subscriber<kestrel_msgs::msg::PlannerStatus> status_sub_;
   Subscriber<kestrel_msgs::msg::PositionSetpoint> setpoint_sub_;
   Subscriber<kestrel_msgs::msg::Health> health_sub_;
+  std::set<int64_t> obstacle_stamps_;
+  Subscriber<kestrel_msgs::msg::ObstacleArray> obstacles_sub_;
   std::atomic<uint32_t> next_id_{static_cast<uint32_t>(::getpid()) * 1000U};
   std::thread thread_;
 };
@@ -485,7 +577,8 @@ std::vector<Vector3d> parse_points(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string goals = "7,0,1.2", takeoff = "1.2", latency = "100", timeout = "25", band = "0.5,2.0";
+  std::string goals = "7,0,1.2", takeoff = "1.2", latency = "100", timeout = "25", band = "0.5,2.0", obstacles = "no",
+              stale_leg = "0", stop_file;
   ComponentSpec spec;
   spec.name = "test-planner-flight";
   spec.summary = "Flies kestrel-planner's goals through the stack's topics and judges them (integration test)";
@@ -494,7 +587,10 @@ int main(int argc, char** argv) {
                       {"--takeoff-m", "take-off altitude, m", &takeoff},
                       {"--latency-limit-ms", "goal reception -> first trajectory limit, ms", &latency},
                       {"--goal-timeout-s", "time to reach each goal, s", &timeout},
-                      {"--altitude-band", "the planner's altitude band \"min,max\", m", &band}};
+                      {"--altitude-band", "the planner's altitude band \"min,max\", m", &band},
+                      {"--obstacles", "yes: perception/obstacles is published (trajectory stamps are checked)", &obstacles},
+                      {"--stale-leg", "the leg (1-based) during which the obstacles are stopped (0: none)", &stale_leg},
+                      {"--stop-file", "the file that stops kestrel-test-truth-obstacles-pub", &stop_file}};
   spec.start = [&](Node& node, const kestrel::Config&) {
     Options o;
     o.goals = parse_points(goals);
@@ -505,6 +601,11 @@ int main(int argc, char** argv) {
     if (comma == std::string::npos) throw kestrel::ConfigError("--altitude-band: not min,max");
     o.min_altitude_m = std::stod(band.substr(0, comma));
     o.max_altitude_m = std::stod(band.substr(comma + 1));
+    o.obstacles = obstacles == "yes";
+    o.stale_leg = std::stoi(stale_leg);
+    o.stop_file = stop_file;
+    if (o.stale_leg > 0 && o.stop_file.empty()) throw kestrel::ConfigError("--stale-leg needs --stop-file");
+    if (!o.stop_file.empty()) std::filesystem::remove(o.stop_file);
     return std::make_shared<Judge>(node, o);
   };
   return run_component(argc, argv, spec);

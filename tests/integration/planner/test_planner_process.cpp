@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "kestrel/planning/brake.hpp"
 #include "kestrel/planning/replan_fsm.hpp"
 #include "kestrel/runtime/convert.hpp"
 #include "planner_messages.hpp"
@@ -526,6 +527,48 @@ TEST(PlannerFsmInputs, PeriodSlackLetsATimerDrivenReplanComeHalfAStepEarly) {
   out = fsm.step(at(0.085));
   EXPECT_TRUE(out.replanned);
   EXPECT_EQ(out.reason, "period");
+}
+
+}  // namespace
+}  // namespace kestrel::planning
+
+namespace kestrel::planning {
+namespace {
+
+// The largest acceleration control point (A_i = (Q_i - 2 Q_{i+1} + Q_{i+2}) / dt^2): the bridge
+// refuses trajectories whose control points exceed its limit (6 m/s^2).
+double max_control_acceleration(const Trajectory& t) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i + 2 < t.control_points.size(); ++i)
+    worst = std::max(worst, ((t.control_points[i] - 2 * t.control_points[i + 1] + t.control_points[i + 2]) /
+                             (t.knot_span_s * t.knot_span_s)).norm());
+  return worst;
+}
+
+TEST(Brakes, StayWithinTheBridgesAccelerationLimitFromAnAcceleratingState) {
+  const TrajectoryCheckConfig box;  // no map, default band 0.5-2.0 m
+  for (const Vector3d& a0 : {Vector3d(3, 0, 0), Vector3d(0, 3, 0), Vector3d(-3, 0, 0), Vector3d(2, 2, 0)}) {
+    BoundaryState s;
+    s.position = Vector3d(0, 0, 1.2);
+    s.velocity = Vector3d(2.5, 0, 0);
+    s.acceleration = a0;
+    const Trajectory b = brake_trajectory(s, 10.0, 4.0);
+    const UniformBspline sp = b.position_spline();
+    EXPECT_LT((sp.position(10.0) - s.position).norm(), 1e-9);
+    EXPECT_LT((sp.acceleration(10.0) - a0).norm(), 1e-9);
+    EXPECT_LT(sp.velocity(sp.end_time()).norm(), 1e-9);
+    EXPECT_LE(max_control_acceleration(b), 5.0) << a0.transpose();
+    // A walker ahead: the evasive brake swerves, within the same limit.
+    MovingEllipsoid w;
+    w.position = Vector3d(2.0, 0.2, 0.9);
+    w.velocity = Vector3d(-1, 0, 0);
+    w.semi_axes = Vector3d(0.6, 0.6, 1.25);
+    w.stamp = 10.0;
+    const PredictedObstacles obs({w}, 0.05);
+    const Trajectory e = evasive_brake_trajectory(s, 10.0, 4.0, nullptr, obs, box, 2.5);
+    EXPECT_LE(max_control_acceleration(e), 6.0) << a0.transpose();
+    EXPECT_LT((e.position_spline().position(10.0) - s.position).norm(), 1e-9);
+  }
 }
 
 }  // namespace

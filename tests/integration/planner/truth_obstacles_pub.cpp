@@ -8,10 +8,11 @@
 // Frames whose stamp no pair of truth samples brackets within 0.1 s wait for newer truth (at
 // most 5) or are dropped and counted (health: frames_no_truth).
 //
-// --stop-after-s S stops publishing S seconds after the first list (a perception that dies), so
-// the planner's stale-obstacle rule can be watched.
+// --stop-file PATH: while that file exists nothing is published (a perception that died), so the
+// test can watch the planner's stale-obstacle rule and its recovery.
 #include <cmath>
 #include <deque>
+#include <filesystem>
 #include <map>
 #include <memory>
 
@@ -36,7 +37,7 @@ constexpr std::size_t kMaxWaiting = 5;
 struct Options {
   double range_m = 8.0;
   double inflation_m = 0.2;
-  double stop_after_s = 0.0;  // 0: never
+  std::string stop_file;  // empty: never stop
 };
 
 class TruthObstaclesPublisher {
@@ -74,11 +75,10 @@ class TruthObstaclesPublisher {
   static double stamp(const kestrel_msgs::msg::SimTruth& m) { return runtime::to_seconds(m.header().stamp()); }
 
   void process(double t) {
-    if (o_.stop_after_s > 0.0 && first_s_ > 0.0 && t - first_s_ > o_.stop_after_s) {
-      if (!stopped_) spdlog::warn("stopping perception/obstacles now (--stop-after-s {})", o_.stop_after_s);
-      stopped_ = true;
-      return;
-    }
+    const bool stop = !o_.stop_file.empty() && std::filesystem::exists(o_.stop_file);
+    if (stop != stopped_) spdlog::warn("perception/obstacles {} ({})", stop ? "stopped" : "resumed", o_.stop_file);
+    stopped_ = stop;
+    if (stop) return;
     const kestrel_msgs::msg::SimTruth* a = nullptr;
     const kestrel_msgs::msg::SimTruth* b = nullptr;
     for (std::size_t i = 1; i < truth_.size(); ++i) {
@@ -122,7 +122,6 @@ class TruthObstaclesPublisher {
       out.obstacles().push_back(o);
     }
     pub_.publish(out);
-    if (first_s_ == 0.0) first_s_ = t;
     node_.health().count("obstacle_lists");
   }
 
@@ -132,7 +131,6 @@ class TruthObstaclesPublisher {
   std::deque<std::shared_ptr<kestrel_msgs::msg::SimTruth>> truth_;
   std::deque<double> waiting_;
   uint32_t frame_index_ = 0;
-  double first_s_ = 0.0;
   bool stopped_ = false;
   runtime::Subscriber<kestrel_msgs::msg::SimTruth> truth_sub_;
   runtime::Subscriber<sensor_msgs::msg::Image> image_sub_;
@@ -141,19 +139,19 @@ class TruthObstaclesPublisher {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string range = "8", inflation = "0.2", stop_after = "0";
+  std::string range = "8", inflation = "0.2", stop_file;
   runtime::ComponentSpec spec;
   spec.name = "test-truth-obstacles-pub";
   spec.summary = "Truth-fed perception/obstacles at kestrel-sim's depth stamps (tests)";
   spec.has_config = false;
   spec.extra_flags = {{"--range-m", "agents this close to the vehicle are published, m", &range},
                       {"--inflation-m", "inflation_m of every obstacle (perception's output.inflation_m), m", &inflation},
-                      {"--stop-after-s", "stop publishing this long after the first list (0: never), s", &stop_after}};
+                      {"--stop-file", "publish nothing while this file exists", &stop_file}};
   spec.start = [&](runtime::Node& node, const Config&) {
     Options o;
     o.range_m = std::stod(range);
     o.inflation_m = std::stod(inflation);
-    o.stop_after_s = std::stod(stop_after);
+    o.stop_file = stop_file;
     return std::make_shared<TruthObstaclesPublisher>(node, o);
   };
   return runtime::run_component(argc, argv, spec);

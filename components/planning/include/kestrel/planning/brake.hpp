@@ -1,7 +1,9 @@
 // Emergency stop and hold trajectories: what the replan state machine publishes when no safe
 // plan exists in time, or when its inputs cannot be trusted. A brake trajectory continues from
 // the given state (position, velocity and acceleration exactly, so the command stays continuous)
-// and decelerates along the current direction of motion at deceleration_mps2 to rest, ending
+// and decelerates along the current direction of motion at deceleration_mps2 to rest (the
+// acceleration turning from the current one to the brake's over 0.15 s, which a B-spline can
+// follow: its acceleration control points stay near max(|a|, deceleration)), ending
 // with the last three control points equal (held). A hold trajectory is the state's position,
 // held. Both are straight: they are the last resort and are not collision checked.
 //
