@@ -79,6 +79,7 @@ local_target:
 emergency:
   timeout_s: 0.3                 # trajectory predicted to collide and no safe plan for this long: brake, s; range [0, 10]
   brake_deceleration_mps2: 4.0   # deceleration of the brake trajectory, m/s^2; range [0.1, 50]
+  max_control_acceleration_mps2: 5.5  # a brake's B-spline acceleration control points stay within this (the turn from the current acceleration is ramped as little as that allows); below kestrel-fc-bridge's trajectory.max_acceleration_mps2 (6), which refuses anything above, m/s^2; range [0.5, 100]
   escape_horizon_m: 1.5          # unsafe and no plan reaches the (local) goal: try one that only gets this far away (0 disables), m; range [0, 100]
   escape_shrink_m: 0.15          # ... then one that also makes every semi-axis this much thinner, before braking (<= perception's margin; 0 disables), m; range [0, 2]
   escape_max_expansions: 100     # search budget of each escape attempt (bounds a bad step's time); range [1, 1e7]
@@ -87,8 +88,7 @@ odometry:
   timeout_s: 0.2                 # odometry (its stamp) older than this stops planning (brake if moving); also the age limit of vehicle/setpoint, s; range [0.01, 10]
 
 obstacles:                       # the moving ellipsoids (perception/obstacles)
-  required: true                 # a missing or stale obstacle list stops planning (brake if moving); false only where nothing publishes obstacles (tests without perception)
-  timeout_s: 0.3                 # an obstacle list whose depth stamp is older than this is stale, s; range [0.01, 60]
+  timeout_s: 0.3                 # an obstacle list whose depth stamp is older than this is stale (not used; with process.obstacles_required it stops planning), s; range [0.01, 60]
   inflation_m: 0.35              # every semi-axis is inflated by this (vehicle radius + margin), or by the message's inflation_m when larger; a centre keeps (semi-axis - this) from the map bounds, m; range [0, 5]
   min_semi_axis_m: 0.2           # zero, negative or tiny semi-axes become this, m; range [0.01, 10]
   max_speed_mps: 15.0            # faster (or non-finite) velocities are taken as unknown (held still), m/s; range [0.1, 100]
@@ -102,3 +102,4 @@ process:                         # kestrel-planner's loop
   step_rate_hz: 30.0             # the state machine runs this often (checks the current trajectory, replans when due), and on every map, obstacle list and goal; >= 1 / replan.period_s; range [1, 1000]
   status_rate_hz: 5.0            # planner/status at least this often, and on every replan, Hz; range [2, 100]
   plan_from_setpoints: true      # read vehicle/setpoint: while the bridge holds, takes off or brakes on its own, plans start from what it commands (no jump when it switches to them)
+  obstacles_required: true       # a missing or stale perception/obstacles list stops planning (brake if moving); false only where nothing publishes obstacles (tests without perception)

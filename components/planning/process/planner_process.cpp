@@ -30,7 +30,8 @@ const char* failure_counter(const PlanResult& r) {
 PlannerProcess::PlannerProcess(runtime::Node& node, const Config& config)
     : node_(node),
       params_(load_planner_parameters(config)),
-      fsm_(params_.planner, params_.replan),
+      replan_(process_replan_config(params_)),
+      fsm_(params_.planner, replan_),
       trajectory_pub_(node, topics::planner_trajectory),
       status_pub_(node, topics::planner_status) {
   const ProcessParameters& p = params_.process;
@@ -60,10 +61,10 @@ PlannerProcess::PlannerProcess(runtime::Node& node, const Config& config)
   const auto& s = params_.planner.search;
   spdlog::info("replans every {} s (steps at {} Hz), v_max {} m/s, a_max {} m/s^2, flight box x [{}, {}] y [{}, {}] "
                "z [{}, {}] m; obstacles {} (timeout {} s); plans {}",
-               params_.replan.period_s, p.step_rate_hz, s.max_velocity_mps, s.max_acceleration_mps2,
+               replan_.period_s, p.step_rate_hz, s.max_velocity_mps, s.max_acceleration_mps2,
                s.box_min_xy.x(), s.box_max_xy.x(), s.box_min_xy.y(), s.box_max_xy.y(), s.min_altitude_m,
-               s.max_altitude_m, params_.replan.obstacles_required ? "required" : "optional",
-               params_.replan.obstacles_timeout_s,
+               s.max_altitude_m, replan_.obstacles_required ? "required" : "optional",
+               replan_.obstacles_timeout_s,
                p.plan_from_setpoints ? "join vehicle/setpoint" : "join their own trajectories");
 }
 
@@ -106,7 +107,7 @@ void PlannerProcess::on_map(const kestrel_msgs::msg::LocalMap& msg) {
 
 void PlannerProcess::on_obstacles(const kestrel_msgs::msg::ObstacleArray& msg) {
   msgs::ObstacleList list;
-  const std::string why = msgs::from_msg(msg, params_.replan.obstacles.inflation_m, &list);
+  const std::string why = msgs::from_msg(msg, replan_.obstacles.inflation_m, &list);
   if (!why.empty()) return bad_input("obstacle_lists_malformed", why);
   obstacles_ = std::move(list.ellipsoids);
   obstacles_stamp_s_ = list.stamp_s;
@@ -142,7 +143,7 @@ void PlannerProcess::step(const char* trigger) {
   // A stale list is not used (its constant-velocity predictions would be far off); when obstacles
   // are required the state machine stops planning on it, else it plans without them.
   const bool obstacles_fresh =
-      obstacles_stamp_s_ && now - *obstacles_stamp_s_ <= params_.replan.obstacles_timeout_s;
+      obstacles_stamp_s_ && now - *obstacles_stamp_s_ <= replan_.obstacles_timeout_s;
   in.obstacles = obstacles_fresh ? &obstacles_ : nullptr;
   in.obstacles_stamp_s = obstacles_stamp_s_;
   if (setpoint_) {
@@ -160,7 +161,8 @@ void PlannerProcess::step(const char* trigger) {
     trajectory_pub_.publish(trajectory_msg_);
     published_.add(out.trajectory->trajectory_id, out.trajectory->start_time_s);
     ++trajectories_published_;
-    if (goal_received_ns_) {
+    // The goal's first plan (not a brake made because the goal was refused or the inputs are bad).
+    if (goal_received_ns_ && out.status.state == PlannerState::kExecuting) {
       const double ms = 1e-6 * static_cast<double>(runtime::now_ns() - *goal_received_ns_);
       h.record_ms("goal_to_trajectory", ms);
       spdlog::info("first trajectory {} for the goal {:.1f} ms after it arrived", out.trajectory->trajectory_id, ms);
@@ -224,7 +226,7 @@ void PlannerProcess::update_health() {
 
   // Inputs: a stale stream degrades health whether or not a goal is being flown.
   const double now = runtime::now_s();
-  const ReplanConfig& r = params_.replan;
+  const ReplanConfig& r = replan_;
   std::string problem;
   if (!odometry_ || now - odometry_->stamp_s > r.odometry_timeout_s) {
     problem = odometry_ ? "vehicle/odometry stale (" + std::to_string(now - odometry_->stamp_s) + " s old)"

@@ -50,6 +50,7 @@ class PlannerProcess {
 
   runtime::Node& node_;
   PlannerParameters params_;
+  ReplanConfig replan_;  // process_replan_config(params_)
   ReplanFsm fsm_;
 
   std::optional<Odometry> odometry_;

@@ -25,16 +25,14 @@ struct Manoeuvre {
   double push_s;
 };
 
-// The reference's acceleration turns from the current one (and from the push to the brake)
-// linearly over this long rather than at once: a B-spline that starts with the current
-// acceleration cannot follow a step, and its least-squares fit to one overshoots to about twice
-// the step (control-point accelerations of 8 m/s^2 were seen, which the bridge refuses).
-constexpr double kRampS = 0.15;
+// Ramps tried, shortest first (brake.hpp): the reference's acceleration turns from the current
+// one (and from a push to its brake) linearly over this long.
+constexpr double kRampsS[] = {0.0, 0.05, 0.1, 0.15, 0.25, 0.4};
 constexpr double kStepS = 0.002;
 
 // Integrates the manoeuvre from s and samples it at t = 0, dt, ..., (count - 1) dt; *rest is
 // where it comes to rest.
-void reference_knots(const BoundaryState& s, const Manoeuvre& m, double decel, double dt, int count,
+void reference_knots(const BoundaryState& s, const Manoeuvre& m, double decel, double ramp_s, double dt, int count,
                      std::vector<Eigen::Vector3d>* knots, Eigen::Vector3d* rest) {
   knots->assign(count, s.position);
   Eigen::Vector3d p = s.position, v = s.velocity, a_from = s.acceleration, a = s.acceleration;
@@ -55,7 +53,7 @@ void reference_knots(const BoundaryState& s, const Manoeuvre& m, double decel, d
       const double speed = v.norm();
       const Eigen::Vector3d target =
           !braking ? m.push : speed > 1e-9 ? Eigen::Vector3d(-decel * v / speed) : Eigen::Vector3d::Zero();
-      const double w = std::min((t - t_phase) / kRampS, 1.0);
+      const double w = ramp_s > 0.0 ? std::min((t - t_phase) / ramp_s, 1.0) : 1.0;
       a = a_from + w * (target - a_from);
       const Eigen::Vector3d v_next = v + a * h;
       if (braking && w >= 1.0 && (v_next.dot(v) <= 0.0 || v_next.norm() < 1e-6)) {
@@ -101,40 +99,56 @@ double manoeuvre_duration(const BoundaryState& s, const Manoeuvre& m, double dec
   return m.push_s + v.norm() / decel;
 }
 
+// The fit with the shortest ramp whose acceleration control points stay within the limit (the
+// longest ramp when none does). `total` is the duration without a ramp; each ramp adds its own.
 Trajectory fit_reference(const BoundaryState& s, const Manoeuvre& m, double decel, double start_time_s, double total,
-                         int n) {
-  const double dt = total / (n - 3);
-  std::vector<Eigen::Vector3d> knots;
-  BoundaryState end;
-  reference_knots(s, m, decel, dt, n - 2, &knots, &end.position);
+                         int n, double max_control_accel) {
   Trajectory out;
-  out.start_time_s = start_time_s;
-  out.degree = 3;
-  out.knot_span_s = dt;
-  out.control_points = fit_knot_points(knots, s, end, dt);
+  for (double ramp : kRampsS) {
+    const double dt = (total + ramp) / (n - 3);
+    std::vector<Eigen::Vector3d> knots;
+    BoundaryState end;
+    reference_knots(s, m, decel, ramp, dt, n - 2, &knots, &end.position);
+    out.start_time_s = start_time_s;
+    out.degree = 3;
+    out.knot_span_s = dt;
+    out.control_points = fit_knot_points(knots, s, end, dt);
+    if (max_control_acceleration(out) <= max_control_accel) break;
+  }
   return out;
 }
 
-Trajectory fit_manoeuvre(const BoundaryState& s, const Manoeuvre& m, double decel, double start_time_s) {
-  const double total = std::max(0.6, manoeuvre_duration(s, m, decel) + kRampS + 0.3);
-  return fit_reference(s, m, decel, start_time_s, total, 14);
+Trajectory fit_manoeuvre(const BoundaryState& s, const Manoeuvre& m, double decel, double start_time_s,
+                         double max_control_accel) {
+  const double total = std::max(0.6, manoeuvre_duration(s, m, decel) + 0.3);
+  return fit_reference(s, m, decel, start_time_s, total, 14, max_control_accel);
 }
 
 }  // namespace
 
-Trajectory brake_trajectory(const BoundaryState& s, double start_time_s, double decel) {
+double max_control_acceleration(const Trajectory& t) {
+  const double dt2 = t.knot_span_s * t.knot_span_s;
+  double worst = 0.0;
+  for (std::size_t i = 0; i + 2 < t.control_points.size(); ++i)
+    worst = std::max(worst, (t.control_points[i] - 2.0 * t.control_points[i + 1] + t.control_points[i + 2]).norm() / dt2);
+  return worst;
+}
+
+Trajectory brake_trajectory(const BoundaryState& s, double start_time_s, double decel, double max_control_accel) {
   if (!(decel > 0.0)) throw std::invalid_argument("brake_trajectory: deceleration must be positive");
   const double speed = s.velocity.norm();
   if (speed < 0.05 && s.acceleration.norm() < 0.05) return hold_trajectory(s.position, start_time_s);
-  // Stopping time of the constant deceleration, plus the ramp and room for the spline to settle.
+  // Stopping time of the constant deceleration, plus room for the spline to absorb the jump
+  // from the current acceleration.
   const double t_stop = speed / decel;
-  const double total = std::max(0.6, 1.5 * t_stop + kRampS + 0.3);
-  return fit_reference(s, Manoeuvre{Eigen::Vector3d::Zero(), 0.0}, decel, start_time_s, total, 12);
+  const double total = std::max(0.6, 1.5 * t_stop + 0.3);
+  return fit_reference(s, Manoeuvre{Eigen::Vector3d::Zero(), 0.0}, decel, start_time_s, total, 12, max_control_accel);
 }
 
 Trajectory evasive_brake_trajectory(const BoundaryState& s, double start_time_s, double decel,
                                     const mapping::LocalGrid* grid, const PredictedObstacles& obstacles,
-                                    const TrajectoryCheckConfig& band, double max_speed_mps, double push_s) {
+                                    const TrajectoryCheckConfig& band, double max_speed_mps, double push_s,
+                                    double max_control_accel) {
   if (!(decel > 0.0)) throw std::invalid_argument("evasive_brake_trajectory: deceleration must be positive");
   std::vector<Manoeuvre> candidates;
   candidates.push_back({Eigen::Vector3d::Zero(), 0.0});  // the straight brake
@@ -155,7 +169,7 @@ Trajectory evasive_brake_trajectory(const BoundaryState& s, double start_time_s,
     simulate(s, m, decel, m.push_s, &p_end, &v_end);
     if (m.push_s > 0.0 && v_end.norm() > std::max(max_speed_mps, s.velocity.norm()) + 1e-9) continue;
     // (A push that reaches the speed limit sooner is covered by the shorter pushes.)
-    const Trajectory t = fit_manoeuvre(s, m, decel, start_time_s);
+    const Trajectory t = fit_manoeuvre(s, m, decel, start_time_s, max_control_accel);
     const UniformBspline b = t.position_spline();
     double score = std::numeric_limits<double>::infinity();
     for (double dt = 0.0; dt <= 2.5 + 1e-9 && score > -std::numeric_limits<double>::infinity(); dt += 0.02) {

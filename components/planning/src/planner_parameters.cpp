@@ -106,6 +106,7 @@ PlannerParameters load_planner_parameters(const Config& root) {
   if (r.local_target_distance_m > s.horizon_m) root.fail("local_target.distance_m", "must not exceed search.horizon_m");
   r.emergency_timeout_s = root.get_double("emergency.timeout_s", 0.0, 10.0);
   r.brake_deceleration_mps2 = root.get_double("emergency.brake_deceleration_mps2", 0.1, 50.0);
+  r.brake_max_control_acceleration_mps2 = root.get_double("emergency.max_control_acceleration_mps2", 0.5, 100.0);
   r.escape_horizon_m = root.get_double("emergency.escape_horizon_m", 0.0, 100.0);
   r.escape_shrink_m = root.get_double("emergency.escape_shrink_m", 0.0, 2.0);
   r.escape_max_expansions = root.get_int("emergency.escape_max_expansions", 1, 10000000);
@@ -113,7 +114,6 @@ PlannerParameters load_planner_parameters(const Config& root) {
   r.obstacles.min_semi_axis_m = root.get_double("obstacles.min_semi_axis_m", 0.01, 10.0);
   r.obstacles.inflation_m = root.get_double("obstacles.inflation_m", 0.0, 5.0);
   r.obstacles.max_speed_mps = root.get_double("obstacles.max_speed_mps", 0.1, 100.0);
-  r.obstacles_required = root.get<bool>("obstacles.required");
   r.obstacles_timeout_s = root.get_double("obstacles.timeout_s", 0.01, 60.0);
   r.yaw.enabled = root.get<bool>("yaw.enabled");
   r.yaw.max_rate_radps = root.get_double("yaw.max_rate_radps", 0.01, 20.0);
@@ -125,9 +125,7 @@ PlannerParameters load_planner_parameters(const Config& root) {
     root.fail("process.step_rate_hz", "must be at least 1 / replan.period_s (the replans ride on the steps)");
   pr.status_rate_hz = root.get_double("process.status_rate_hz", 2.0, 100.0);
   pr.plan_from_setpoints = root.get<bool>("process.plan_from_setpoints");
-  // Steps come from a timer that wakes a little late now and then; a replan half a step early
-  // keeps the period instead of slipping a whole step.
-  r.period_slack_s = std::min(0.5 / pr.step_rate_hz, 0.5 * r.period_s);
+  pr.obstacles_required = root.get<bool>("process.obstacles_required");
 
   try {
     p.validate();
@@ -136,6 +134,13 @@ PlannerParameters load_planner_parameters(const Config& root) {
     throw ConfigError(root.source() + ": " + e.what());
   }
   return out;
+}
+
+ReplanConfig process_replan_config(const PlannerParameters& p) {
+  ReplanConfig r = p.replan;
+  r.obstacles_required = p.process.obstacles_required;
+  r.period_slack_s = std::min(0.5 / p.process.step_rate_hz, 0.5 * r.period_s);
+  return r;
 }
 
 }  // namespace kestrel::planning

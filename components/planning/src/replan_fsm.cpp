@@ -39,6 +39,7 @@ void ReplanConfig::validate() const {
   require(local_target_distance_m > 0.5, "local_target_distance_m", "must be > 0.5 m");
   require(emergency_timeout_s >= 0.0, "emergency_timeout_s", "must be >= 0");
   require(brake_deceleration_mps2 > 0.0, "brake_deceleration_mps2", "must be positive");
+  require(brake_max_control_acceleration_mps2 > 0.0, "brake_max_control_acceleration_mps2", "must be positive");
   require(escape_shrink_m >= 0.0, "escape_shrink_m", "must be >= 0");
   require(escape_horizon_m >= 0.0, "escape_horizon_m", "must be >= 0");
   require(escape_max_expansions > 0, "escape_max_expansions", "must be positive");
@@ -216,7 +217,8 @@ void ReplanFsm::brake(const FsmInputs& in, const std::string& why, StepOutput* o
       in.grid && std::isfinite(in.grid_stamp_s) && in.now_s - in.grid_stamp_s <= config_.map_timeout_s ? in.grid
                                                                                                    : nullptr;
   Trajectory t = evasive_brake_trajectory(s.state, s.time_s, config_.brake_deceleration_mps2, grid, predicted,
-                                          planner_config_.check, planner_config_.search.max_velocity_mps);
+                                          planner_config_.check, planner_config_.search.max_velocity_mps, 0.5,
+                                          config_.brake_max_control_acceleration_mps2);
   if (config_.yaw.enabled) t.yaw_control_points.assign(t.control_points.size(), s.yaw);
   publish(std::move(t), out);
   current_is_brake_ = true;

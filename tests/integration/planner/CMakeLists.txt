@@ -22,3 +22,6 @@ kestrel_executable(NAME kestrel-test-truth-obstacles-pub SOURCES truth_obstacles
 kestrel_script_test(NAME integration_planner_walker DOMAIN 151 TIMEOUT 90
   COMMAND ${CMAKE_BINARY_DIR}/bin/kestrel launch ${here}/walker_flight.yaml --arg tests_dir=${here}
           --arg fc_port=24781 --arg bridge_port=24741 --arg stop_file=${CMAKE_BINARY_DIR}/planner-walker-obstacles-stop)
+kestrel_executable(NAME kestrel-test-planner-poke SOURCES planner_poke.cpp
+  LIBS kestrel_planning kestrel_runtime spdlog::spdlog)
+kestrel_script_test(NAME integration_planner_bad_input DOMAIN 152 TIMEOUT 90 COMMAND ${here}/planner_bad_input.sh)

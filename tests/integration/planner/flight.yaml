@@ -1,6 +1,6 @@
 description: >-
   kestrel-planner end to end: kestrel-sim (pillar.yaml), kestrel-fc-bridge on its MAVLink link,
-  truth-fed scans from its depth frames (no perception yet: obstacles.required=false), kestrel-map,
+  truth-fed scans from its depth frames (no obstacles: process.obstacles_required=false), kestrel-map,
   kestrel-planner; the judge arms, takes off, follows, sends the goal behind the pillar and checks
   latency, continuity, status and the flight in sim/truth.
 args:
@@ -22,7 +22,7 @@ processes:
   - name: map
     command: [kestrel-map, --set, "persistence.save_on_exit=false", --set, "publish.octomap_rate_hz=0"]
   - name: planner
-    command: [kestrel-planner, --set, "obstacles.required=false",
+    command: [kestrel-planner, --set, "process.obstacles_required=false",
               --set, "map.bounds_min_m=[-3.0, -5.0, 0.0]", --set, "map.bounds_max_m=[12.0, 5.0, 3.0]"]
   - name: judge
     command: [kestrel-test-planner-flight, --goals, "${goals}", --takeoff-m, "1.2", --goal-timeout-s, "${timeout_s}"]

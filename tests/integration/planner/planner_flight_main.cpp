@@ -11,7 +11,7 @@
 //     the altitude band, and the bridge refused none (its health counter trajectories_refused);
 //   - planner/status progresses (EXECUTING, replans rising, GOAL_REACHED);
 //   - sim/truth: the vehicle reaches each goal with no collision;
-//   - with --obstacles yes (perception/obstacles published, obstacles.required): every
+//   - with --obstacles yes (perception/obstacles published, process.obstacles_required): every
 //     trajectory's header.stamp is the stamp of a published obstacle list (0 only for a brake
 //     made without fresh obstacles);
 //   - with --stale-leg N --stop-file F: 1 s into leg N the judge creates F, which stops the

@@ -1,14 +1,18 @@
 // kestrel-planner's logic below DDS, with hand-worked values: the message conversions
 // (process/planner_messages.hpp), which setpoints sample the planner's own trajectories
-// (process/published_trajectories.hpp), and what the process adds to the state machine —
+// (process/published_trajectories.hpp), what the process adds to the state machine —
 // required obstacles going stale, plans that join the bridge's commanded state, the period
-// slack of a timer-driven caller.
+// slack of a timer-driven caller —, brakes the bridge accepts, and the parameter file's
+// process keys.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "kestrel/planning/brake.hpp"
+#include "kestrel/planning/planner_parameters.hpp"
 #include "kestrel/planning/replan_fsm.hpp"
 #include "kestrel/runtime/convert.hpp"
 #include "planner_messages.hpp"
@@ -535,14 +539,23 @@ TEST(PlannerFsmInputs, PeriodSlackLetsATimerDrivenReplanComeHalfAStepEarly) {
 namespace kestrel::planning {
 namespace {
 
-// The largest acceleration control point (A_i = (Q_i - 2 Q_{i+1} + Q_{i+2}) / dt^2): the bridge
-// refuses trajectories whose control points exceed its limit (6 m/s^2).
-double max_control_acceleration(const Trajectory& t) {
-  double worst = 0.0;
-  for (std::size_t i = 0; i + 2 < t.control_points.size(); ++i)
-    worst = std::max(worst, ((t.control_points[i] - 2 * t.control_points[i + 1] + t.control_points[i + 2]) /
-                             (t.knot_span_s * t.knot_span_s)).norm());
-  return worst;
+TEST(Brakes, FromACruiseTheRampCostsAFewCentimetres) {
+  BoundaryState s;
+  s.position = Vector3d(0, 0, 1.2);
+  s.velocity = Vector3d(2, 0, 0);
+  // Unlimited: the constant-deceleration reference itself, v^2 / (2 a) = 4 / 8 = 0.5 m ahead --
+  // but its fit reaches 8 m/s^2 at the stop, above the bridge's 6.
+  const Trajectory raw = brake_trajectory(s, 10.0, 4.0, 100.0);
+  const UniformBspline r = raw.position_spline();
+  EXPECT_LT((r.position(r.end_time()) - Vector3d(0.5, 0, 1.2)).norm(), 1e-6);
+  EXPECT_GT(max_control_acceleration(raw), 6.0);
+  // Within 5.5 m/s^2: a ramp (0.1 s here) adds about v * ramp / 2 = 0.1 m.
+  const Trajectory b = brake_trajectory(s, 10.0, 4.0, 5.5);
+  const UniformBspline sp = b.position_spline();
+  EXPECT_LE(max_control_acceleration(b), 5.5);
+  EXPECT_GT(sp.position(sp.end_time()).x(), 0.5);
+  EXPECT_LT(sp.position(sp.end_time()).x(), 0.65);
+  EXPECT_LT(sp.velocity(sp.end_time()).norm(), 1e-9);
 }
 
 TEST(Brakes, StayWithinTheBridgesAccelerationLimitFromAnAcceleratingState) {
@@ -557,7 +570,7 @@ TEST(Brakes, StayWithinTheBridgesAccelerationLimitFromAnAcceleratingState) {
     EXPECT_LT((sp.position(10.0) - s.position).norm(), 1e-9);
     EXPECT_LT((sp.acceleration(10.0) - a0).norm(), 1e-9);
     EXPECT_LT(sp.velocity(sp.end_time()).norm(), 1e-9);
-    EXPECT_LE(max_control_acceleration(b), 5.0) << a0.transpose();
+    EXPECT_LE(max_control_acceleration(b), 5.5) << a0.transpose();
     // A walker ahead: the evasive brake swerves, within the same limit.
     MovingEllipsoid w;
     w.position = Vector3d(2.0, 0.2, 0.9);
@@ -566,9 +579,64 @@ TEST(Brakes, StayWithinTheBridgesAccelerationLimitFromAnAcceleratingState) {
     w.stamp = 10.0;
     const PredictedObstacles obs({w}, 0.05);
     const Trajectory e = evasive_brake_trajectory(s, 10.0, 4.0, nullptr, obs, box, 2.5);
-    EXPECT_LE(max_control_acceleration(e), 6.0) << a0.transpose();
+    EXPECT_LE(max_control_acceleration(e), 5.5) << a0.transpose();
     EXPECT_LT((e.position_spline().position(10.0) - s.position).norm(), 1e-9);
   }
+}
+
+}  // namespace
+}  // namespace kestrel::planning
+
+// ------------------------------------------------------------------------------------------
+// The parameter file's process keys
+
+namespace kestrel::planning {
+namespace {
+
+std::string planner_yaml() {
+  std::ifstream in(std::string(KESTREL_SOURCE_DIR) + "/config/planner.yaml");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(PlannerProcessParameters, TheShippedFileRequiresObstaclesAndGivesTheTimerSlack) {
+  Config cfg = Config::from_string(planner_yaml(), "config/planner.yaml");
+  const PlannerParameters p = load_planner_parameters(cfg);
+  EXPECT_NO_THROW(cfg.finish());
+  EXPECT_EQ(p.process.step_rate_hz, 30.0);
+  EXPECT_EQ(p.process.status_rate_hz, 5.0);
+  EXPECT_TRUE(p.process.plan_from_setpoints);
+  EXPECT_TRUE(p.process.obstacles_required);
+  EXPECT_EQ(p.replan.obstacles_timeout_s, 0.3);
+  // In-process callers (the Table II harness) keep the library's behaviour ...
+  EXPECT_FALSE(p.replan.obstacles_required);
+  EXPECT_EQ(p.replan.period_slack_s, 0.0);
+  // ... the process's state machine gets the file's requirement and half a 30 Hz step of slack.
+  const ReplanConfig r = process_replan_config(p);
+  EXPECT_TRUE(r.obstacles_required);
+  EXPECT_DOUBLE_EQ(r.period_slack_s, 1.0 / 60.0);
+  // The flight band keeps the vehicle below the walkers' inflated heads (1.8 m + 0.35 m).
+  EXPECT_EQ(p.planner.search.max_altitude_m, 2.0);
+  EXPECT_EQ(p.planner.check.max_altitude_m, 2.0);
+  EXPECT_EQ(p.planner.search.min_altitude_m, 0.5);
+}
+
+TEST(PlannerProcessParameters, BadProcessKeysStopStartUpNamingTheKey) {
+  auto fails_naming = [](const std::string& override_kv, const std::string& key) {
+    Config cfg = Config::from_string(planner_yaml(), "config/planner.yaml");
+    cfg.apply_override(override_kv);
+    try {
+      load_planner_parameters(cfg);
+    } catch (const ConfigError& e) {
+      return std::string(e.what()).find(key) != std::string::npos;
+    }
+    return false;
+  };
+  EXPECT_TRUE(fails_naming("process.step_rate_hz=5", "process.step_rate_hz"));  // < 1 / 0.1 s
+  EXPECT_TRUE(fails_naming("process.status_rate_hz=1", "process.status_rate_hz"));  // < 2 Hz
+  EXPECT_TRUE(fails_naming("process.obstacles_required=maybe", "process.obstacles_required"));
+  EXPECT_TRUE(fails_naming("obstacles.timeout_s=0", "obstacles.timeout_s"));
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 description: >-
   kestrel-planner with a moving obstacle: kestrel-sim (walker.yaml), kestrel-fc-bridge, truth-fed
-  scans and truth-fed perception/obstacles at the depth stamps (obstacles.required, the default),
+  scans and truth-fed perception/obstacles at the depth stamps (process.obstacles_required, the default),
   kestrel-map, kestrel-planner. The judge flies to the goal past the walker and back; 1 s into the
   way back it stops the obstacle stream (the planner must brake and report), then restores it (the
   planner must recover and arrive).
@@ -9,6 +9,8 @@ args:
   fc_port: "24781"
   bridge_port: "24741"
   stop_file: /tmp/kestrel-planner-walker-stop
+  goals: "9,0,1.2;0,0,1.2"
+  stale_leg: "2"          # 0: the obstacle stream is never cut (measurement runs with more goals)
 processes:
   - name: sim
     command: [kestrel-sim, --scenario, "${tests_dir}/walker.yaml", --set, "link.bind_port=${fc_port}",
@@ -26,7 +28,7 @@ processes:
   - name: planner
     command: [kestrel-planner, --set, "map.bounds_min_m=[-3.0, -5.0, 0.0]", --set, "map.bounds_max_m=[12.0, 5.0, 3.0]"]
   - name: judge
-    command: [kestrel-test-planner-flight, --goals, "9,0,1.2;0,0,1.2", --takeoff-m, "1.2", --goal-timeout-s, "25",
-              --obstacles, "yes", --stale-leg, "2", --stop-file, "${stop_file}"]
+    command: [kestrel-test-planner-flight, --goals, "${goals}", --takeoff-m, "1.2", --goal-timeout-s, "25",
+              --obstacles, "yes", --stale-leg, "${stale_leg}", --stop-file, "${stop_file}"]
     exit_with: true
     delay_s: 1.0

@@ -1,11 +1,16 @@
 // Emergency stop and hold trajectories: what the replan state machine publishes when no safe
 // plan exists in time, or when its inputs cannot be trusted. A brake trajectory continues from
 // the given state (position, velocity and acceleration exactly, so the command stays continuous)
-// and decelerates along the current direction of motion at deceleration_mps2 to rest (the
-// acceleration turning from the current one to the brake's over 0.15 s, which a B-spline can
-// follow: its acceleration control points stay near max(|a|, deceleration)), ending
+// and decelerates along the current direction of motion at deceleration_mps2 to rest, ending
 // with the last three control points equal (held). A hold trajectory is the state's position,
 // held. Both are straight: they are the last resort and are not collision checked.
+//
+// A B-spline that starts with the current acceleration cannot follow a step to the brake's: its
+// least-squares fit overshoots (acceleration control points of 8 m/s^2 from a 3 m/s^2 start and
+// a 4 m/s^2 brake), and kestrel-fc-bridge refuses trajectories whose control points exceed its
+// limit (6 m/s^2). So the reference's acceleration turns from the current one to the brake's
+// (and from a push to its brake) over the shortest ramp of 0, 0.05, 0.1, 0.15, 0.25, 0.4 s whose
+// fit keeps every acceleration control point within max_control_acceleration_mps2.
 //
 // The evasive brake picks, among stopping manoeuvres that first push with the full deceleration
 // in one of several directions for a while and then brake to rest, the one that stays farthest
@@ -22,7 +27,8 @@
 
 namespace kestrel::planning {
 
-Trajectory brake_trajectory(const BoundaryState& state, double start_time_s, double deceleration_mps2);
+Trajectory brake_trajectory(const BoundaryState& state, double start_time_s, double deceleration_mps2,
+                            double max_control_acceleration_mps2 = 5.5);
 Trajectory hold_trajectory(const Eigen::Vector3d& position, double start_time_s);
 
 // Candidates: the straight brake, and for each of 16 horizontal and 2 vertical directions a push
@@ -32,6 +38,10 @@ Trajectory hold_trajectory(const Eigen::Vector3d& position, double start_time_s)
 // is in an inflated voxel or outside the flight box.
 Trajectory evasive_brake_trajectory(const BoundaryState& state, double start_time_s, double deceleration_mps2,
                                     const mapping::LocalGrid* grid, const PredictedObstacles& obstacles,
-                                    const TrajectoryCheckConfig& band, double max_speed_mps, double push_s = 0.5);
+                                    const TrajectoryCheckConfig& band, double max_speed_mps, double push_s = 0.5,
+                                    double max_control_acceleration_mps2 = 5.5);
+
+// The largest acceleration control point (Q_i - 2 Q_{i+1} + Q_{i+2}) / dt^2, m/s^2.
+double max_control_acceleration(const Trajectory& t);
 
 }  // namespace kestrel::planning

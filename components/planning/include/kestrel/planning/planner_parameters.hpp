@@ -16,13 +16,19 @@ struct ProcessParameters {
   double step_rate_hz = 30.0;       // the state machine runs this often, and on every map, obstacle list and goal
   double status_rate_hz = 5.0;      // planner/status at least this often, and on every replan
   bool plan_from_setpoints = true;  // read vehicle/setpoint: plans join what the bridge commands
+  bool obstacles_required = true;   // ReplanConfig::obstacles_required for the process's state machine
 };
 
 struct PlannerParameters {
   PlannerConfig planner;
-  ReplanConfig replan;  // period_slack_s = half the process's step interval
+  ReplanConfig replan;  // as in-process callers use it (obstacles not required, no period slack)
   ProcessParameters process;
 };
+
+// The state machine's configuration in kestrel-planner: obstacles required as the file says, and a
+// periodic replan due half a step early (the steps come from a timer that wakes a little late now
+// and then; without the slack a replan would slip a whole step).
+ReplanConfig process_replan_config(const PlannerParameters& p);
 
 PlannerParameters load_planner_parameters(const Config& root);
 

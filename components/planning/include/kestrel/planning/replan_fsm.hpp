@@ -66,6 +66,9 @@ struct ReplanConfig {
   double local_target_distance_m = 4.0;  // farther goals are approached through a local target
   double emergency_timeout_s = 0.3;      // unsafe and no safe plan for this long: brake
   double brake_deceleration_mps2 = 4.0;
+  // Brake B-splines keep their acceleration control points within this (brake.hpp), below
+  // kestrel-fc-bridge's trajectory.max_acceleration_mps2 (6), which refuses anything above.
+  double brake_max_control_acceleration_mps2 = 5.5;
   // Escape: while the trajectory is unsafe and no plan reaches the (local) goal, a plan that only
   // gets escape_horizon_m away is tried, then one that also gives up escape_shrink_m of the
   // obstacles' inflation, before braking in place — a walker keeps walking into a vehicle that
@@ -77,8 +80,8 @@ struct ReplanConfig {
   double map_timeout_s = 0.5;
   // Moving obstacles: when required, a missing or stale obstacle list (FsmInputs::obstacles_stamp_s
   // older than obstacles_timeout_s) stops planning like a stale map does. Off by default for
-  // in-process callers that hand over known obstacles (benchmarks, tests); kestrel-planner's
-  // parameter file turns it on.
+  // in-process callers that hand over known obstacles (benchmarks, tests); kestrel-planner
+  // turns it on (process.obstacles_required).
   bool obstacles_required = false;
   double obstacles_timeout_s = 0.3;
   // A periodic replan is due this much before period_s has passed: absorbs the jitter of a

@@ -1,0 +1,397 @@
+// kestrel-test-planner-poke: feeds a running kestrel-planner (process.obstacles_required true,
+// map bounds [-5, 5] x [-5, 5] x [0, 3] m) good and bad input through its topics and judges its
+// answers on planner/status, planner/trajectory and system/health. Plays the vehicle (still
+// odometry at (0, 0, 1)), the map server (a 10 x 10 x 3 m grid, 0.1 m, with a wall at x in
+// [2, 2.3], inflated by 0.3 m) and perception (one walker far away), all stamped now.
+//   1. a goal past the wall's end: a trajectory that keeps out of the wall's inflated voxels;
+//   2. malformed messages — NaN or non-unit odometry, maps with wrong bitset sizes, huge sizes
+//      or a NaN origin, obstacle lists in the wrong frame, obstacles with NaN positions and
+//      degenerate axes, a goal in the wrong frame — counted in health, the process unharmed;
+//   3. goals refused by name: not finite, outside the map bounds, inside the wall;
+//   4. odometry and then obstacles stopping: planning stops with the reason in planner/status
+//      (only brakes published) and health degraded; both back: a new goal is planned again;
+//   5. no trajectory ever passes through the wall.
+// Exit 0 when every check passed.
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "geometry_msgs/msg/PoseStamped.h"
+#include "kestrel/mapping/local_grid.hpp"
+#include "kestrel/planning/trajectory.hpp"
+#include "kestrel/runtime/component.hpp"
+#include "kestrel/runtime/convert.hpp"
+#include "kestrel/runtime/pubsub.hpp"
+#include "kestrel_msgs/msg/BsplineTrajectory.h"
+#include "kestrel_msgs/msg/Health.h"
+#include "kestrel_msgs/msg/LocalMap.h"
+#include "kestrel_msgs/msg/ObstacleArray.h"
+#include "kestrel_msgs/msg/PlannerStatus.h"
+#include "nav_msgs/msg/Odometry.h"
+
+using namespace kestrel::runtime;
+namespace PS = kestrel_msgs::msg::PlannerStatus_Constants;
+using Eigen::Vector3d;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+kestrel::mapping::LocalGrid wall_grid() {
+  kestrel::mapping::LocalGrid g(Vector3d(-5, -5, 0), 0.1, Eigen::Vector3i(100, 100, 30), 0.3);
+  for (int ix = 0; ix < 100; ++ix)
+    for (int iy = 0; iy < 100; ++iy)
+      for (int iz = 0; iz < 30; ++iz) {
+        const Vector3d c = g.center_of(Eigen::Vector3i(ix, iy, iz));
+        g.set_unknown(Eigen::Vector3i(ix, iy, iz), false);
+        if (c.x() > 2.0 && c.x() < 2.3 && std::abs(c.y()) < 2.0) g.set_occupied(Eigen::Vector3i(ix, iy, iz), true);
+      }
+  g.update_inflation();
+  return g;
+}
+
+class Poke {
+ public:
+  explicit Poke(Node& node)
+      : node_(node), grid_(wall_grid()), odom_pub_(node, kestrel::topics::odometry), map_pub_(node, kestrel::topics::local_map),
+        obstacles_pub_(node, kestrel::topics::perception_obstacles), goal_pub_(node, kestrel::topics::planner_goal),
+        status_sub_(node, kestrel::topics::planner_status,
+                    Subscriber<kestrel_msgs::msg::PlannerStatus>::Callback(
+                        [this](const kestrel_msgs::msg::PlannerStatus& m, const SampleMeta&) {
+                          std::lock_guard<std::mutex> l(mutex_);
+                          status_ = m;
+                          ++statuses_;
+                        }),
+                    SubscriberOptions{Delivery::Immediate, 0}),
+        trajectory_sub_(node, kestrel::topics::planner_trajectory,
+                        Subscriber<kestrel_msgs::msg::BsplineTrajectory>::Callback(
+                            [this](const kestrel_msgs::msg::BsplineTrajectory& m, const SampleMeta&) {
+                              kestrel::planning::Trajectory t;
+                              t.trajectory_id = m.trajectory_id();
+                              t.start_time_s = to_seconds(m.start_time());
+                              t.degree = m.degree();
+                              t.knot_span_s = m.knot_span_s();
+                              for (const auto& p : m.control_points()) t.control_points.push_back(from_msg(p));
+                              std::lock_guard<std::mutex> l(mutex_);
+                              trajectories_.push_back(t);
+                              stamps_.push_back(to_ns(m.header().stamp()));
+                              received_ns_.push_back(now_ns());
+                            }),
+                        SubscriberOptions{Delivery::Immediate, 0}),
+        health_sub_(node, kestrel::topics::health,
+                    Subscriber<kestrel_msgs::msg::Health>::Callback(
+                        [this](const kestrel_msgs::msg::Health& m, const SampleMeta&) {
+                          if (m.component_name() != "planner") return;
+                          std::lock_guard<std::mutex> l(mutex_);
+                          health_ = m;
+                        }),
+                    SubscriberOptions{Delivery::Immediate, 0}) {
+    grid_msg_.header().frame_id("world");
+    grid_msg_.origin(to_point(grid_.origin()));
+    grid_msg_.resolution_m(static_cast<float>(grid_.resolution()));
+    grid_msg_.size_x(grid_.size().x());
+    grid_msg_.size_y(grid_.size().y());
+    grid_msg_.size_z(grid_.size().z());
+    grid_msg_.inflation_m(static_cast<float>(grid_.inflation()));
+    grid_msg_.occupied(grid_.occupied_bits());
+    grid_msg_.inflated(grid_.inflated_bits());
+    grid_msg_.unknown(grid_.unknown_bits());
+    feeder_ = std::thread([this] { feed(); });
+    thread_ = std::thread([this] {
+      bool ok = false;
+      try {
+        ok = run();
+      } catch (const std::exception& e) {
+        spdlog::error("{}", e.what());
+      }
+      spdlog::info("planner bad input: {}", ok ? "PASSED" : "FAILED");
+      stop_ = true;
+      node_.request_stop(ok ? 0 : 1);
+    });
+  }
+  ~Poke() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+    if (feeder_.joinable()) feeder_.join();
+  }
+
+ private:
+  // The vehicle, the map server and perception: odometry at 50 Hz, map/local at 10 Hz, obstacle
+  // lists at 25 Hz, each while its flag is on.
+  void feed() {
+    int k = 0;
+    while (!stop_) {
+      const double now = now_s();
+      if (odometry_on_) {
+        nav_msgs::msg::Odometry o;
+        o.header().frame_id("world");
+        o.header().stamp(to_time_msg(now));
+        o.pose().pose().position(to_point(Vector3d(0, 0, 1)));
+        o.pose().pose().orientation().w(1.0);
+        odom_pub_.publish(o);
+      }
+      if (k % 5 == 0) {
+        grid_msg_.header().stamp(to_time_msg(now));
+        map_pub_.publish(grid_msg_);
+      }
+      if (k % 2 == 0 && obstacles_on_) obstacles_pub_.publish(obstacles(now, false));
+      ++k;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+
+  static kestrel_msgs::msg::ObstacleArray obstacles(double stamp, bool degenerate) {
+    kestrel_msgs::msg::ObstacleArray a;
+    a.header().frame_id("world");
+    a.header().stamp(to_time_msg(stamp));
+    kestrel_msgs::msg::Obstacle o;
+    o.classification(kestrel_msgs::msg::Obstacle_Constants::CLASS_DYNAMIC);
+    o.position(to_point(Vector3d(-4, 4, 0.9)));
+    o.semi_axes(to_vector3(Vector3d(0.3, 0.3, 0.9)));
+    o.inflation_m(0.2f);
+    o.orientation().w(1.0);
+    a.obstacles().push_back(o);
+    if (degenerate) {
+      o.position().x(kNaN);  // cannot be placed: dropped
+      a.obstacles().push_back(o);
+      o.position(to_point(Vector3d(-4, -4, 0.9)));
+      o.semi_axes(to_vector3(Vector3d(0, -1, kNaN)));  // repaired
+      o.orientation().w(0.0);                          // zero quaternion: repaired into a sphere
+      a.obstacles().push_back(o);
+    }
+    return a;
+  }
+
+  bool wait(const std::function<bool()>& pred, double timeout_s, const std::string& what) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (!node_.stop_requested() && std::chrono::steady_clock::now() < end) {
+      if (pred()) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    const bool ok = pred();
+    if (!ok) spdlog::error("timed out after {} s waiting for {}", timeout_s, what);
+    return ok;
+  }
+  bool check(bool ok, const std::string& what) {
+    if (ok) {
+      spdlog::info("ok: {}", what);
+    } else {
+      spdlog::error("FAILED: {}", what);
+      failed_ = true;
+    }
+    return ok;
+  }
+  std::optional<kestrel_msgs::msg::PlannerStatus> status() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return status_;
+  }
+  uint64_t counter(const std::string& name) {
+    std::lock_guard<std::mutex> l(mutex_);
+    if (!health_) return 0;
+    for (const auto& c : health_->counters())
+      if (c.name() == name) return c.value();
+    return 0;
+  }
+  std::size_t trajectories() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return trajectories_.size();
+  }
+  void goal(const Vector3d& g, const std::string& frame = "world") {
+    geometry_msgs::msg::PoseStamped m;
+    m.header().stamp(to_time_msg(now_ns()));
+    m.header().frame_id(frame);
+    m.pose().position(to_point(g));
+    m.pose().orientation().w(1.0);
+    goal_pub_.publish(m);
+  }
+  bool goal_refused(const Vector3d& g, const std::string& why) {
+    goal(g);
+    const bool ok = wait([&] {
+      const auto s = status();
+      return s && s->state() == PS::FAILED && s->last_failure().find(why) != std::string::npos;
+    }, 3.0, "a refusal");
+    return check(ok, "goal (" + std::to_string(g.x()) + ", " + std::to_string(g.y()) + ", " + std::to_string(g.z()) +
+                         ") refused: '" + (status() ? status()->last_failure() : "") + "'");
+  }
+  // Health counters come once a second: wait for the next report to show at least `n`.
+  bool counter_at_least(const std::string& name, uint64_t n) {
+    const bool ok = wait([&] { return counter(name) >= n; }, 3.0, name);
+    return check(ok, "health counter " + name + " = " + std::to_string(counter(name)) + " (>= " + std::to_string(n) + ")");
+  }
+
+  bool run() {
+    if (!wait([&] { return status().has_value() && counter("goals") == 0 && health_seen(); }, 20.0, "kestrel-planner"))
+      return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // inputs flowing
+
+    // 1. A good goal behind the wall.
+    goal(Vector3d(3.5, 3.5, 1));
+    if (!wait([&] { return trajectories() > 0; }, 3.0, "a trajectory")) return false;
+    check(status()->state() == PS::EXECUTING, "EXECUTING toward the goal past the wall");
+
+    // 2. Malformed messages.
+    for (int i = 0; i < 20; ++i) {
+      nav_msgs::msg::Odometry o;
+      o.header().frame_id("world");
+      o.header().stamp(to_time_msg(now_s()));
+      o.pose().pose().position(to_point(Vector3d(kNaN, 0, 1)));
+      o.pose().pose().orientation().w(1.0);
+      odom_pub_.publish(o);
+      o.pose().pose().position(to_point(Vector3d(0, 0, 1)));
+      o.pose().pose().orientation().w(2.0);  // not a unit quaternion
+      odom_pub_.publish(o);
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    for (int i = 0; i < 3; ++i) {
+      kestrel_msgs::msg::LocalMap m = grid_msg_;
+      m.header().stamp(to_time_msg(now_s()));
+      m.inflated(std::vector<uint8_t>(17, 0));  // wrong size
+      map_pub_.publish(m);
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));
+      m = grid_msg_;
+      m.size_x(1u << 30);  // 2^30 x 100 x 30 voxels: refused before any allocation
+      map_pub_.publish(m);
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));
+      m = grid_msg_;
+      m.origin().z(kNaN);
+      map_pub_.publish(m);
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    }
+    for (int i = 0; i < 3; ++i) {
+      auto bad_frame = obstacles(now_s(), false);
+      bad_frame.header().frame_id("camera_depth_optical_frame");
+      obstacles_pub_.publish(bad_frame);
+      std::this_thread::sleep_for(std::chrono::milliseconds(15));
+      obstacles_pub_.publish(obstacles(now_s(), true));  // a good list with degenerate members
+      std::this_thread::sleep_for(std::chrono::milliseconds(15));
+    }
+    goal(Vector3d(3.5, 3.5, 1), "base_link");
+    counter_at_least("odometry_malformed", 30);  // some of the 40 may be dropped by the sensor QoS
+    counter_at_least("maps_malformed", 6);
+    counter_at_least("obstacle_lists_malformed", 2);
+    counter_at_least("goals_malformed", 1);
+    counter_at_least("repaired_obstacles", 2);
+    check(status()->state() == PS::EXECUTING, "still EXECUTING after the bad messages");
+    const std::size_t before = statuses();
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    check(statuses() >= before + 2, "planner/status still flowing (" + std::to_string(statuses() - before) + " in 0.6 s)");
+
+    // 3. Goals refused by name.
+    goal_refused(Vector3d(kNaN, 0, 1), "not finite");
+    goal_refused(Vector3d(40, 0, 1), "outside the map bounds");
+    goal_refused(Vector3d(2.15, 0, 1), "inside an obstacle");
+    goal_refused(Vector3d(1, 0, 2.6), "outside the altitude band");
+    counter_at_least("rejected_goals", 4);
+
+    // 4. Stale inputs.
+    goal(Vector3d(3.5, 3.5, 1));
+    if (!wait([&] { return status()->state() == PS::EXECUTING; }, 5.0, "EXECUTING")) return false;
+    odometry_on_ = false;
+    const bool odometry_stale =
+        wait([&] { return status()->last_failure() == "odometry invalid or stale"; }, 3.0, "stale odometry");
+    check(odometry_stale, "no odometry: '" + status()->last_failure() + "'");
+    counter_at_least("bad_odometry", 1);
+    odometry_on_ = true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const bool executing = wait([&] { return status()->state() == PS::EXECUTING; }, 3.0, "EXECUTING again");
+    check(executing, "EXECUTING again with odometry back");
+    const std::size_t n_before_stale = trajectories();
+    obstacles_on_ = false;
+    const bool obstacles_stale =
+        wait([&] { return status()->last_failure() == "moving obstacles missing or stale"; }, 3.0, "stale obstacles");
+    const int64_t stale_seen_ns = now_ns();
+    check(obstacles_stale, "no obstacles: '" + status()->last_failure() + "'");
+    counter_at_least("stale_obstacles", 1);
+    const bool degraded = wait([&] {
+      std::lock_guard<std::mutex> l(mutex_);
+      return health_ && health_->state() == kestrel_msgs::msg::Health_Constants::STATE_DEGRADED &&
+             health_->last_error().find("perception/obstacles stale") != std::string::npos;
+    }, 3.0, "health degraded");
+    check(degraded, "health degraded, naming perception/obstacles");
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    {
+      // What came once the planner saw the obstacles stale: brakes only (made without an obstacle
+      // list: header.stamp 0, ending at rest); a plan would carry its obstacles' stamp.
+      std::lock_guard<std::mutex> l(mutex_);
+      int plans = 0, brakes = 0;
+      for (std::size_t i = n_before_stale; i < trajectories_.size(); ++i) {
+        if (received_ns_[i] <= stale_seen_ns) continue;
+        const auto sp = trajectories_[i].position_spline();
+        if (stamps_[i] == 0 && sp.velocity(sp.end_time()).norm() < 1e-6) {
+          ++brakes;
+        } else {
+          ++plans;
+        }
+      }
+      check(plans == 0, "no plan while the obstacles are stale (" + std::to_string(brakes) + " brakes, " +
+                            std::to_string(plans) + " plans)");
+    }
+    obstacles_on_ = true;
+    const std::size_t n_back = trajectories();
+    goal(Vector3d(3.5, -3.5, 1));
+    check(wait([&] { return trajectories() > n_back; }, 3.0, "a trajectory"), "inputs back: the next goal is planned");
+
+    // Every trajectory keeps out of the wall's inflated voxels.
+    std::vector<kestrel::planning::Trajectory> all;
+    {
+      std::lock_guard<std::mutex> l(mutex_);
+      all = trajectories_;
+    }
+    int inside = 0;
+    for (const auto& t : all) {
+      const auto s = t.position_spline();
+      for (double x = s.start_time(); x <= s.end_time(); x += 0.01) inside += grid_.inflated(s.position(x)) ? 1 : 0;
+    }
+    check(inside == 0 && all.size() >= 3, std::to_string(all.size()) + " trajectories, none through the wall (" +
+                                              std::to_string(inside) + " samples inside)");
+    return !failed_;
+  }
+
+  bool health_seen() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return health_.has_value();
+  }
+  std::size_t statuses() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return statuses_;
+  }
+
+  Node& node_;
+  kestrel::mapping::LocalGrid grid_;
+  kestrel_msgs::msg::LocalMap grid_msg_;
+  Publisher<nav_msgs::msg::Odometry> odom_pub_;
+  Publisher<kestrel_msgs::msg::LocalMap> map_pub_;
+  Publisher<kestrel_msgs::msg::ObstacleArray> obstacles_pub_;
+  Publisher<geometry_msgs::msg::PoseStamped> goal_pub_;
+  std::mutex mutex_;
+  std::optional<kestrel_msgs::msg::PlannerStatus> status_;
+  std::size_t statuses_ = 0;
+  std::vector<kestrel::planning::Trajectory> trajectories_;
+  std::vector<int64_t> stamps_, received_ns_;  // header stamps and arrival of trajectories_
+  std::optional<kestrel_msgs::msg::Health> health_;
+  std::atomic<bool> stop_{false}, odometry_on_{true}, obstacles_on_{true};
+  bool failed_ = false;
+  Subscriber<kestrel_msgs::msg::PlannerStatus> status_sub_;
+  Subscriber<kestrel_msgs::msg::BsplineTrajectory> trajectory_sub_;
+  Subscriber<kestrel_msgs::msg::Health> health_sub_;
+  std::thread feeder_, thread_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ComponentSpec spec;
+  spec.name = "test-planner-poke";
+  spec.summary = "Feeds kestrel-planner good and bad input and judges its answers (integration test)";
+  spec.has_config = false;
+  spec.start = [](Node& node, const kestrel::Config&) { return std::make_shared<Poke>(node); };
+  return run_component(argc, argv, spec);
+}
