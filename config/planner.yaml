@@ -97,6 +97,7 @@ yaw:
   enabled: true                  # publish yaw control points facing the direction of travel
   max_rate_radps: 1.5            # yaw rate limit between control points, rad/s; range [0.01, 20]
   min_speed_mps: 0.3             # below this horizontal speed the heading is kept, m/s; range [0, 10]
+  turn_first_deg: 40.0           # at rest, a (local) goal farther off the heading than this is faced first, turning in place (the D455 sees +-43 deg); 0: off, deg; range [0, 180]
 
 process:                         # kestrel-planner's loop
   step_rate_hz: 30.0             # the state machine runs this often (checks the current trajectory, replans when due), and on every map, obstacle list and goal; >= 1 / replan.period_s; range [1, 1000]

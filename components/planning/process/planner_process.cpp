@@ -161,8 +161,10 @@ void PlannerProcess::step(const char* trigger) {
     trajectory_pub_.publish(trajectory_msg_);
     published_.add(out.trajectory->trajectory_id, out.trajectory->start_time_s);
     ++trajectories_published_;
-    // The goal's first plan (not a brake made because the goal was refused or the inputs are bad).
-    if (goal_received_ns_ && out.status.state == PlannerState::kExecuting) {
+    // The goal's first plan or turn toward it (not a brake made because the goal was refused or
+    // the inputs are bad).
+    if (goal_received_ns_ &&
+        (out.status.state == PlannerState::kExecuting || out.status.state == PlannerState::kPlanning)) {
       const double ms = 1e-6 * static_cast<double>(runtime::now_ns() - *goal_received_ns_);
       h.record_ms("goal_to_trajectory", ms);
       spdlog::info("first trajectory {} for the goal {:.1f} ms after it arrived", out.trajectory->trajectory_id, ms);

@@ -1,6 +1,7 @@
 #include "kestrel/planning/planner_parameters.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace kestrel::planning {
@@ -118,6 +119,7 @@ PlannerParameters load_planner_parameters(const Config& root) {
   r.yaw.enabled = root.get<bool>("yaw.enabled");
   r.yaw.max_rate_radps = root.get_double("yaw.max_rate_radps", 0.01, 20.0);
   r.yaw.min_speed_mps = root.get_double("yaw.min_speed_mps", 0.0, 10.0);
+  r.yaw.turn_first_rad = root.get_double("yaw.turn_first_deg", 0.0, 180.0) * M_PI / 180.0;
 
   auto& pr = out.process;
   pr.step_rate_hz = root.get_double("process.step_rate_hz", 1.0, 1000.0);

@@ -111,7 +111,11 @@ bool ReplanFsm::trajectory_moving(double t) const {
 }
 
 bool ReplanFsm::follows_commanded(const FsmInputs& in) const {
-  if (!in.commanded || in.commanded->from_planner) return false;
+  return commanded_fresh(in) && !in.commanded->from_planner;
+}
+
+bool ReplanFsm::commanded_fresh(const FsmInputs& in) const {
+  if (!in.commanded) return false;
   const CommandedState& c = *in.commanded;
   return std::isfinite(c.stamp_s) && all_finite(c.position) && all_finite(c.velocity) && all_finite(c.acceleration) &&
          std::isfinite(c.yaw_rad) && std::isfinite(c.yaw_rate_radps) &&
@@ -335,8 +339,9 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
     const bool unsafe = !current_check.collision_free();
     if (unsafe && !unsafe_) unsafe_since_s_ = now;
     unsafe_ = unsafe;
-    // While the bridge flies a rule of its own, plans start from that rule's state anyway.
-    tracking_lost = !follows_commanded(in) &&
+    // While the commanded stream is known, plans join it whatever the tracking error (the flight
+    // controller closes that error; a plan from odometry would make the commands jump).
+    tracking_lost = !commanded_fresh(in) &&
                     (odom.position - spline.position(now)).norm() > config_.max_tracking_error_m;
   } else {
     unsafe_ = false;
@@ -379,6 +384,36 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
   req.prediction_bounds_max = prediction_max();
   req.obstacle_inflation_m = config_.obstacles.inflation_m;
   status_.local_target = req.goal_position;
+
+  // From rest, face the (local) goal before flying toward it: the depth camera looks forward.
+  if (config_.yaw.enabled && config_.yaw.turn_first_rad > 0.0 && !unsafe_ &&
+      start.state.velocity.norm() < config_.yaw.min_speed_mps) {
+    const Eigen::Vector2d d = (req.goal_position - start.state.position).head<2>();
+    const double heading = std::atan2(d.y(), d.x());
+    const double off = std::abs(std::remainder(heading - odom.yaw_rad, 2.0 * M_PI));
+    if (d.norm() > config_.goal_tolerance_m && std::isfinite(odom.yaw_rad) && off > config_.yaw.turn_first_rad) {
+      if (!turning_ || std::abs(std::remainder(heading - turn_heading_, 2.0 * M_PI)) > 0.1 ||
+          now - last_turn_s_ >= config_.period_s - config_.period_slack_s - 1e-9) {
+        Trajectory t = hold_trajectory(start.state.position, start.time_s);
+        t.yaw_control_points = turn_yaw_control_points(start.yaw, start.yaw_rate, heading, config_.yaw.max_rate_radps,
+                                                       t.knot_span_s);
+        t.control_points.assign(t.yaw_control_points.size(), start.state.position);
+        publish(std::move(t), &out);
+        current_is_brake_ = false;
+        turning_ = true;
+        turn_heading_ = heading;
+        last_turn_s_ = now;
+      }
+      status_.state = PlannerState::kPlanning;
+      status_.last_failure = "turning toward the goal first (" + std::to_string(static_cast<int>(off * 180.0 / M_PI)) +
+                             " deg off the heading)";
+      out.reason = reason + " (turning first)";
+      out.status = status_;
+      return out;
+    }
+  }
+  turning_ = false;
+
   PlanResult res = planner_.plan(req);
   const bool in_trouble = unsafe_ || status_.state == PlannerState::kEmergencyStop;
   for (int attempt = 0; attempt < 2 && !res.success && in_trouble; ++attempt) {

@@ -6,7 +6,8 @@
 #                                  arms, takes off, follows, sends a goal behind a pillar and judges
 #                                  from real topics (latency, continuity, status, truth)
 #   integration_planner_walker     the same with a walker pacing across the flight line, known from
-#                                  truth-fed perception/obstacles (obstacles required); there and
+#                                  truth-fed perception (scan and obstacles: kestrel-test-truth-
+#                                  perception-pub; obstacles required); there and
 #                                  back, the obstacle stream cut for 1 s on the way back: brake,
 #                                  report, recover
 kestrel_gtest(NAME test_planner_process SOURCES test_planner_process.cpp LIBS kestrel_planning_msgs)
@@ -17,8 +18,8 @@ set(here ${CMAKE_CURRENT_SOURCE_DIR})
 kestrel_script_test(NAME integration_planner_flight DOMAIN 150 TIMEOUT 90
   COMMAND ${CMAKE_BINARY_DIR}/bin/kestrel launch ${here}/flight.yaml --arg tests_dir=${here}
           --arg fc_port=24780 --arg bridge_port=24740)
-kestrel_executable(NAME kestrel-test-truth-obstacles-pub SOURCES truth_obstacles_pub.cpp
-  LIBS kestrel_runtime spdlog::spdlog)
+kestrel_executable(NAME kestrel-test-truth-perception-pub SOURCES truth_perception_pub.cpp
+  LIBS kestrel_mapping_msgs kestrel_mapping_sim_feed kestrel_runtime spdlog::spdlog)
 kestrel_script_test(NAME integration_planner_walker DOMAIN 151 TIMEOUT 90
   COMMAND ${CMAKE_BINARY_DIR}/bin/kestrel launch ${here}/walker_flight.yaml --arg tests_dir=${here}
           --arg fc_port=24781 --arg bridge_port=24741 --arg stop_file=${CMAKE_BINARY_DIR}/planner-walker-obstacles-stop)

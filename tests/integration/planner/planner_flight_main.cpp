@@ -5,8 +5,9 @@
 //   - the first planner/trajectory of each goal within --latency-limit-ms of the goal's
 //     reception by the planner (its health timing goal_to_trajectory; the end-to-end time from
 //     publication to this program's reception is printed beside it);
-//   - that trajectory starts where the bridge holds (vehicle/setpoint) and the vehicle is
-//     (sim/truth), and ends toward the goal;
+//   - that trajectory starts where the bridge's setpoint is (vehicle/setpoint) and the vehicle is
+//     (sim/truth); it is the first plan, ending toward the goal, or — for a goal off the camera's
+//     heading — a turn in place that ends facing it, followed by that plan;
 //   - every later trajectory starts on its predecessor (continuity at its start time), stays in
 //     the altitude band, and the bridge refused none (its health counter trajectories_refused);
 //   - planner/status progresses (EXECUTING, replans rising, GOAL_REACHED);
@@ -86,6 +87,12 @@ struct TruthSample {
   double speed;
   uint32_t collisions;
   double min_clearance_m;
+  double clearance_m;
+};
+
+struct ObstacleListSeen {
+  int64_t stamp_ns;
+  std::vector<Vector3d> positions;
 };
 
 kestrel::planning::Trajectory trajectory_from_msg(const kestrel_msgs::msg::BsplineTrajectory& m) {
@@ -121,7 +128,8 @@ class Judge {
                        [this](const kestrel_msgs::msg::SimTruth& m, const SampleMeta&) {
                          std::lock_guard<std::mutex> l(mutex_);
                          truth_.push_back({to_seconds(m.header().stamp()), from_msg(m.vehicle_pose().position()),
-                                           from_msg(m.vehicle_velocity()).norm(), m.collisions(), m.min_clearance_m()});
+                                           from_msg(m.vehicle_velocity()).norm(), m.collisions(), m.min_clearance_m(),
+                                           m.clearance_m()});
                        }),
                    SubscriberOptions{Delivery::Immediate, 0}),
         ack_sub_(node, kestrel::topics::vehicle_command_ack,
@@ -165,6 +173,9 @@ class Judge {
                            [this](const kestrel_msgs::msg::ObstacleArray& m, const SampleMeta&) {
                              std::lock_guard<std::mutex> l(mutex_);
                              obstacle_stamps_.insert(to_ns(m.header().stamp()));
+                             ObstacleListSeen seen{to_ns(m.header().stamp()), {}};
+                             for (const auto& o : m.obstacles()) seen.positions.push_back(from_msg(o.position()));
+                             obstacle_lists_.push_back(std::move(seen));
                            }),
                        SubscriberOptions{Delivery::Immediate, 0}) {
     thread_ = std::thread([this] {
@@ -317,9 +328,36 @@ class Judge {
       const double d = (p0 - tr->position).norm();
       check(d < 0.2, "leg " + std::to_string(leg) + ": first trajectory starts at the vehicle (" + fmt(d) + " m from sim/truth)");
     }
-    const double d_start = (p0 - goal).norm(), d_end = (p_end - goal).norm();
-    check(d_end < 0.05 || d_end < d_start - 1.0, "leg " + std::to_string(leg) + ": first trajectory ends toward the goal (" +
-                                                      fmt(d_start) + " m -> " + fmt(d_end) + " m)");
+    // A goal off the camera's heading is faced first: a turn in place, then the first plan.
+    const std::string l = "leg " + std::to_string(leg) + ": ";
+    const Received* moving = &first;
+    Received plan;
+    if ((p_end - p0).norm() < 1e-6) {
+      const auto yaw = first.trajectory.yaw_spline();
+      const Vector3d to_goal = goal - p0;
+      const double heading = std::atan2(to_goal.y(), to_goal.x());
+      const double off = yaw ? std::abs(std::remainder(yaw->evaluate(spline.end_time()) - heading, 2 * M_PI)) : 10.0;
+      check(off < 0.05, l + "first a turn in place to face the goal (ends " + fmt(off * 180 / M_PI) + " deg off it)");
+      const bool planned = wait([&] {
+        std::lock_guard<std::mutex> lock(mutex_);
+        for (std::size_t i = before; i < trajectories_.size(); ++i) {
+          const auto sp = trajectories_[i].trajectory.position_spline();
+          if ((sp.position(sp.end_time()) - sp.position(sp.start_time())).norm() > 1e-6) {
+            plan = trajectories_[i];
+            return true;
+          }
+        }
+        return false;
+      }, 10.0, "the first plan after the turn");
+      if (!planned) return false;
+      moving = &plan;
+      spdlog::info("{}first plan {} {:.2f} s after the goal", l, plan.trajectory.trajectory_id,
+                   1e-9 * static_cast<double>(plan.reception_ns - sent_ns));
+    }
+    const auto ms = moving->trajectory.position_spline();
+    const double d_start = (ms.position(ms.start_time()) - goal).norm(), d_end = (ms.position(ms.end_time()) - goal).norm();
+    check(d_end < 0.05 || d_end < d_start - 1.0, l + "the first plan ends toward the goal (" + fmt(d_start) + " m -> " +
+                                                      fmt(d_end) + " m)");
 
     if (leg == o_.stale_leg && !stale_phase(goal, leg)) return false;
 
@@ -411,6 +449,7 @@ class Judge {
     }
     // Continuity and the altitude band.
     double worst_jump = 0.0, worst_vjump = 0.0, z_min = 1e9, z_max = -1e9;
+    std::size_t worst_at = 0;
     bool ids_rise = true, stamps_ok = true;
     int stamped = 0;
     for (std::size_t i = 0; i < trajectories.size(); ++i) {
@@ -436,13 +475,17 @@ class Judge {
       const auto p = prev.position_spline();
       const double ts = t.start_time_s;
       if (ts > p.end_time() + 1.0) continue;  // a new goal after a hold: judged against the hold above
+      if ((p.position(ts) - s.position(ts)).norm() > worst_jump) worst_at = i;
       worst_jump = std::max(worst_jump, (p.position(ts) - s.position(ts)).norm());
       worst_vjump = std::max(worst_vjump, (p.velocity(ts) - s.velocity(ts)).norm());
     }
     check(trajectories.size() >= 10, std::to_string(trajectories.size()) + " trajectories received");
     check(ids_rise, "trajectory ids rise by one");
-    check(worst_jump < 0.05 && worst_vjump < 0.1, "each trajectory starts on its predecessor (worst " + fmt(worst_jump) +
-                                                      " m, " + fmt(worst_vjump) + " m/s)");
+    check(worst_jump < 0.05 && worst_vjump < 0.1,
+          "each trajectory starts on its predecessor (worst " + fmt(worst_jump) + " m, " + fmt(worst_vjump) + " m/s" +
+              (worst_at > 0 ? ", trajectory " + std::to_string(trajectories[worst_at].trajectory.trajectory_id) + " at " +
+                                  fmt(trajectories[worst_at].trajectory.start_time_s - trajectories.front().trajectory.start_time_s) +
+                                  " s" : std::string()) + ")");
     check(z_min >= o_.min_altitude_m - 0.05 && z_max <= o_.max_altitude_m + 0.05,
           "every trajectory inside the altitude band (z " + fmt(z_min) + " .. " + fmt(z_max) + " m)");
     if (o_.obstacles) {
@@ -471,6 +514,26 @@ class Judge {
     double clearance = truth.empty() ? -1 : truth.back().min_clearance_m;
     check(collisions == 0, "no collision in sim/truth (" + std::to_string(collisions) + ")");
     spdlog::info("minimum clearance in sim/truth {:.2f} m", clearance);
+    // Where the clearance was smallest: what perception had reported just before.
+    if (!truth.empty()) {
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < truth.size(); ++i)
+        if (truth[i].clearance_m < truth[k].clearance_m) k = i;
+      const TruthSample& c = truth[k];
+      std::lock_guard<std::mutex> l(mutex_);
+      const ObstacleListSeen* last = nullptr;
+      for (const auto& o : obstacle_lists_)
+        if (1e-9 * static_cast<double>(o.stamp_ns) <= c.stamp_s) last = &o;
+      std::string seen = "no obstacle list";
+      if (last) {
+        double nearest = 1e9;
+        for (const auto& p : last->positions) nearest = std::min(nearest, (p - c.position).norm());
+        seen = std::to_string(last->positions.size()) + " obstacles in the list " +
+               fmt(c.stamp_s - 1e-9 * static_cast<double>(last->stamp_ns)) + " s before, nearest centre " + fmt(nearest) + " m";
+      }
+      spdlog::info("closest approach {:.2f} m at ({:.2f}, {:.2f}, {:.2f}), {:.1f} m/s; {}", c.clearance_m, c.position.x(),
+                   c.position.y(), c.position.z(), c.speed, seen);
+    }
 
     // Measurements.
     std::vector<double> search, optimize, chk, total;
@@ -552,6 +615,7 @@ class Judge {
   Subscriber<kestrel_msgs::msg::PositionSetpoint> setpoint_sub_;
   Subscriber<kestrel_msgs::msg::Health> health_sub_;
   std::set<int64_t> obstacle_stamps_;
+  std::vector<ObstacleListSeen> obstacle_lists_;
   Subscriber<kestrel_msgs::msg::ObstacleArray> obstacles_sub_;
   std::atomic<uint32_t> next_id_{static_cast<uint32_t>(::getpid()) * 1000U};
   std::thread thread_;
@@ -590,7 +654,7 @@ int main(int argc, char** argv) {
                       {"--altitude-band", "the planner's altitude band \"min,max\", m", &band},
                       {"--obstacles", "yes: perception/obstacles is published (trajectory stamps are checked)", &obstacles},
                       {"--stale-leg", "the leg (1-based) during which the obstacles are stopped (0: none)", &stale_leg},
-                      {"--stop-file", "the file that stops kestrel-test-truth-obstacles-pub", &stop_file}};
+                      {"--stop-file", "the file that stops kestrel-test-truth-perception-pub's obstacle lists", &stop_file}};
   spec.start = [&](Node& node, const kestrel::Config&) {
     Options o;
     o.goals = parse_points(goals);

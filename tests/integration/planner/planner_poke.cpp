@@ -233,7 +233,7 @@ class Poke {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));  // inputs flowing
 
     // 1. A good goal behind the wall.
-    goal(Vector3d(3.5, 3.5, 1));
+    goal(Vector3d(4, 2.5, 1));
     if (!wait([&] { return trajectories() > 0; }, 3.0, "a trajectory")) return false;
     check(status()->state() == PS::EXECUTING, "EXECUTING toward the goal past the wall");
 
@@ -273,7 +273,7 @@ class Poke {
       obstacles_pub_.publish(obstacles(now_s(), true));  // a good list with degenerate members
       std::this_thread::sleep_for(std::chrono::milliseconds(15));
     }
-    goal(Vector3d(3.5, 3.5, 1), "base_link");
+    goal(Vector3d(4, 2.5, 1), "base_link");
     counter_at_least("odometry_malformed", 30);  // some of the 40 may be dropped by the sensor QoS
     counter_at_least("maps_malformed", 6);
     counter_at_least("obstacle_lists_malformed", 2);
@@ -292,7 +292,7 @@ class Poke {
     counter_at_least("rejected_goals", 4);
 
     // 4. Stale inputs.
-    goal(Vector3d(3.5, 3.5, 1));
+    goal(Vector3d(4, 2.5, 1));
     if (!wait([&] { return status()->state() == PS::EXECUTING; }, 5.0, "EXECUTING")) return false;
     odometry_on_ = false;
     const bool odometry_stale =
@@ -336,7 +336,7 @@ class Poke {
     }
     obstacles_on_ = true;
     const std::size_t n_back = trajectories();
-    goal(Vector3d(3.5, -3.5, 1));
+    goal(Vector3d(4, -2.5, 1));
     check(wait([&] { return trajectories() > n_back; }, 3.0, "a trajectory"), "inputs back: the next goal is planned");
 
     // Every trajectory keeps out of the wall's inflated voxels.

@@ -641,3 +641,99 @@ TEST(PlannerProcessParameters, BadProcessKeysStopStartUpNamingTheKey) {
 
 }  // namespace
 }  // namespace kestrel::planning
+
+// ------------------------------------------------------------------------------------------
+// Turning to face the goal first; tracking errors while the commanded stream is known
+
+namespace kestrel::planning {
+namespace {
+
+TEST(PlannerFsmTurnFirst, AtRestAGoalBehindIsFacedBeforeFlying) {
+  ReplanConfig rc = replan_config();
+  rc.yaw.turn_first_rad = 40.0 * M_PI / 180.0;
+  ReplanFsm fsm(planner_config(), rc);
+  World w;
+  const Vector3d goal(-5, 1, 1);  // 168.7 degrees off the heading (yaw 0)
+  const double heading = std::atan2(1.0, -5.0);
+  fsm.set_goal(goal);
+  StepOutput out = fsm.step(w.inputs());
+  ASSERT_TRUE(out.trajectory);
+  EXPECT_EQ(out.status.state, PlannerState::kPlanning);
+  EXPECT_EQ(out.status.last_failure.rfind("turning toward the goal first", 0), 0u) << out.status.last_failure;
+  const Trajectory turn = *out.trajectory;
+  const UniformBspline s = turn.position_spline();
+  EXPECT_LT((s.position(s.end_time()) - Vector3d(0, 0, 1)).norm(), 1e-12);  // in place
+  const auto yaw = turn.yaw_spline();
+  ASSERT_TRUE(yaw);
+  EXPECT_NEAR(yaw->evaluate(turn.start_time_s), 0.0, 1e-12);
+  EXPECT_NEAR(yaw->evaluate(s.end_time()), heading, 1e-9);  // the shorter way: +168.7 degrees
+  for (std::size_t i = 1; i < turn.yaw_control_points.size(); ++i)
+    EXPECT_LE(std::abs(turn.yaw_control_points[i] - turn.yaw_control_points[i - 1]),
+              rc.yaw.max_rate_radps * turn.knot_span_s + 1e-12);
+  // While the heading is still off, nothing flies.
+  w.t += 0.5;
+  w.odom.stamp_s = w.t;
+  w.odom.yaw_rad = 1.5;  // 78.7 degrees off
+  out = fsm.step(w.inputs());
+  EXPECT_EQ(out.status.state, PlannerState::kPlanning);
+  if (out.trajectory) EXPECT_LT((out.trajectory->control_points.back() - Vector3d(0, 0, 1)).norm(), 1e-12);
+  // Within 40 degrees: the plan, its yaw continuing the turn's.
+  w.t += 1.0;
+  w.odom.stamp_s = w.t;
+  w.odom.yaw_rad = heading - 0.5;  // 28.6 degrees off
+  const Trajectory last_turn = fsm.current_trajectory().value();
+  out = fsm.step(w.inputs());
+  ASSERT_TRUE(out.trajectory) << out.status.last_failure;
+  EXPECT_EQ(out.status.state, PlannerState::kExecuting);
+  const UniformBspline p = out.trajectory->position_spline();
+  EXPECT_LT((p.position(p.end_time()) - goal).norm(), (Vector3d(0, 0, 1) - goal).norm() - 1.0);
+  EXPECT_NEAR(out.trajectory->yaw_spline()->evaluate(out.trajectory->start_time_s),
+              last_turn.yaw_spline()->evaluate(out.trajectory->start_time_s), 1e-9);
+}
+
+TEST(PlannerFsmTurnFirst, OffByDefaultAndNotWhileMoving) {
+  ReplanFsm fsm(planner_config(), replan_config());  // turn_first_rad 0
+  World w;
+  fsm.set_goal(Vector3d(-5, 1, 1));
+  const StepOutput out = fsm.step(w.inputs());
+  ASSERT_TRUE(out.trajectory);
+  EXPECT_EQ(out.status.state, PlannerState::kExecuting);
+  EXPECT_GT((out.trajectory->control_points.back() - Vector3d(0, 0, 1)).norm(), 1.0);
+}
+
+TEST(PlannerFsmInputs, ATrackingErrorDoesNotRestartFromOdometryWhileTheCommandsAreKnown) {
+  for (bool with_commands : {false, true}) {
+    ReplanFsm fsm(planner_config(), replan_config());
+    World w;
+    fsm.set_goal(Vector3d(8, 0, 1));
+    StepOutput out = fsm.step(w.inputs());
+    ASSERT_TRUE(out.trajectory);
+    const UniformBspline s = out.trajectory->position_spline();
+    w.t += 0.5;
+    w.odom.position = s.position(w.t) + Vector3d(0, 0.8, 0);  // 0.8 m off (limit 0.5 m)
+    w.odom.velocity = s.velocity(w.t);
+    w.odom.stamp_s = w.t;
+    FsmInputs in = w.inputs();
+    if (with_commands) {
+      CommandedState c;
+      c.stamp_s = w.t;
+      c.position = s.position(w.t);
+      c.velocity = s.velocity(w.t);
+      c.from_planner = true;
+      in.commanded = c;
+    }
+    out = fsm.step(in);
+    ASSERT_TRUE(out.trajectory) << out.status.last_failure;
+    const Vector3d p0 = start_state(*out.trajectory).first;
+    if (with_commands) {
+      EXPECT_EQ(out.reason, "period");
+      EXPECT_LT((p0 - s.position(w.t + 0.05)).norm(), 1e-9);  // joins the commanded stream
+    } else {
+      EXPECT_EQ(out.reason, "tracking error");
+      EXPECT_LT((p0 - (w.odom.position + w.odom.velocity * 0.05)).norm(), 1e-9);  // the library's rule
+    }
+  }
+}
+
+}  // namespace
+}  // namespace kestrel::planning

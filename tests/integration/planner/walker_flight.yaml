@@ -1,7 +1,7 @@
 description: >-
   kestrel-planner with a moving obstacle: kestrel-sim (walker.yaml), kestrel-fc-bridge, truth-fed
-  scans and truth-fed perception/obstacles at the depth stamps (process.obstacles_required, the default),
-  kestrel-map, kestrel-planner. The judge flies to the goal past the walker and back; 1 s into the
+  perception (perception/scan with point classes and perception/obstacles at the depth stamps;
+  process.obstacles_required, the default), kestrel-map, kestrel-planner. The judge flies to the goal past the walker and back; 1 s into the
   way back it stops the obstacle stream (the planner must brake and report), then restores it (the
   planner must recover and arrive).
 args:
@@ -19,10 +19,8 @@ processes:
     command: [kestrel-fc-bridge, --set, "link.udp.bind_port=${bridge_port}", --set, "link.udp.remote_port=${fc_port}",
               --set, "failsafe.ground_link.source=none"]
     delay_s: 0.5
-  - name: scans
-    command: [kestrel-test-truth-scan-pub]
-  - name: obstacles
-    command: [kestrel-test-truth-obstacles-pub, --stop-file, "${stop_file}"]
+  - name: perception
+    command: [kestrel-test-truth-perception-pub, --scenario, "${tests_dir}/walker.yaml", --stop-file, "${stop_file}"]
   - name: map
     command: [kestrel-map, --set, "persistence.save_on_exit=false", --set, "publish.octomap_rate_hz=0"]
   - name: planner

@@ -20,8 +20,12 @@
 // When the caller says what the flight controller is commanded (FsmInputs::commanded) and that
 // is not one of this planner's trajectories (the bridge holds, takes off or brakes on its own),
 // plans start from that commanded state instead, so the bridge can switch to them without a jump.
-// A goal farther than local_target_distance_m is approached through a local target on the way
+// While such a commanded state is known, a tracking error never restarts a plan from odometry
+// (the flight controller closes that error; a plan from odometry would make the commanded stream
+// jump). A goal farther than local_target_distance_m is approached through a local target on the way
 // (inside the map, out of inflated voxels), reached at whatever velocity is best (free end).
+// With yaw.turn_first_rad, a vehicle at rest first turns in place to face a (local) goal that lies
+// farther off its heading (odometry yaw) than that: the depth camera looks forward only.
 //
 // Bad input never produces a trajectory through an obstacle and never throws: a goal that is not
 // finite, outside the map bounds or (when the map covers it) inside an inflated voxel is refused
@@ -177,6 +181,7 @@ class ReplanFsm {
   // commanded state not sampled from this planner's trajectories takes precedence over both.
   Start plan_start(const FsmInputs& in, bool from_odometry) const;
   bool follows_commanded(const FsmInputs& in) const;
+  bool commanded_fresh(const FsmInputs& in) const;
   bool goal_refused(const Eigen::Vector3d& goal, const mapping::LocalGrid* grid, std::string* why) const;
   // The goal, or a point local_target_distance_m toward it; *is_goal tells which.
   Eigen::Vector3d local_target(const Eigen::Vector3d& from, const mapping::LocalGrid* grid, bool* is_goal) const;
@@ -199,6 +204,9 @@ class ReplanFsm {
   double last_brake_s_ = -1e300;
   double unsafe_since_s_ = 0.0;  // when the current trajectory was first found unsafe
   bool unsafe_ = false;
+  bool turning_ = false;        // a turn in place toward turn_heading_ is published
+  double turn_heading_ = 0.0;
+  double last_turn_s_ = -1e300;
   std::vector<MovingEllipsoid> obstacles_;
 };
 

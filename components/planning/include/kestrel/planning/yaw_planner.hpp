@@ -16,10 +16,20 @@ struct YawConfig {
   bool enabled = true;
   double max_rate_radps = 1.5;
   double min_speed_mps = 0.3;
+  // > 0: a vehicle at rest whose (local) goal lies farther than this off its heading turns in
+  // place to face it before flying (ReplanFsm): the forward camera must see where it goes.
+  // 0: off (the library's default; kestrel-planner's file sets 40 degrees).
+  double turn_first_rad = 0.0;
   void validate() const;
 };
 
 std::vector<double> yaw_control_points(const UniformBspline& position, double start_yaw_rad,
                                        double start_yaw_rate_radps, const YawConfig& config);
+
+// Yaw control points of a turn in place (knot span dt): the first three continue yaw0 and its
+// rate exactly, then steps of at most max_rate_radps * dt to target_yaw (taken the shorter way
+// round, unwrapped near yaw0), then held (the last three equal).
+std::vector<double> turn_yaw_control_points(double yaw0, double rate0, double target_yaw, double max_rate_radps,
+                                            double dt);
 
 }  // namespace kestrel::planning
