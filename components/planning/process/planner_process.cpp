@@ -160,6 +160,11 @@ void PlannerProcess::step(const char* trigger) {
     msgs::to_msg(*out.trajectory, obstacles_fresh ? *obstacles_stamp_s_ : 0.0, &trajectory_msg_);
     trajectory_pub_.publish(trajectory_msg_);
     published_.add(out.trajectory->trajectory_id, out.trajectory->start_time_s);
+    spdlog::debug("trajectory {} ({}; {}; joins {})", out.trajectory->trajectory_id, out.reason.empty() ? "brake" : out.reason,
+                  to_string(out.status.state),
+                  !in.commanded ? "own trajectory / odometry"
+                  : in.commanded->from_planner ? "own trajectory (the bridge flies it)"
+                                               : "the bridge's command");
     ++trajectories_published_;
     // The goal's first plan or turn toward it (not a brake made because the goal was refused or
     // the inputs are bad).

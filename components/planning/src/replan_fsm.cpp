@@ -394,10 +394,14 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
     if (d.norm() > config_.goal_tolerance_m && std::isfinite(odom.yaw_rad) && off > config_.yaw.turn_first_rad) {
       if (!turning_ || std::abs(std::remainder(heading - turn_heading_, 2.0 * M_PI)) > 0.1 ||
           now - last_turn_s_ >= config_.period_s - config_.period_slack_s - 1e-9) {
-        Trajectory t = hold_trajectory(start.state.position, start.time_s);
+        // Come to rest from the (slow) start state exactly, then hold; the yaw turns meanwhile.
+        Trajectory t = brake_trajectory(start.state, start.time_s, config_.brake_deceleration_mps2,
+                                        config_.brake_max_control_acceleration_mps2);
         t.yaw_control_points = turn_yaw_control_points(start.yaw, start.yaw_rate, heading, config_.yaw.max_rate_radps,
                                                        t.knot_span_s);
-        t.control_points.assign(t.yaw_control_points.size(), start.state.position);
+        const std::size_t n = std::max(t.control_points.size(), t.yaw_control_points.size());
+        t.control_points.resize(n, t.control_points.back());  // the held end: more equal points
+        t.yaw_control_points.resize(n, t.yaw_control_points.back());
         publish(std::move(t), &out);
         current_is_brake_ = false;
         turning_ = true;

@@ -106,6 +106,21 @@ kestrel::planning::Trajectory trajectory_from_msg(const kestrel_msgs::msg::Bspli
   return t;
 }
 
+// A turn in place toward a goal off the heading: it barely moves (it may finish a slow stop) and
+// its yaw turns.
+bool is_turn(const kestrel::planning::Trajectory& t) {
+  const auto s = t.position_spline();
+  const auto yaw = t.yaw_spline();
+  return (s.position(s.end_time()) - s.position(s.start_time())).norm() < 0.3 && yaw &&
+         std::abs(yaw->evaluate(s.end_time()) - yaw->evaluate(s.start_time())) > 0.3;
+}
+
+// A brake (inputs stale when the goal came, a walker): at rest within a metre.
+bool is_brake(const kestrel::planning::Trajectory& t) {
+  const auto s = t.position_spline();
+  return s.velocity(s.end_time()).norm() < 1e-6 && (s.position(s.end_time()) - s.position(s.start_time())).norm() < 1.0;
+}
+
 const kestrel_msgs::msg::Timing* timing(const kestrel_msgs::msg::Health& h, const std::string& name) {
   for (const auto& t : h.timings())
     if (t.name() == name) return &t;
@@ -311,7 +326,7 @@ class Judge {
                  first.trajectory.trajectory_id, e2e_ms);
     const auto spline = first.trajectory.position_spline();
     const double t0 = spline.start_time();
-    const Vector3d p0 = spline.position(t0), v0 = spline.velocity(t0), p_end = spline.position(spline.end_time());
+    const Vector3d p0 = spline.position(t0), v0 = spline.velocity(t0);
     if (const auto sp = setpoint_before(t0)) {
       // Extrapolated over the few milliseconds to the start (a hold: exact).
       const double dt = t0 - to_seconds(sp->header().stamp());
@@ -332,17 +347,20 @@ class Judge {
     const std::string l = "leg " + std::to_string(leg) + ": ";
     const Received* moving = &first;
     Received plan;
-    if ((p_end - p0).norm() < 1e-6) {
+    if (is_turn(first.trajectory) || is_brake(first.trajectory)) {
       const auto yaw = first.trajectory.yaw_spline();
       const Vector3d to_goal = goal - p0;
       const double heading = std::atan2(to_goal.y(), to_goal.x());
       const double off = yaw ? std::abs(std::remainder(yaw->evaluate(spline.end_time()) - heading, 2 * M_PI)) : 10.0;
-      check(off < 0.05, l + "first a turn in place to face the goal (ends " + fmt(off * 180 / M_PI) + " deg off it)");
+      if (is_turn(first.trajectory)) {
+        check(off < 0.05, l + "first a turn in place to face the goal (ends " + fmt(off * 180 / M_PI) + " deg off it)");
+      } else {
+        spdlog::warn("{}first a brake (status '{}')", l, status()->last_failure());
+      }
       const bool planned = wait([&] {
         std::lock_guard<std::mutex> lock(mutex_);
         for (std::size_t i = before; i < trajectories_.size(); ++i) {
-          const auto sp = trajectories_[i].trajectory.position_spline();
-          if ((sp.position(sp.end_time()) - sp.position(sp.start_time())).norm() > 1e-6) {
+          if (!is_turn(trajectories_[i].trajectory) && !is_brake(trajectories_[i].trajectory)) {
             plan = trajectories_[i];
             return true;
           }
@@ -475,9 +493,10 @@ class Judge {
       const auto p = prev.position_spline();
       const double ts = t.start_time_s;
       if (ts > p.end_time() + 1.0) continue;  // a new goal after a hold: judged against the hold above
-      if ((p.position(ts) - s.position(ts)).norm() > worst_jump) worst_at = i;
-      worst_jump = std::max(worst_jump, (p.position(ts) - s.position(ts)).norm());
-      worst_vjump = std::max(worst_vjump, (p.velocity(ts) - s.velocity(ts)).norm());
+      const double jump = (p.position(ts) - s.position(ts)).norm(), vjump = (p.velocity(ts) - s.velocity(ts)).norm();
+      if (std::max(jump / 0.05, vjump / 0.1) > std::max(worst_jump / 0.05, worst_vjump / 0.1)) worst_at = i;
+      worst_jump = std::max(worst_jump, jump);
+      worst_vjump = std::max(worst_vjump, vjump);
     }
     check(trajectories.size() >= 10, std::to_string(trajectories.size()) + " trajectories received");
     check(ids_rise, "trajectory ids rise by one");

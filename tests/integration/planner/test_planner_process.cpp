@@ -270,14 +270,18 @@ TEST(PlannerMessages, TrajectoryAndStatusOut) {
 // Which setpoints fly our trajectories
 
 TEST(PublishedTrajectories, TheNewestOrAnOlderOneUntilTheNewestWasDue) {
-  PublishedTrajectories p(0.1);
+  PublishedTrajectories p(0.05);
   EXPECT_FALSE(p.flies_ours(true, 1, 0.0));  // nothing published
   p.add(1, 10.0);
+  // A hold commanded before trajectory 1 was due says nothing (the bridge may have switched since).
+  EXPECT_TRUE(p.flies_ours(false, 0, 9.98));
+  // ... commanded after it was due: the bridge is not flying ours (not following, a failsafe).
+  EXPECT_FALSE(p.flies_ours(false, 0, 10.06));
   p.add(2, 10.1);
   EXPECT_TRUE(p.flies_ours(true, 2, 10.5));
-  EXPECT_TRUE(p.flies_ours(true, 1, 10.15));   // 2 started 0.05 s ago: the bridge may not have switched
-  EXPECT_FALSE(p.flies_ours(true, 1, 10.25));  // 0.15 s after: 2 was refused
-  EXPECT_FALSE(p.flies_ours(true, 7, 10.15));  // not ours
+  EXPECT_TRUE(p.flies_ours(true, 1, 10.12));   // 2 started 0.02 s ago: the bridge may not have switched
+  EXPECT_FALSE(p.flies_ours(true, 1, 10.16));  // 0.06 s after: 2 was refused
+  EXPECT_FALSE(p.flies_ours(true, 7, 10.12));  // another source's trajectory, after ours were due
   EXPECT_FALSE(p.flies_ours(false, 2, 10.5));  // a hold or brake of the bridge's own
 }
 
@@ -689,6 +693,34 @@ TEST(PlannerFsmTurnFirst, AtRestAGoalBehindIsFacedBeforeFlying) {
   EXPECT_LT((p.position(p.end_time()) - goal).norm(), (Vector3d(0, 0, 1) - goal).norm() - 1.0);
   EXPECT_NEAR(out.trajectory->yaw_spline()->evaluate(out.trajectory->start_time_s),
               last_turn.yaw_spline()->evaluate(out.trajectory->start_time_s), 1e-9);
+}
+
+TEST(PlannerFsmTurnFirst, ASlowVehicleStopsExactlyFromItsStateWhileTurning) {
+  ReplanConfig rc = replan_config();
+  rc.yaw.turn_first_rad = 40.0 * M_PI / 180.0;
+  ReplanFsm fsm(planner_config(), rc);
+  World w;
+  fsm.set_goal(Vector3d(-5, 0.5, 1));
+  FsmInputs in = w.inputs();
+  CommandedState c;  // the bridge still finishing a stop: 0.2 m/s along +x, braking at 1 m/s^2
+  c.stamp_s = w.t;
+  c.position = Vector3d(0, 0, 1);
+  c.velocity = Vector3d(0.2, 0, 0);
+  c.acceleration = Vector3d(-1, 0, 0);
+  in.commanded = c;
+  const StepOutput out = fsm.step(in);
+  ASSERT_TRUE(out.trajectory);
+  EXPECT_EQ(out.status.state, PlannerState::kPlanning);
+  const UniformBspline s = out.trajectory->position_spline();
+  const double t0 = out.trajectory->start_time_s;
+  // Commanded state 0.05 s on: v = 0.2 - 0.05 = 0.15 m/s, p = 0.2 * 0.05 - 0.5 * 0.05^2 = 0.00875 m.
+  EXPECT_LT((s.position(t0) - Vector3d(0.00875, 0, 1)).norm(), 1e-9);
+  EXPECT_LT((s.velocity(t0) - Vector3d(0.15, 0, 0)).norm(), 1e-9);
+  EXPECT_LT(s.velocity(s.end_time()).norm(), 1e-9);
+  EXPECT_LT(s.position(s.end_time()).x(), 0.05);  // stops within a few centimetres
+  EXPECT_EQ(out.trajectory->yaw_control_points.size(), out.trajectory->control_points.size());
+  // Facing the goal from where the plan starts.
+  EXPECT_NEAR(out.trajectory->yaw_spline()->evaluate(s.end_time()), std::atan2(0.5, -5.0 - 0.00875), 1e-9);
 }
 
 TEST(PlannerFsmTurnFirst, OffByDefaultAndNotWhileMoving) {

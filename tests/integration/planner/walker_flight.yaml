@@ -11,6 +11,7 @@ args:
   stop_file: /tmp/kestrel-planner-walker-stop
   goals: "9,0,1.2;0,0,1.2"
   stale_leg: "2"          # 0: the obstacle stream is never cut (measurement runs with more goals)
+  planner_log: info
 processes:
   - name: sim
     command: [kestrel-sim, --scenario, "${tests_dir}/walker.yaml", --set, "link.bind_port=${fc_port}",
@@ -24,7 +25,8 @@ processes:
   - name: map
     command: [kestrel-map, --set, "persistence.save_on_exit=false", --set, "publish.octomap_rate_hz=0"]
   - name: planner
-    command: [kestrel-planner, --set, "map.bounds_min_m=[-3.0, -5.0, 0.0]", --set, "map.bounds_max_m=[12.0, 5.0, 3.0]"]
+    command: [kestrel-planner, --set, "map.bounds_min_m=[-3.0, -5.0, 0.0]", --set, "map.bounds_max_m=[12.0, 5.0, 3.0]",
+              --log-level, "${planner_log}"]
   - name: judge
     command: [kestrel-test-planner-flight, --goals, "${goals}", --takeoff-m, "1.2", --goal-timeout-s, "25",
               --obstacles, "yes", --stale-leg, "${stale_leg}", --stop-file, "${stop_file}"]

@@ -24,8 +24,9 @@
 // (the flight controller closes that error; a plan from odometry would make the commanded stream
 // jump). A goal farther than local_target_distance_m is approached through a local target on the way
 // (inside the map, out of inflated voxels), reached at whatever velocity is best (free end).
-// With yaw.turn_first_rad, a vehicle at rest first turns in place to face a (local) goal that lies
-// farther off its heading (odometry yaw) than that: the depth camera looks forward only.
+// With yaw.turn_first_rad, a vehicle at rest (slower than yaw.min_speed_mps) first stops exactly
+// from its state and turns in place to face a (local) goal that lies farther off its heading
+// (odometry yaw) than that: the depth camera looks forward only.
 //
 // Bad input never produces a trajectory through an obstacle and never throws: a goal that is not
 // finite, outside the map bounds or (when the map covers it) inside an inflated voxel is refused
