@@ -1,5 +1,7 @@
 #include "kestrel/planning/planner_parameters.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace kestrel::planning {
@@ -105,6 +107,7 @@ PlannerParameters load_planner_parameters(const Config& root) {
   if (r.local_target_distance_m > s.horizon_m) root.fail("local_target.distance_m", "must not exceed search.horizon_m");
   r.emergency_timeout_s = root.get_double("emergency.timeout_s", 0.0, 10.0);
   r.brake_deceleration_mps2 = root.get_double("emergency.brake_deceleration_mps2", 0.1, 50.0);
+  r.brake_max_control_acceleration_mps2 = root.get_double("emergency.max_control_acceleration_mps2", 0.5, 100.0);
   r.escape_horizon_m = root.get_double("emergency.escape_horizon_m", 0.0, 100.0);
   r.escape_shrink_m = root.get_double("emergency.escape_shrink_m", 0.0, 2.0);
   r.escape_max_expansions = root.get_int("emergency.escape_max_expansions", 1, 10000000);
@@ -112,9 +115,19 @@ PlannerParameters load_planner_parameters(const Config& root) {
   r.obstacles.min_semi_axis_m = root.get_double("obstacles.min_semi_axis_m", 0.01, 10.0);
   r.obstacles.inflation_m = root.get_double("obstacles.inflation_m", 0.0, 5.0);
   r.obstacles.max_speed_mps = root.get_double("obstacles.max_speed_mps", 0.1, 100.0);
+  r.obstacles_timeout_s = root.get_double("obstacles.timeout_s", 0.01, 60.0);
   r.yaw.enabled = root.get<bool>("yaw.enabled");
   r.yaw.max_rate_radps = root.get_double("yaw.max_rate_radps", 0.01, 20.0);
   r.yaw.min_speed_mps = root.get_double("yaw.min_speed_mps", 0.0, 10.0);
+  r.yaw.turn_first_rad = root.get_double("yaw.turn_first_deg", 0.0, 180.0) * M_PI / 180.0;
+
+  auto& pr = out.process;
+  pr.step_rate_hz = root.get_double("process.step_rate_hz", 1.0, 1000.0);
+  if (pr.step_rate_hz * r.period_s < 1.0 - 1e-9)
+    root.fail("process.step_rate_hz", "must be at least 1 / replan.period_s (the replans ride on the steps)");
+  pr.status_rate_hz = root.get_double("process.status_rate_hz", 2.0, 100.0);
+  pr.plan_from_setpoints = root.get<bool>("process.plan_from_setpoints");
+  pr.obstacles_required = root.get<bool>("process.obstacles_required");
 
   try {
     p.validate();
@@ -123,6 +136,13 @@ PlannerParameters load_planner_parameters(const Config& root) {
     throw ConfigError(root.source() + ": " + e.what());
   }
   return out;
+}
+
+ReplanConfig process_replan_config(const PlannerParameters& p) {
+  ReplanConfig r = p.replan;
+  r.obstacles_required = p.process.obstacles_required;
+  r.period_slack_s = std::min(0.5 / p.process.step_rate_hz, 0.5 * r.period_s);
+  return r;
 }
 
 }  // namespace kestrel::planning

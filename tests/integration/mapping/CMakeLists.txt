@@ -11,5 +11,5 @@ kestrel_executable(NAME kestrel-test-map-poke SOURCES map_poke.cpp LIBS kestrel_
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
 kestrel_script_test(NAME integration_map_sim DOMAIN 140 TIMEOUT 120
   COMMAND ${CMAKE_BINARY_DIR}/bin/kestrel launch ${here}/map_sim.yaml --arg tests_dir=${here}
-          --arg fc_port=24680 --arg gcs_port=24640)
+          --arg fc_port=24690 --arg gcs_port=24650)
 kestrel_script_test(NAME integration_map_bad_input DOMAIN 141 TIMEOUT 180 COMMAND ${here}/map_bad_input.sh)
