@@ -104,3 +104,4 @@ process:                         # kestrel-planner's loop
   status_rate_hz: 5.0            # planner/status at least this often, and on every replan, Hz; range [2, 100]
   plan_from_setpoints: true      # read vehicle/setpoint: while the bridge holds, takes off or brakes on its own, plans start from what it commands (no jump when it switches to them)
   obstacles_required: true       # a missing or stale perception/obstacles list stops planning (brake if moving); false only where nothing publishes obstacles (tests without perception)
+  obstacles_source: perception   # perception (perception/obstacles), sim (kestrel-sim's true agents on sim/obstacles: the benchmark's upper bound) or none (map only: the ablation; needs obstacles_required false)

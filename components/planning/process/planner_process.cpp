@@ -47,8 +47,12 @@ PlannerProcess::PlannerProcess(runtime::Node& node, const Config& config)
       node, topics::odometry, [this](const nav_msgs::msg::Odometry& m) { on_odometry(m); });
   map_sub_ = std::make_unique<runtime::Subscriber<kestrel_msgs::msg::LocalMap>>(
       node, topics::local_map, [this](const kestrel_msgs::msg::LocalMap& m) { on_map(m); });
-  obstacles_sub_ = std::make_unique<runtime::Subscriber<kestrel_msgs::msg::ObstacleArray>>(
-      node, topics::perception_obstacles, [this](const kestrel_msgs::msg::ObstacleArray& m) { on_obstacles(m); });
+  using Source = ProcessParameters::ObstaclesSource;
+  if (p.obstacles_source != Source::kNone) {
+    obstacles_sub_ = std::make_unique<runtime::Subscriber<kestrel_msgs::msg::ObstacleArray>>(
+        node, p.obstacles_source == Source::kSim ? topics::sim_obstacles : topics::perception_obstacles,
+        [this](const kestrel_msgs::msg::ObstacleArray& m) { on_obstacles(m); });
+  }
   goal_sub_ = std::make_unique<runtime::Subscriber<geometry_msgs::msg::PoseStamped>>(
       node, topics::planner_goal,
       runtime::Subscriber<geometry_msgs::msg::PoseStamped>::Callback(
@@ -60,10 +64,13 @@ PlannerProcess::PlannerProcess(runtime::Node& node, const Config& config)
 
   const auto& s = params_.planner.search;
   spdlog::info("replans every {} s (steps at {} Hz), v_max {} m/s, a_max {} m/s^2, flight box x [{}, {}] y [{}, {}] "
-               "z [{}, {}] m; obstacles {} (timeout {} s); plans {}",
+               "z [{}, {}] m; obstacles {} from {} (timeout {} s); plans {}",
                replan_.period_s, p.step_rate_hz, s.max_velocity_mps, s.max_acceleration_mps2,
                s.box_min_xy.x(), s.box_max_xy.x(), s.box_min_xy.y(), s.box_max_xy.y(), s.min_altitude_m,
                s.max_altitude_m, replan_.obstacles_required ? "required" : "optional",
+               p.obstacles_source == Source::kSim    ? "sim/obstacles (true agents)"
+               : p.obstacles_source == Source::kNone ? "nowhere (map only)"
+                                                     : "perception/obstacles",
                replan_.obstacles_timeout_s,
                p.plan_from_setpoints ? "join vehicle/setpoint" : "join their own trajectories");
 }

@@ -128,6 +128,12 @@ PlannerParameters load_planner_parameters(const Config& root) {
   pr.status_rate_hz = root.get_double("process.status_rate_hz", 2.0, 100.0);
   pr.plan_from_setpoints = root.get<bool>("process.plan_from_setpoints");
   pr.obstacles_required = root.get<bool>("process.obstacles_required");
+  const std::string source = root.get_choice("process.obstacles_source", {"perception", "sim", "none"});
+  pr.obstacles_source = source == "sim"    ? ProcessParameters::ObstaclesSource::kSim
+                        : source == "none" ? ProcessParameters::ObstaclesSource::kNone
+                                           : ProcessParameters::ObstaclesSource::kPerception;
+  if (pr.obstacles_source == ProcessParameters::ObstaclesSource::kNone && pr.obstacles_required)
+    root.fail("process.obstacles_source", "none needs process.obstacles_required: false");
 
   try {
     p.validate();

@@ -316,13 +316,8 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
   }
 
   const Odometry& odom = *in.odometry;
-  if ((odom.position - *goal_).norm() <= config_.goal_tolerance_m &&
-      odom.velocity.norm() <= config_.goal_speed_tolerance_mps) {
-    status_.state = PlannerState::kGoalReached;
-    goal_.reset();
-    out.status = status_;
-    return out;
-  }
+  const bool at_goal = (odom.position - *goal_).norm() <= config_.goal_tolerance_m &&
+                       odom.velocity.norm() <= config_.goal_speed_tolerance_mps;
 
   // Is what we are flying still safe?
   const PredictedObstacles check_obstacles(obstacles_, planner_config_.check_clearance_m,
@@ -345,6 +340,15 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
                     (odom.position - spline.position(now)).norm() > config_.max_tracking_error_m;
   } else {
     unsafe_ = false;
+  }
+
+  // At the goal the vehicle holds it, and keeps guarding the hold: a walker coming at the
+  // hovering vehicle makes it unsafe, and the vehicle gets out of the way (the escape plans
+  // below, as the goal itself is then inside his predicted ellipsoid) and comes back after.
+  if (at_goal && !unsafe_) {
+    status_.state = PlannerState::kGoalReached;
+    out.status = status_;
+    return out;
   }
 
   const bool period_due = now - last_plan_attempt_s_ >= config_.period_s - config_.period_slack_s - 1e-9;

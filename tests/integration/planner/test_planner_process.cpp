@@ -640,6 +640,9 @@ TEST(PlannerProcessParameters, BadProcessKeysStopStartUpNamingTheKey) {
   EXPECT_TRUE(fails_naming("process.step_rate_hz=5", "process.step_rate_hz"));  // < 1 / 0.1 s
   EXPECT_TRUE(fails_naming("process.status_rate_hz=1", "process.status_rate_hz"));  // < 2 Hz
   EXPECT_TRUE(fails_naming("process.obstacles_required=maybe", "process.obstacles_required"));
+  EXPECT_TRUE(fails_naming("process.obstacles_source=lidar", "process.obstacles_source"));
+  // Map only, yet obstacles required: it could never plan.
+  EXPECT_TRUE(fails_naming("process.obstacles_source=none", "process.obstacles_source"));
   EXPECT_TRUE(fails_naming("obstacles.timeout_s=0", "obstacles.timeout_s"));
 }
 

@@ -17,6 +17,11 @@ struct ProcessParameters {
   double status_rate_hz = 5.0;      // planner/status at least this often, and on every replan
   bool plan_from_setpoints = true;  // read vehicle/setpoint: plans join what the bridge commands
   bool obstacles_required = true;   // ReplanConfig::obstacles_required for the process's state machine
+  // Where the moving obstacles come from: perception/obstacles (flight), the simulator's true
+  // agents on sim/obstacles (the system benchmark's upper bound), or nowhere (the ablation
+  // without dynamic handling: only the map; obstacles_required must then be false).
+  enum class ObstaclesSource { kPerception, kSim, kNone };
+  ObstaclesSource obstacles_source = ObstaclesSource::kPerception;
 };
 
 struct PlannerParameters {

@@ -1,0 +1,138 @@
+// kestrel-test-truth-judge: watches sim/truth through one whole flight and judges it by the
+// simulator's ground truth alone - not by anything the stack believes. It exits by itself once
+// the vehicle has flown and is back on the ground disarmed (or at --timeout), with 0 when:
+//   * no collision was counted and no sample was in collision,
+//   * the clearance while airborne never fell below --min-clearance,
+//   * --expect goal: sim/truth said goal_reached at some point;
+//     --expect hold: an agent's centre came within --approach (horizontally) of the point the
+//     vehicle held (its first airborne position) while it was airborne, i.e. somebody really
+//     walked through where it hovered and it had to get out of the way.
+// The verdict and the figures go to stdout and, with --json, to a file.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <optional>
+
+#include <spdlog/spdlog.h>
+
+#include "kestrel/runtime/component.hpp"
+#include "kestrel/runtime/convert.hpp"
+#include "kestrel/runtime/pubsub.hpp"
+#include "kestrel_msgs/msg/SimTruth.h"
+
+using namespace kestrel::runtime;
+
+namespace {
+
+struct Expectations {
+  std::string expect;  // goal | hold
+  double min_clearance_m = 0.0;
+  double approach_m = 1.5;
+  double timeout_s = 300.0;
+  std::string json_path;
+};
+
+class TruthJudge {
+ public:
+  TruthJudge(Node& node, Expectations e)
+      : node_(node), e_(std::move(e)),
+        sub_(node, kestrel::topics::sim_truth, [this](const kestrel_msgs::msg::SimTruth& t) { on_truth(t); }) {
+    if (e_.expect != "goal" && e_.expect != "hold") throw std::runtime_error("--expect must be goal or hold");
+    start_ = now_s();
+    node.every(std::chrono::milliseconds(200), [this] {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!done_ && now_s() - start_ > e_.timeout_s) finish("timed out before the vehicle landed");
+    });
+  }
+
+ private:
+  void on_truth(const kestrel_msgs::msg::SimTruth& t) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (done_) return;
+    ++samples_;
+    const auto& p = t.vehicle_pose().position();
+    const bool airborne = t.armed() && p.z() > 0.3;
+    collisions_ = std::max(collisions_, t.collisions());
+    if (t.in_collision()) ++in_collision_samples_;
+    if (airborne) {
+      flew_ = true;
+      min_clearance_ = std::min(min_clearance_, t.clearance_m());
+      if (!hold_point_) hold_point_ = std::array<double, 2>{p.x(), p.y()};
+      max_offset_ = std::max(max_offset_, std::hypot(p.x() - (*hold_point_)[0], p.y() - (*hold_point_)[1]));
+      for (const auto& a : t.agents()) {
+        nearest_agent_ = std::min(nearest_agent_, std::hypot(a.position().x() - (*hold_point_)[0],
+                                                             a.position().y() - (*hold_point_)[1]));
+      }
+    }
+    if (t.goal_reached()) goal_reached_ = true;
+    if (flew_ && !t.armed() && p.z() < 0.15) finish("landed");
+  }
+
+  // Called with the mutex held.
+  void finish(const std::string& how) {
+    done_ = true;
+    std::vector<std::string> failures;
+    if (samples_ == 0) failures.push_back("no sim/truth received");
+    if (!flew_) failures.push_back("the vehicle never flew");
+    if (collisions_ > 0 || in_collision_samples_ > 0)
+      failures.push_back(std::to_string(collisions_) + " collisions (" + std::to_string(in_collision_samples_) +
+                         " samples in collision)");
+    if (flew_ && min_clearance_ < e_.min_clearance_m)
+      failures.push_back("clearance fell to " + std::to_string(min_clearance_) + " m");
+    if (e_.expect == "goal" && !goal_reached_) failures.push_back("the goal was never reached");
+    if (e_.expect == "hold" && nearest_agent_ > e_.approach_m)
+      failures.push_back("no agent came within " + std::to_string(e_.approach_m) + " m (nearest " +
+                         std::to_string(nearest_agent_) + " m): nothing to dodge");
+    const bool pass = failures.empty() && how == "landed";
+    if (how != "landed") failures.push_back(how);
+    std::string why;
+    for (const auto& f : failures) why += (why.empty() ? "" : "; ") + f;
+    spdlog::info("{}: {} truth samples, collisions {}, min clearance {:.3f} m, nearest agent centre to the hold point {:.2f} m, "
+                 "largest offset from the first airborne point {:.2f} m, goal reached {}{}",
+                 pass ? "PASS" : "FAIL", samples_, collisions_, min_clearance_, nearest_agent_, max_offset_,
+                 goal_reached_, why.empty() ? "" : " - " + why);
+    if (!e_.json_path.empty()) {
+      std::ofstream out(e_.json_path);
+      out << "{\"pass\": " << (pass ? "true" : "false") << ", \"samples\": " << samples_ << ", \"collisions\": "
+          << collisions_ << ", \"min_clearance_m\": " << min_clearance_ << ", \"nearest_agent_m\": " << nearest_agent_
+          << ", \"max_offset_m\": " << max_offset_ << ", \"goal_reached\": " << (goal_reached_ ? "true" : "false")
+          << ", \"failures\": \"" << why << "\"}\n";
+    }
+    node_.request_stop(pass ? 0 : 1);
+  }
+
+  Node& node_;
+  Expectations e_;
+  std::mutex mutex_;
+  double start_ = 0.0;
+  bool done_ = false, flew_ = false, goal_reached_ = false;
+  uint64_t samples_ = 0, in_collision_samples_ = 0;
+  uint32_t collisions_ = 0;
+  double min_clearance_ = std::numeric_limits<double>::infinity();
+  double nearest_agent_ = std::numeric_limits<double>::infinity();
+  double max_offset_ = 0.0;
+  std::optional<std::array<double, 2>> hold_point_;
+  Subscriber<kestrel_msgs::msg::SimTruth> sub_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string expect = "goal", min_clearance = "0.0", approach = "1.5", timeout = "300", json;
+  ComponentSpec spec{"test-truth-judge", "Judges one simulated flight by sim/truth",
+                     [&](Node& node, const kestrel::Config&) {
+                       Expectations e{expect, std::stod(min_clearance), std::stod(approach), std::stod(timeout), json};
+                       return std::make_shared<TruthJudge>(node, e);
+                     },
+                     false,
+                     {{"--expect", "goal (reach the scenario's goal) or hold (an agent walks at the hovering vehicle)", &expect},
+                      {"--min-clearance", "smallest clearance allowed while airborne, m", &min_clearance},
+                      {"--approach", "hold: an agent's centre must come this close to the hold point (horizontally), m", &approach},
+                      {"--timeout", "give up after this many seconds", &timeout},
+                      {"--json", "write the verdict here", &json}},
+                     "kestrel-test-truth-judge"};
+  return run_component(argc, argv, spec);
+}
