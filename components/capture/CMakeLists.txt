@@ -1,0 +1,62 @@
+# kestrel_capture: depth sources for kestrel-capture (no DDS): the backend interface, the replay
+# backend (TUM RGB-D / Bonn layout and Kestrel's own recordings), the recorder, and the librealsense
+# D455 backend when CMake finds realsense2. OpenCV (PNG coding) stays private.
+# kestrel-capture (main.cpp + process/) is the DDS shell around it.
+
+# Debian ships OpenCV's core/imgproc/imgcodecs -dev packages without OpenCVConfig.cmake; the
+# simulator's world.cmake finds them as kestrel_opencv_draw. The same, if that has not run.
+if(NOT TARGET kestrel_opencv_draw)
+  find_path(KESTREL_OPENCV_INCLUDE_DIR opencv2/imgproc.hpp PATH_SUFFIXES opencv4 REQUIRED)
+  find_library(KESTREL_OPENCV_CORE opencv_core REQUIRED)
+  find_library(KESTREL_OPENCV_IMGPROC opencv_imgproc REQUIRED)
+  find_library(KESTREL_OPENCV_IMGCODECS opencv_imgcodecs REQUIRED)
+  add_library(kestrel_opencv_draw INTERFACE)
+  target_include_directories(kestrel_opencv_draw SYSTEM INTERFACE ${KESTREL_OPENCV_INCLUDE_DIR})
+  target_link_libraries(kestrel_opencv_draw INTERFACE
+    ${KESTREL_OPENCV_IMGCODECS} ${KESTREL_OPENCV_IMGPROC} ${KESTREL_OPENCV_CORE})
+endif()
+
+# realsense2_FOUND comes from cmake/KestrelDependencies.cmake (KESTREL_WITH_REALSENSE=AUTO|ON|OFF).
+if(realsense2_FOUND)
+  set(_capture_realsense src/realsense_backend.cpp)
+  message(STATUS "kestrel_capture: RealSense backend ON (librealsense2 ${realsense2_VERSION})")
+else()
+  set(_capture_realsense src/realsense_absent.cpp)
+  message(STATUS "kestrel_capture: RealSense backend OFF (librealsense2 not found); replay backend only")
+endif()
+
+kestrel_library(NAME kestrel_capture
+  SOURCES
+    src/depth_frame.cpp
+    src/depth_units.cpp
+    src/decimal_time.cpp
+    src/depth_png.cpp
+    src/tum_dataset.cpp
+    src/recording_format.cpp
+    src/recorder.cpp
+    src/groundtruth.cpp
+    src/replay_timeline.cpp
+    src/replay_backend.cpp
+    src/frame_clock.cpp
+    src/stream_health.cpp
+    src/realsense_config.cpp
+    src/capture_config.cpp
+    ${_capture_realsense}
+  PUBLIC_LIBS kestrel_common Eigen3::Eigen Threads::Threads
+  PRIVATE_LIBS kestrel_opencv_draw)
+if(realsense2_FOUND)
+  target_link_libraries(kestrel_capture PRIVATE realsense2::realsense2)
+  target_compile_definitions(kestrel_capture PUBLIC KESTREL_HAVE_REALSENSE=1)
+endif()
+
+# The process: message conversions (a library: the unit and integration tests use them too) and
+# the thin shell around a DepthBackend.
+if(TARGET kestrel_runtime)
+  add_library(kestrel_capture_msgs STATIC process/capture_messages.cpp)
+  target_include_directories(kestrel_capture_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/process)
+  target_compile_options(kestrel_capture_msgs PRIVATE ${KESTREL_WARNINGS})
+  target_link_libraries(kestrel_capture_msgs PUBLIC kestrel_capture kestrel_runtime)
+  kestrel_executable(NAME kestrel-capture
+    SOURCES main.cpp process/capture_process.cpp process/step_input.cpp
+    LIBS kestrel_capture_msgs kestrel_runtime spdlog::spdlog)
+endif()

@@ -1,0 +1,163 @@
+#include "capture_process.hpp"
+
+#include <chrono>
+
+#include <spdlog/spdlog.h>
+
+#include "capture_messages.hpp"
+#include "kestrel/runtime/topics.hpp"
+
+namespace kestrel::capture::process {
+namespace {
+
+constexpr double kErrorClearS = 10.0;  // s without problems before health says running again
+constexpr double kReportPeriodS = 1.0; // problems are all counted, reported (and logged) at most this often
+
+double steady_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+bool is_frame_drop(const std::string& counter) {
+  return counter == "frames_dropped_device" || counter.rfind("frames_skipped_", 0) == 0;
+}
+
+}  // namespace
+
+CaptureProcess::CaptureProcess(runtime::Node& node, const Config& config, const std::string& record_dir)
+    : node_(node),
+      config_(CaptureConfig::from_config(config)),
+      backend_(make_backend(config_, config)),
+      image_pub_(node, topics::depth_image),
+      info_pub_(node, topics::depth_camera_info) {
+  live_stamps_ = config_.backend == BackendKind::kRealSense || config_.replay.stamps == StampMode::kShifted;
+  if (config_.backend == BackendKind::kReplay && config_.replay.publish_odometry) {
+    odometry_pub_ = std::make_unique<runtime::Publisher<nav_msgs::msg::Odometry>>(node, topics::odometry);
+  }
+  if (!record_dir.empty()) {
+    RecorderConfig rc = config_.record;
+    rc.dir = record_dir;
+    rc.source = backend_->describe();
+    try {
+      recorder_ = std::make_unique<Recorder>(rc);
+    } catch (const std::exception& e) {
+      throw ConfigError(std::string("--record-dir: ") + e.what());
+    }
+    node_.every(std::chrono::seconds(1), [this] { report_recorder(); });
+    spdlog::info("recording into '{}'", record_dir);
+  }
+  for (const char* c : {"frames_dropped", "reconnects", "stalls"}) node_.health().set_counter(c, 0);
+  spdlog::info("{}", backend_->describe());
+  capture_thread_ = std::thread([this] { capture_loop(); });
+  if (config_.backend == BackendKind::kReplay && config_.replay.pacing == ReplayPacing::kStepped) {
+    spdlog::info("stepped replay: one frame per line on stdin (a number for that many, q to quit)");
+    steps_ = std::make_unique<StepInput>([this](int n) { backend_->step(n); }, [this] { node_.request_stop(0); });
+  }
+}
+
+CaptureProcess::~CaptureProcess() {
+  stopping_ = true;
+  steps_.reset();
+  backend_->stop();
+  if (capture_thread_.joinable()) capture_thread_.join();
+  if (recorder_) {
+    recorder_->close();
+    report_recorder();
+    const RecorderStats s = recorder_->stats();
+    spdlog::info("recording '{}' closed: {} frames, {} poses written; {} frames dropped, {} write errors",
+                 recorder_->dir(), s.frames_written, s.poses_written, s.frames_dropped, s.write_errors);
+  }
+}
+
+bool CaptureProcess::wait_for_subscriber() {
+  if (config_.backend != BackendKind::kReplay || config_.wait_for_subscriber_s <= 0.0) return true;
+  const double until = steady_s() + config_.wait_for_subscriber_s;
+  while (!stopping_ && image_pub_.matched_subscribers() == 0 && steady_s() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (image_pub_.matched_subscribers() == 0 && !stopping_) {
+    spdlog::warn("no depth subscriber after {} s (replay.wait_for_subscriber_s); playing anyway",
+                 config_.wait_for_subscriber_s);
+  }
+  return !stopping_;
+}
+
+void CaptureProcess::capture_loop() {
+  if (!wait_for_subscriber()) return;
+  RunEnd end = RunEnd::kStopped;
+  try {
+    end = backend_->run(*this);
+  } catch (const std::exception& e) {
+    // A backend reports data problems as events; an exception here is a bug. Say so and stop.
+    spdlog::error("capture backend failed: {}", e.what());
+    node_.health().report_error(std::string("capture backend failed: ") + e.what());
+    node_.request_stop(1);
+    return;
+  }
+  if (end == RunEnd::kEndOfData) {
+    if (config_.exit_at_end) {
+      spdlog::info("replay finished; exiting (replay.at_end: exit)");
+      node_.request_stop(0);
+    } else {
+      spdlog::info("replay finished; idle (replay.at_end: idle)");
+    }
+  }
+}
+
+void CaptureProcess::on_frame(const DepthFrame& frame) {
+  const auto t0 = std::chrono::steady_clock::now();
+  fill_image(frame, config_.frame_id, &image_);
+  const bool image_ok = image_pub_.publish(image_);
+  const bool info_ok = info_pub_.publish(make_camera_info(frame.camera, frame.stamp_ns, config_.frame_id));
+  runtime::Health& h = node_.health();
+  h.record_ms("publish", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  if (live_stamps_) h.record_ms("latency", 1e-6 * static_cast<double>(runtime::now_ns() - frame.stamp_ns));
+  if (config_.backend == BackendKind::kReplay && config_.replay.pacing == ReplayPacing::kRecorded) {
+    h.record_ms("late", 1e-6 * static_cast<double>(frame.late_ns));
+  }
+  if (!image_ok || !info_ok) {
+    h.count("frames_dropped");
+    h.count("frames_publish_failed");
+  }
+  if (recorder_) recorder_->push(frame);
+  std::lock_guard<std::mutex> lock(report_mutex_);
+  if (steady_s() - last_problem_steady_s_ > kErrorClearS) h.clear_error();
+}
+
+void CaptureProcess::on_pose(const PoseSample& pose) {
+  if (odometry_pub_) odometry_pub_->publish(make_odometry(pose));
+  if (recorder_) recorder_->push(pose);
+}
+
+void CaptureProcess::on_event(const CaptureEvent& e) {
+  runtime::Health& h = node_.health();
+  if (!e.counter.empty()) {
+    if (h.counter(e.counter) == 0 && e.problem) spdlog::warn("{}", e.message);  // the first of each kind, always
+    h.count(e.counter, e.count);
+    if (is_frame_drop(e.counter)) h.count("frames_dropped", e.count);
+  }
+  if (!e.problem) {
+    spdlog::info("{}", e.message);
+    return;
+  }
+  const double now = steady_s();
+  std::lock_guard<std::mutex> lock(report_mutex_);
+  last_problem_steady_s_ = now;
+  if (now - last_report_steady_s_ >= kReportPeriodS) {
+    last_report_steady_s_ = now;
+    h.report_error(e.message);
+  }
+}
+
+void CaptureProcess::report_recorder() {
+  const RecorderStats s = recorder_->stats();
+  runtime::Health& h = node_.health();
+  h.set_counter("record_frames_written", s.frames_written);
+  h.set_counter("record_frames_dropped", s.frames_dropped);
+  h.set_counter("record_write_errors", s.write_errors);
+  if (s.write_errors > recorder_errors_reported_) {
+    recorder_errors_reported_ = s.write_errors;
+    h.report_error("recording: " + s.last_error);
+  }
+}
+
+}  // namespace kestrel::capture::process
