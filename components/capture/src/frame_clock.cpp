@@ -28,7 +28,10 @@ int64_t FrameClock::hardware_to_system(int64_t device_ns, int64_t arrival_ns) {
 
 int64_t FrameClock::stamp_ns(DeviceTimeDomain domain, double device_ms, int64_t arrival_ns,
                              std::optional<double> readout_after_exposure_us) {
-  const int64_t device_ns = std::llround(device_ms * 1e6);
+  // Whole milliseconds and the fraction apart: ms since the epoch times 1e6 exceeds a double's 53
+  // bits, and the product would be rounded to 256 ns.
+  const double whole_ms = std::floor(device_ms);
+  const int64_t device_ns = static_cast<int64_t>(whole_ms) * 1'000'000 + std::llround((device_ms - whole_ms) * 1e6);
   int64_t readout_ns = 0;
   switch (domain) {
     case DeviceTimeDomain::kGlobal:
