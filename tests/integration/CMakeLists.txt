@@ -4,6 +4,7 @@ add_subdirectory(programs)
 add_subdirectory(ros2_wire)
 add_subdirectory(mapping)
 add_subdirectory(fc_bridge)
+add_subdirectory(capture)
 
 set(kestrel ${CMAKE_BINARY_DIR}/bin/kestrel)
 set(here ${CMAKE_CURRENT_SOURCE_DIR})

@@ -59,6 +59,14 @@ CaptureProcess::~CaptureProcess() {
   steps_.reset();
   backend_->stop();
   if (capture_thread_.joinable()) capture_thread_.join();
+  runtime::Health& h = node_.health();
+  std::string problems;
+  for (const char* c : {"frames_dropped_device", "frames_skipped_missing", "frames_skipped_corrupt", "frames_skipped_format",
+                        "frames_publish_failed", "index_lines_unparsable", "index_lines_out_of_order", "reconnects",
+                        "stalls", "disconnects"}) {
+    if (h.counter(c) > 0) problems += std::string(", ") + c + " " + std::to_string(h.counter(c));
+  }
+  spdlog::info("published {} frames{}", frames_published_.load(), problems);
   if (recorder_) {
     recorder_->close();
     report_recorder();
@@ -70,15 +78,23 @@ CaptureProcess::~CaptureProcess() {
 
 bool CaptureProcess::wait_for_subscriber() {
   if (config_.backend != BackendKind::kReplay || config_.wait_for_subscriber_s <= 0.0) return true;
+  // Every topic this replay publishes, so that a reader started alongside misses nothing.
+  auto matched = [this] {
+    return image_pub_.matched_subscribers() > 0 && info_pub_.matched_subscribers() > 0 &&
+           (!odometry_pub_ || odometry_pub_->matched_subscribers() > 0);
+  };
   const double until = steady_s() + config_.wait_for_subscriber_s;
-  while (!stopping_ && image_pub_.matched_subscribers() == 0 && steady_s() < until) {
+  while (!stopping_ && !matched() && steady_s() < until) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  if (image_pub_.matched_subscribers() == 0 && !stopping_) {
-    spdlog::warn("no depth subscriber after {} s (replay.wait_for_subscriber_s); playing anyway",
+  if (stopping_) return false;
+  if (matched()) {
+    spdlog::info("subscribers matched; playing");
+  } else {
+    spdlog::warn("not every published topic has a subscriber after {} s (replay.wait_for_subscriber_s); playing anyway",
                  config_.wait_for_subscriber_s);
   }
-  return !stopping_;
+  return true;
 }
 
 void CaptureProcess::capture_loop() {
@@ -118,6 +134,7 @@ void CaptureProcess::on_frame(const DepthFrame& frame) {
     h.count("frames_dropped");
     h.count("frames_publish_failed");
   }
+  ++frames_published_;
   if (recorder_) recorder_->push(frame);
   std::lock_guard<std::mutex> lock(report_mutex_);
   if (steady_s() - last_problem_steady_s_ > kErrorClearS) h.clear_error();
@@ -130,8 +147,9 @@ void CaptureProcess::on_pose(const PoseSample& pose) {
 
 void CaptureProcess::on_event(const CaptureEvent& e) {
   runtime::Health& h = node_.health();
+  bool first_of_kind = false;
   if (!e.counter.empty()) {
-    if (h.counter(e.counter) == 0 && e.problem) spdlog::warn("{}", e.message);  // the first of each kind, always
+    first_of_kind = h.counter(e.counter) == 0;
     h.count(e.counter, e.count);
     if (is_frame_drop(e.counter)) h.count("frames_dropped", e.count);
   }
@@ -139,13 +157,18 @@ void CaptureProcess::on_event(const CaptureEvent& e) {
     spdlog::info("{}", e.message);
     return;
   }
-  const double now = steady_s();
-  std::lock_guard<std::mutex> lock(report_mutex_);
-  last_problem_steady_s_ = now;
-  if (now - last_report_steady_s_ >= kReportPeriodS) {
-    last_report_steady_s_ = now;
-    h.report_error(e.message);
+  bool reported = false;  // report_error logs the message itself
+  {
+    const double now = steady_s();
+    std::lock_guard<std::mutex> lock(report_mutex_);
+    last_problem_steady_s_ = now;
+    if (now - last_report_steady_s_ >= kReportPeriodS) {
+      last_report_steady_s_ = now;
+      h.report_error(e.message);
+      reported = true;
+    }
   }
+  if (first_of_kind && !reported) spdlog::warn("{}", e.message);  // the first of each kind is always logged
 }
 
 void CaptureProcess::report_recorder() {

@@ -60,6 +60,7 @@ class CaptureProcess : public CaptureSink {
   double last_report_steady_s_ = -1e300;
   uint64_t recorder_errors_reported_ = 0;
 
+  std::atomic<uint64_t> frames_published_{0};
   std::atomic<bool> stopping_{false};
   std::thread capture_thread_;
   std::unique_ptr<StepInput> steps_;  // last: steps go to a running backend

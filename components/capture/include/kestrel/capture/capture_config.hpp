@@ -20,7 +20,7 @@ struct CaptureConfig {
   std::string frame_id = "camera_depth_optical_frame";
   ReplayConfig replay;
   bool exit_at_end = true;             // replay.at_end: exit | idle
-  double wait_for_subscriber_s = 0.0;  // replay: hold playback until a depth reader is matched, at most this long
+  double wait_for_subscriber_s = 0.0;  // replay: hold playback until every published topic has a reader, at most this long
   RealSenseConfig realsense;
   RecorderConfig record;               // dir comes from --record-dir
 
