@@ -80,6 +80,7 @@ MissionParams MissionParams::from_config(const Config& c, const std::string& rep
   p.command_timeout_s = c.get_double("command_timeout_s", 0.5, 120.0);
   p.health_timeout_s = c.get_double("health_timeout_s", 1.5, 60.0);
   p.perception_gate_m = c.get_double("perception_gate_m", 0.1, 5.0);
+  p.hover_s = c.get_double("hover_s", 0.0, 3600.0);
   p.report_dir = c.get<std::string>("report_dir");
   if (!report_dir_flag.empty()) p.report_dir = report_dir_flag;
   return p;
@@ -131,6 +132,7 @@ void MissionProcess::on_truth(const kestrel_msgs::msg::SimTruth& t) {
   }
   truth_ = t;
   truth_offset_s_ = to_seconds(t.header().stamp()) - t.sim_time_s();
+  if (t.agents_moving()) agents_offset_s_ = t.sim_time_s() - t.agents_time_s();
   TruthPoint p;
   p.t_s = t.sim_time_s();
   p.position_m = from_msg(t.vehicle_pose().position());
@@ -157,8 +159,12 @@ void MissionProcess::on_obstacles(const kestrel_msgs::msg::ObstacleArray& o, con
     }
   }
   if (t - last_ellipse_s_ >= 1.0) last_ellipse_s_ = t;
+  // The agents' own clock (they stand still until the simulator starts it).
+  const double t_agents = agents_offset_s_ ? t - *agents_offset_s_ : 0.0;
+  const bool moving = agents_offset_s_ && t_agents >= 0.0;
   std::vector<TrueAgent> agents;
-  for (const auto& a : world_->agent_states(t)) agents.push_back({a.position, a.velocity});
+  for (const auto& a : world_->agent_states(std::max(0.0, t_agents)))
+    agents.push_back({a.position, moving ? a.velocity : Eigen::Vector3d::Zero()});
   perception_.add_frame(seen, agents);
 }
 
@@ -300,16 +306,29 @@ void MissionProcess::tick() {
         geometry_msgs::msg::PoseStamped goal;
         goal.header().stamp(runtime::to_time_msg(runtime::now_ns()));
         goal.header().frame_id("world");
-        goal.pose().position(runtime::to_point(world_->goal()));
+        // Hovering: the goal is where the vehicle took off to, held for hover_s.
+        const Eigen::Vector3d target = params_.hover_s > 0 ? from_msg(truth_->vehicle_pose().position()) : world_->goal();
+        goal.pose().position(runtime::to_point(target));
         goal.pose().orientation().w(1.0);
         goal_pub_.publish(goal);
         record_.start_flight(truth_->sim_time_s());
-        spdlog::info("goal sent: ({:.1f}, {:.1f}, {:.1f})", world_->goal().x(), world_->goal().y(), world_->goal().z());
+        if (params_.hover_s > 0) {
+          spdlog::info("holding ({:.1f}, {:.1f}, {:.1f}) for {:.0f} s", target.x(), target.y(), target.z(), params_.hover_s);
+        } else {
+          spdlog::info("goal sent: ({:.1f}, {:.1f}, {:.1f})", target.x(), target.y(), target.z());
+        }
         go(Phase::Fly);
       }
       break;
     case Phase::Fly:
-      if (truth_->goal_reached()) {
+      if (params_.hover_s > 0) {
+        if (in_phase > params_.hover_s) {
+          record_.end_flight(truth_->sim_time_s());
+          outcome_ = "held position for " + std::to_string(static_cast<int>(params_.hover_s)) + " s";
+          send(VC::LAND);
+          go(Phase::Land);
+        }
+      } else if (truth_->goal_reached()) {
         record_.end_flight(truth_->sim_time_s());
         outcome_ = "goal reached";
         send(VC::LAND);
@@ -366,7 +385,11 @@ void MissionProcess::write_report() {
   r.flight = record_.summary();
   r.outcome = outcome_;
   if (r.flight.collisions > 0 && outcome_ == "goal reached") r.outcome = "goal reached with collisions";
-  r.success = r.flight.goal_reached && r.flight.collisions == 0 && outcome_ == "goal reached";
+  if (params_.hover_s > 0) {
+    r.success = r.flight.collisions == 0 && outcome_.rfind("held position", 0) == 0;
+  } else {
+    r.success = r.flight.goal_reached && r.flight.collisions == 0 && outcome_ == "goal reached";
+  }
   r.perception = perception_.summary();
   r.timings_ms["replan (search + optimise + check)"] = summarize(replan_ms_);
   r.timings_ms["replan: search"] = summarize(search_ms_);
@@ -400,8 +423,10 @@ void MissionProcess::write_report() {
         o.flown_path.push_back(p.position_m);
         o.flown_stamps_s.push_back(p.t_s);
       }
-      o.window_begin_s = pts.empty() ? 0.0 : pts.front().t_s;
-      o.window_end_s = pts.empty() ? 10.0 : pts.back().t_s;
+      // The agents are drawn on their own clock over the flight.
+      const double to_agents = agents_offset_s_.value_or(0.0);
+      o.window_begin_s = pts.empty() ? 0.0 : std::max(0.0, pts.front().t_s - to_agents);
+      o.window_end_s = pts.empty() ? 10.0 : std::max(0.0, pts.back().t_s - to_agents);
       o.replan_markers = replan_points_;
       o.ellipses = seen_obstacles_;
       for (std::size_t i = 1; i < pts.size(); ++i)

@@ -47,6 +47,9 @@ struct MissionParams {
   double command_timeout_s = 10.0;
   double health_timeout_s = 3.0;
   double perception_gate_m = 1.0;
+  // > 0: instead of flying to the goal, hold the start position this long (the planner keeps it
+  // safe: the corridor_person dodge test); success is then zero collisions over the hold.
+  double hover_s = 0.0;
   std::string report_dir;
   static MissionParams from_config(const Config& c, const std::string& report_dir_flag);
 };
@@ -80,6 +83,7 @@ class MissionProcess {
   // What the stack and the simulator say.
   std::optional<kestrel_msgs::msg::SimTruth> truth_;
   double truth_offset_s_ = 0.0;  // stamp (s since epoch) - sim time
+  std::optional<double> agents_offset_s_;  // sim time - the agents' clock, once they walk
   std::unique_ptr<sim::World> world_;
   std::optional<kestrel_msgs::msg::VehicleStatus> vehicle_;
   std::optional<kestrel_msgs::msg::PlannerStatus> planner_;

@@ -36,6 +36,11 @@ struct SimProcessParams {
   double truth_rate_hz = 30.0;
   double vehicle_radius_m = 0.2;
   double goal_tolerance_m = 0.5;
+  // When the agents start walking: at start-up, or when the vehicle first enters OFFBOARD (the
+  // stack takes control), so a scenario's encounters happen at the same point of every flight
+  // however long start-up and take-off took.
+  enum class AgentsStart { kAtStart, kOffboard };
+  AgentsStart agents_start = AgentsStart::kOffboard;
   mavlink::UdpLinkConfig link;
 
   // scenario_flag / seed_flag (command line) win over the file when not empty.
@@ -64,6 +69,7 @@ class SimProcess {
   runtime::Publisher<sensor_msgs::msg::Image> depth_pub_;
   runtime::Publisher<sensor_msgs::msg::CameraInfo> info_pub_;
   runtime::Publisher<kestrel_msgs::msg::SimTruth> truth_pub_;
+  runtime::Publisher<kestrel_msgs::msg::ObstacleArray> obstacles_pub_;  // sim/obstacles, per depth frame
   int64_t start_system_ns_;
   mutable std::mutex mutex_;  // guards truth_
   TruthSample truth_;
