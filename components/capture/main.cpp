@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   std::string record_dir;
   kestrel::runtime::ComponentSpec spec;
   spec.name = "capture";
+  spec.binary = "kestrel-capture";
   spec.summary = "Depth capture: RealSense D455 or replay of recorded depth; publishes image + intrinsics";
   spec.start = [&record_dir](kestrel::runtime::Node& node, const kestrel::Config& config) {
     return std::make_shared<kestrel::capture::process::CaptureProcess>(node, config, record_dir);

@@ -14,3 +14,11 @@ else()
 endif()
 kestrel_script_test(NAME integration_capture_bad_input DOMAIN 151 TIMEOUT 60
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh ${_have_realsense})
+
+# kestrel-capture (replay) feeding kestrel-perception, when this tree has the perception process.
+kestrel_executable(NAME kestrel-test-capture-perception-check SOURCES perception_check_main.cpp
+  LIBS kestrel_runtime spdlog::spdlog)
+if(TARGET kestrel-perception)
+  kestrel_script_test(NAME integration_capture_perception DOMAIN 152 TIMEOUT 120
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/perception.sh)
+endif()

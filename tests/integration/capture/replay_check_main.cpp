@@ -251,6 +251,7 @@ int main(int argc, char** argv) {
   std::string dir, odometry = "0", skipped = "-1", first = "-1", quiet = "1.5", idle = "20";
   ComponentSpec spec;
   spec.name = "test-capture-check";
+  spec.binary = "kestrel-test-capture-check";
   spec.summary = "Judges kestrel-capture's topics against a kestrel-test-capture-tum folder";
   spec.start = [&](Node& node, const kestrel::Config&) {
     Options o;
