@@ -61,8 +61,10 @@ int main(int argc, char** argv) {
   sim::DepthCameraConfig cc;
   const sim::DepthCamera camera(world, cc);
   Eigen::Isometry3d T_world_body = Eigen::Isometry3d::Identity();
-  T_world_body.translation() = world.start() + Eigen::Vector3d(4.0, 0, 0);
+  T_world_body.translation() = world.start();  // the scenario start: obstacles and floor in view
   const std::vector<uint16_t> mm = camera.render(T_world_body * cc.T_body_camera, 1.0);
+  std::size_t valid = 0;
+  for (uint16_t v : mm) valid += v != 0;
   std::vector<uint16_t> tum(mm.size());
   for (std::size_t i = 0; i < mm.size(); ++i) tum[i] = static_cast<uint16_t>(mm[i] * 5);
   const int w = cc.intrinsics.width, h = cc.intrinsics.height;
@@ -97,7 +99,8 @@ int main(int argc, char** argv) {
   }
   std::filesystem::remove_all(dir);
 
-  std::string s = "{\"frame\": \"848x480 16UC1, sim-rendered (crossing), " + std::to_string(reps) + " reps\",\n  " +
+  std::string s = "{\"frame\": \"848x480 16UC1, sim-rendered (crossing), " + std::to_string(100 * valid / mm.size()) +
+                  " % valid pixels, " + std::to_string(reps) + " reps\",\n  " +
                   json("replay_tum", replay_tum) + ",\n  " + json("replay_kestrel", replay_kestrel) + ",\n  " +
                   json("convert_lut", lut) + ",\n  " + json("convert_divide_baseline", divide) + ",\n  ";
   char ratio[96];
