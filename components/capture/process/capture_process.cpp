@@ -12,6 +12,7 @@ namespace {
 
 constexpr double kErrorClearS = 10.0;  // s without problems before health says running again
 constexpr double kReportPeriodS = 1.0; // problems are all counted, reported (and logged) at most this often
+constexpr double kMatchSettleS = 0.5;  // after the readers matched: time for them to match this writer back
 
 double steady_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -89,6 +90,10 @@ bool CaptureProcess::wait_for_subscriber() {
   }
   if (stopping_) return false;
   if (matched()) {
+    // Matching is seen by each side on its own: the writer knows the reader before the reader has
+    // matched the writer, and a best-effort reader drops samples from a writer it does not know yet.
+    const double settle_until = steady_s() + kMatchSettleS;
+    while (!stopping_ && steady_s() < settle_until) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     spdlog::info("subscribers matched; playing");
   } else {
     spdlog::warn("not every published topic has a subscriber after {} s (replay.wait_for_subscriber_s); playing anyway",

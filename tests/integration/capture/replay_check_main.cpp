@@ -11,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include <opencv2/core.hpp>
@@ -197,6 +198,12 @@ class Checker {
   void finish() {
     done_ = true;
     const std::size_t want = wanted_frames();
+    std::set<std::size_t> got(received_.begin(), received_.end());
+    std::string missing;
+    for (std::size_t i = 0; i < want; ++i) {
+      if (!got.count(i)) missing += " " + std::to_string(i);
+    }
+    if (!missing.empty()) spdlog::error("frames never received (index among the good ones):{}", missing);
     bool in_order = received_.size() == want;
     for (std::size_t i = 0; in_order && i < want; ++i) in_order = received_[i] == i;
     check(received_.size() == want, "frames received: " + std::to_string(received_.size()) + " of " + std::to_string(want) +
