@@ -5,8 +5,8 @@
 #     stamp with its intrinsics, every pose at its stamp, the damaged frame counted in health;
 #  2. the recording replayed: the same frames, stamps and poses again (a lossless round trip);
 #  3. stepped replay fed "1" and "2" on stdin: exactly the first three frames;
-#  4. looped replay at twice the recorded speed with shifted stamps: `kestrel topic hz` sees about
-#     60 Hz, `kestrel topic echo` the intrinsics and stamps from the wall clock; SIGINT exits 0.
+#  4. looped replay at twice the recorded speed with shifted stamps: it loops, `kestrel topic echo`
+#     shows the intrinsics and wall-clock stamps (`kestrel topic hz` prints the rate), SIGINT exits 0.
 set -uo pipefail
 bin=${KESTREL_BIN_DIR:?run through ctest}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -44,28 +44,31 @@ kill -INT "$cap"; wait "$cap"; rc=$?; cap=""
 
 echo "== 4. looped replay at 2x, shifted stamps"
 "$bin/kestrel-capture" --set replay.path="$tmp/rec" --set replay.loop=true --set replay.rate_factor=2 \
-  --set replay.stamps=shifted &
+  --set replay.stamps=shifted > "$tmp/loop.log" 2>&1 &
 cap=$!
-out=$("$bin/kestrel" topic hz camera/depth/image_rect_raw --duration 4 2>&1)
-last=$(tail -n 1 <<<"$out")
-echo "$last"
-rate=$(sed -nE 's/.*rate ([0-9.]+) Hz.*/\1/p' <<<"$last")
-# 30 Hz recorded, played at 2x; the recording lacks the damaged frame (one in 45).
-if [ -n "$rate" ] && awk -v r="$rate" 'BEGIN { exit !(r >= 50 && r <= 66) }'; then
-  echo "ok   depth at $rate Hz (2 x 30 Hz, one frame in 45 missing)"
-else
-  echo "FAIL depth rate '$rate' is not about 60 Hz"; fail=1
-fi
+# The rate on the wall clock is printed, not judged (a shared machine: durations are never asserted;
+# the exact schedule at 1x, 2x, 0.5x, 3x is test_capture's ReplayTum.FasterAndSlowerRates). Asked:
+# 2 x 30 Hz less the damaged frame the recording lacks (one in 45) = 58.7 Hz.
+out=$("$bin/kestrel" topic hz camera/depth/image_rect_raw --duration 3 2>&1)
+echo "     $(tail -n 1 <<<"$out")   (asked: 58.7 Hz)"
 out=$("$bin/kestrel" topic echo camera/depth/camera_info --once --timeout 10 2>&1)
 grep -q '^width: 848$' <<<"$out" && grep -q '^k: \[426, 0, 424, 0, 426, 240, 0, 0, 1\]$' <<<"$out" &&
   echo "ok   camera_info 848 wide with fx=fy=426" || { echo "FAIL camera_info:"; echo "$out"; fail=1; }
 sec=$(sed -nE 's/^ *sec: ([0-9]+)$/\1/p' <<<"$out" | head -n 1)
 now=$(date +%s)
-if [ -n "$sec" ] && [ $((now - sec)) -le 5 ] && [ $((sec - now)) -le 5 ]; then
+# Recorded stamps are from 2011; shifted ones are the wall clock when each frame is due.
+if [ -n "$sec" ] && [ $((now - sec)) -le 60 ] && [ $((sec - now)) -le 60 ]; then
   echo "ok   shifted stamps are wall-clock time ($sec, now $now)"
 else
-  echo "FAIL stamp sec '$sec' is not near now ($now)"; fail=1
+  echo "FAIL stamp sec '$sec' is not the wall clock ($now)"; fail=1
 fi
 kill -INT "$cap"; wait "$cap"; rc=$?; cap=""
+sed 's/^/     /' "$tmp/loop.log" | tail -n 4
 [ "$rc" = 0 ] && echo "ok   looping kestrel-capture stopped cleanly" || { echo "FAIL looping kestrel-capture exit $rc"; fail=1; }
+published=$(sed -nE 's/.*published ([0-9]+) frames.*/\1/p' "$tmp/loop.log")
+if grep -q "starts pass 2" "$tmp/loop.log" && [ -n "$published" ] && [ "$published" -gt 44 ]; then
+  echo "ok   it looped: $published frames published from a 44-frame recording"
+else
+  echo "FAIL no second pass ($published frames published)"; fail=1
+fi
 exit $fail
