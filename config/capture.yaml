@@ -13,7 +13,7 @@ replay:
   rate_factor: 1.0       # [0.01, 100]: 2 plays twice as fast
   loop: false            # start again after the last frame
   stamps: recorded       # recorded: the file's stamps, exactly (a loop repeats them) | shifted: now + recorded offset / rate_factor
-  at_end: exit           # exit (the process ends, exit 0) | idle (keeps running, publishing nothing)
+  at_end: exit           # exit (0.5 s after the last frame, exit 0) | idle (keeps running, publishing nothing)
   wait_for_subscriber_s: 0.0  # [0, 600] s: hold playback until every published topic (image, camera_info, odometry) has a subscriber (then 0.5 s for them to match back), at most this long; 0: start at once
   tum:
     depth_units_per_metre: 5000  # [1, 1e6]: TUM RGB-D and Bonn store 5000 per metre; converted to mm

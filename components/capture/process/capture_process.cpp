@@ -13,6 +13,7 @@ namespace {
 constexpr double kErrorClearS = 10.0;  // s without problems before health says running again
 constexpr double kReportPeriodS = 1.0; // problems are all counted, reported (and logged) at most this often
 constexpr double kMatchSettleS = 0.5;  // after the readers matched: time for them to match this writer back
+constexpr double kExitLingerS = 0.5;   // replay.at_end exit: time for the last samples to reach the readers
 
 double steady_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -116,6 +117,10 @@ void CaptureProcess::capture_loop() {
   }
   if (end == RunEnd::kEndOfData) {
     if (config_.exit_at_end) {
+      // Best-effort samples still on their way are lost when the participant goes: the last frame
+      // was, now and then, before this pause.
+      const double linger_until = steady_s() + kExitLingerS;
+      while (!stopping_ && steady_s() < linger_until) std::this_thread::sleep_for(std::chrono::milliseconds(10));
       spdlog::info("replay finished; exiting (replay.at_end: exit)");
       node_.request_stop(0);
     } else {
