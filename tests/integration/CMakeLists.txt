@@ -6,6 +6,7 @@ add_subdirectory(mapping)
 add_subdirectory(fc_bridge)
 add_subdirectory(perception)
 add_subdirectory(planner)
+add_subdirectory(capture)
 
 set(kestrel ${CMAKE_BINARY_DIR}/bin/kestrel)
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
