@@ -329,8 +329,11 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
   if (current_) {
     const UniformBspline spline = current_->position_spline();
     const bool ends_at_rest = spline.velocity(spline.end_time()).norm() < 0.1;
-    current_check = check_trajectory(spline, now, spline.end_time() + (ends_at_rest ? planner_config_.hold_check_s : 0.0),
-                                     grid, &check_obstacles, planner_config_.check);
+    // A trajectory ending at rest is held at its end: that hold is checked hold_check_s ahead
+    // of now for as long as it lasts (a walker may come at a vehicle long after it arrived).
+    const double check_end = ends_at_rest ? std::max(spline.end_time(), now) + planner_config_.hold_check_s
+                                          : spline.end_time();
+    current_check = check_trajectory(spline, now, check_end, grid, &check_obstacles, planner_config_.check);
     const bool unsafe = !current_check.collision_free();
     if (unsafe && !unsafe_) unsafe_since_s_ = now;
     unsafe_ = unsafe;
