@@ -4,6 +4,9 @@ args:
   seed: "0"              # 0: the scenario file's own seed
   report_dir: report
   hover_s: "0"           # > 0: hold the start position this long instead of flying to the goal
+  obstacles: perception  # the planner's moving obstacles: perception, or sim (the true agents: the benchmark's upper bound), or none
+  obstacles_required: "true"  # must be false with obstacles=none
+  refree: "true"         # false: the map keeps everything it sees (with obstacles=none: no dynamic handling at all)
   fc_port: "14580"       # the simulated autopilot's MAVLink port (PX4 SITL's)
   bridge_port: "14540"   # the bridge's MAVLink port
 processes:
@@ -15,9 +18,10 @@ processes:
   - name: perception
     command: [kestrel-perception]
   - name: map
-    command: [kestrel-map]
+    command: [kestrel-map, --set, "refree.enabled=${refree}"]
   - name: planner
-    command: [kestrel-planner]
+    command: [kestrel-planner, --set, "process.obstacles_source=${obstacles}",
+              --set, "process.obstacles_required=${obstacles_required}"]
   - name: mission
     command: [kestrel-mission, --report-dir, "${report_dir}", --set, "hover_s=${hover_s}"]
     exit_with: true

@@ -160,6 +160,51 @@ TEST(ReplanFsm, ReplansAtOnceWhenTheTrajectoryIsPredictedToCollide) {
                   .collision_free());
 }
 
+// Long after arriving, a walker comes straight at the hovering vehicle: the hold becomes unsafe,
+// the vehicle gets out of his way without being touched, and it returns to the goal after.
+TEST(ReplanFsm, AHeldGoalIsGuardedAndTheVehicleDodgesAWalkerThenReturns) {
+  Script s;
+  const Vector3d goal(2, 0, 1);
+  s.fsm.set_goal(goal);
+  ASSERT_TRUE(s.step().trajectory);
+  for (int k = 0; k < 500 && s.fsm.state() != PlannerState::kGoalReached; ++k) {
+    s.advance(0.02);
+    s.step();
+  }
+  ASSERT_EQ(s.fsm.state(), PlannerState::kGoalReached);
+  // Hover 5 s (well past the 1 s the hold used to be checked after arrival): nothing to do.
+  for (int k = 0; k < 250; ++k) {
+    s.advance(0.02);
+    EXPECT_FALSE(s.step().trajectory);
+  }
+  const std::size_t published_before = s.published.size();
+  // A walker of radius 0.3 m 6 m ahead at 1.5 m/s, straight at the vehicle (reaching it in ~4 s),
+  // sent as perception sends him: inflated by vehicle radius + margin (0.35 m).
+  const Vector3d walker_start = s.odom.position + Vector3d(6.0, 0.0, 0.0);
+  const Vector3d walker_v(-1.5, 0.0, 0.0);
+  const double walker_t0 = s.t;
+  double min_gap = 1e9;
+  for (int k = 0; k < 500; ++k) {  // 10 s: he walks through the goal and 9 m past it
+    const Vector3d walker = walker_start + (s.t - walker_t0) * walker_v;
+    s.obstacles = {sphere(walker, walker_v, 0.3 + 0.35, s.t)};
+    s.step();
+    s.advance(0.02);
+    const Vector3d now_walker = walker_start + (s.t - walker_t0) * walker_v;
+    min_gap = std::min(min_gap, (s.odom.position - now_walker).norm() - 0.3);
+  }
+  EXPECT_GT(s.published.size(), published_before);  // it moved
+  // His body never touched a vehicle of radius 0.2 m (escapes may give up 0.15 m of the margin).
+  EXPECT_GT(min_gap, 0.2) << "the walker's surface came within " << min_gap << " m of the vehicle's centre";
+  // He is gone: back at the goal.
+  s.obstacles.clear();
+  for (int k = 0; k < 500 && s.fsm.state() != PlannerState::kGoalReached; ++k) {
+    s.advance(0.02);
+    s.step();
+  }
+  EXPECT_EQ(s.fsm.state(), PlannerState::kGoalReached);
+  EXPECT_LT((s.odom.position - goal).norm(), 0.3);
+}
+
 TEST(ReplanFsm, EmergencyStopWhenNothingIsSafeThenRecovers) {
   Script s;
   s.fsm.set_goal(Vector3d(12, 0, 1));

@@ -38,9 +38,9 @@ namespace {
 
 // Launch arguments that make each variant (config/launch/sim_flight.yaml).
 const std::map<std::string, std::vector<std::string>> kVariants = {
-    {"perception", {"obstacles=perception", "dynamic=true"}},
-    {"truth_obstacles", {"obstacles=truth", "dynamic=true"}},
-    {"no_dynamic", {"obstacles=perception", "dynamic=false"}},
+    {"perception", {"obstacles=perception", "obstacles_required=true", "refree=true"}},
+    {"truth_obstacles", {"obstacles=sim", "obstacles_required=true", "refree=true"}},
+    {"no_dynamic", {"obstacles=none", "obstacles_required=false", "refree=false"}},
 };
 
 std::vector<std::string> split(const std::string& s) {
