@@ -18,7 +18,7 @@ processes:
   - name: perception
     command: [kestrel-perception]
   - name: map
-    command: [kestrel-map, --set, "refree.enabled=${refree}"]
+    command: [kestrel-map, --set, "refree.enabled=${refree}", --set, "persistence.save_path=${report_dir}/map.bt"]
   - name: planner
     command: [kestrel-planner, --set, "process.obstacles_source=${obstacles}",
               --set, "process.obstacles_required=${obstacles_required}"]

@@ -263,7 +263,9 @@ void MissionProcess::tick() {
     case Phase::WaitComponents: {
       std::string missing = missing_components();
       bool link = vehicle_ && vehicle_->link_up();
-      if (missing.empty() && link && truth_ && world_) {
+      // Commands are volatile: one sent before the bridge's reader matched our writer is lost.
+      const bool heard = command_pub_.matched_subscribers() > 0 && goal_pub_.matched_subscribers() > 0;
+      if (missing.empty() && link && heard && truth_ && world_) {
         spdlog::info("all components up; scenario {} seed {}; start ({:.1f}, {:.1f}, {:.1f}), goal ({:.1f}, {:.1f}, {:.1f})",
                      truth_->scenario(), truth_->seed(), world_->start().x(), world_->start().y(), world_->start().z(),
                      world_->goal().x(), world_->goal().y(), world_->goal().z());
@@ -272,6 +274,7 @@ void MissionProcess::tick() {
       } else if (in_phase > params_.startup_timeout_s) {
         std::string why = missing.empty() ? "" : "no health from " + missing;
         if (!link) why += std::string(why.empty() ? "" : "; ") + "no flight-controller link";
+        if (!heard) why += std::string(why.empty() ? "" : "; ") + "nobody subscribes vehicle/command or planner/goal";
         if (!truth_) why += std::string(why.empty() ? "" : "; ") + "no sim/truth";
         finish("aborted at start-up: " + why);
       }

@@ -134,6 +134,9 @@ class Pilot {
     c.request_id(id);
     c.command(code);
     c.altitude_m(altitude);
+    // A command published before the bridge's reader has matched this writer is lost (volatile
+    // QoS); on a loaded machine that matching can lag the bridge's own topics reaching us.
+    if (!wait([&] { return command_pub_.matched_subscribers() > 0; }, 10.0, "the bridge's command reader")) return false;
     command_pub_.publish(c);
     std::optional<kestrel_msgs::msg::VehicleCommandAck> ack;
     wait([&] {
