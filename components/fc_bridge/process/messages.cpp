@@ -53,6 +53,13 @@ kestrel_msgs::msg::PositionSetpoint to_msg(const Setpoint& s) {
   return m;
 }
 
+namespace VSC = kestrel_msgs::msg::VehicleStatus_Constants;
+static_assert(static_cast<uint8_t>(FlightPhase::Ground) == VSC::PHASE_GROUND &&
+              static_cast<uint8_t>(FlightPhase::TakingOff) == VSC::PHASE_TAKING_OFF &&
+              static_cast<uint8_t>(FlightPhase::Airborne) == VSC::PHASE_AIRBORNE &&
+              static_cast<uint8_t>(FlightPhase::Landing) == VSC::PHASE_LANDING,
+              "FlightPhase must match VehicleStatus PHASE_*");
+
 kestrel_msgs::msg::VehicleStatus to_msg(const BridgeStatus& s, double now_s) {
   namespace C = kestrel_msgs::msg::VehicleStatus_Constants;
   kestrel_msgs::msg::VehicleStatus m;
@@ -71,6 +78,7 @@ kestrel_msgs::msg::VehicleStatus to_msg(const BridgeStatus& s, double now_s) {
   m.battery_remaining(s.battery_remaining);
   m.failsafe(static_cast<uint8_t>(s.failsafe));  // Failsafe values are VehicleStatus FAILSAFE_*
   m.failsafe_reason(s.failsafe_reason);
+  m.flight_phase(static_cast<uint8_t>(s.phase));  // FlightPhase values are VehicleStatus PHASE_*
   return m;
 }
 

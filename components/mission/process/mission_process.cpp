@@ -294,7 +294,11 @@ void MissionProcess::tick() {
           ack_->result() != ACK::RESULT_IN_PROGRESS) {
         return finish("aborted: TAKEOFF refused: " + ack_->message());
       }
-      if (truth_ && truth_->vehicle_pose().position().z() > altitude - 0.15) {
+      // The bridge accepts START_FOLLOWING only once its own phase is airborne, which can trail
+      // the true altitude by a status period; asking on the altitude alone was refused under load.
+      const bool bridge_airborne =
+          vehicle_ && vehicle_->flight_phase() == kestrel_msgs::msg::VehicleStatus_Constants::PHASE_AIRBORNE;
+      if (truth_ && bridge_airborne && truth_->vehicle_pose().position().z() > altitude - 0.15) {
         spdlog::info("airborne at {:.2f} m", truth_->vehicle_pose().position().z());
         send(VC::START_FOLLOWING);
         go(Phase::Follow);

@@ -194,7 +194,9 @@ class Pilot {
     if (!wait([&] { return status() && status()->link_up() && odom(); }, 30.0, "the flight-controller link")) return false;
     if (!command(VC::ARM) || !command(VC::TAKEOFF, 1.5F)) return false;
     if (!wait([&] { auto o = odom(); return o && o->position.z() > 1.35 && o->speed < 0.2; }, 20.0, "1.5 m")) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1000));  // the bridge calls it airborne at 1.35 m
+    // START_FOLLOWING is accepted only in the bridge's airborne phase, which vehicle/status reports.
+    if (!wait([&] { return status()->flight_phase() == VS::PHASE_AIRBORNE; }, 10.0, "the bridge's airborne phase"))
+      return false;
     return command(VC::START_FOLLOWING);
   }
   kestrel::planning::Trajectory figure_eight(std::uint32_t id, double laps) {
