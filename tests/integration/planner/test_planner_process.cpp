@@ -683,7 +683,9 @@ TEST(PlannerFsmTurnFirst, AtRestAGoalBehindIsFacedBeforeFlying) {
   w.odom.yaw_rad = 1.5;  // 78.7 degrees off
   out = fsm.step(w.inputs());
   EXPECT_EQ(out.status.state, PlannerState::kPlanning);
-  if (out.trajectory) EXPECT_LT((out.trajectory->control_points.back() - Vector3d(0, 0, 1)).norm(), 1e-12);
+  if (out.trajectory) {
+    EXPECT_LT((out.trajectory->control_points.back() - Vector3d(0, 0, 1)).norm(), 1e-12);
+  }
   // Within 40 degrees: the plan, its yaw continuing the turn's.
   w.t += 1.0;
   w.odom.stamp_s = w.t;
