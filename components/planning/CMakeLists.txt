@@ -21,6 +21,7 @@ kestrel_library(NAME kestrel_planning
     src/yaw_planner.cpp
     src/replan_fsm.cpp
     src/planner_parameters.cpp
+    src/flight_area.cpp
   PUBLIC_LIBS kestrel_common kestrel_mapping Eigen3::Eigen)
 
 # The process kestrel-planner: message conversions (a library: the integration test's programs

@@ -7,5 +7,6 @@ kestrel_gtest(NAME test_planning
     test_optimizer.cpp
     test_replan_fsm.cpp
     test_planner_parameters.cpp
+    test_flight_area.cpp
     test_predicted_obstacles.cpp
   LIBS kestrel_planning)
