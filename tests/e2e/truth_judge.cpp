@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <mutex>
@@ -59,7 +60,19 @@ class TruthJudge {
     if (t.in_collision()) ++in_collision_samples_;
     if (airborne) {
       flew_ = true;
-      min_clearance_ = std::min(min_clearance_, t.clearance_m());
+      if (t.clearance_m() < min_clearance_) {
+        // Where it was closest, and to what: the nearest agent's surface (sphere of its larger
+        // horizontal semi-axis) tells an agent from a wall or the floor.
+        min_clearance_ = t.clearance_m();
+        double agent = std::numeric_limits<double>::infinity();
+        for (const auto& a : t.agents())
+          agent = std::min(agent, std::hypot(a.position().x() - p.x(), a.position().y() - p.y()) -
+                                      std::max(a.semi_axes().x(), a.semi_axes().y()) - t.vehicle_radius_m());
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "at sim t=%.2f s, vehicle (%.2f, %.2f, %.2f), nearest agent surface ~%.2f m",
+                      t.sim_time_s(), p.x(), p.y(), p.z(), agent);
+        min_clearance_where_ = buf;
+      }
       if (!hold_point_) hold_point_ = std::array<double, 2>{p.x(), p.y()};
       max_offset_ = std::max(max_offset_, std::hypot(p.x() - (*hold_point_)[0], p.y() - (*hold_point_)[1]));
       for (const auto& a : t.agents()) {
@@ -87,6 +100,7 @@ class TruthJudge {
       failures.push_back("no agent came within " + std::to_string(e_.approach_m) + " m (nearest " +
                          std::to_string(nearest_agent_) + " m): nothing to dodge");
     const bool pass = failures.empty() && how == "landed";
+    spdlog::info("min clearance {:.3f} m {}", min_clearance_, min_clearance_where_);
     if (how != "landed") failures.push_back(how);
     std::string why;
     for (const auto& f : failures) why += (why.empty() ? "" : "; ") + f;
@@ -115,6 +129,7 @@ class TruthJudge {
   double nearest_agent_ = std::numeric_limits<double>::infinity();
   double max_offset_ = 0.0;
   std::optional<std::array<double, 2>> hold_point_;
+  std::string min_clearance_where_;
   Subscriber<kestrel_msgs::msg::SimTruth> sub_;
 };
 
