@@ -146,8 +146,7 @@ void CaptureProcess::on_frame(const DepthFrame& frame) {
   }
   ++frames_published_;
   if (recorder_) recorder_->push(frame);
-  std::lock_guard<std::mutex> lock(report_mutex_);
-  if (steady_s() - last_problem_steady_s_ > kErrorClearS) h.clear_error();
+  h.clear_data_error_if_quiet(steady_s(), kErrorClearS);
 }
 
 void CaptureProcess::on_pose(const PoseSample& pose) {
@@ -167,17 +166,9 @@ void CaptureProcess::on_event(const CaptureEvent& e) {
     spdlog::info("{}", e.message);
     return;
   }
-  bool reported = false;  // report_error logs the message itself
-  {
-    const double now = steady_s();
-    std::lock_guard<std::mutex> lock(report_mutex_);
-    last_problem_steady_s_ = now;
-    if (now - last_report_steady_s_ >= kReportPeriodS) {
-      last_report_steady_s_ = now;
-      h.report_error(e.message);
-      reported = true;
-    }
-  }
+  // Counted above (an event may stand for several); data_error also counts "errors" and reports
+  // (and logs) at most once per kReportPeriodS.
+  const bool reported = h.data_error("", e.message, steady_s(), kReportPeriodS);
   if (first_of_kind && !reported) spdlog::warn("{}", e.message);  // the first of each kind is always logged
 }
 

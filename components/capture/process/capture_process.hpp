@@ -55,9 +55,6 @@ class CaptureProcess : public CaptureSink {
   sensor_msgs::msg::Image image_;  // reused: its 814 KB buffer is allocated once
   bool live_stamps_ = false;       // stamps are system-clock times: latency is meaningful
 
-  std::mutex report_mutex_;
-  double last_problem_steady_s_ = -1e300;
-  double last_report_steady_s_ = -1e300;
   uint64_t recorder_errors_reported_ = 0;
 
   std::atomic<uint64_t> frames_published_{0};

@@ -117,17 +117,8 @@ void MapProcess::signal_loop() {
 }
 
 void MapProcess::error(const std::string& counter, const std::string& message) {
-  runtime::Health& h = node_.health();
-  if (!counter.empty()) h.count(counter);
-  h.count("errors");
-  const double now = steady_s();
-  std::lock_guard<std::mutex> lock(error_mutex_);
-  last_error_steady_s_ = now;
-  // A stream of bad input (30 Hz) is counted in full but reported (and logged) once a second.
-  if (now - last_report_steady_s_ >= 1.0) {
-    last_report_steady_s_ = now;
-    h.report_error(message);
-  }
+  // Runs on the loop and on the OctoMap worker: Health is thread safe.
+  node_.health().data_error(counter, message, steady_s());
 }
 
 void MapProcess::on_scan(const kestrel_msgs::msg::Scan& msg) {
@@ -243,13 +234,7 @@ void MapProcess::publish_octomap() {
 
 void MapProcess::update_counters() {
   runtime::Health& h = node_.health();
-  {
-    // Bad input is a data problem, not a broken process: ten quiet seconds bring it back.
-    std::lock_guard<std::mutex> lock(error_mutex_);
-    if (h.state() == runtime::HealthState::Degraded && steady_s() - last_error_steady_s_ > kErrorClearS) {
-      h.clear_error();
-    }
-  }
+  h.clear_data_error_if_quiet(steady_s(), kErrorClearS);
   const MapServerCounters c = server_.counters();
   h.set_counter("scans", c.scans);
   h.set_counter("scans_refused", c.scans_refused);

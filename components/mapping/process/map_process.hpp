@@ -58,9 +58,6 @@ class MapProcess {
   std::shared_ptr<std::atomic<bool>> octomap_pending_;
   double last_odometry_steady_s_ = -1e300;
   double last_stamp_s_ = 0.0;
-  std::mutex error_mutex_;  // error() runs on the loop and on the OctoMap worker
-  double last_error_steady_s_ = -1e300;
-  double last_report_steady_s_ = -1e300;  // newest scan's stamp: the local map's stamp
   kestrel_msgs::msg::LocalMap local_msg_;
   std::atomic<bool> stop_{false};
   std::thread signal_thread_;

@@ -287,23 +287,11 @@ void PerceptionProcess::publish_counters() {
 }
 
 void PerceptionProcess::error(const std::string& counter, const std::string& message) {
-  runtime::Health& h = node_.health();
-  if (!counter.empty()) h.count(counter);
-  h.count("errors");
-  const double now = steady_s();
-  std::lock_guard<std::mutex> lock(error_mutex_);
-  last_error_steady_s_ = now;
-  if (now - last_report_steady_s_ >= 1.0) {
-    last_report_steady_s_ = now;
-    h.report_error(message);
-  }
+  node_.health().data_error(counter, message, steady_s());
 }
 
 void PerceptionProcess::clear_stale_error() {
-  runtime::Health& h = node_.health();
-  std::lock_guard<std::mutex> lock(error_mutex_);
-  // Bad input is a data problem, not a broken process: ten quiet seconds bring it back.
-  if (h.state() == runtime::HealthState::Degraded && steady_s() - last_error_steady_s_ > kErrorClearS) h.clear_error();
+  node_.health().clear_data_error_if_quiet(steady_s(), kErrorClearS);
 }
 
 }  // namespace kestrel::perception

@@ -83,10 +83,6 @@ class PerceptionProcess {
   std::optional<PinholeCamera> camera_;
   SampleWindow arrival_age_ms_{1 << 16};  // depth stamp -> image received, for the exit summary
 
-  std::mutex error_mutex_;
-  double last_error_steady_s_ = -1e300;
-  double last_report_steady_s_ = -1e300;
-
   // The worker's own.
   Frame work_;
   double newest_odometry_s_ = -1e300;

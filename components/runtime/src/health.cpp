@@ -44,6 +44,30 @@ void Health::clear_error() {
   if (state_ == HealthState::Degraded) state_ = HealthState::Running;
 }
 
+bool Health::data_error(const std::string& counter, const std::string& message, double now_s,
+                        double report_period_s) {
+  bool report = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!counter.empty()) ++counters_[counter];
+    ++counters_["errors"];
+    last_data_error_s_ = now_s;
+    if (now_s - last_data_report_s_ >= report_period_s) {
+      last_data_report_s_ = now_s;
+      report = true;
+    }
+  }
+  if (report) report_error(message);
+  return report;
+}
+
+void Health::clear_data_error_if_quiet(double now_s, double clear_after_s) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (state_ != HealthState::Degraded || now_s - last_data_error_s_ <= clear_after_s) return;
+  last_error_.clear();
+  state_ = HealthState::Running;
+}
+
 void Health::count(const std::string& name, uint64_t n) {
   std::lock_guard<std::mutex> lock(mutex_);
   counters_[name] += n;

@@ -36,3 +36,26 @@ TEST(Health, ErrorsDegradeAndClear) {
   h.clear_error();
   EXPECT_EQ(h.state(), HealthState::Running);
 }
+
+TEST(Health, DataErrorsAreCountedInFullReportedOnceASecondAndClearAfterQuiet) {
+  Health h;
+  h.set_state(HealthState::Running);
+  // A 30 Hz stream of bad frames for 2 s: 60 counted, reported at t = 0 and t = 1 only.
+  int reported = 0;
+  for (int k = 0; k < 60; ++k) reported += h.data_error("frames_dropped_bad_size", "bad frame " + std::to_string(k), k / 30.0);
+  EXPECT_EQ(reported, 2);
+  EXPECT_EQ(h.counter("frames_dropped_bad_size"), 60u);
+  EXPECT_EQ(h.counter("errors"), 60u);
+  EXPECT_EQ(h.state(), HealthState::Degraded);
+  EXPECT_EQ(h.take_report(1).last_error, "bad frame 30");  // the one reported at t = 1 s
+  // The last one came at 59/30 s: still degraded 10 s after it, running again just past that.
+  h.clear_data_error_if_quiet(59.0 / 30.0 + 10.0);
+  EXPECT_EQ(h.state(), HealthState::Degraded);
+  h.clear_data_error_if_quiet(59.0 / 30.0 + 10.01);
+  EXPECT_EQ(h.state(), HealthState::Running);
+  EXPECT_EQ(h.take_report(1).last_error, "");
+  // An error state is not a data problem: it stays.
+  h.set_state(HealthState::Error);
+  h.clear_data_error_if_quiet(100.0);
+  EXPECT_EQ(h.state(), HealthState::Error);
+}

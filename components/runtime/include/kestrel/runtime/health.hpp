@@ -33,6 +33,15 @@ class Health {
   // Sets last_error and (unless already worse) the state Degraded; logs the message once per change.
   void report_error(const std::string& message);
   void clear_error();
+  // A data problem the process survives (a corrupt frame, a NaN pose, a stale input): counted
+  // under `counter` (if not empty) and under "errors" every time, but reported as last_error
+  // (state Degraded, logged) at most once per report_period_s of now_s, so a 30 Hz stream of bad
+  // frames is counted in full and logged once a second. Returns whether this one was reported.
+  bool data_error(const std::string& counter, const std::string& message, double now_s,
+                  double report_period_s = 1.0);
+  // Bad input is a data problem, not a broken process: once no data_error has come for
+  // clear_after_s, a Degraded state goes back to Running and last_error is cleared.
+  void clear_data_error_if_quiet(double now_s, double clear_after_s = 10.0);
 
   // A named event count, cumulative ("frames_dropped_no_pose").
   void count(const std::string& name, uint64_t n = 1);
@@ -74,6 +83,8 @@ class Health {
   mutable std::mutex mutex_;
   HealthState state_ = HealthState::Starting;
   std::string last_error_;
+  double last_data_error_s_ = -1e300;   // now_s of the latest data_error
+  double last_data_report_s_ = -1e300;  // ... and of the latest one reported
   std::map<std::string, uint64_t> counters_;
   std::map<std::string, std::vector<double>> timings_;
   std::vector<double> loop_ms_;
