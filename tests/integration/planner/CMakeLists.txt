@@ -1,6 +1,6 @@
 # kestrel-planner's tests (enabled by add_subdirectory(planner) in tests/integration/CMakeLists.txt):
-#   test_planner_process           (label unit) message conversions, which setpoints fly our
-#                                  trajectories, the state machine with the process's inputs
+# (its unit tests are in tests/unit/planning: test_planner_messages and, in test_planning, the
+# state machine with the process's inputs, brakes and the process keys)
 #   integration_planner_flight     kestrel-sim + kestrel-fc-bridge + truth-fed scans + kestrel-map +
 #                                  kestrel-planner through `kestrel launch`; kestrel-test-planner-flight
 #                                  arms, takes off, follows, sends a goal behind a pillar and judges
@@ -10,7 +10,6 @@
 #                                  perception-pub; obstacles required); there and
 #                                  back, the obstacle stream cut for 1 s on the way back: brake,
 #                                  report, recover
-kestrel_gtest(NAME test_planner_process SOURCES test_planner_process.cpp LIBS kestrel_planning_msgs)
 kestrel_executable(NAME kestrel-test-planner-flight SOURCES planner_flight_main.cpp
   LIBS kestrel_planning kestrel_runtime spdlog::spdlog)
 

@@ -9,4 +9,10 @@ kestrel_gtest(NAME test_planning
     test_planner_parameters.cpp
     test_flight_area.cpp
     test_predicted_obstacles.cpp
+    test_replan_fsm_process_inputs.cpp
+    test_brakes.cpp
   LIBS kestrel_planning)
+# kestrel-planner's message conversions (needs the DDS types: only with the runtime).
+if(TARGET kestrel_planning_msgs)
+  kestrel_gtest(NAME test_planner_messages SOURCES process/test_planner_messages.cpp LIBS kestrel_planning_msgs)
+endif()

@@ -139,5 +139,47 @@ TEST(PlannerParameters, ErrorsNameTheKey) {
   }
 }
 
+TEST(PlannerProcessParameters, TheShippedFileRequiresObstaclesAndGivesTheTimerSlack) {
+  Config cfg = Config::from_string(planner_yaml(), "config/planner.yaml");
+  const PlannerParameters p = load_planner_parameters(cfg);
+  EXPECT_NO_THROW(cfg.finish());
+  EXPECT_EQ(p.process.step_rate_hz, 30.0);
+  EXPECT_EQ(p.process.status_rate_hz, 5.0);
+  EXPECT_TRUE(p.process.plan_from_setpoints);
+  EXPECT_TRUE(p.process.obstacles_required);
+  EXPECT_EQ(p.replan.obstacles_timeout_s, 0.3);
+  // In-process callers (the Table II harness) keep the library's behaviour ...
+  EXPECT_FALSE(p.replan.obstacles_required);
+  EXPECT_EQ(p.replan.period_slack_s, 0.0);
+  // ... the process's state machine gets the file's requirement and half a 30 Hz step of slack.
+  const ReplanConfig r = process_replan_config(p);
+  EXPECT_TRUE(r.obstacles_required);
+  EXPECT_DOUBLE_EQ(r.period_slack_s, 1.0 / 60.0);
+  // The flight band keeps the vehicle below the walkers' inflated heads (1.8 m + 0.35 m).
+  EXPECT_EQ(p.planner.search.max_altitude_m, 2.0);
+  EXPECT_EQ(p.planner.check.max_altitude_m, 2.0);
+  EXPECT_EQ(p.planner.search.min_altitude_m, 0.5);
+}
+
+TEST(PlannerProcessParameters, BadProcessKeysStopStartUpNamingTheKey) {
+  auto fails_naming = [](const std::string& override_kv, const std::string& key) {
+    Config cfg = Config::from_string(planner_yaml(), "config/planner.yaml");
+    cfg.apply_override(override_kv);
+    try {
+      load_planner_parameters(cfg);
+    } catch (const ConfigError& e) {
+      return std::string(e.what()).find(key) != std::string::npos;
+    }
+    return false;
+  };
+  EXPECT_TRUE(fails_naming("process.step_rate_hz=5", "process.step_rate_hz"));  // < 1 / 0.1 s
+  EXPECT_TRUE(fails_naming("process.status_rate_hz=1", "process.status_rate_hz"));  // < 2 Hz
+  EXPECT_TRUE(fails_naming("process.obstacles_required=maybe", "process.obstacles_required"));
+  EXPECT_TRUE(fails_naming("process.obstacles_source=lidar", "process.obstacles_source"));
+  // Map only, yet obstacles required: it could never plan.
+  EXPECT_TRUE(fails_naming("process.obstacles_source=none", "process.obstacles_source"));
+  EXPECT_TRUE(fails_naming("obstacles.timeout_s=0", "obstacles.timeout_s"));
+}
+
 }  // namespace
 }  // namespace kestrel::planning
