@@ -3,8 +3,14 @@
 #                              map/local at 20 +/- 2 Hz marks the box ahead, free space in front
 #   integration_map_bad_input  kestrel-map alone: unreadable priors, NaN points, malformed clouds,
 #                              unwritable SAVE, SIGUSR1, SIGTERM, the saved map as a prior
+# kestrel-sim's depth frames paired with the true camera pose: shared by the truth-fed stand-ins
+# of perception (here and tests/integration/planner).
+add_library(kestrel_test_truth_depth_feed STATIC truth_depth_feed.cpp)
+target_include_directories(kestrel_test_truth_depth_feed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(kestrel_test_truth_depth_feed PRIVATE ${KESTREL_WARNINGS})
+target_link_libraries(kestrel_test_truth_depth_feed PUBLIC kestrel_runtime)
 kestrel_executable(NAME kestrel-test-truth-scan-pub SOURCES truth_scan_pub.cpp
-  LIBS kestrel_mapping_msgs kestrel_mapping_sim_feed kestrel_runtime spdlog::spdlog)
+  LIBS kestrel_test_truth_depth_feed kestrel_mapping_msgs kestrel_mapping_sim_feed kestrel_runtime spdlog::spdlog)
 kestrel_executable(NAME kestrel-test-local-map-check SOURCES local_map_check.cpp LIBS kestrel_mapping_msgs kestrel_runtime)
 kestrel_executable(NAME kestrel-test-map-poke SOURCES map_poke.cpp LIBS kestrel_mapping_msgs kestrel_runtime)
 

@@ -10,14 +10,11 @@
 //     header.stamp = the depth image's stamp and frame_index = the scan's, as perception sends
 //     them; inflation_m --inflation-m (perception's output.inflation_m).
 // The world (agents) is the one kestrel-sim runs: same --scenario and --seed; the image stamps
-// map onto its sim time through sim/truth (stamp − sim_time_s). The camera pose is sim/truth's
-// vehicle pose interpolated to the stamp times the mount of --sim-config. Frames without a
-// bracketing truth pair within 0.1 s are dropped and counted (health: frames_no_pose).
+// map onto its sim time through sim/truth (stamp − sim_time_s). Frames and the camera's true
+// pose (the mount of --sim-config) are paired by tests/integration/mapping/truth_depth_feed.hpp.
 //
 // --stop-file PATH: while that file exists no obstacle list is published (a perception whose
 // tracker died; scans go on), so a test can watch the planner's stale-obstacle rule.
-#include <cstring>
-#include <deque>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -28,24 +25,18 @@
 #include "kestrel/mapping_sim/depth_scan.hpp"
 #include "kestrel/mapping_sim/truth_obstacles.hpp"
 #include "kestrel/runtime/component.hpp"
-#include "kestrel/runtime/convert.hpp"
 #include "kestrel/runtime/pubsub.hpp"
 #include "kestrel/runtime/topics.hpp"
 #include "kestrel/sim/depth_camera.hpp"
 #include "kestrel/sim/world.hpp"
 #include "kestrel_msgs/msg/ObstacleArray.h"
 #include "kestrel_msgs/msg/Scan.h"
-#include "kestrel_msgs/msg/SimTruth.h"
 #include "map_messages.hpp"
-#include "sensor_msgs/msg/CameraInfo.h"
-#include "sensor_msgs/msg/Image.h"
+#include "truth_depth_feed.hpp"
 
 namespace {
 
 using namespace kestrel;
-
-constexpr double kMaxBracket_s = 0.1;
-constexpr std::size_t kMaxWaiting = 5;
 
 struct Options {
   std::string scenario;
@@ -54,99 +45,26 @@ struct Options {
   std::string stop_file;
 };
 
-struct PoseSample {
-  double stamp_s;
-  Eigen::Vector3d position;
-  Eigen::Quaterniond attitude;
-};
-
 class TruthPerception {
  public:
   TruthPerception(runtime::Node& node, const sim::DepthCameraConfig& camera, Options o)
       : node_(node),
         o_(std::move(o)),
         world_(sim::load_world(o_.scenario, o_.seed)),
-        T_body_camera_(camera.T_body_camera),
         builder_(mapping_sim::DepthScanConfig{}),
         obstacles_(world_, mapping_sim::TruthObstacleConfig{}),
-        info_(node, topics::depth_camera_info),
         scan_pub_(node, topics::perception_scan),
         obstacles_pub_(node, topics::perception_obstacles),
-        truth_sub_(node, topics::sim_truth, [this](const kestrel_msgs::msg::SimTruth& m) { on_truth(m); }),
-        image_sub_(node, topics::depth_image, [this](const sensor_msgs::msg::Image& m) { on_image(m); }) {
+        feed_(node, camera.T_body_camera, [this](const test::TruthDepthFrame& f) { process(f); }) {
     spdlog::info("world {} (seed {}): {} agents", world_.spec().name, world_.seed(), world_.agent_count());
   }
 
  private:
-  void on_truth(const kestrel_msgs::msg::SimTruth& m) {
-    const Eigen::Isometry3d T = runtime::from_msg(m.vehicle_pose());
-    const double stamp = runtime::to_seconds(m.header().stamp());
-    truth_.push_back({stamp, T.translation(), Eigen::Quaterniond(T.linear())});
-    sim_offset_s_ = stamp - m.sim_time_s();
-    while (truth_.size() > 300) truth_.pop_front();
-    while (!waiting_.empty() && runtime::to_seconds(waiting_.front()->header().stamp()) <= truth_.back().stamp_s) {
-      process(*waiting_.front());
-      waiting_.pop_front();
-    }
-  }
-
-  void on_image(const sensor_msgs::msg::Image& m) {
-    if (!truth_.empty() && runtime::to_seconds(m.header().stamp()) <= truth_.back().stamp_s) {
-      process(m);
-      return;
-    }
-    waiting_.push_back(std::make_shared<sensor_msgs::msg::Image>(m));
-    if (waiting_.size() > kMaxWaiting) {
-      waiting_.pop_front();
-      node_.health().count("frames_no_pose");
-    }
-  }
-
-  bool pose_at(double t, Eigen::Isometry3d* T_world_body) const {
-    for (std::size_t i = 1; i < truth_.size(); ++i) {
-      const PoseSample& a = truth_[i - 1];
-      const PoseSample& b = truth_[i];
-      if (!(a.stamp_s <= t && t <= b.stamp_s)) continue;
-      if (b.stamp_s - a.stamp_s > kMaxBracket_s) return false;
-      const double w = b.stamp_s > a.stamp_s ? (t - a.stamp_s) / (b.stamp_s - a.stamp_s) : 0.0;
-      T_world_body->setIdentity();
-      T_world_body->linear() = a.attitude.slerp(w, b.attitude).toRotationMatrix();
-      T_world_body->translation() = a.position + w * (b.position - a.position);
-      return true;
-    }
-    return false;
-  }
-
-  void process(const sensor_msgs::msg::Image& m) {
-    const auto info = info_.get();
-    if (!info) {
-      node_.health().count("frames_no_camera_info");
-      return;
-    }
-    PinholeCamera camera;
-    camera.width = static_cast<int>(info->width());
-    camera.height = static_cast<int>(info->height());
-    camera.fx = info->k()[0];
-    camera.cx = info->k()[2];
-    camera.fy = info->k()[4];
-    camera.cy = info->k()[5];
-    if (m.encoding() != "16UC1" || m.width() != info->width() || m.height() != info->height() ||
-        m.step() != 2 * m.width() || m.data().size() < static_cast<std::size_t>(m.step()) * m.height()) {
-      node_.health().count("frames_malformed");
-      return;
-    }
-    const double t = runtime::to_seconds(m.header().stamp());
-    Eigen::Isometry3d T_world_body;
-    if (!pose_at(t, &T_world_body)) {
-      node_.health().count("frames_no_pose");
-      return;
-    }
-    depth_.resize(static_cast<std::size_t>(camera.width) * camera.height);
-    std::memcpy(depth_.data(), m.data().data(), depth_.size() * 2);
+  void process(const test::TruthDepthFrame& f) {
     mapping::Scan scan;
-    builder_.build(depth_.data(), camera, T_world_body * T_body_camera_, frame_index_++, t, &scan);
+    builder_.build(f.depth, f.camera, f.T_world_camera, frame_index_++, f.stamp_s, &scan);
     // Agents at the frame's sim time; every stamp of the list is the image's (wall clock).
-    const mapping::ObstacleList list = obstacles_.update(&scan, t - sim_offset_s_);
+    const mapping::ObstacleList list = obstacles_.update(&scan, f.sim_time_s);
     kestrel_msgs::msg::Scan scan_msg;
     mapping::msgs::to_msg(scan, &scan_msg);
     scan_pub_.publish(scan_msg);
@@ -165,20 +83,13 @@ class TruthPerception {
   runtime::Node& node_;
   Options o_;
   sim::World world_;
-  Eigen::Isometry3d T_body_camera_;
   mapping_sim::DepthScanBuilder builder_;
   mapping_sim::TruthObstacles obstacles_;
-  runtime::Latest<sensor_msgs::msg::CameraInfo> info_;
   runtime::Publisher<kestrel_msgs::msg::Scan> scan_pub_;
   runtime::Publisher<kestrel_msgs::msg::ObstacleArray> obstacles_pub_;
-  std::deque<PoseSample> truth_;
-  double sim_offset_s_ = 0.0;
-  std::deque<std::shared_ptr<sensor_msgs::msg::Image>> waiting_;
-  std::vector<std::uint16_t> depth_;
   std::uint32_t frame_index_ = 0;
   bool stopped_ = false;
-  runtime::Subscriber<kestrel_msgs::msg::SimTruth> truth_sub_;
-  runtime::Subscriber<sensor_msgs::msg::Image> image_sub_;
+  test::TruthDepthFeed feed_;  // last: delivers once everything above exists
 };
 
 }  // namespace

@@ -1,0 +1,96 @@
+#include "truth_depth_feed.hpp"
+
+#include <cstring>
+
+#include "kestrel/runtime/convert.hpp"
+#include "kestrel/runtime/topics.hpp"
+
+namespace kestrel::test {
+namespace {
+constexpr double kMaxBracket_s = 0.1;  // widest truth gap an image's pose may be interpolated across
+constexpr std::size_t kMaxWaiting = 5;
+constexpr std::size_t kTruthKept = 300;  // 10 s at 30 Hz
+}  // namespace
+
+TruthDepthFeed::TruthDepthFeed(runtime::Node& node, const Eigen::Isometry3d& T_body_camera,
+                               std::function<void(const TruthDepthFrame&)> on_frame)
+    : node_(node),
+      T_body_camera_(T_body_camera),
+      on_frame_(std::move(on_frame)),
+      info_(node, topics::depth_camera_info),
+      truth_sub_(node, topics::sim_truth, [this](const kestrel_msgs::msg::SimTruth& m) { on_truth(m); }),
+      image_sub_(node, topics::depth_image, [this](const sensor_msgs::msg::Image& m) { on_image(m); }) {}
+
+void TruthDepthFeed::on_truth(const kestrel_msgs::msg::SimTruth& m) {
+  const Eigen::Isometry3d T = runtime::from_msg(m.vehicle_pose());
+  const double stamp = runtime::to_seconds(m.header().stamp());
+  truth_.push_back({stamp, T.translation(), Eigen::Quaterniond(T.linear())});
+  sim_offset_s_ = stamp - m.sim_time_s();
+  while (truth_.size() > kTruthKept) truth_.pop_front();
+  while (!waiting_.empty() && runtime::to_seconds(waiting_.front()->header().stamp()) <= truth_.back().stamp_s) {
+    process(*waiting_.front());
+    waiting_.pop_front();
+  }
+}
+
+void TruthDepthFeed::on_image(const sensor_msgs::msg::Image& m) {
+  if (!truth_.empty() && runtime::to_seconds(m.header().stamp()) <= truth_.back().stamp_s) {
+    process(m);
+    return;
+  }
+  waiting_.push_back(std::make_shared<sensor_msgs::msg::Image>(m));
+  if (waiting_.size() > kMaxWaiting) {
+    waiting_.pop_front();
+    node_.health().count("frames_no_pose");
+  }
+}
+
+bool TruthDepthFeed::pose_at(double t, Eigen::Isometry3d* T_world_body) const {
+  for (std::size_t i = 1; i < truth_.size(); ++i) {
+    const PoseSample& a = truth_[i - 1];
+    const PoseSample& b = truth_[i];
+    if (!(a.stamp_s <= t && t <= b.stamp_s)) continue;
+    if (b.stamp_s - a.stamp_s > kMaxBracket_s) return false;
+    const double w = b.stamp_s > a.stamp_s ? (t - a.stamp_s) / (b.stamp_s - a.stamp_s) : 0.0;
+    T_world_body->setIdentity();
+    T_world_body->linear() = a.attitude.slerp(w, b.attitude).toRotationMatrix();
+    T_world_body->translation() = a.position + w * (b.position - a.position);
+    return true;
+  }
+  return false;
+}
+
+void TruthDepthFeed::process(const sensor_msgs::msg::Image& m) {
+  const auto info = info_.get();
+  if (!info) {
+    node_.health().count("frames_no_camera_info");
+    return;
+  }
+  TruthDepthFrame f;
+  f.camera.width = static_cast<int>(info->width());
+  f.camera.height = static_cast<int>(info->height());
+  f.camera.fx = info->k()[0];
+  f.camera.cx = info->k()[2];
+  f.camera.fy = info->k()[4];
+  f.camera.cy = info->k()[5];
+  if (m.encoding() != "16UC1" || m.width() != info->width() || m.height() != info->height() ||
+      m.step() != 2 * m.width() || m.data().size() < static_cast<std::size_t>(m.step()) * m.height()) {
+    node_.health().count("frames_malformed");
+    node_.health().report_error("depth image is not 16UC1 of the camera_info's size");
+    return;
+  }
+  f.stamp_s = runtime::to_seconds(m.header().stamp());
+  Eigen::Isometry3d T_world_body;
+  if (!pose_at(f.stamp_s, &T_world_body)) {
+    node_.health().count("frames_no_pose");
+    return;
+  }
+  depth_.resize(static_cast<std::size_t>(f.camera.width) * f.camera.height);
+  std::memcpy(depth_.data(), m.data().data(), depth_.size() * 2);  // little endian, as the message says
+  f.depth = depth_.data();
+  f.T_world_camera = T_world_body * T_body_camera_;
+  f.sim_time_s = f.stamp_s - sim_offset_s_;
+  on_frame_(f);
+}
+
+}  // namespace kestrel::test
