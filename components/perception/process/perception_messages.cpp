@@ -139,8 +139,8 @@ void to_msg(const ObstacleArray& obstacles, std::int64_t stamp_ns, kestrel_msgs:
     for (std::size_t h = 0; h < o.history.size(); ++h) {
       kestrel_msgs::msg::ObstacleFootprint& f = m.history()[h];
       f.stamp(runtime::to_time_msg(o.history[h].stamp_s));
-      f.center(runtime::to_point(o.history[h].center));
-      f.half_extent(runtime::to_vector3(o.history[h].half_extent));
+      f.center(runtime::to_point(o.history[h].center_m));
+      f.half_extent(runtime::to_vector3(o.history[h].half_extent_m));
     }
   }
 }

@@ -108,8 +108,8 @@ ClusterMeasurement measure_cluster(const std::vector<Eigen::Vector3f>& centroids
   lo.head<2>() -= Eigen::Vector2d::Constant(0.5 * v);
   hi.head<2>() += Eigen::Vector2d::Constant(0.5 * v);
   m.footprint.stamp_s = stamp_s;
-  m.footprint.center = 0.5 * (lo + hi);
-  m.footprint.half_extent = 0.5 * (hi - lo);
+  m.footprint.center_m = 0.5 * (lo + hi);
+  m.footprint.half_extent_m = 0.5 * (hi - lo);
   estimate_center(config, nullptr, &m);
   return m;
 }

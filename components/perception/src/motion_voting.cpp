@@ -127,14 +127,14 @@ void MotionVoter::vote_points(const std::vector<Eigen::Vector3f>& points, double
 
 VoteResult MotionVoter::tally(const std::vector<Eigen::Vector3f>& points, const std::vector<std::uint32_t>& indices,
                               const std::vector<PointVote>& votes, const std::vector<Eigen::Vector3f>& occluders,
-                              double delta_s, const Footprint* own) {
+                              double delta_s, const FootprintBox* own) {
   VoteResult result;
   const double radius = config_.dynamic_speed_mps * delta_s;
   Eigen::Vector3f own_lo = Eigen::Vector3f::Zero();
   Eigen::Vector3f own_hi = Eigen::Vector3f::Zero();
   if (own != nullptr) {
-    own_lo = (own->center - own->half_extent).cast<float>() - Eigen::Vector3f::Constant(config_.self_footprint_margin_m);
-    own_hi = (own->center + own->half_extent).cast<float>() + Eigen::Vector3f::Constant(config_.self_footprint_margin_m);
+    own_lo = (own->center_m - own->half_extent_m).cast<float>() - Eigen::Vector3f::Constant(config_.self_footprint_margin_m);
+    own_hi = (own->center_m + own->half_extent_m).cast<float>() + Eigen::Vector3f::Constant(config_.self_footprint_margin_m);
   }
   for (std::uint32_t index : indices) {
     ++result.points;
@@ -169,7 +169,7 @@ VoteResult MotionVoter::tally(const std::vector<Eigen::Vector3f>& points, const 
 }
 
 VoteResult MotionVoter::vote(const std::vector<Eigen::Vector3f>& points, const std::vector<std::uint32_t>& indices,
-                             double delta_s, const Footprint* own) {
+                             double delta_s, const FootprintBox* own) {
   if (reference_ == nullptr) throw std::logic_error("MotionVoter::vote before set_reference");
   if (!(delta_s > 0.0)) throw std::invalid_argument("MotionVoter::vote: delta_s must be positive");
   const double radius = config_.dynamic_speed_mps * delta_s;

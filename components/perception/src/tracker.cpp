@@ -5,7 +5,7 @@
 
 namespace kestrel::perception {
 
-const Footprint* Track::footprint_at(double stamp_s) const {
+const FootprintBox* Track::footprint_at(double stamp_s) const {
   for (auto it = history.rbegin(); it != history.rend(); ++it) {
     if (it->stamp_s == stamp_s) return &*it;
     if (it->stamp_s < stamp_s) break;

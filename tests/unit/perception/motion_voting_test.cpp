@@ -85,7 +85,7 @@ TEST(MotionVoting, SidewaysWalkingCylinderVotesDynamic) {
   voter.set_reference(&ref);
   // Its own old footprint (the visible surface 0.3 s ago) lets the trailing side, which lies
   // behind where the body was, vote too.
-  const Footprint old{0.0, {2.875, -0.5, 0.975}, {0.125, 0.25, 0.825}};
+  const FootprintBox old{0.0, {2.875, -0.5, 0.975}, {0.125, 0.25, 0.825}};
   const VoteResult r = voter.vote(now.points, body, 0.3, &old);
   EXPECT_EQ(r.outside_fov, 0u);
   EXPECT_EQ(r.occluded, 0u);
@@ -176,7 +176,7 @@ TEST(MotionVoting, SelfOcclusionLetsARecedingBodyVoteThroughItsHistory) {
   EXPECT_GT(plain.occluded, 0.9 * body.size());
 
   // The track's footprint at the reference frame: the old body's visible surface box.
-  const Footprint old{0.0, {2.87, 0.0, 0.975}, {0.13, 0.25, 0.825}};
+  const FootprintBox old{0.0, {2.87, 0.0, 0.975}, {0.13, 0.25, 0.825}};
   const VoteResult tracked = voter.vote(now.points, body, 0.3, &old);
   EXPECT_GT(tracked.self_occluded, 0.9 * body.size());
   EXPECT_GT(tracked.dynamic_votes, 0.8 * tracked.voters);

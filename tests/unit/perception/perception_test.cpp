@@ -192,7 +192,7 @@ TEST(Perception, WalkingCylinderIsDynamicWithinTdPlusDeltaOfEnteringTheView) {
   ASSERT_GT(o.history.size(), 20u);
   for (std::size_t k = 1; k < o.history.size(); ++k) EXPECT_GT(o.history[k].stamp_s, o.history[k - 1].stamp_s);
   EXPECT_GE(o.history.front().stamp_s, 4.0 - config.tracking.history_s - 1e-9);
-  EXPECT_NEAR(o.history.back().center.y(), centre(4.0).y(), 0.3);
+  EXPECT_NEAR(o.history.back().center_m.y(), centre(4.0).y(), 0.3);
   EXPECT_TRUE(o.ellipsoid(4.0).contains(centre(4.0), 4.0));
   std::size_t dynamic_points = 0;
   for (PointClass c : perception.scan().classes) dynamic_points += c == PointClass::kDynamic;

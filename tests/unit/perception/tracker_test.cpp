@@ -120,7 +120,7 @@ TEST(Tracker, HistoryKeepsTheFootprintsOfTheLastHistorySeconds) {
   // Stamps within [1.0 - 0.5, 1.0]: frames 15 .. 30.
   ASSERT_EQ(t.history.size(), 16u);
   EXPECT_NEAR(t.history.front().stamp_s, 0.5, 1e-9);
-  EXPECT_NEAR(t.history.back().center.x(), 0.30, 1e-12);
+  EXPECT_NEAR(t.history.back().center_m.x(), 0.30, 1e-12);
   EXPECT_NE(t.footprint_at(20 / 30.0), nullptr);
   EXPECT_EQ(t.footprint_at(0.1), nullptr);
 }

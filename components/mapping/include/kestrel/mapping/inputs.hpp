@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "kestrel/common/ellipsoid.hpp"
+#include "kestrel/common/footprint.hpp"
 
 namespace kestrel::mapping {
 
@@ -30,12 +31,7 @@ struct Scan {
   std::vector<PointClass> classes;
 };
 
-// Where a tracked obstacle's cluster was at one past frame: an axis-aligned box, world frame.
-struct FootprintBox {
-  double stamp_s = 0.0;
-  Eigen::Vector3d center_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d half_extent_m = Eigen::Vector3d::Zero();
-};
+using kestrel::FootprintBox;  // kestrel/common/footprint.hpp, shared with perception
 
 struct TrackedObstacle {
   std::uint32_t id = 0;

@@ -43,7 +43,7 @@ struct ClusterMeasurement {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  // estimate without prior (association)
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity() * 0.0025;
   Eigen::Vector2d size = Eigen::Vector2d::Zero();    // horizontal radius, half height (m)
-  Footprint footprint;                               // box of the cluster's points
+  FootprintBox footprint;                               // box of the cluster's points
   std::uint32_t point_count = 0;                     // filtered points (voxels)
 
   // What the estimate rests on, for re-estimating with a track's size.

@@ -80,7 +80,7 @@ class MotionVoter {
   // stamp - reference stamp (> 0); the radius is v_d * delta_s. own_footprint: the
   // cluster's track footprint at the reference stamp, or nullptr.
   VoteResult vote(const std::vector<Eigen::Vector3f>& points_world, const std::vector<std::uint32_t>& indices,
-                  double delta_s, const Footprint* own_footprint);
+                  double delta_s, const FootprintBox* own_footprint);
 
   // The same in two steps, as the pipeline uses it: every point once per frame (votes and,
   // for occluded points, the occluder's world position), then per cluster.
@@ -88,7 +88,7 @@ class MotionVoter {
                    std::vector<Eigen::Vector3f>* occluders);
   VoteResult tally(const std::vector<Eigen::Vector3f>& points_world, const std::vector<std::uint32_t>& indices,
                    const std::vector<PointVote>& votes, const std::vector<Eigen::Vector3f>& occluders, double delta_s,
-                   const Footprint* own_footprint);
+                   const FootprintBox* own_footprint);
 
  private:
   PointVote vote_point(const Eigen::Vector3f& p_world, double radius, Eigen::Vector3f* occluder) const;

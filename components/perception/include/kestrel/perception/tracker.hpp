@@ -75,11 +75,11 @@ struct Track {
   int cluster = -1;                // this frame's cluster index, -1 when lost
   Eigen::Vector3d last_measured = Eigen::Vector3d::Zero();
   std::uint32_t point_count = 0;   // of the last associated cluster
-  std::deque<Footprint> history;   // oldest first
+  std::deque<FootprintBox> history;   // oldest first
   ClassState classification;
   Eigen::Vector3d heading = Eigen::Vector3d::UnitX();  // ellipsoid x axis (world, horizontal)
 
-  const Footprint* footprint_at(double stamp_s) const;  // exact stamp, or nullptr
+  const FootprintBox* footprint_at(double stamp_s) const;  // exact stamp, or nullptr
   bool size_known(int min_hits, int min_whole_views) const {
     return hits >= static_cast<std::uint32_t>(min_hits) && whole_views >= static_cast<std::uint32_t>(min_whole_views);
   }

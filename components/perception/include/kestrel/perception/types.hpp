@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 
 #include "kestrel/common/ellipsoid.hpp"
+#include "kestrel/common/footprint.hpp"
 
 namespace kestrel::perception {
 
@@ -41,12 +42,7 @@ struct DepthImageView {
   }
 };
 
-// Where a tracked cluster was at one past frame: an axis-aligned box in the world frame.
-struct Footprint {
-  double stamp_s = 0.0;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();
-  Eigen::Vector3d half_extent = Eigen::Vector3d::Zero();
-};
+using kestrel::FootprintBox;  // kestrel/common/footprint.hpp, shared with the map server
 
 // One tracked obstacle as a moving ellipsoid (paper §III-C).
 struct Obstacle {
@@ -63,7 +59,7 @@ struct Obstacle {
   Eigen::Matrix3d velocity_covariance = Eigen::Matrix3d::Zero();
   double age_s = 0.0;
   std::uint32_t point_count = 0;   // filtered points of this frame's cluster (0 when lost)
-  std::vector<Footprint> history;  // oldest first; the map server Re-Frees these boxes
+  std::vector<FootprintBox> history;  // oldest first; the map server Re-Frees these boxes
 
   // The planner's view: semi-axes inflated by r, stamped at `stamp_s`.
   MovingEllipsoid ellipsoid(double stamp_s) const;
