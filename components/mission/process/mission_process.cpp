@@ -210,10 +210,20 @@ std::string MissionProcess::missing_components() const {
   std::string missing;
   for (const auto& name : params_.required_components) {
     auto it = components_.find(name);
-    bool alive = it != components_.end() && now() - it->second.received < params_.health_timeout_s &&
-                 it->second.last.state() != kestrel_msgs::msg::Health_Constants::STATE_STOPPING &&
-                 it->second.last.state() != kestrel_msgs::msg::Health_Constants::STATE_ERROR;
-    if (!alive) missing += (missing.empty() ? "" : ", ") + name;
+    // Say which way it is missing: a rare abort is only diagnosable from this line.
+    std::string why;
+    if (it == components_.end()) {
+      why = "no health yet";
+    } else if (now() - it->second.received >= params_.health_timeout_s) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "silent on system/health for %.1f s", now() - it->second.received);
+      why = buf;
+    } else if (it->second.last.state() == kestrel_msgs::msg::Health_Constants::STATE_STOPPING) {
+      why = "stopping";
+    } else if (it->second.last.state() == kestrel_msgs::msg::Health_Constants::STATE_ERROR) {
+      why = "in error: " + it->second.last.last_error();
+    }
+    if (!why.empty()) missing += (missing.empty() ? "" : ", ") + name + " (" + why + ")";
   }
   return missing;
 }
@@ -256,7 +266,7 @@ void MissionProcess::tick() {
   };
   if (phase_ != Phase::WaitComponents) {
     std::string missing = missing_components();
-    if (!missing.empty()) return finish("aborted: " + missing + " stopped reporting health");
+    if (!missing.empty()) return finish("aborted: lost " + missing);
   }
   bool accepted = false;
   switch (phase_) {
