@@ -84,15 +84,8 @@ PlannerProcess::~PlannerProcess() {
 }
 
 void PlannerProcess::bad_input(const std::string& counter, const std::string& why) {
-  runtime::Health& h = node_.health();
-  h.count(counter);
-  const double now = steady_s();
-  last_bad_input_s_ = now;
   // A stream of bad messages (100 Hz odometry) is counted in full but reported once a second.
-  if (now - last_bad_input_report_s_ >= 1.0) {
-    last_bad_input_report_s_ = now;
-    h.report_error(why);
-  }
+  node_.health().data_error(counter, why, steady_s());
 }
 
 void PlannerProcess::on_odometry(const nav_msgs::msg::Odometry& msg) {
@@ -256,8 +249,8 @@ void PlannerProcess::update_health() {
   }
   if (!problem.empty()) {
     h.report_error(problem);
-  } else if (h.state() == runtime::HealthState::Degraded && steady_s() - last_bad_input_s_ > kErrorClearS) {
-    h.clear_error();
+  } else {
+    h.clear_data_error_if_quiet(steady_s(), kErrorClearS);
   }
 }
 

@@ -65,8 +65,6 @@ class PlannerProcess {
   PlannerState last_state_ = PlannerState::kWaitingForGoal;
   std::string last_logged_failure_;
   double last_status_s_ = -1e300;
-  double last_bad_input_report_s_ = -1e300;
-  double last_bad_input_s_ = -1e300;
   uint64_t trajectories_published_ = 0;
 
   runtime::Publisher<kestrel_msgs::msg::BsplineTrajectory> trajectory_pub_;
