@@ -35,7 +35,6 @@ std::string flight_area_path(const std::string& name_or_path, const std::string&
 FlightArea load_flight_area(const std::string& path) {
   const Config c = Config::from_file(path);
   FlightArea a;
-  a.source = path;
   a.bounds_min_m = read_point(c, "bounds.min");
   a.bounds_max_m = read_point(c, "bounds.max");
   if (!(a.bounds_min_m.array() < a.bounds_max_m.array()).all())

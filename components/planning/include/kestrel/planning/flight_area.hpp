@@ -22,7 +22,6 @@ struct FlightArea {
   Eigen::Vector3d bounds_max_m = Eigen::Vector3d::Zero();
   double max_velocity_mps = 0.0;
   double max_acceleration_mps2 = 0.0;
-  std::string source;  // the file read
 };
 
 // NAME (no extension, no folder) is <config_dir>/scenarios/NAME.yaml; anything else is a path.
