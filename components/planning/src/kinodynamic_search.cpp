@@ -178,8 +178,13 @@ struct Checker {
   const SearchRequest& req;
   GridView view;
 
+  PredictedObstacles::StartInside started_inside;  // moving obstacles the start is in: it may leave them
+
   Checker(const KinodynamicSearchConfig& c, const SearchRequest& r)
-      : cfg(c), req(r), view(r.grid, c.unknown_is_occupied) {}
+      : cfg(c), req(r), view(r.grid, c.unknown_is_occupied) {
+    if (cfg.check_dynamic && req.obstacles)
+      started_inside = req.obstacles->start_inside(req.start_position, req.start_time_s);
+  }
 
   // The sample's voxel (*idx receives it).
   bool static_free(const Eigen::Vector3d& p, Eigen::Vector3i* idx) const {
@@ -211,7 +216,7 @@ struct Checker {
   }
   bool dynamic_free(const Eigen::Vector3d& p, double t_abs, const std::vector<int>* subset) const {
     if (!cfg.check_dynamic || !req.obstacles) return true;
-    return subset ? !req.obstacles->collides(p, t_abs, *subset) : !req.obstacles->collides(p, t_abs);
+    return !req.obstacles->blocks(p, t_abs, started_inside, subset);
   }
   // 0 free, 1 static, 2 dynamic.
   int primitive(double t_rel, const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, const Eigen::Vector3d& a,

@@ -29,6 +29,7 @@ void PlannerConfig::validate() const {
   require(prediction_horizon_s > 0.0, "prediction_horizon_s", "must be positive");
   require(prediction_growth_mps >= 0.0, "prediction_growth_mps", "must be >= 0");
   require(hold_check_s >= 0.0, "hold_check_s", "must be >= 0");
+  require(bound_growth_max_m >= 0.0, "bound_growth_max_m", "must be >= 0");
 }
 
 Planner::Planner(const PlannerConfig& config)
@@ -51,9 +52,12 @@ PlanResult Planner::plan(const PlanRequest& req) {
   const Eigen::Vector3d& blo = req.prediction_bounds_min;
   const Eigen::Vector3d& bhi = req.prediction_bounds_max;
   const double infl = req.obstacle_inflation_m - req.obstacle_shrink_m;
-  const PredictedObstacles search_obstacles(ellipsoids, config_.search_clearance_m, horizon_end, g, blo, bhi, infl);
-  const PredictedObstacles cost_obstacles(ellipsoids, config_.cost_clearance_m, horizon_end, g, blo, bhi, infl);
-  const PredictedObstacles check_obstacles(ellipsoids, config_.check_clearance_m, horizon_end, g, blo, bhi, infl);
+  const PredictedObstacles search_obstacles(ellipsoids, config_.search_clearance_m, horizon_end, g, blo, bhi, infl,
+                                            config_.bound_growth_max_m);
+  const PredictedObstacles cost_obstacles(ellipsoids, config_.cost_clearance_m, horizon_end, g, blo, bhi, infl,
+                                          config_.bound_growth_max_m);
+  const PredictedObstacles check_obstacles(ellipsoids, config_.check_clearance_m, horizon_end, g, blo, bhi, infl,
+                                           config_.bound_growth_max_m);
 
   SearchRequest sreq;
   sreq.start_time_s = req.start_time_s;

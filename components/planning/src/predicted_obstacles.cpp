@@ -12,7 +12,8 @@ Eigen::Matrix3d PredictedObstacles::Item::theta_at(double t) const {
 
 PredictedObstacles::PredictedObstacles(const std::vector<MovingEllipsoid>& ellipsoids, double extra_clearance_m,
                                        double horizon_end_s, double growth_mps, const Eigen::Vector3d& bounds_min,
-                                       const Eigen::Vector3d& bounds_max, double body_inflation_m)
+                                       const Eigen::Vector3d& bounds_max, double body_inflation_m,
+                                       double bound_growth_max_m)
     : horizon_end_s_(horizon_end_s) {
   items_.reserve(ellipsoids.size());
   for (const MovingEllipsoid& e : ellipsoids) {
@@ -33,6 +34,7 @@ PredictedObstacles::PredictedObstacles(const std::vector<MovingEllipsoid>& ellip
     item.lo = lo.cwiseMin(e.position);
     item.hi = hi.cwiseMax(e.position);
     item.speed = e.velocity.norm();
+    item.bound_growth_max = std::max(0.0, bound_growth_max_m);
     item.bound_time = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 3; ++k) {
       const double vk = e.velocity[k];
@@ -59,6 +61,42 @@ bool PredictedObstacles::collides(const Eigen::Vector3d& p, double t, const std:
   if (t > horizon_end_s_) return false;
   for (int j : subset) {
     if (collides(static_cast<std::size_t>(j), p, t)) {
+      if (which) *which = j;
+      return true;
+    }
+  }
+  return false;
+}
+
+PredictedObstacles::StartInside PredictedObstacles::start_inside(const Eigen::Vector3d& p, double t) const {
+  StartInside out;
+  out.t0 = t;
+  for (std::size_t j = 0; j < items_.size(); ++j)
+    if (collides(j, p, t)) {
+      out.index.push_back(static_cast<int>(j));
+      out.start_depth.push_back(mahalanobis_sq(j, p, t));
+    }
+  return out;
+}
+
+bool PredictedObstacles::blocks(const Eigen::Vector3d& p, double t, const StartInside& started,
+                                const std::vector<int>* subset, int* which) const {
+  if (started.index.empty()) return subset ? collides(p, t, *subset, which) : collides(p, t, which);
+  if (t > horizon_end_s_) return false;
+  const bool leaving_time = t - started.t0 <= kLeaveWithinS;
+  auto blocked_by = [&](int j) {
+    const auto uj = static_cast<std::size_t>(j);
+    if (!collides(uj, p, t)) return false;
+    if (!leaving_time) return true;
+    const auto it = std::lower_bound(started.index.begin(), started.index.end(), j);
+    if (it == started.index.end() || *it != j) return true;
+    const double depth0 = started.start_depth[static_cast<std::size_t>(it - started.index.begin())];
+    return mahalanobis_sq(uj, p, t) < kLeaveDepthRatio * depth0;
+  };
+  const int n = subset ? static_cast<int>(subset->size()) : static_cast<int>(items_.size());
+  for (int k = 0; k < n; ++k) {
+    const int j = subset ? (*subset)[static_cast<std::size_t>(k)] : k;
+    if (blocked_by(j)) {
       if (which) *which = j;
       return true;
     }

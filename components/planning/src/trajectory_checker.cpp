@@ -46,6 +46,9 @@ CheckResult check_trajectory(const UniformBspline& traj, double from_s, double t
   if (to_s < from_s) return out;
   const int steps = std::max(1, static_cast<int>(std::ceil((to_s - from_s) / cfg.time_step_s)));
   Eigen::Vector3d prev = traj.position(from_s);
+  // Moving obstacles the trajectory starts inside: it may leave them (predicted_obstacles.hpp).
+  const PredictedObstacles::StartInside started_inside =
+      cfg.check_dynamic && obstacles ? obstacles->start_inside(prev, from_s) : PredictedObstacles::StartInside{};
   for (int k = 0; k <= steps; ++k) {
     const double t = from_s + (to_s - from_s) * k / steps;
     const Eigen::Vector3d p = traj.position(t);
@@ -68,7 +71,8 @@ CheckResult check_trajectory(const UniformBspline& traj, double from_s, double t
           (k > 0 && !grid->segment_free(chord_start, p, cfg.unknown_is_occupied)))
         hit = CheckResult::Hit::kStatic;
     }
-    if (hit == CheckResult::Hit::kNone && cfg.check_dynamic && obstacles && obstacles->collides(p, t, &which))
+    if (hit == CheckResult::Hit::kNone && cfg.check_dynamic && obstacles &&
+        obstacles->blocks(p, t, started_inside, nullptr, &which))
       hit = CheckResult::Hit::kDynamic;
     if (hit != CheckResult::Hit::kNone) {
       out.hit = hit;

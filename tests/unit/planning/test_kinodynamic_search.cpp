@@ -59,6 +59,42 @@ TEST(KinodynamicSearch, PrimitiveCrossingAPredictedPathIsRejectedThenAcceptedASe
   EXPECT_TRUE(search.primitive_free(req, 0.0, p, v, a, 3.0));
 }
 
+TEST(KinodynamicSearch, AStartInsideAMovingEllipsoidLeavesIt) {
+  // A walker of radius 1 at (-0.7, 0, 1) walks +x at 0.5 m/s; the vehicle hovers at (0, 0, 1),
+  // 0.3 m inside him, and its goal is 4 m ahead. Every path starts inside. Flat out (3 m/s^2) it
+  // is out after 0.63 s (0.7 - 0.5 s + 1.5 s^2 = 1), within the 0.8 s allowed, the walker first
+  // gaining 0.04 m (at s = 1/6: squared metric 0.46, above 0.8 x 0.49). Without the rule no path
+  // exists; with it the path leaves him, never deeper than allowed, and stays out.
+  const std::vector<MovingEllipsoid> raw = {sphere(Vector3d(-0.7, 0, 1), Vector3d(0.5, 0, 0), 1.0, 100.0)};
+  const PredictedObstacles obs(raw, 0.0);
+  KinodynamicSearch search(config());
+  SearchRequest req;
+  req.start_time_s = 100.0;
+  req.start_position = Vector3d(0, 0, 1);
+  req.goal_position = Vector3d(4, 0, 1);
+  req.obstacles = &obs;
+  const SearchResult r = search.search(req);
+  ASSERT_NE(r.status, SearchStatus::kNoPath);
+  const double m0 = obs.mahalanobis_sq(0, req.start_position, 100.0);
+  EXPECT_NEAR(m0, 0.49, 1e-12);
+  double left_at = -1.0;
+  for (double t = 0.01; t <= r.path.duration(); t += 0.01) {
+    const double m = obs.mahalanobis_sq(0, r.path.position_at(t), 100.0 + t);
+    if (m > 1.0 && left_at < 0.0) left_at = t;
+    if (left_at >= 0.0) EXPECT_GT(m, 1.0) << t;
+    else EXPECT_GE(m, PredictedObstacles::kLeaveDepthRatio * m0 - 1e-9) << t;
+  }
+  EXPECT_GT(left_at, 0.6);
+  EXPECT_LE(left_at, PredictedObstacles::kLeaveWithinS + 0.1);  // samples 0.1 m apart
+  // From the centre of a still ball of radius 1.2 the vehicle cannot be out within 0.8 s (flat
+  // out from rest it needs sqrt(1.2 / 1.5) = 0.89 s): no path.
+  const std::vector<MovingEllipsoid> deep = {sphere(Vector3d(0, 0, 1), Vector3d::Zero(), 1.2, 100.0)};
+  const PredictedObstacles deep_obs(deep, 0.0);
+  req.obstacles = &deep_obs;
+  req.max_expansions = 50;
+  EXPECT_EQ(search.search(req).status, SearchStatus::kNoPath);
+}
+
 TEST(KinodynamicSearch, OpenSpaceEndsWithTheAnalyticExpansion) {
   KinodynamicSearch search(config());
   SearchRequest req;

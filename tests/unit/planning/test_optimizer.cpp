@@ -100,6 +100,29 @@ TEST(TrajectoryChecker, RefusesATrajectoryThroughAWall) {
   EXPECT_TRUE(early.collision_free());
 }
 
+TEST(TrajectoryChecker, ATrajectoryStartingInsideAMovingEllipsoidMayLeaveIt) {
+  // A walker of radius 0.5 stands at (-0.2, 0, 1): the flight along +x from (0, 0, 1) starts
+  // 0.2 m inside it and leaves it.
+  const std::vector<MovingEllipsoid> behind = {sphere(Vector3d(-0.2, 0, 1), Vector3d::Zero(), 0.5, 10.0)};
+  const PredictedObstacles obs(behind, 0.0);
+  const FittedBspline away = straight(Vector3d(0, 0, 1), Vector3d(2, 0, 0), 2.0, 20);
+  const UniformBspline b(away.control_points, 3, away.knot_span_s, 10.0);
+  EXPECT_TRUE(check_trajectory(b, 10.0, b.end_time(), nullptr, &obs, check_config()).collision_free());
+  // Flown the other way it goes deeper in: a hit at once.
+  const FittedBspline toward = straight(Vector3d(0, 0, 1), Vector3d(-2, 0, 0), 2.0, 20);
+  const UniformBspline c(toward.control_points, 3, toward.knot_span_s, 10.0);
+  const CheckResult r = check_trajectory(c, 10.0, c.end_time(), nullptr, &obs, check_config());
+  ASSERT_EQ(r.hit, CheckResult::Hit::kDynamic);
+  EXPECT_LT(r.time_s, 10.0 + 0.02 + 1e-9);
+  // Leaving one walker does not excuse another met later (at x = 3, reached at t = 11.5 s).
+  const std::vector<MovingEllipsoid> two = {behind[0], sphere(Vector3d(3, 0, 1), Vector3d::Zero(), 0.5, 10.0)};
+  const PredictedObstacles obs2(two, 0.0);
+  const CheckResult r2 = check_trajectory(b, 10.0, b.end_time(), nullptr, &obs2, check_config());
+  ASSERT_EQ(r2.hit, CheckResult::Hit::kDynamic);
+  EXPECT_EQ(r2.obstacle, 1);
+  EXPECT_NEAR(r2.time_s, 11.25, 0.02 + 1e-9);  // x = 2.5, the ball's surface
+}
+
 TEST(TrajectoryChecker, ChecksMovingEllipsoidsAtTheSameTime) {
   const FittedBspline fit = straight(Vector3d(0, 0, 1), Vector3d(2, 0, 0), 2.0, 20);
   const UniformBspline b(fit.control_points, 3, fit.knot_span_s, 10.0);

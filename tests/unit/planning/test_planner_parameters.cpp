@@ -72,6 +72,7 @@ TEST(PlannerParameters, TheShippedValuesAreTheLibraryDefaults) {
   EXPECT_EQ(p.planner.prediction_horizon_s, d.prediction_horizon_s);
   EXPECT_EQ(p.planner.prediction_growth_mps, d.prediction_growth_mps);
   EXPECT_EQ(p.planner.hold_check_s, d.hold_check_s);
+  EXPECT_EQ(p.planner.bound_growth_max_m, d.bound_growth_max_m);
   EXPECT_EQ(p.replan.period_s, r.period_s);
   EXPECT_EQ(p.replan.latency_s, r.latency_s);
   EXPECT_EQ(p.replan.max_tracking_error_m, r.max_tracking_error_m);

@@ -65,6 +65,51 @@ TEST(PredictedObstacles, WalkersStopAtTheBoundsKeepingTheirBodyRadiusAndMayTurnT
   EXPECT_FALSE(free_walk.collides(Vector3d(9.7, 1.2, 0.9), 1.35));
 }
 
+TEST(PredictedObstacles, GrowthAtTheBoundsIsCapped) {
+  // The walker above, its growth at the wall capped at 0.5 m: 2 m/s for 0.15 s is 0.3 m, then 0.5.
+  const std::vector<MovingEllipsoid> walker = {sphere(Vector3d(8, 0, 0.9), Vector3d(2, 0, 0), 0.65, 0.0)};
+  const PredictedObstacles obs(walker, 0.0, 1e9, 0.0, Vector3d(-10, -10, 0), Vector3d(10, 10, 3), 0.35, 0.5);
+  EXPECT_NEAR(obs[0].radius_at(0.5), 0.65, 1e-12);
+  EXPECT_NEAR(obs[0].radius_at(1.0), 0.65 + 0.3, 1e-12);
+  EXPECT_NEAR(obs[0].radius_at(1.35), 0.65 + 0.5, 1e-12);
+  EXPECT_NEAR(obs[0].radius_at(30.0), 0.65 + 0.5, 1e-12);
+  // 1.2 m beside the wall spot stays outside (1.15 m) however long the walker stands there.
+  EXPECT_FALSE(obs.collides(Vector3d(9.7, 1.2, 0.9), 30.0));
+  EXPECT_TRUE(obs.collides(Vector3d(9.7, 1.1, 0.9), 30.0));
+}
+
+TEST(PredictedObstacles, AnObstacleStartedInsideDoesNotBlockWhileItIsBeingLeft) {
+  // A still ball of radius 1 at the origin, and another at (3, 0, 0).
+  const PredictedObstacles obs({sphere(Vector3d(0, 0, 0), Vector3d::Zero(), 1.0, 0.0),
+                                sphere(Vector3d(3, 0, 0), Vector3d::Zero(), 1.0, 0.0)},
+                               0.0);
+  // Started 0.5 m from the centre: depth 0.25, so down to 0.2 (0.447 m) is allowed for 0.8 s.
+  const PredictedObstacles::StartInside inside = obs.start_inside(Vector3d(0.5, 0, 0), 10.0);
+  ASSERT_EQ(inside.index, std::vector<int>{0});
+  EXPECT_NEAR(inside.start_depth[0], 0.25, 1e-12);
+  EXPECT_TRUE(obs.start_inside(Vector3d(1.5, 0, 0), 10.0).index.empty());
+  const PredictedObstacles::StartInside none;
+  EXPECT_FALSE(obs.blocks(Vector3d(0.6, 0, 0), 10.1, inside));
+  EXPECT_TRUE(obs.blocks(Vector3d(0.6, 0, 0), 10.1, none));  // a motion that started outside
+  EXPECT_FALSE(obs.blocks(Vector3d(0.46, 0, 0), 10.1, inside));
+  EXPECT_TRUE(obs.blocks(Vector3d(0.44, 0, 0), 10.1, inside));   // deeper than allowed
+  EXPECT_FALSE(obs.blocks(Vector3d(0.9, 0, 0), 10.79, inside));
+  EXPECT_TRUE(obs.blocks(Vector3d(0.9, 0, 0), 10.81, inside));   // still inside after 0.8 s
+  EXPECT_FALSE(obs.blocks(Vector3d(1.1, 0, 0), 12.0, inside));   // out
+  // The other ball blocks as usual, and is named.
+  int which = -1;
+  EXPECT_TRUE(obs.blocks(Vector3d(2.2, 0, 0), 10.1, inside, nullptr, &which));
+  EXPECT_EQ(which, 1);
+  // Depth is judged against the obstacle's motion: a ball of radius 1 walking +x at 1 m/s
+  // toward a vehicle 0.5 m ahead of its centre. Holding still, at t = 0.1 s it is 0.4 m from
+  // the centre (0.16 < 0.2): blocked. Fleeing at 2 m/s it is 0.6 m away: allowed.
+  const PredictedObstacles walker({sphere(Vector3d(0, 0, 0), Vector3d(1, 0, 0), 1.0, 0.0)}, 0.0);
+  const PredictedObstacles::StartInside in_walker = walker.start_inside(Vector3d(0.5, 0, 0), 0.0);
+  ASSERT_EQ(in_walker.index, std::vector<int>{0});
+  EXPECT_TRUE(walker.blocks(Vector3d(0.5, 0, 0), 0.1, in_walker));
+  EXPECT_FALSE(walker.blocks(Vector3d(0.7, 0, 0), 0.1, in_walker));
+}
+
 TEST(PredictedObstacles, CandidateFilterNeverMissesACollision) {
   // Every obstacle that collides with some point of a ball during a window is among near().
   std::mt19937 rng(3);

@@ -8,7 +8,9 @@
 // obstacle's own body radius (its smaller horizontal semi-axis less body_inflation_m, the
 // inflation perception added): a walker heading into the room's walls stops there rather than
 // walking on through them — and may then turn in any direction at its speed, so from the moment
-// it reaches the bounds its semi-axes also grow by |v| per second (what it can reach).
+// it reaches the bounds its semi-axes also grow by |v| per second (what it can reach), up to
+// bound_growth_max_m: grown without a limit, one walker at a wall fills a corridor's end or a
+// room's corner for the rest of the horizon, and a vehicle there has nowhere left to go.
 //
 // Predictions are trusted up to horizon_end_s (absolute time): queries at a later time see no
 // obstacle. The search, the optimiser and the checker share one horizon so that what one
@@ -38,11 +40,12 @@ class PredictedObstacles {
     Eigen::Vector3d lo, hi;    // the centre stays in [lo, hi]
     double bound_time;         // when the centre reaches [lo, hi]'s boundary (+inf: never)
     double speed;              // |velocity|
+    double bound_growth_max;   // cap on the growth after bound_time, m
     Eigen::Vector3d center_at(double t) const {
       return (position + (t - stamp) * velocity).cwiseMax(lo).cwiseMin(hi);
     }
     double growth_at(double t) const {
-      return growth * std::max(0.0, t - stamp) + (t > bound_time ? speed * (t - bound_time) : 0.0);
+      return growth * std::max(0.0, t - stamp) + (t > bound_time ? std::min(bound_growth_max, speed * (t - bound_time)) : 0.0);
     }
     Eigen::Vector3d axes_at(double t) const { return axes.array() + growth_at(t); }
     double radius_at(double t) const { return axes.maxCoeff() + growth_at(t); }
@@ -53,7 +56,8 @@ class PredictedObstacles {
   PredictedObstacles(const std::vector<MovingEllipsoid>& ellipsoids, double extra_clearance_m,
                      double horizon_end_s = std::numeric_limits<double>::infinity(), double growth_mps = 0.0,
                      const Eigen::Vector3d& bounds_min = Eigen::Vector3d::Constant(-1e300),
-                     const Eigen::Vector3d& bounds_max = Eigen::Vector3d::Constant(1e300), double body_inflation_m = 0.0);
+                     const Eigen::Vector3d& bounds_max = Eigen::Vector3d::Constant(1e300), double body_inflation_m = 0.0,
+                     double bound_growth_max_m = std::numeric_limits<double>::infinity());
 
   std::size_t size() const { return items_.size(); }
   bool empty() const { return items_.empty(); }
@@ -76,6 +80,29 @@ class PredictedObstacles {
   // Any obstacle (or any of `subset`); *which (if given) receives the first one hit.
   bool collides(const Eigen::Vector3d& p, double t, int* which = nullptr) const;
   bool collides(const Eigen::Vector3d& p, double t, const std::vector<int>& subset, int* which = nullptr) const;
+
+  // A motion that starts inside obstacles (a walker came at a hovering vehicle, or a prediction
+  // grew over it) cannot undo having been there; what it can do is leave. So an obstacle the
+  // motion starts inside does not block it for up to kLeaveWithinS after the start, as long as
+  // the motion stays no deeper in it than kLeaveDepthRatio times its depth at the start (squared
+  // metric: at most ~10 % nearer the centre, in the obstacle's own metric at each time). Not
+  // "ever farther out": from rest, the best escape from a walker coming at the vehicle first lets
+  // him gain a little while it accelerates. Still inside after kLeaveWithinS, or deeper: blocked.
+  // kLeaveWithinS is shorter than the planner's 1 s hold check, so a vehicle holding still inside
+  // a walker is always judged unsafe.
+  static constexpr double kLeaveWithinS = 0.8;
+  static constexpr double kLeaveDepthRatio = 0.8;
+  struct StartInside {
+    double t0 = 0.0;
+    std::vector<int> index;           // ascending
+    std::vector<double> start_depth;  // mahalanobis_sq at the start, per index
+  };
+  // The obstacles containing p at t (none after the horizon).
+  StartInside start_inside(const Eigen::Vector3d& p, double t) const;
+  // True when p at t is inside an obstacle (all, or those of `subset`), except one the motion
+  // started inside and may still be leaving; *which receives the first one hit.
+  bool blocks(const Eigen::Vector3d& p, double t, const StartInside& started, const std::vector<int>* subset = nullptr,
+              int* which = nullptr) const;
 
   // Indices of obstacles whose bounding sphere may come within `radius` of `center` at some time
   // in [t0, t1] (clipped to the horizon). Clears *out first.

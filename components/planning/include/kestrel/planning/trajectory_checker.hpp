@@ -2,7 +2,8 @@
 // with enough clearance"): samples a trajectory every time_step_s over [from, to] and tests each
 // sample against the local grid's inflated voxels (the grid is inflated by the vehicle radius and
 // a margin), the flight box (map bounds, altitude band), and every predicted moving ellipsoid at the sample's own time
-// (the PredictedObstacles carry the checker's extra clearance and the prediction horizon).
+// (the PredictedObstacles carry the checker's extra clearance and the prediction horizon). A
+// trajectory that starts inside a moving ellipsoid may leave it (PredictedObstacles::blocks).
 // It also reports the largest speed and acceleration on the samples.
 //
 // Parts of the trajectory outside the local grid count as free (the grid cannot say); the
