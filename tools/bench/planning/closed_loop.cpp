@@ -215,8 +215,16 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
       }
       r.flown.push_back(p);
       r.flown_t.push_back(t);
-      if (opt.verbose && k % 15 == 0)
-        std::printf("    t=%6.2f p=(%.2f %.2f %.2f) |v|=%.2f\n", t, p.x(), p.y(), p.z(), v.norm());
+      if (opt.verbose && k % 15 == 0) {
+        const sim::SphereClearance c = sim::sphere_clearance(world, p, t, opt.vehicle_radius_m);
+        std::printf("    t=%6.2f p=(%.2f %.2f %.2f) |v|=%.2f", t, p.x(), p.y(), p.z(), v.norm());
+        if (c.agent_index >= 0) {
+          const sim::AgentState a = world.agent(c.agent_index).state(t);
+          std::printf("  nearest agent %d at %.2f m: (%.2f %.2f) v=(%.2f %.2f)", c.agent_index, c.agents_m,
+                      a.position.x(), a.position.y(), a.velocity.x(), a.velocity.y());
+        }
+        std::printf("\n");
+      }
     }
     if ((p - grid_center).cwiseAbs().maxCoeff() > opt.grid_recenter_m) {
       grid = make_grid(world, p, opt);
@@ -242,6 +250,11 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
     const double cpu0 = thread_cpu_ms();
     const planning::StepOutput out = fsm.step(in);
     const double cpu1 = thread_cpu_ms();
+    if (opt.verbose && out.replanned)
+      std::printf("    t=%6.2f replan (%s) toward (%.2f %.2f %.2f): %s%s, now %s\n", t, out.reason.c_str(),
+                  out.status.local_target.x(), out.status.local_target.y(), out.status.local_target.z(),
+                  out.plan ? (out.plan->success ? "planned" : "no plan") : "no plan run",
+                  out.trajectory ? ", published" : "", planning::to_string(out.status.state));
     if (out.plan) {
       r.search_ms.push_back(out.plan->search_ms);
       r.optimize_ms.push_back(out.plan->optimize_ms);
