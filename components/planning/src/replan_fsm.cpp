@@ -393,11 +393,9 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
   status_.local_target = req.goal_position;
 
   // From rest, face the (local) goal before flying toward it: the depth camera looks forward.
-  // Not while a plan is under way (one that has just left rest is still slow: turning would stop
-  // it again, and a vehicle escaping a walker would be held in his path, turn after turn), and
-  // not when holding still for the turn is itself predicted unsafe.
-  const bool plan_under_way = current_ && !current_is_brake_ && !turning_ && trajectory_moving(now);
-  if (config_.yaw.enabled && config_.yaw.turn_first_rad > 0.0 && !unsafe_ && !plan_under_way &&
+  // Not when holding still for the turn (and the hold after) is itself predicted unsafe: a
+  // vehicle escaping a walker coming at it would be stopped in his path, turn after turn.
+  if (config_.yaw.enabled && config_.yaw.turn_first_rad > 0.0 && !unsafe_ &&
       start.state.velocity.norm() < config_.yaw.min_speed_mps && std::isfinite(odom.yaw_rad)) {
     const Eigen::Vector2d d = (req.goal_position - start.state.position).head<2>();
     const double heading = std::atan2(d.y(), d.x());

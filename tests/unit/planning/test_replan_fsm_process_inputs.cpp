@@ -346,8 +346,8 @@ TEST(PlannerFsmTurnFirst, ASlowVehicleStopsExactlyFromItsStateWhileTurning) {
 TEST(PlannerFsmTurnFirst, NoTurnInPlaceWhileAWalkerComesAtTheVehicle) {
   // At rest, the goal 90 degrees off the heading; a walker (ball of 0.65 m) 3 m behind walks at
   // the vehicle at 1.5 m/s. The turn (about 1 s) and its 1 s hold would be spent in his way (he
-  // arrives within 1.6 s), so the vehicle flies at once; and once that plan is under way, a
-  // replan at still low speed does not stop it for a turn either.
+  // arrives within 1.6 s), so the vehicle flies at once; and a replan 0.1 s later, the vehicle
+  // still slow and the walker still coming, does not stop it for a turn either.
   ReplanConfig rc = replan_config();
   rc.yaw.turn_first_rad = 40.0 * M_PI / 180.0;
   rc.yaw.min_speed_mps = 1.0;  // so that the plan is still "at rest" 0.1 s after it starts
