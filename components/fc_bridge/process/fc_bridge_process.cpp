@@ -49,15 +49,10 @@ FcBridgeProcess::FcBridgeProcess(runtime::Node& node, const Config& config)
   command_sub_ = std::make_unique<runtime::Subscriber<kestrel_msgs::msg::VehicleCommand>>(
       node, topics::vehicle_command,
       [this](const kestrel_msgs::msg::VehicleCommand& m) { bridge_->on_command(from_msg(m), system_time_s()); });
-  runtime::SubscriberOptions many;
-  many.queue_depth = 64;  // one sample per component per second; keep them all
   health_sub_ = std::make_unique<runtime::Subscriber<kestrel_msgs::msg::Health>>(
-      node, topics::health,
-      runtime::Subscriber<kestrel_msgs::msg::Health>::Callback(
-          [this](const kestrel_msgs::msg::Health& m, const runtime::SampleMeta&) {
-            bridge_->on_health(m.component_name(), m.state(), system_time_s());
-          }),
-      many);
+      node, topics::health, [this](const kestrel_msgs::msg::Health& m) {
+        bridge_->on_health(m.component_name(), m.state(), system_time_s());
+      });
 
   node.every(std::chrono::duration<double>(params_.status_period_s), [this] { publish_status(); });
 

@@ -1,6 +1,7 @@
 #include "planner_messages.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -95,6 +96,11 @@ std::string from_msg(const kestrel_msgs::msg::ObstacleArray& msg, double min_inf
     e.stamp = out->stamp_s;
     e.position = runtime::from_msg(o.position());
     e.velocity = runtime::from_msg(o.velocity());
+    // The worst axis's 1-sigma; a covariance that is not finite or not positive says nothing.
+    const auto& cv = o.velocity_covariance();
+    const double var = std::max({cv[0], cv[4], cv[8]});
+    e.velocity_sigma_mps = std::isfinite(cv[0]) && std::isfinite(cv[4]) && std::isfinite(cv[8]) && var > 0.0
+                               ? std::sqrt(var) : 0.0;
     const double r = std::isfinite(o.inflation_m()) && o.inflation_m() > 0.0 ? o.inflation_m() : 0.0;
     e.semi_axes = runtime::from_msg(o.semi_axes()).array() + std::max(r, min_inflation_m);
     const Eigen::Quaterniond q = runtime::from_msg(o.orientation());

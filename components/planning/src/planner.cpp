@@ -30,6 +30,8 @@ void PlannerConfig::validate() const {
   require(prediction_growth_mps >= 0.0, "prediction_growth_mps", "must be >= 0");
   require(hold_check_s >= 0.0, "hold_check_s", "must be >= 0");
   require(bound_growth_max_m >= 0.0, "bound_growth_max_m", "must be >= 0");
+  require(velocity_sigmas >= 0.0, "velocity_sigmas", "must be >= 0");
+  require(uncertainty_growth_max_m >= 0.0, "uncertainty_growth_max_m", "must be >= 0");
 }
 
 Planner::Planner(const PlannerConfig& config)
@@ -53,11 +55,14 @@ PlanResult Planner::plan(const PlanRequest& req) {
   const Eigen::Vector3d& bhi = req.prediction_bounds_max;
   const double infl = req.obstacle_inflation_m - req.obstacle_shrink_m;
   const PredictedObstacles search_obstacles(ellipsoids, config_.search_clearance_m, horizon_end, g, blo, bhi, infl,
-                                            config_.bound_growth_max_m);
+                                            config_.bound_growth_max_m, config_.velocity_sigmas,
+                                            config_.uncertainty_growth_max_m);
   const PredictedObstacles cost_obstacles(ellipsoids, config_.cost_clearance_m, horizon_end, g, blo, bhi, infl,
-                                          config_.bound_growth_max_m);
+                                          config_.bound_growth_max_m, config_.velocity_sigmas,
+                                          config_.uncertainty_growth_max_m);
   const PredictedObstacles check_obstacles(ellipsoids, config_.check_clearance_m, horizon_end, g, blo, bhi, infl,
-                                           config_.bound_growth_max_m);
+                                           config_.bound_growth_max_m, config_.velocity_sigmas,
+                                          config_.uncertainty_growth_max_m);
 
   SearchRequest sreq;
   sreq.start_time_s = req.start_time_s;

@@ -1,6 +1,7 @@
 #include "kestrel/planning/predicted_obstacles.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace kestrel::planning {
@@ -13,7 +14,8 @@ Eigen::Matrix3d PredictedObstacles::Item::theta_at(double t) const {
 PredictedObstacles::PredictedObstacles(const std::vector<MovingEllipsoid>& ellipsoids, double extra_clearance_m,
                                        double horizon_end_s, double growth_mps, const Eigen::Vector3d& bounds_min,
                                        const Eigen::Vector3d& bounds_max, double body_inflation_m,
-                                       double bound_growth_max_m)
+                                       double bound_growth_max_m, double velocity_sigmas,
+                                       double uncertainty_growth_max_m)
     : horizon_end_s_(horizon_end_s) {
   items_.reserve(ellipsoids.size());
   for (const MovingEllipsoid& e : ellipsoids) {
@@ -23,7 +25,9 @@ PredictedObstacles::PredictedObstacles(const std::vector<MovingEllipsoid>& ellip
     item.stamp = e.stamp;
     item.rotation = e.rotation;
     item.axes = (e.semi_axes.array() + extra_clearance_m).max(1e-3);
-    item.growth = std::max(0.0, growth_mps);
+    const double sigma = std::isfinite(e.velocity_sigma_mps) ? std::max(0.0, e.velocity_sigma_mps) : 0.0;
+    item.growth = std::max(0.0, growth_mps) + std::max(0.0, velocity_sigmas) * sigma;
+    item.growth_max = std::max(0.0, uncertainty_growth_max_m);
     // The centre keeps its body radius from the walls; one already outside stays where it is
     // measured (never teleported in).
     const double body = std::max(0.0, std::min(e.semi_axes.x(), e.semi_axes.y()) - body_inflation_m);

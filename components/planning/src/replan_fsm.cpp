@@ -216,7 +216,8 @@ void ReplanFsm::brake(const FsmInputs& in, const std::string& why, StepOutput* o
   const PredictedObstacles predicted(obstacles_, planner_config_.check_clearance_m,
                                      in.now_s + planner_config_.prediction_horizon_s,
                                      planner_config_.prediction_growth_mps, prediction_min(), prediction_max(),
-                                     config_.obstacles.inflation_m, planner_config_.bound_growth_max_m);
+                                     config_.obstacles.inflation_m, planner_config_.bound_growth_max_m,
+                                           planner_config_.velocity_sigmas, planner_config_.uncertainty_growth_max_m);
   const mapping::LocalGrid* grid =
       in.grid && std::isfinite(in.grid_stamp_s) && in.now_s - in.grid_stamp_s <= config_.map_timeout_s ? in.grid
                                                                                                    : nullptr;
@@ -323,7 +324,8 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
   const PredictedObstacles check_obstacles(obstacles_, planner_config_.check_clearance_m,
                                            now + planner_config_.prediction_horizon_s,
                                            planner_config_.prediction_growth_mps, prediction_min(), prediction_max(),
-                                           config_.obstacles.inflation_m, planner_config_.bound_growth_max_m);
+                                           config_.obstacles.inflation_m, planner_config_.bound_growth_max_m,
+                                           planner_config_.velocity_sigmas, planner_config_.uncertainty_growth_max_m);
   CheckResult current_check;
   bool tracking_lost = false;
   if (current_) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "kestrel/planning/brake.hpp"
@@ -76,6 +77,25 @@ TEST(PredictedObstacles, GrowthAtTheBoundsIsCapped) {
   // 1.2 m beside the wall spot stays outside (1.15 m) however long the walker stands there.
   EXPECT_FALSE(obs.collides(Vector3d(9.7, 1.2, 0.9), 30.0));
   EXPECT_TRUE(obs.collides(Vector3d(9.7, 1.1, 0.9), 30.0));
+}
+
+TEST(PredictedObstacles, AnUncertainVelocityGrowsThePredictionUpToACap) {
+  // A walker (0.65) whose velocity is known to 0.4 m/s (1 sigma): with 1.5 sigmas and the
+  // configured 0.1 m/s, his semi-axes grow by 0.7 m per second, up to 1 m.
+  MovingEllipsoid young = sphere(Vector3d(0, 0, 0.9), Vector3d(1, 0, 0), 0.65, 10.0);
+  young.velocity_sigma_mps = 0.4;
+  const double inf = std::numeric_limits<double>::infinity();
+  const PredictedObstacles obs({young}, 0.0, 1e9, 0.1, Vector3d::Constant(-1e300), Vector3d::Constant(1e300), 0.0,
+                               inf, 1.5, 1.0);
+  EXPECT_NEAR(obs[0].radius_at(10.0), 0.65, 1e-12);
+  EXPECT_NEAR(obs[0].radius_at(11.0), 0.65 + 0.7, 1e-12);
+  EXPECT_NEAR(obs[0].radius_at(13.0), 0.65 + 1.0, 1e-12);
+  // The simulator's truth (sigma 0) grows only by the configured rate; a NaN sigma counts as 0.
+  MovingEllipsoid exact = young;
+  exact.velocity_sigma_mps = std::numeric_limits<double>::quiet_NaN();
+  const PredictedObstacles truth({exact}, 0.0, 1e9, 0.1, Vector3d::Constant(-1e300), Vector3d::Constant(1e300), 0.0,
+                                 inf, 1.5, 1.0);
+  EXPECT_NEAR(truth[0].radius_at(11.0), 0.65 + 0.1, 1e-12);
 }
 
 TEST(PredictedObstacles, AnObstacleStartedInsideDoesNotBlockWhileItIsBeingLeft) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <set>
 #include <thread>
 
 #include "geometry_msgs/msg/PoseStamped.h"
@@ -106,6 +107,32 @@ TEST(PubSub, OverflowingTheLoopQueueDropsTheOldestAndCountsIt) {
     }
   }
   EXPECT_TRUE(found);
+}
+
+TEST(PubSub, AKeyedTopicsLoopQueueKeepsEveryInstancesSample) {
+  // Three components' health arrive while the loop is busy: all three are delivered (the QoS
+  // keeps 1 per instance, and so must the loop queue, not 1 in all).
+  NodeOptions wo = options("watcher2");
+  wo.publish_health = false;
+  wo.exclusive = false;
+  Node w(wo);
+  Node pub_node(options("writer"));
+  Publisher<kestrel_msgs::msg::Health> pub(pub_node, kestrel::topics::health);
+  std::set<std::string> got;
+  Subscriber<kestrel_msgs::msg::Health> sub(w, kestrel::topics::health,
+                                            [&](const kestrel_msgs::msg::Health& h) { got.insert(h.component_name()); });
+  ASSERT_TRUE(wait_for([&] { return pub.matched_subscribers() >= 1 && sub.matched_publishers() >= 1; }));
+  for (const char* name : {"sim", "perception", "planner"}) {
+    kestrel_msgs::msg::Health h;
+    h.component_name(name);
+    pub.publish(h);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // all arrive before anyone spins
+  w.post([&] { w.request_stop(0); });
+  w.spin();
+  EXPECT_EQ(got.count("sim"), 1u);
+  EXPECT_EQ(got.count("perception"), 1u);
+  EXPECT_EQ(got.count("planner"), 1u);
 }
 
 TEST(PubSub, HealthIsPublishedKeyedByInstance) {

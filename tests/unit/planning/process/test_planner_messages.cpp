@@ -3,6 +3,7 @@
 // (process/published_trajectories.hpp).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -122,6 +123,11 @@ kestrel_msgs::msg::Obstacle obstacle(uint8_t classification, double inflation) {
   o.inflation_m(static_cast<float>(inflation));
   o.orientation().w(kHalfSqrt2);
   o.orientation().z(kHalfSqrt2);
+  std::array<double, 9> cv{};  // velocity variances 0.04, 0.09, 0.01 (m/s)^2
+  cv[0] = 0.04;
+  cv[4] = 0.09;
+  cv[8] = 0.01;
+  o.velocity_covariance(cv);
   return o;
 }
 
@@ -147,6 +153,18 @@ TEST(PlannerMessages, ObstaclesBecomeInflatedMovingEllipsoidsAtTheListsStamp) {
   EXPECT_LT((a.rotation.col(0) - Vector3d(0, 1, 0)).norm(), 1e-12);
   // Centre at t: position + (t - stamp) v.
   EXPECT_LT((a.center_at(21.125) - Vector3d(2, 4, 0.9)).norm(), 1e-12);
+  // The velocity's worst 1-sigma: sqrt(0.09).
+  EXPECT_NEAR(a.velocity_sigma_mps, 0.3, 1e-12);
+  // A covariance that says nothing (NaN, or zero) gives no sigma.
+  auto unknown = obstacle(C::CLASS_DYNAMIC, 0.2);
+  std::array<double, 9> nan_cv{};
+  nan_cv[4] = kNaN;
+  unknown.velocity_covariance(nan_cv);
+  m.obstacles({unknown, obstacle(C::CLASS_DYNAMIC, 0.2)});
+  m.obstacles()[1].velocity_covariance(std::array<double, 9>{});
+  ASSERT_EQ(msgs::from_msg(m, 0.35, &list), "");
+  EXPECT_EQ(list.ellipsoids[0].velocity_sigma_mps, 0.0);
+  EXPECT_EQ(list.ellipsoids[1].velocity_sigma_mps, 0.0);
 }
 
 TEST(PlannerMessages, DegenerateObstaclesPassForRepairButBadListsAreRefused) {

@@ -14,6 +14,9 @@ struct MovingEllipsoid {
   Eigen::Vector3d semi_axes = Eigen::Vector3d::Ones();
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   double stamp = 0.0;  // s
+  // 1-sigma error of the velocity along its worst axis (0: exact, as the simulator's truth): a
+  // predictor may grow the ellipsoid with it (a young track's velocity is a guess).
+  double velocity_sigma_mps = 0.0;
 
   Eigen::Vector3d center_at(double t) const { return position + (t - stamp) * velocity; }
   Eigen::Matrix3d theta() const;

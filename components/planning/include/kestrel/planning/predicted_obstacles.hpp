@@ -2,8 +2,9 @@
 // §IV-B eq. 10). Each obstacle moves at constant velocity: c_j(t) = p_j + (t - stamp_j) v_j,
 // and p collides with it at t when (p - c_j(t))^T Θ_j (p - c_j(t)) <= 1. The semi-axes given are
 // already inflated (vehicle radius + margin, perception's job); extra_clearance_m is added to
-// each of them here (a checker's extra safety), and growth_mps * (t - stamp_j) more at time t:
-// the prediction's uncertainty grows with how far ahead it reaches (a walker may turn).
+// each of them here (a checker's extra safety), and (growth_mps + velocity_sigmas σ_j)
+// (t - stamp_j) more at time t, up to uncertainty_growth_max_m: the prediction's uncertainty
+// grows with how far ahead it reaches (a walker may turn; a young track's velocity σ_j is a guess).
 // With bounds set, a predicted centre never leaves the bounds box, inset horizontally by the
 // obstacle's own body radius (its smaller horizontal semi-axis less body_inflation_m, the
 // inflation perception added): a walker heading into the room's walls stops there rather than
@@ -36,7 +37,8 @@ class PredictedObstacles {
     double stamp;
     Eigen::Matrix3d rotation;  // world <- ellipsoid axes
     Eigen::Vector3d axes;      // semi-axes + clearance at `stamp`
-    double growth;             // m of semi-axis per s after `stamp`
+    double growth;             // m of semi-axis per s after `stamp` ...
+    double growth_max;         // ... up to this much
     Eigen::Vector3d lo, hi;    // the centre stays in [lo, hi]
     double bound_time;         // when the centre reaches [lo, hi]'s boundary (+inf: never)
     double speed;              // |velocity|
@@ -45,7 +47,8 @@ class PredictedObstacles {
       return (position + (t - stamp) * velocity).cwiseMax(lo).cwiseMin(hi);
     }
     double growth_at(double t) const {
-      return growth * std::max(0.0, t - stamp) + (t > bound_time ? std::min(bound_growth_max, speed * (t - bound_time)) : 0.0);
+      return std::min(growth_max, growth * std::max(0.0, t - stamp)) +
+             (t > bound_time ? std::min(bound_growth_max, speed * (t - bound_time)) : 0.0);
     }
     Eigen::Vector3d axes_at(double t) const { return axes.array() + growth_at(t); }
     double radius_at(double t) const { return axes.maxCoeff() + growth_at(t); }
@@ -57,7 +60,8 @@ class PredictedObstacles {
                      double horizon_end_s = std::numeric_limits<double>::infinity(), double growth_mps = 0.0,
                      const Eigen::Vector3d& bounds_min = Eigen::Vector3d::Constant(-1e300),
                      const Eigen::Vector3d& bounds_max = Eigen::Vector3d::Constant(1e300), double body_inflation_m = 0.0,
-                     double bound_growth_max_m = std::numeric_limits<double>::infinity());
+                     double bound_growth_max_m = std::numeric_limits<double>::infinity(), double velocity_sigmas = 0.0,
+                     double uncertainty_growth_max_m = std::numeric_limits<double>::infinity());
 
   std::size_t size() const { return items_.size(); }
   bool empty() const { return items_.empty(); }

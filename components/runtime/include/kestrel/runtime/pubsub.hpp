@@ -37,8 +37,15 @@ enum class Delivery { Loop, Immediate };
 
 struct SubscriberOptions {
   Delivery delivery = Delivery::Loop;
-  int queue_depth = 0;  // 0: the topic's QoS depth
+  int queue_depth = 0;  // 0: the topic's QoS depth (a keyed topic's: kKeyedQueueDepth)
 };
+
+// The loop queue of a keyed topic holds samples of every instance: its QoS depth (1 per
+// instance) would let one component's sample push out another's that the loop had not yet
+// taken. Seven components' 1 Hz health, phase-locked, then silenced one of them for seconds at a
+// time while its other topics flowed (a mission aborted: "lost sim (silent on system/health for
+// 3.0 s)").
+inline constexpr int kKeyedQueueDepth = 64;
 
 template <class T>
 class Subscriber {
@@ -52,7 +59,9 @@ class Subscriber {
       : state_(std::make_shared<State>()) {
     state_->callback = std::move(cb);
     state_->node = &node;
-    state_->depth = opts.queue_depth > 0 ? opts.queue_depth : std::max(1, topic.info.qos.depth);
+    state_->depth = opts.queue_depth > 0    ? opts.queue_depth
+                    : topic.info.qos.keyed ? std::max(kKeyedQueueDepth, topic.info.qos.depth)
+                                           : std::max(1, topic.info.qos.depth);
     state_->counters = node.health().add_topic(topic.info.name, false);
     std::weak_ptr<State> weak = state_;
     Delivery delivery = opts.delivery;

@@ -12,6 +12,7 @@ struct Qos {
   Reliability reliability = Reliability::BestEffort;
   Durability durability = Durability::Volatile;
   int depth = 1;  // KEEP_LAST depth (per instance for keyed topics)
+  bool keyed = false;  // many instances (one per component) share the topic
 
   std::string describe() const;  // "best effort, keep last 5, volatile"
 };
@@ -24,7 +25,7 @@ inline Qos reliable(int depth) { return {Qos::Reliability::Reliable, Qos::Durabi
 // Late joiners get the last `depth` samples (goal, trajectory, status, octree).
 inline Qos latched(int depth) { return {Qos::Reliability::Reliable, Qos::Durability::TransientLocal, depth}; }
 // Keyed topics (system/health): the latest sample of each instance, for late joiners too.
-inline Qos keyed_latest() { return {Qos::Reliability::Reliable, Qos::Durability::TransientLocal, 1}; }
+inline Qos keyed_latest() { return {Qos::Reliability::Reliable, Qos::Durability::TransientLocal, 1, true}; }
 }  // namespace qos
 
 }  // namespace kestrel::runtime
