@@ -63,7 +63,7 @@ check:                           # final collision check (§V "with enough clear
   hold_s: 1.0                    # a trajectory ending at rest holds its end point: the hold is checked this long after the end, s; range [0, 60]
   prediction_growth_mps: 0.0     # every semi-axis grows this much per second after the obstacle's stamp (prediction uncertainty; paper: 0), m/s; range [0, 10]
   velocity_uncertainty_sigmas: 1.0  # ... and this many of the obstacle's velocity sigmas (perception's velocity_covariance: large for a young track; 0 for the simulator's truth) per second; 0: off; range [0, 10]
-  uncertainty_growth_max_m: 1.0  # those two growths together reach at most this, m; range [0, 100]
+  uncertainty_growth_max_m: 0.3  # those two growths together reach at most this, m; range [0, 100]
   use_moving_obstacles: true     # false: the check ignores moving ellipsoids (diagnostics only)
 
 replan:

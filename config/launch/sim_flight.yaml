@@ -22,10 +22,12 @@ processes:
   - name: planner
     # The scenario is also the planner's flight area: its bounds are the flight box, and its
     # vehicle limits cap the planner's (corridor_person: 1.5 m/s, as the paper flew it).
-    # Predictions stop at the flight area's walls and then grow by at most
-    # map.bound_prediction_growth_max_m (1 m); grown without that cap they filled the end of the
-    # 2.8 m corridor and the hover dodge failed (0 of 3), so this launch used to turn them off.
-    command: [kestrel-planner, --flight-area, "${scenario}", --set, "process.obstacles_source=${obstacles}",
+    # map.bound_predictions=false: bounded predictions grow at the walker's speed once he reaches
+    # a wall; uncapped that filled the end of the 2.8 m corridor and the hover dodge failed (0 of
+    # 3 with, 8 of 8 without). With the 1 m cap (map.bound_prediction_growth_max_m) the dodge
+    # passed 4 of 4 with them on, but that was before the planner's last changes; kept off until
+    # the system benchmark has been rerun with them on.
+    command: [kestrel-planner, --flight-area, "${scenario}", --set, "map.bound_predictions=false", --set, "process.obstacles_source=${obstacles}",
               --set, "process.obstacles_required=${obstacles_required}"]
   - name: mission
     command: [kestrel-mission, --report-dir, "${report_dir}", --set, "hover_s=${hover_s}"]

@@ -83,6 +83,18 @@ PredictedObstacles::StartInside PredictedObstacles::start_inside(const Eigen::Ve
   return out;
 }
 
+void PredictedObstacles::leave_if_outside(const Eigen::Vector3d& p, double t, StartInside* s) const {
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < s->index.size(); ++k) {
+    if (!collides(static_cast<std::size_t>(s->index[k]), p, t) && t <= horizon_end_s_) continue;
+    s->index[kept] = s->index[k];
+    s->start_depth[kept] = s->start_depth[k];
+    ++kept;
+  }
+  s->index.resize(kept);
+  s->start_depth.resize(kept);
+}
+
 bool PredictedObstacles::blocks(const Eigen::Vector3d& p, double t, const StartInside& started,
                                 const std::vector<int>* subset, int* which) const {
   if (started.index.empty()) return subset ? collides(p, t, *subset, which) : collides(p, t, which);

@@ -217,7 +217,7 @@ void ReplanFsm::brake(const FsmInputs& in, const std::string& why, StepOutput* o
                                      in.now_s + planner_config_.prediction_horizon_s,
                                      planner_config_.prediction_growth_mps, prediction_min(), prediction_max(),
                                      config_.obstacles.inflation_m, planner_config_.bound_growth_max_m,
-                                           planner_config_.velocity_sigmas, planner_config_.uncertainty_growth_max_m);
+                                     planner_config_.velocity_sigmas, planner_config_.uncertainty_growth_max_m);
   const mapping::LocalGrid* grid =
       in.grid && std::isfinite(in.grid_stamp_s) && in.now_s - in.grid_stamp_s <= config_.map_timeout_s ? in.grid
                                                                                                    : nullptr;
@@ -395,37 +395,28 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
   status_.local_target = req.goal_position;
 
   // From rest, face the (local) goal before flying toward it: the depth camera looks forward.
-  // Not when holding still for the turn (and the hold after) is itself predicted unsafe: a
-  // vehicle escaping a walker coming at it would be stopped in his path, turn after turn.
   if (config_.yaw.enabled && config_.yaw.turn_first_rad > 0.0 && !unsafe_ &&
-      start.state.velocity.norm() < config_.yaw.min_speed_mps && std::isfinite(odom.yaw_rad)) {
+      start.state.velocity.norm() < config_.yaw.min_speed_mps) {
     const Eigen::Vector2d d = (req.goal_position - start.state.position).head<2>();
     const double heading = std::atan2(d.y(), d.x());
     const double off = std::abs(std::remainder(heading - odom.yaw_rad, 2.0 * M_PI));
-    bool turn = d.norm() > config_.goal_tolerance_m && off > config_.yaw.turn_first_rad;
-    if (turn && (!turning_ || std::abs(std::remainder(heading - turn_heading_, 2.0 * M_PI)) > 0.1 ||
-                 now - last_turn_s_ >= config_.period_s - config_.period_slack_s - 1e-9)) {
-      // Come to rest from the (slow) start state exactly, then hold; the yaw turns meanwhile.
-      Trajectory t = brake_trajectory(start.state, start.time_s, config_.brake_deceleration_mps2,
-                                      config_.brake_max_control_acceleration_mps2);
-      t.yaw_control_points = turn_yaw_control_points(start.yaw, start.yaw_rate, heading, config_.yaw.max_rate_radps,
-                                                     t.knot_span_s);
-      const std::size_t n = std::max(t.control_points.size(), t.yaw_control_points.size());
-      t.control_points.resize(n, t.control_points.back());  // the held end: more equal points
-      t.yaw_control_points.resize(n, t.yaw_control_points.back());
-      const UniformBspline held = t.position_spline();
-      turn = check_trajectory(held, now, held.end_time() + planner_config_.hold_check_s, grid, &check_obstacles,
-                              planner_config_.check)
-                 .collision_free();
-      if (turn) {
+    if (d.norm() > config_.goal_tolerance_m && std::isfinite(odom.yaw_rad) && off > config_.yaw.turn_first_rad) {
+      if (!turning_ || std::abs(std::remainder(heading - turn_heading_, 2.0 * M_PI)) > 0.1 ||
+          now - last_turn_s_ >= config_.period_s - config_.period_slack_s - 1e-9) {
+        // Come to rest from the (slow) start state exactly, then hold; the yaw turns meanwhile.
+        Trajectory t = brake_trajectory(start.state, start.time_s, config_.brake_deceleration_mps2,
+                                        config_.brake_max_control_acceleration_mps2);
+        t.yaw_control_points = turn_yaw_control_points(start.yaw, start.yaw_rate, heading, config_.yaw.max_rate_radps,
+                                                       t.knot_span_s);
+        const std::size_t n = std::max(t.control_points.size(), t.yaw_control_points.size());
+        t.control_points.resize(n, t.control_points.back());  // the held end: more equal points
+        t.yaw_control_points.resize(n, t.yaw_control_points.back());
         publish(std::move(t), &out);
         current_is_brake_ = false;
         turning_ = true;
         turn_heading_ = heading;
         last_turn_s_ = now;
       }
-    }
-    if (turn) {
       status_.state = PlannerState::kPlanning;
       status_.last_failure = "turning toward the goal first (" + std::to_string(static_cast<int>(off * 180.0 / M_PI)) +
                              " deg off the heading)";

@@ -47,7 +47,7 @@ CheckResult check_trajectory(const UniformBspline& traj, double from_s, double t
   const int steps = std::max(1, static_cast<int>(std::ceil((to_s - from_s) / cfg.time_step_s)));
   Eigen::Vector3d prev = traj.position(from_s);
   // Moving obstacles the trajectory starts inside: it may leave them (predicted_obstacles.hpp).
-  const PredictedObstacles::StartInside started_inside =
+  PredictedObstacles::StartInside started_inside =
       cfg.check_dynamic && obstacles ? obstacles->start_inside(prev, from_s) : PredictedObstacles::StartInside{};
   for (int k = 0; k <= steps; ++k) {
     const double t = from_s + (to_s - from_s) * k / steps;
@@ -74,6 +74,7 @@ CheckResult check_trajectory(const UniformBspline& traj, double from_s, double t
     if (hit == CheckResult::Hit::kNone && cfg.check_dynamic && obstacles &&
         obstacles->blocks(p, t, started_inside, nullptr, &which))
       hit = CheckResult::Hit::kDynamic;
+    if (!started_inside.index.empty()) obstacles->leave_if_outside(p, t, &started_inside);
     if (hit != CheckResult::Hit::kNone) {
       out.hit = hit;
       out.time_s = t;

@@ -60,12 +60,11 @@ TEST(KinodynamicSearch, PrimitiveCrossingAPredictedPathIsRejectedThenAcceptedASe
 }
 
 TEST(KinodynamicSearch, AStartInsideAMovingEllipsoidLeavesIt) {
-  // A walker of radius 1 at (-0.7, 0, 1) walks +x at 0.5 m/s; the vehicle hovers at (0, 0, 1),
-  // 0.3 m inside him, and its goal is 4 m ahead. Every path starts inside. Flat out (3 m/s^2) it
-  // is out after 0.63 s (0.7 - 0.5 s + 1.5 s^2 = 1), within the 0.8 s allowed, the walker first
-  // gaining 0.04 m (at s = 1/6: squared metric 0.46, above 0.8 x 0.49). Without the rule no path
-  // exists; with it the path leaves him, never deeper than allowed, and stays out.
-  const std::vector<MovingEllipsoid> raw = {sphere(Vector3d(-0.7, 0, 1), Vector3d(0.5, 0, 0), 1.0, 100.0)};
+  // A walker of radius 1 stands at (-0.7, 0, 1), drifting +y at 0.2 m/s; the vehicle hovers at
+  // (0, 0, 1), 0.3 m inside him, and its goal is 4 m ahead. Every path starts inside. Flat out
+  // (3 m/s^2) it is out after 0.45 s (0.7 + 1.5 s^2 = 1), within the 0.8 s allowed. Without the
+  // rule no path exists; with it the path leaves him, never deeper than at the start, and stays out.
+  const std::vector<MovingEllipsoid> raw = {sphere(Vector3d(-0.7, 0, 1), Vector3d(0, 0.2, 0), 1.0, 100.0)};
   const PredictedObstacles obs(raw, 0.0);
   KinodynamicSearch search(config());
   SearchRequest req;
@@ -84,7 +83,7 @@ TEST(KinodynamicSearch, AStartInsideAMovingEllipsoidLeavesIt) {
     if (left_at >= 0.0) EXPECT_GT(m, 1.0) << t;
     else EXPECT_GE(m, PredictedObstacles::kLeaveDepthRatio * m0 - 1e-9) << t;
   }
-  EXPECT_GT(left_at, 0.6);
+  EXPECT_GT(left_at, 0.4);
   EXPECT_LE(left_at, PredictedObstacles::kLeaveWithinS + 0.1);  // samples 0.1 m apart
   // From the centre of a still ball of radius 1.2 the vehicle cannot be out within 0.8 s (flat
   // out from rest it needs sqrt(1.2 / 1.5) = 0.89 s): no path.

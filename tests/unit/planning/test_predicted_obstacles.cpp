@@ -103,7 +103,7 @@ TEST(PredictedObstacles, AnObstacleStartedInsideDoesNotBlockWhileItIsBeingLeft) 
   const PredictedObstacles obs({sphere(Vector3d(0, 0, 0), Vector3d::Zero(), 1.0, 0.0),
                                 sphere(Vector3d(3, 0, 0), Vector3d::Zero(), 1.0, 0.0)},
                                0.0);
-  // Started 0.5 m from the centre: depth 0.25, so down to 0.2 (0.447 m) is allowed for 0.8 s.
+  // Started 0.5 m from the centre (depth 0.25): no nearer than that, for up to 0.8 s.
   const PredictedObstacles::StartInside inside = obs.start_inside(Vector3d(0.5, 0, 0), 10.0);
   ASSERT_EQ(inside.index, std::vector<int>{0});
   EXPECT_NEAR(inside.start_depth[0], 0.25, 1e-12);
@@ -111,18 +111,25 @@ TEST(PredictedObstacles, AnObstacleStartedInsideDoesNotBlockWhileItIsBeingLeft) 
   const PredictedObstacles::StartInside none;
   EXPECT_FALSE(obs.blocks(Vector3d(0.6, 0, 0), 10.1, inside));
   EXPECT_TRUE(obs.blocks(Vector3d(0.6, 0, 0), 10.1, none));  // a motion that started outside
-  EXPECT_FALSE(obs.blocks(Vector3d(0.46, 0, 0), 10.1, inside));
-  EXPECT_TRUE(obs.blocks(Vector3d(0.44, 0, 0), 10.1, inside));   // deeper than allowed
+  EXPECT_FALSE(obs.blocks(Vector3d(0.5, 0, 0), 10.1, inside));
+  EXPECT_TRUE(obs.blocks(Vector3d(0.49, 0, 0), 10.1, inside));   // deeper than at the start
   EXPECT_FALSE(obs.blocks(Vector3d(0.9, 0, 0), 10.79, inside));
   EXPECT_TRUE(obs.blocks(Vector3d(0.9, 0, 0), 10.81, inside));   // still inside after 0.8 s
   EXPECT_FALSE(obs.blocks(Vector3d(1.1, 0, 0), 12.0, inside));   // out
+  // Once out, it is out: leave_if_outside drops the ball, and coming back in is blocked.
+  PredictedObstacles::StartInside walked = inside;
+  obs.leave_if_outside(Vector3d(0.9, 0, 0), 10.2, &walked);
+  EXPECT_EQ(walked.index.size(), 1u);  // still inside
+  obs.leave_if_outside(Vector3d(1.1, 0, 0), 10.3, &walked);
+  EXPECT_TRUE(walked.index.empty());
+  EXPECT_TRUE(obs.blocks(Vector3d(0.9, 0, 0), 10.4, walked));
   // The other ball blocks as usual, and is named.
   int which = -1;
   EXPECT_TRUE(obs.blocks(Vector3d(2.2, 0, 0), 10.1, inside, nullptr, &which));
   EXPECT_EQ(which, 1);
   // Depth is judged against the obstacle's motion: a ball of radius 1 walking +x at 1 m/s
   // toward a vehicle 0.5 m ahead of its centre. Holding still, at t = 0.1 s it is 0.4 m from
-  // the centre (0.16 < 0.2): blocked. Fleeing at 2 m/s it is 0.6 m away: allowed.
+  // the centre: blocked. Fleeing at 2 m/s it is 0.6 m away: allowed.
   const PredictedObstacles walker({sphere(Vector3d(0, 0, 0), Vector3d(1, 0, 0), 1.0, 0.0)}, 0.0);
   const PredictedObstacles::StartInside in_walker = walker.start_inside(Vector3d(0.5, 0, 0), 0.0);
   ASSERT_EQ(in_walker.index, std::vector<int>{0});

@@ -343,46 +343,6 @@ TEST(PlannerFsmTurnFirst, ASlowVehicleStopsExactlyFromItsStateWhileTurning) {
   EXPECT_NEAR(out.trajectory->yaw_spline()->evaluate(s.end_time()), std::atan2(0.5, -5.0 - 0.00875), 1e-9);
 }
 
-TEST(PlannerFsmTurnFirst, NoTurnInPlaceWhileAWalkerComesAtTheVehicle) {
-  // At rest, the goal 90 degrees off the heading; a walker (ball of 0.65 m) 3 m behind walks at
-  // the vehicle at 1.5 m/s. The turn (about 1 s) and its 1 s hold would be spent in his way (he
-  // arrives within 1.6 s), so the vehicle flies at once; and a replan 0.1 s later, the vehicle
-  // still slow and the walker still coming, does not stop it for a turn either.
-  ReplanConfig rc = replan_config();
-  rc.yaw.turn_first_rad = 40.0 * M_PI / 180.0;
-  rc.yaw.min_speed_mps = 1.0;  // so that the plan is still "at rest" 0.1 s after it starts
-  ReplanFsm fsm(planner_config(), rc);
-  World w;
-  w.obstacles.push_back(MovingEllipsoid{});
-  MovingEllipsoid& walker = w.obstacles.back();
-  walker.position = Vector3d(-3, 0, 1);
-  walker.velocity = Vector3d(1.5, 0, 0);
-  walker.semi_axes = Vector3d(0.65, 0.65, 0.65);
-  walker.stamp = w.t;
-  fsm.set_goal(Vector3d(0, 5, 1));
-  StepOutput out = fsm.step(w.inputs());
-  ASSERT_TRUE(out.trajectory) << out.status.last_failure;
-  EXPECT_EQ(out.status.state, PlannerState::kExecuting) << out.status.last_failure;
-  const UniformBspline first = out.trajectory->position_spline();
-  EXPECT_GT((first.position(first.end_time()) - Vector3d(0, 0, 1)).norm(), 1.0);
-  // 0.1 s later, still slower than yaw.min_speed_mps and still 90 degrees off.
-  w.t += 0.1;
-  w.odom.stamp_s = w.t;
-  w.odom.position = first.position(w.t);
-  w.odom.velocity = first.velocity(w.t);
-  ASSERT_LT(first.velocity(w.t + rc.latency_s).norm(), rc.yaw.min_speed_mps);
-  w.obstacles.back().position = Vector3d(-3 + 1.5 * 0.1, 0, 1);
-  w.obstacles.back().stamp = w.t;
-  out = fsm.step(w.inputs());
-  EXPECT_EQ(out.status.state, PlannerState::kExecuting) << out.status.last_failure;
-  EXPECT_EQ(out.status.last_failure.rfind("turning", 0), std::string::npos) << out.status.last_failure;
-  // Without the walker the same start turns first.
-  ReplanFsm calm(planner_config(), rc);
-  World quiet;
-  calm.set_goal(Vector3d(0, 5, 1));
-  EXPECT_EQ(calm.step(quiet.inputs()).status.state, PlannerState::kPlanning);
-}
-
 TEST(PlannerFsmTurnFirst, OffByDefaultAndNotWhileMoving) {
   ReplanFsm fsm(planner_config(), replan_config());  // turn_first_rad 0
   World w;

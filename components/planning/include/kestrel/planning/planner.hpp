@@ -38,7 +38,7 @@ struct PlannerConfig {
   double prediction_horizon_s = 3.0;  // moving-obstacle predictions are used this far ahead of now
   double prediction_growth_mps = 0.0;  // semi-axes grow this much per second of prediction ...
   double velocity_sigmas = 1.0;        // ... plus this many of the obstacle's velocity sigmas per second ...
-  double uncertainty_growth_max_m = 1.0;  // ... up to this much
+  double uncertainty_growth_max_m = 0.3;  // ... up to this much
   double hold_check_s = 1.0;           // the end point, held, is checked this long after the end
   double bound_growth_max_m = 1.0;     // growth of a prediction stopped at the bounds, at most (predicted_obstacles.hpp)
   void validate() const;              // throws std::invalid_argument naming the field

@@ -88,14 +88,15 @@ class PredictedObstacles {
   // A motion that starts inside obstacles (a walker came at a hovering vehicle, or a prediction
   // grew over it) cannot undo having been there; what it can do is leave. So an obstacle the
   // motion starts inside does not block it for up to kLeaveWithinS after the start, as long as
-  // the motion stays no deeper in it than kLeaveDepthRatio times its depth at the start (squared
-  // metric: at most ~10 % nearer the centre, in the obstacle's own metric at each time). Not
-  // "ever farther out": from rest, the best escape from a walker coming at the vehicle first lets
-  // him gain a little while it accelerates. Still inside after kLeaveWithinS, or deeper: blocked.
-  // kLeaveWithinS is shorter than the planner's 1 s hold check, so a vehicle holding still inside
-  // a walker is always judged unsafe.
+  // the motion gets no deeper in it than at the start (in the obstacle's own metric at each
+  // time); once out, it blocks as usual (the checker drops it from the set: leave_if_outside).
+  // Still inside after kLeaveWithinS, or deeper: blocked. kLeaveWithinS is shorter than the
+  // planner's 1 s hold check, so a vehicle holding still inside a walker is always unsafe.
+  // (A ratio of 0.8 on the start's depth, to let an escape from rest lose a little to a walker
+  // while it accelerates, let a hovering vehicle cut back through a passing walker's inflation:
+  // with perception's errors, a collision in the corridor dodge, 3 of 5.)
   static constexpr double kLeaveWithinS = 0.8;
-  static constexpr double kLeaveDepthRatio = 0.8;
+  static constexpr double kLeaveDepthRatio = 1.0;
   struct StartInside {
     double t0 = 0.0;
     std::vector<int> index;           // ascending
@@ -103,6 +104,8 @@ class PredictedObstacles {
   };
   // The obstacles containing p at t (none after the horizon).
   StartInside start_inside(const Eigen::Vector3d& p, double t) const;
+  // Drops from *s the obstacles p is outside at t: a motion that has left one may not re-enter.
+  void leave_if_outside(const Eigen::Vector3d& p, double t, StartInside* s) const;
   // True when p at t is inside an obstacle (all, or those of `subset`), except one the motion
   // started inside and may still be leaving; *which receives the first one hit.
   bool blocks(const Eigen::Vector3d& p, double t, const StartInside& started, const std::vector<int>* subset = nullptr,

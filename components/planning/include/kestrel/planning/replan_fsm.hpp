@@ -26,8 +26,7 @@
 // (inside the map, out of inflated voxels), reached at whatever velocity is best (free end).
 // With yaw.turn_first_rad, a vehicle at rest (slower than yaw.min_speed_mps) first stops exactly
 // from its state and turns in place to face a (local) goal that lies farther off its heading
-// (odometry yaw) than that: the depth camera looks forward only. Not when holding still for the
-// turn is itself predicted to collide.
+// (odometry yaw) than that: the depth camera looks forward only.
 //
 // Bad input never produces a trajectory through an obstacle and never throws: a goal that is not
 // finite, outside the map bounds or (when the map covers it) inside an inflated voxel is refused
