@@ -54,15 +54,14 @@ PlanResult Planner::plan(const PlanRequest& req) {
   const Eigen::Vector3d& blo = req.prediction_bounds_min;
   const Eigen::Vector3d& bhi = req.prediction_bounds_max;
   const double infl = req.obstacle_inflation_m - req.obstacle_shrink_m;
-  const PredictedObstacles search_obstacles(ellipsoids, config_.search_clearance_m, horizon_end, g, blo, bhi, infl,
-                                            config_.bound_growth_max_m, config_.velocity_sigmas,
-                                            config_.uncertainty_growth_max_m);
-  const PredictedObstacles cost_obstacles(ellipsoids, config_.cost_clearance_m, horizon_end, g, blo, bhi, infl,
-                                          config_.bound_growth_max_m, config_.velocity_sigmas,
-                                          config_.uncertainty_growth_max_m);
-  const PredictedObstacles check_obstacles(ellipsoids, config_.check_clearance_m, horizon_end, g, blo, bhi, infl,
-                                           config_.bound_growth_max_m, config_.velocity_sigmas,
-                                          config_.uncertainty_growth_max_m);
+  // One prediction, three clearances (search, J_d, final check).
+  auto predicted = [&](double clearance_m) {
+    return PredictedObstacles(ellipsoids, clearance_m, horizon_end, g, blo, bhi, infl, config_.bound_growth_max_m,
+                              config_.velocity_sigmas, config_.uncertainty_growth_max_m);
+  };
+  const PredictedObstacles search_obstacles = predicted(config_.search_clearance_m);
+  const PredictedObstacles cost_obstacles = predicted(config_.cost_clearance_m);
+  const PredictedObstacles check_obstacles = predicted(config_.check_clearance_m);
 
   SearchRequest sreq;
   sreq.start_time_s = req.start_time_s;

@@ -107,7 +107,7 @@ bool PredictedObstacles::blocks(const Eigen::Vector3d& p, double t, const StartI
     const auto it = std::lower_bound(started.index.begin(), started.index.end(), j);
     if (it == started.index.end() || *it != j) return true;
     const double depth0 = started.start_depth[static_cast<std::size_t>(it - started.index.begin())];
-    return mahalanobis_sq(uj, p, t) < kLeaveDepthRatio * depth0;
+    return mahalanobis_sq(uj, p, t) < depth0;  // deeper than at the start
   };
   const int n = subset ? static_cast<int>(subset->size()) : static_cast<int>(items_.size());
   for (int k = 0; k < n; ++k) {

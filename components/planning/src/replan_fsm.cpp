@@ -104,6 +104,13 @@ Eigen::Vector3d ReplanFsm::prediction_max() const {
   return config_.bound_predictions ? config_.bounds_max_m : Eigen::Vector3d::Constant(1e300);
 }
 
+PredictedObstacles ReplanFsm::check_predictions(double now) const {
+  return PredictedObstacles(obstacles_, planner_config_.check_clearance_m, now + planner_config_.prediction_horizon_s,
+                            planner_config_.prediction_growth_mps, prediction_min(), prediction_max(),
+                            config_.obstacles.inflation_m, planner_config_.bound_growth_max_m,
+                            planner_config_.velocity_sigmas, planner_config_.uncertainty_growth_max_m);
+}
+
 bool ReplanFsm::trajectory_moving(double t) const {
   if (!current_) return false;
   const UniformBspline s = current_->position_spline();
@@ -213,11 +220,7 @@ void ReplanFsm::brake(const FsmInputs& in, const std::string& why, StepOutput* o
     return;
   }
   const Start s = plan_start(in, !current_);
-  const PredictedObstacles predicted(obstacles_, planner_config_.check_clearance_m,
-                                     in.now_s + planner_config_.prediction_horizon_s,
-                                     planner_config_.prediction_growth_mps, prediction_min(), prediction_max(),
-                                     config_.obstacles.inflation_m, planner_config_.bound_growth_max_m,
-                                     planner_config_.velocity_sigmas, planner_config_.uncertainty_growth_max_m);
+  const PredictedObstacles predicted = check_predictions(in.now_s);
   const mapping::LocalGrid* grid =
       in.grid && std::isfinite(in.grid_stamp_s) && in.now_s - in.grid_stamp_s <= config_.map_timeout_s ? in.grid
                                                                                                    : nullptr;
@@ -321,11 +324,7 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
                        odom.velocity.norm() <= config_.goal_speed_tolerance_mps;
 
   // Is what we are flying still safe?
-  const PredictedObstacles check_obstacles(obstacles_, planner_config_.check_clearance_m,
-                                           now + planner_config_.prediction_horizon_s,
-                                           planner_config_.prediction_growth_mps, prediction_min(), prediction_max(),
-                                           config_.obstacles.inflation_m, planner_config_.bound_growth_max_m,
-                                           planner_config_.velocity_sigmas, planner_config_.uncertainty_growth_max_m);
+  const PredictedObstacles check_obstacles = check_predictions(now);
   CheckResult current_check;
   bool tracking_lost = false;
   if (current_) {

@@ -81,7 +81,7 @@ TEST(KinodynamicSearch, AStartInsideAMovingEllipsoidLeavesIt) {
     const double m = obs.mahalanobis_sq(0, r.path.position_at(t), 100.0 + t);
     if (m > 1.0 && left_at < 0.0) left_at = t;
     if (left_at >= 0.0) EXPECT_GT(m, 1.0) << t;
-    else EXPECT_GE(m, PredictedObstacles::kLeaveDepthRatio * m0 - 1e-9) << t;
+    else EXPECT_GE(m, m0 - 1e-9) << t;
   }
   EXPECT_GT(left_at, 0.4);
   EXPECT_LE(left_at, PredictedObstacles::kLeaveWithinS + 0.1);  // samples 0.1 m apart

@@ -96,7 +96,6 @@ class PredictedObstacles {
   // while it accelerates, let a hovering vehicle cut back through a passing walker's inflation:
   // with perception's errors, a collision in the corridor dodge, 3 of 5.)
   static constexpr double kLeaveWithinS = 0.8;
-  static constexpr double kLeaveDepthRatio = 1.0;
   struct StartInside {
     double t0 = 0.0;
     std::vector<int> index;           // ascending

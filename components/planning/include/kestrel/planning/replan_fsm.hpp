@@ -45,6 +45,7 @@
 #include "kestrel/mapping/local_grid.hpp"
 #include "kestrel/planning/input_checks.hpp"
 #include "kestrel/planning/planner.hpp"
+#include "kestrel/planning/predicted_obstacles.hpp"
 #include "kestrel/planning/trajectory.hpp"
 #include "kestrel/planning/yaw_planner.hpp"
 
@@ -191,6 +192,8 @@ class ReplanFsm {
   bool trajectory_moving(double t) const;
   Eigen::Vector3d prediction_min() const;
   Eigen::Vector3d prediction_max() const;
+  // The current obstacles predicted from `now` with the final check's clearance (safety checks, brakes).
+  PredictedObstacles check_predictions(double now) const;
 
   PlannerConfig planner_config_;
   ReplanConfig config_;
