@@ -71,6 +71,7 @@ replan:
   latency_s: 0.05                # a plan starts from the trajectory state this far ahead of now, s; range [0, 0.99]
   max_tracking_error_m: 0.5      # odometry farther than this from the trajectory: replan from odometry, m; range [0.01, 100]
   no_replan_distance_m: 1.0      # no periodic replans this close to the goal while the trajectory is safe, m; range [0, 100]
+  fresh_obstacles_wait_s: 0.05   # with process.obstacles_required, a periodic replan due between two obstacle lists waits up to this long for the next one (plans on the newest perception; 30 Hz lists: at most one frame), s; 0: replan when due; range [0, replan.period_s]
 
 goal:
   tolerance_m: 0.3               # goal reached within this distance ..., m; range [0.01, 10]

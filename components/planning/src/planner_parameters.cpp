@@ -104,6 +104,8 @@ PlannerParameters load_planner_parameters(const Config& root) {
   r.latency_s = root.get_double("replan.latency_s", 0.0, 0.99);
   r.max_tracking_error_m = root.get_double("replan.max_tracking_error_m", 0.01, 100.0);
   r.no_replan_distance_m = root.get_double("replan.no_replan_distance_m", 0.0, 100.0);
+  r.fresh_obstacles_wait_s = root.get_double("replan.fresh_obstacles_wait_s", 0.0, 10.0);
+  if (r.fresh_obstacles_wait_s > r.period_s) root.fail("replan.fresh_obstacles_wait_s", "must not exceed replan.period_s");
   r.goal_tolerance_m = root.get_double("goal.tolerance_m", 0.01, 10.0);
   r.goal_speed_tolerance_mps = root.get_double("goal.speed_tolerance_mps", 0.01, 10.0);
   r.local_target_distance_m = root.get_double("local_target.distance_m", 0.5, 100.0);

@@ -47,6 +47,8 @@ void ReplanConfig::validate() const {
   require(map_timeout_s > 0.0, "map_timeout_s", "must be positive");
   require(obstacles_timeout_s > 0.0, "obstacles_timeout_s", "must be positive");
   require(period_slack_s >= 0.0 && period_slack_s < period_s, "period_slack_s", "must be in [0, period_s)");
+  require(fresh_obstacles_wait_s >= 0.0 && fresh_obstacles_wait_s <= period_s, "fresh_obstacles_wait_s",
+          "must be in [0, period_s]");
   require(all_finite(bounds_min_m) && all_finite(bounds_max_m) && (bounds_min_m.array() < bounds_max_m.array()).all(),
           "bounds_min_m", "must be finite and below bounds_max_m on every axis");
   require(obstacles.min_semi_axis_m > 0.0, "obstacles.min_semi_axis_m", "must be positive");
@@ -255,6 +257,9 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
                             : std::vector<MovingEllipsoid>{};
   status_.repaired_obstacles += static_cast<uint32_t>(report.total());
   const mapping::LocalGrid* grid = map_ok ? in.grid : nullptr;
+  // Has an obstacle list arrived since the previous step? (Periodic replans wait for one.)
+  const bool new_obstacles = in.obstacles_stamp_s && in.obstacles_stamp_s != last_obstacles_stamp_s_;
+  last_obstacles_stamp_s_ = in.obstacles_stamp_s;
 
   // Goal commands.
   std::string reason;
@@ -355,7 +360,9 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
     return out;
   }
 
-  const bool period_due = now - last_plan_attempt_s_ >= config_.period_s - config_.period_slack_s - 1e-9;
+  const bool period_due = now - last_plan_attempt_s_ >= config_.period_s - config_.period_slack_s - 1e-9 &&
+                          (!config_.obstacles_required || new_obstacles ||
+                           now - last_plan_attempt_s_ >= config_.period_s + config_.fresh_obstacles_wait_s - 1e-9);
   if (reason.empty()) {
     if (status_.state == PlannerState::kPlanning && period_due) {
       reason = "start";

@@ -158,6 +158,8 @@ TEST(PlannerProcessParameters, TheShippedFileRequiresObstaclesAndGivesTheTimerSl
   const ReplanConfig r = process_replan_config(p);
   EXPECT_TRUE(r.obstacles_required);
   EXPECT_DOUBLE_EQ(r.period_slack_s, 1.0 / 60.0);
+  // Periodic replans wait up to 1.5 camera frames (30 Hz) for a new obstacle list.
+  EXPECT_EQ(r.fresh_obstacles_wait_s, 0.05);
   // The flight band keeps the vehicle below the walkers' inflated heads (1.8 m + 0.35 m).
   EXPECT_EQ(p.planner.search.max_altitude_m, 2.0);
   EXPECT_EQ(p.planner.check.max_altitude_m, 2.0);
@@ -182,6 +184,7 @@ TEST(PlannerProcessParameters, BadProcessKeysStopStartUpNamingTheKey) {
   // Map only, yet obstacles required: it could never plan.
   EXPECT_TRUE(fails_naming("process.obstacles_source=none", "process.obstacles_source"));
   EXPECT_TRUE(fails_naming("obstacles.timeout_s=0", "obstacles.timeout_s"));
+  EXPECT_TRUE(fails_naming("replan.fresh_obstacles_wait_s=0.2", "replan.fresh_obstacles_wait_s"));  // > period
 }
 
 }  // namespace

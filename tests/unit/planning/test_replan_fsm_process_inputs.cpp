@@ -267,6 +267,64 @@ TEST(PlannerFsmInputs, PeriodSlackLetsATimerDrivenReplanComeHalfAStepEarly) {
   EXPECT_EQ(out.reason, "period");
 }
 
+TEST(PlannerFsmInputs, APeriodicReplanWaitsForTheNextObstacleListUpToTheWait) {
+  ReplanConfig rc = replan_config();
+  rc.obstacles_required = true;
+  rc.fresh_obstacles_wait_s = 0.05;
+  ReplanFsm fsm(planner_config(), rc);
+  World w;
+  fsm.set_goal(Vector3d(8, 0, 1));
+  FsmInputs first = w.inputs();
+  first.obstacles_stamp_s = w.t - 0.01;
+  StepOutput out = fsm.step(first);  // the goal's first plan does not wait
+  ASSERT_TRUE(out.trajectory) << out.status.last_failure;
+  const UniformBspline s = out.trajectory->position_spline();
+  const double t0 = w.t;
+  auto at = [&](double dt, double list_stamp_dt) {
+    w.t = t0 + dt;
+    w.odom.position = s.position(w.t);
+    w.odom.velocity = s.velocity(w.t);
+    w.odom.stamp_s = w.t;
+    FsmInputs in = w.inputs();
+    in.obstacles_stamp_s = t0 + list_stamp_dt;
+    return in;
+  };
+  // Due at 0.1 s, but the newest list is the one the last plan used: wait.
+  out = fsm.step(at(0.10, -0.01));
+  EXPECT_FALSE(out.replanned);
+  // A list arrives (stamped 0.11 s): replan on it at once.
+  out = fsm.step(at(0.12, 0.11));
+  EXPECT_TRUE(out.replanned);
+  EXPECT_EQ(out.reason, "period");
+  // Due again at 0.22 s; no new list through 0.2699 s (0.1499 s after the attempt)...
+  out = fsm.step(at(0.22, 0.11));
+  EXPECT_FALSE(out.replanned);
+  out = fsm.step(at(0.2699, 0.11));
+  EXPECT_FALSE(out.replanned);
+  // ... and at period + wait it replans on the list it has.
+  out = fsm.step(at(0.2701, 0.11));
+  EXPECT_TRUE(out.replanned);
+  EXPECT_EQ(out.reason, "period");
+}
+
+TEST(PlannerFsmInputs, WithoutRequiredObstaclesAPeriodicReplanDoesNotWait) {
+  ReplanConfig rc = replan_config();
+  rc.fresh_obstacles_wait_s = 0.05;  // read only when obstacles are required
+  ReplanFsm fsm(planner_config(), rc);
+  World w;
+  fsm.set_goal(Vector3d(8, 0, 1));
+  StepOutput out = fsm.step(w.inputs());
+  ASSERT_TRUE(out.trajectory);
+  const UniformBspline s = out.trajectory->position_spline();
+  w.t += 0.1;
+  w.odom.position = s.position(w.t);
+  w.odom.velocity = s.velocity(w.t);
+  w.odom.stamp_s = w.t;
+  out = fsm.step(w.inputs());
+  EXPECT_TRUE(out.replanned);
+  EXPECT_EQ(out.reason, "period");
+}
+
 // ------------------------------------------------------------------------------------------
 // Turning to face the goal first; tracking errors while the commanded stream is known
 

@@ -93,6 +93,11 @@ struct ReplanConfig {
   // A periodic replan is due this much before period_s has passed: absorbs the jitter of a
   // caller that steps on a timer (kestrel-planner: half its step interval). 0: exact.
   double period_slack_s = 0.0;
+  // When obstacles are required, a periodic replan (and an emergency-stop recovery) that falls due
+  // between two obstacle lists waits for the next one, up to this long past due: plans then use a
+  // list that is one perception latency old, not up to one camera frame older (the depth ->
+  // trajectory latency). A replan for a predicted collision never waits. 0: replan when due.
+  double fresh_obstacles_wait_s = 0.0;
   Eigen::Vector3d bounds_min_m = Eigen::Vector3d(-1e3, -1e3, 0.0);  // the map: goals must lie inside
   Eigen::Vector3d bounds_max_m = Eigen::Vector3d(1e3, 1e3, 10.0);
   // Predict moving obstacles as stopping at the map bounds (the room's walls) instead of walking
@@ -205,6 +210,7 @@ class ReplanFsm {
   std::optional<Trajectory> current_;
   bool current_is_brake_ = false;
   double last_plan_attempt_s_ = -1e300;
+  std::optional<double> last_obstacles_stamp_s_;  // the list the previous step saw
   double last_brake_s_ = -1e300;
   double unsafe_since_s_ = 0.0;  // when the current trajectory was first found unsafe
   bool unsafe_ = false;
