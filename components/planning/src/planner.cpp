@@ -30,8 +30,9 @@ void PlannerConfig::validate() const {
   require(prediction_growth_mps >= 0.0, "prediction_growth_mps", "must be >= 0");
   require(hold_check_s >= 0.0, "hold_check_s", "must be >= 0");
   require(bound_growth_max_m >= 0.0, "bound_growth_max_m", "must be >= 0");
-  require(velocity_sigmas >= 0.0, "velocity_sigmas", "must be >= 0");
-  require(uncertainty_growth_max_m >= 0.0, "uncertainty_growth_max_m", "must be >= 0");
+  require(uncertainty.velocity_sigmas >= 0.0, "uncertainty.velocity_sigmas", "must be >= 0");
+  require(uncertainty.sigma_horizon_s >= 0.0, "uncertainty.sigma_horizon_s", "must be >= 0");
+  require(uncertainty.max_m >= 0.0, "uncertainty.max_m", "must be >= 0");
 }
 
 Planner::Planner(const PlannerConfig& config)
@@ -57,7 +58,7 @@ PlanResult Planner::plan(const PlanRequest& req) {
   // One prediction, three clearances (search, J_d, final check).
   auto predicted = [&](double clearance_m) {
     return PredictedObstacles(ellipsoids, clearance_m, horizon_end, g, blo, bhi, infl, config_.bound_growth_max_m,
-                              config_.velocity_sigmas, config_.uncertainty_growth_max_m);
+                              config_.uncertainty);
   };
   const PredictedObstacles search_obstacles = predicted(config_.search_clearance_m);
   const PredictedObstacles cost_obstacles = predicted(config_.cost_clearance_m);

@@ -96,8 +96,9 @@ PlannerParameters load_planner_parameters(const Config& root) {
   p.check_clearance_m = root.get_double("check.dynamic_clearance_m", 0.0, 5.0);
   p.prediction_horizon_s = root.get_double("check.prediction_horizon_s", 0.1, 60.0);
   p.prediction_growth_mps = root.get_double("check.prediction_growth_mps", 0.0, 10.0);
-  p.velocity_sigmas = root.get_double("check.velocity_uncertainty_sigmas", 0.0, 10.0);
-  p.uncertainty_growth_max_m = root.get_double("check.uncertainty_growth_max_m", 0.0, 100.0);
+  p.uncertainty.velocity_sigmas = root.get_double("check.velocity_uncertainty_sigmas", 0.0, 10.0);
+  p.uncertainty.sigma_horizon_s = root.get_double("check.velocity_uncertainty_horizon_s", 0.0, 60.0);
+  p.uncertainty.max_m = root.get_double("check.uncertainty_growth_max_m", 0.0, 100.0);
   p.hold_check_s = root.get_double("check.hold_s", 0.0, 60.0);
 
   r.period_s = root.get_double("replan.period_s", 0.01, 10.0);

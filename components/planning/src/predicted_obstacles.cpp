@@ -14,8 +14,7 @@ Eigen::Matrix3d PredictedObstacles::Item::theta_at(double t) const {
 PredictedObstacles::PredictedObstacles(const std::vector<MovingEllipsoid>& ellipsoids, double extra_clearance_m,
                                        double horizon_end_s, double growth_mps, const Eigen::Vector3d& bounds_min,
                                        const Eigen::Vector3d& bounds_max, double body_inflation_m,
-                                       double bound_growth_max_m, double velocity_sigmas,
-                                       double uncertainty_growth_max_m)
+                                       double bound_growth_max_m, const UncertaintyGrowth& uncertainty)
     : horizon_end_s_(horizon_end_s) {
   items_.reserve(ellipsoids.size());
   for (const MovingEllipsoid& e : ellipsoids) {
@@ -26,8 +25,10 @@ PredictedObstacles::PredictedObstacles(const std::vector<MovingEllipsoid>& ellip
     item.rotation = e.rotation;
     item.axes = (e.semi_axes.array() + extra_clearance_m).max(1e-3);
     const double sigma = std::isfinite(e.velocity_sigma_mps) ? std::max(0.0, e.velocity_sigma_mps) : 0.0;
-    item.growth = std::max(0.0, growth_mps) + std::max(0.0, velocity_sigmas) * sigma;
-    item.growth_max = std::max(0.0, uncertainty_growth_max_m);
+    item.growth = std::max(0.0, growth_mps);
+    item.sigma_growth = std::max(0.0, uncertainty.velocity_sigmas) * sigma;
+    item.sigma_growth_s = std::max(0.0, uncertainty.sigma_horizon_s);
+    item.growth_max = std::max(0.0, uncertainty.max_m);
     // The centre keeps its body radius from the walls; one already outside stays where it is
     // measured (never teleported in).
     const double body = std::max(0.0, std::min(e.semi_axes.x(), e.semi_axes.y()) - body_inflation_m);

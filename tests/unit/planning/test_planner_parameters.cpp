@@ -71,8 +71,9 @@ TEST(PlannerParameters, TheShippedValuesAreTheLibraryDefaults) {
   EXPECT_EQ(p.planner.check_clearance_m, d.check_clearance_m);
   EXPECT_EQ(p.planner.prediction_horizon_s, d.prediction_horizon_s);
   EXPECT_EQ(p.planner.prediction_growth_mps, d.prediction_growth_mps);
-  EXPECT_EQ(p.planner.velocity_sigmas, d.velocity_sigmas);
-  EXPECT_EQ(p.planner.uncertainty_growth_max_m, d.uncertainty_growth_max_m);
+  EXPECT_EQ(p.planner.uncertainty.velocity_sigmas, d.uncertainty.velocity_sigmas);
+  EXPECT_EQ(p.planner.uncertainty.sigma_horizon_s, d.uncertainty.sigma_horizon_s);
+  EXPECT_EQ(p.planner.uncertainty.max_m, d.uncertainty.max_m);
   EXPECT_EQ(p.planner.hold_check_s, d.hold_check_s);
   EXPECT_EQ(p.planner.bound_growth_max_m, d.bound_growth_max_m);
   EXPECT_EQ(p.replan.period_s, r.period_s);

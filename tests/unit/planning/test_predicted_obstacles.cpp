@@ -85,8 +85,9 @@ TEST(PredictedObstacles, AnUncertainVelocityGrowsThePredictionUpToACap) {
   MovingEllipsoid young = sphere(Vector3d(0, 0, 0.9), Vector3d(1, 0, 0), 0.65, 10.0);
   young.velocity_sigma_mps = 0.4;
   const double inf = std::numeric_limits<double>::infinity();
+  const UncertaintyGrowth growth{1.5, inf, 1.0};
   const PredictedObstacles obs({young}, 0.0, 1e9, 0.1, Vector3d::Constant(-1e300), Vector3d::Constant(1e300), 0.0,
-                               inf, 1.5, 1.0);
+                               inf, growth);
   EXPECT_NEAR(obs[0].radius_at(10.0), 0.65, 1e-12);
   EXPECT_NEAR(obs[0].radius_at(11.0), 0.65 + 0.7, 1e-12);
   EXPECT_NEAR(obs[0].radius_at(13.0), 0.65 + 1.0, 1e-12);
@@ -94,8 +95,31 @@ TEST(PredictedObstacles, AnUncertainVelocityGrowsThePredictionUpToACap) {
   MovingEllipsoid exact = young;
   exact.velocity_sigma_mps = std::numeric_limits<double>::quiet_NaN();
   const PredictedObstacles truth({exact}, 0.0, 1e9, 0.1, Vector3d::Constant(-1e300), Vector3d::Constant(1e300), 0.0,
-                                 inf, 1.5, 1.0);
+                                 inf, growth);
   EXPECT_NEAR(truth[0].radius_at(11.0), 0.65 + 0.1, 1e-12);
+}
+
+TEST(PredictedObstacles, TheSigmaPartGrowsOnlyForItsHorizonSoAWellTrackedWalkerStaysSlim) {
+  // 1 sigma for at most 1 s, up to 1 m: a track one frame old (sigma 1 m/s) reaches the cap at
+  // 1 s; a walker tracked long (sigma 0.25 m/s) grows by 0.125 m at 0.5 s and stops at 0.25 m.
+  MovingEllipsoid young = sphere(Vector3d(0, 0, 0.9), Vector3d(1, 0, 0), 0.65, 10.0);
+  young.velocity_sigma_mps = 1.0;
+  MovingEllipsoid tracked = young;
+  tracked.velocity_sigma_mps = 0.25;
+  const double inf = std::numeric_limits<double>::infinity();
+  const PredictedObstacles obs({young, tracked}, 0.0, 1e9, 0.0, Vector3d::Constant(-1e300),
+                               Vector3d::Constant(1e300), 0.0, inf, UncertaintyGrowth{1.0, 1.0, 1.0});
+  EXPECT_NEAR(obs[0].radius_at(10.5), 0.65 + 0.5, 1e-12);
+  EXPECT_NEAR(obs[0].radius_at(11.0), 0.65 + 1.0, 1e-12);
+  EXPECT_NEAR(obs[0].radius_at(13.0), 0.65 + 1.0, 1e-12);
+  EXPECT_NEAR(obs[1].radius_at(10.5), 0.65 + 0.125, 1e-12);
+  EXPECT_NEAR(obs[1].radius_at(11.0), 0.65 + 0.25, 1e-12);
+  EXPECT_NEAR(obs[1].radius_at(13.0), 0.65 + 0.25, 1e-12);
+  // The configured rate keeps growing after T (0.1 m/s: 0.25 + 0.3 at 3 s), still capped.
+  const PredictedObstacles with_rate({tracked}, 0.0, 1e9, 0.1, Vector3d::Constant(-1e300),
+                                     Vector3d::Constant(1e300), 0.0, inf, UncertaintyGrowth{1.0, 1.0, 0.5});
+  EXPECT_NEAR(with_rate[0].radius_at(13.0), 0.65 + 0.5, 1e-12);
+  EXPECT_NEAR(with_rate[0].radius_at(11.0), 0.65 + 0.35, 1e-12);
 }
 
 TEST(PredictedObstacles, AnObstacleStartedInsideDoesNotBlockWhileItIsBeingLeft) {

@@ -268,12 +268,13 @@ int main(int argc, char** argv) {
         for (const Track& x : ours.tracks()) if (x.id == c.track_id) tr = &x;
         std::fprintf(stderr,
                      "t %.3f track %u pts %u c (%.2f %.2f %.2f) r %.2f z [%.2f %.2f] blk L%d R%d T%d B%d gnd %d votes %u/%u "
-                     "occ %u out %u vote %d class %d agent_d %.2f track_size (%.2f %.2f) v (%.2f %.2f)\n",
+                     "occ %u out %u vote %d class %d agent_d %.2f track_size (%.2f %.2f) v (%.2f %.2f) v_sigma %.2f\n",
                      t, c.track_id, m.point_count, m.center.x(), m.center.y(), m.center.z(), m.radius_seen, m.z_bottom,
                      m.z_top, m.blocked_left, m.blocked_right, m.blocked_top, m.blocked_bottom, m.grounded,
                      c.votes.dynamic_votes, c.votes.voters, c.votes.occluded, c.votes.outside_fov, static_cast<int>(c.vote),
                      tr ? static_cast<int>(tr->classification.current()) : -1, nearest, tr ? tr->size.size().x() : 0.0,
-                     tr ? tr->size.size().y() : 0.0, tr ? tr->filter.velocity().x() : 0.0, tr ? tr->filter.velocity().y() : 0.0);
+                     tr ? tr->size.size().y() : 0.0, tr ? tr->filter.velocity().x() : 0.0, tr ? tr->filter.velocity().y() : 0.0,
+                     tr ? std::sqrt(tr->filter.velocity_covariance().diagonal().maxCoeff()) : 0.0);
       }
       const auto truth = visibility.update(t, agents, ours.raw_points(), ours.T_world_camera(), intrinsics,
                                            config.projection.pixel_stride,

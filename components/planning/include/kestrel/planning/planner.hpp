@@ -21,6 +21,7 @@
 #include "kestrel/planning/bspline_fit.hpp"
 #include "kestrel/planning/bspline_optimizer.hpp"
 #include "kestrel/planning/kinodynamic_search.hpp"
+#include "kestrel/planning/predicted_obstacles.hpp"
 #include "kestrel/planning/trajectory.hpp"
 #include "kestrel/planning/trajectory_checker.hpp"
 
@@ -37,8 +38,8 @@ struct PlannerConfig {
   double check_clearance_m = 0.05;    // ... in the final check
   double prediction_horizon_s = 3.0;  // moving-obstacle predictions are used this far ahead of now
   double prediction_growth_mps = 0.0;  // semi-axes grow this much per second of prediction ...
-  double velocity_sigmas = 1.0;        // ... plus this many of the obstacle's velocity sigmas per second ...
-  double uncertainty_growth_max_m = 0.3;  // ... up to this much
+  // ... plus 1 velocity sigma per second for at most 1 s, the two up to 0.5 m (predicted_obstacles.hpp).
+  UncertaintyGrowth uncertainty{1.0, 1.0, 0.5};
   double hold_check_s = 1.0;           // the end point, held, is checked this long after the end
   double bound_growth_max_m = 1.0;     // growth of a prediction stopped at the bounds, at most (predicted_obstacles.hpp)
   void validate() const;              // throws std::invalid_argument naming the field

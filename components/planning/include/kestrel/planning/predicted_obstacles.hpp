@@ -2,9 +2,12 @@
 // §IV-B eq. 10). Each obstacle moves at constant velocity: c_j(t) = p_j + (t - stamp_j) v_j,
 // and p collides with it at t when (p - c_j(t))^T Θ_j (p - c_j(t)) <= 1. The semi-axes given are
 // already inflated (vehicle radius + margin, perception's job); extra_clearance_m is added to
-// each of them here (a checker's extra safety), and (growth_mps + velocity_sigmas σ_j)
-// (t - stamp_j) more at time t, up to uncertainty_growth_max_m: the prediction's uncertainty
-// grows with how far ahead it reaches (a walker may turn; a young track's velocity σ_j is a guess).
+// each of them here (a checker's extra safety), and growth_mps (t - stamp_j) + k σ_j min(t - stamp_j,
+// T) more at time t (UncertaintyGrowth: k velocity sigmas for at most T seconds), the two together
+// up to its max_m: the prediction's uncertainty grows with how far ahead it reaches (a walker may
+// turn; a young track's velocity σ_j is a guess). T bounds the σ part by the track's own σ: a
+// well tracked walker (σ ≈ 0.3 m/s) grows by ~0.3 m and still leaves room to pass him in a
+// corridor, a track one frame old (σ ≈ 1 m/s) by up to 1 m (kestrel-planner caps both at 0.5 m).
 // With bounds set, a predicted centre never leaves the bounds box, inset horizontally by the
 // obstacle's own body radius (its smaller horizontal semi-axis less body_inflation_m, the
 // inflation perception added): a walker heading into the room's walls stops there rather than
@@ -29,6 +32,13 @@
 
 namespace kestrel::planning {
 
+// How a prediction's semi-axes grow with the obstacle's velocity uncertainty σ (above).
+struct UncertaintyGrowth {
+  double velocity_sigmas = 0.0;                                      // k: sigmas per second ...
+  double sigma_horizon_s = std::numeric_limits<double>::infinity();  // ... for at most T seconds
+  double max_m = std::numeric_limits<double>::infinity();            // with growth_mps, at most this
+};
+
 class PredictedObstacles {
  public:
   struct Item {
@@ -38,6 +48,8 @@ class PredictedObstacles {
     Eigen::Matrix3d rotation;  // world <- ellipsoid axes
     Eigen::Vector3d axes;      // semi-axes + clearance at `stamp`
     double growth;             // m of semi-axis per s after `stamp` ...
+    double sigma_growth;       // ... plus this per s for at most sigma_growth_s ...
+    double sigma_growth_s;
     double growth_max;         // ... up to this much
     Eigen::Vector3d lo, hi;    // the centre stays in [lo, hi]
     double bound_time;         // when the centre reaches [lo, hi]'s boundary (+inf: never)
@@ -47,7 +59,8 @@ class PredictedObstacles {
       return (position + (t - stamp) * velocity).cwiseMax(lo).cwiseMin(hi);
     }
     double growth_at(double t) const {
-      return std::min(growth_max, growth * std::max(0.0, t - stamp)) +
+      const double dt = std::max(0.0, t - stamp);
+      return std::min(growth_max, growth * dt + sigma_growth * std::min(dt, sigma_growth_s)) +
              (t > bound_time ? std::min(bound_growth_max, speed * (t - bound_time)) : 0.0);
     }
     Eigen::Vector3d axes_at(double t) const { return axes.array() + growth_at(t); }
@@ -60,8 +73,8 @@ class PredictedObstacles {
                      double horizon_end_s = std::numeric_limits<double>::infinity(), double growth_mps = 0.0,
                      const Eigen::Vector3d& bounds_min = Eigen::Vector3d::Constant(-1e300),
                      const Eigen::Vector3d& bounds_max = Eigen::Vector3d::Constant(1e300), double body_inflation_m = 0.0,
-                     double bound_growth_max_m = std::numeric_limits<double>::infinity(), double velocity_sigmas = 0.0,
-                     double uncertainty_growth_max_m = std::numeric_limits<double>::infinity());
+                     double bound_growth_max_m = std::numeric_limits<double>::infinity(),
+                     const UncertaintyGrowth& uncertainty = {});
 
   std::size_t size() const { return items_.size(); }
   bool empty() const { return items_.empty(); }
