@@ -7,6 +7,7 @@ kestrel_library(NAME kestrel_planning
     src/trajectory.cpp
     src/obvp.cpp
     src/predicted_obstacles.cpp
+    src/static_start.cpp
     src/kinodynamic_path.cpp
     src/kinodynamic_search.cpp
     src/bspline_fit.cpp

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "kestrel/planning/static_start.hpp"
+
 namespace kestrel::planning {
 namespace {
 
@@ -164,10 +166,17 @@ struct GridView {
   bool inside(const Eigen::Vector3i& i) const {
     return i.x() >= 0 && i.y() >= 0 && i.z() >= 0 && i.x() < nx && i.y() < ny && i.z() < nz;
   }
+  std::size_t bit(const Eigen::Vector3i& i) const {
+    return static_cast<std::size_t>(i.x()) +
+           static_cast<std::size_t>(nx) * (static_cast<std::size_t>(i.y()) +
+                                           static_cast<std::size_t>(ny) * static_cast<std::size_t>(i.z()));
+  }
+  bool unknown_bit(const Eigen::Vector3i& i) const {
+    const std::size_t b = bit(i);
+    return (unknown[b >> 3] >> (b & 7)) & 1;
+  }
   bool blocked(const Eigen::Vector3i& i) const {
-    const std::size_t b = static_cast<std::size_t>(i.x()) +
-                          static_cast<std::size_t>(nx) * (static_cast<std::size_t>(i.y()) +
-                                                          static_cast<std::size_t>(ny) * static_cast<std::size_t>(i.z()));
+    const std::size_t b = bit(i);
     if ((inflated[b >> 3] >> (b & 7)) & 1) return true;
     return unknown_is_occupied && ((unknown[b >> 3] >> (b & 7)) & 1);
   }
@@ -179,21 +188,40 @@ struct Checker {
   GridView view;
 
   PredictedObstacles::StartInside started_inside;  // moving obstacles the start is in: it may leave them
+  StaticStart static_start;                        // the map's inflation the start is in: likewise
 
   Checker(const KinodynamicSearchConfig& c, const SearchRequest& r)
-      : cfg(c), req(r), view(r.grid, c.unknown_is_occupied) {
+      : cfg(c), req(r), view(r.grid, c.unknown_is_occupied), static_start(r.grid, r.start_position, r.start_time_s) {
     if (cfg.check_dynamic && req.obstacles)
       started_inside = req.obstacles->start_inside(req.start_position, req.start_time_s);
   }
+  // The leaving rule for a motion from this node: the start's own (the root's motions only; a
+  // child node is where a motion from the root arrived, outside the inflation or not at all).
+  StaticStart leaving_from(double t_rel) const { return t_rel <= 0.0 ? static_start : StaticStart{}; }
 
   // The sample's voxel (*idx receives it).
   bool static_free(const Eigen::Vector3d& p, Eigen::Vector3i* idx) const {
-    if (!(p.z() >= cfg.min_altitude_m && p.z() <= cfg.max_altitude_m && p.x() >= cfg.box_min_xy.x() &&
-          p.x() <= cfg.box_max_xy.x() && p.y() >= cfg.box_min_xy.y() && p.y() <= cfg.box_max_xy.y()))
-      return false;
+    if (!in_box(p)) return false;
     if (!req.grid) return true;
     if (!view.index(p, idx)) return false;  // the local map cannot vouch for it
     return !view.blocked(*idx);
+  }
+  // static_free and chord_free for the next sample of a motion that may be leaving the inflation
+  // it started in (*leaving; its state advances): a blocked sample is allowed while leaving, and
+  // the chord is not checked from a sample that was allowed so (samples are at most a voxel apart).
+  bool static_step(StaticStart* leaving, const Eigen::Vector3d& prev, const Eigen::Vector3i& prev_idx,
+                   const Eigen::Vector3d& p, double t_abs, Eigen::Vector3i* idx) const {
+    const bool was_leaving = leaving->leaving();
+    if (static_free(p, idx)) {
+      leaving->left();
+      return was_leaving || chord_free(prev, prev_idx, p, *idx);
+    }
+    return was_leaving && in_box(p) && view.index(p, idx) &&
+           !(cfg.unknown_is_occupied && view.unknown_bit(*idx)) && leaving->allows(p, t_abs);
+  }
+  bool in_box(const Eigen::Vector3d& p) const {
+    return p.z() >= cfg.min_altitude_m && p.z() <= cfg.max_altitude_m && p.x() >= cfg.box_min_xy.x() &&
+           p.x() <= cfg.box_max_xy.x() && p.y() >= cfg.box_min_xy.y() && p.y() <= cfg.box_max_xy.y();
   }
   // The chord between two consecutive free samples, so that no inflated voxel corner slips
   // between them. Samples are at most a voxel apart per axis; when their voxels differ in more
@@ -226,10 +254,11 @@ struct Checker {
     Eigen::Vector3d prev = p0;
     Eigen::Vector3i prev_idx(0, 0, 0), idx(0, 0, 0);
     if (req.grid) view.index(p0, &prev_idx);
+    StaticStart leaving = leaving_from(t_rel);
     for (int k = 1; k <= k_max; ++k) {
       const double s = tau * k / k_max;
       const Eigen::Vector3d p = p0 + v0 * s + 0.5 * a * s * s;
-      if (!static_free(p, &idx) || !chord_free(prev, prev_idx, p, idx)) return 1;
+      if (!static_step(&leaving, prev, prev_idx, p, req.start_time_s + t_rel + s, &idx)) return 1;
       prev = p;
       prev_idx = idx;
       if (!dynamic_free(p, req.start_time_s + t_rel + s, subset)) return 2;
@@ -339,10 +368,11 @@ SearchResult KinodynamicSearch::search(const SearchRequest& req) {
       Eigen::Vector3d prev = n.p;
       Eigen::Vector3i prev_idx(0, 0, 0), idx(0, 0, 0);
       if (req.grid) checker.view.index(n.p, &prev_idx);
+      StaticStart leaving = checker.leaving_from(n.t);
       for (int k = 1; k <= k_max && free; ++k) {
         const double s = t * k / k_max;
         const Eigen::Vector3d p = c.position(s);
-        free = checker.static_free(p, &idx) && checker.chord_free(prev, prev_idx, p, idx) &&
+        free = checker.static_step(&leaving, prev, prev_idx, p, req.start_time_s + n.t + s, &idx) &&
                checker.dynamic_free(p, req.start_time_s + n.t + s, &m.shot_subset);
         prev = p;
         prev_idx = idx;

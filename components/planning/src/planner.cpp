@@ -1,10 +1,31 @@
 #include "kestrel/planning/planner.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
+#include "kestrel/planning/static_start.hpp"
+
 namespace kestrel::planning {
+
+namespace {
+
+// Where the start is in the map, for a failed search's message: a start in an occupied voxel
+// (a mark left by a walker not yet classified dynamic, or a wall seen late) or in the
+// inflation, with its distance to the nearest occupied voxel, explains "every primitive hit the map".
+std::string start_in_map(const mapping::LocalGrid* grid, const Eigen::Vector3d& start) {
+  Eigen::Vector3i idx;
+  if (!grid || !grid->index_of(start, &idx)) return "";
+  if (grid->occupied(idx)) return "; the start is in an occupied voxel";
+  if (!grid->inflated(idx)) return "";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "; the start is in the inflation, %.2f m from an occupied voxel",
+                occupied_clearance(*grid, start, grid->inflation() + grid->resolution()));
+  return buf;
+}
+
+}  // namespace
 namespace {
 
 double ms_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
@@ -84,7 +105,8 @@ PlanResult Planner::plan(const PlanRequest& req) {
   if (sres.status == SearchStatus::kNoPath || sres.path.empty()) {
     out.failure = "search found no path (" + std::to_string(sres.expansions) + " expansions, " +
                   std::to_string(sres.rejected_static) + " primitives hit the map, " +
-                  std::to_string(sres.rejected_dynamic) + " a moving obstacle)";
+                  std::to_string(sres.rejected_dynamic) + " a moving obstacle" + start_in_map(req.grid, req.start.position) +
+                  ")";
     out.total_ms = ms_between(t_begin, clock::now());
     return out;
   }

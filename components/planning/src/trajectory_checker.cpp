@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "kestrel/planning/static_start.hpp"
+
 namespace kestrel::planning {
 
 void TrajectoryCheckConfig::validate() const {
@@ -49,6 +51,8 @@ CheckResult check_trajectory(const UniformBspline& traj, double from_s, double t
   // Moving obstacles the trajectory starts inside: it may leave them (predicted_obstacles.hpp).
   PredictedObstacles::StartInside started_inside =
       cfg.check_dynamic && obstacles ? obstacles->start_inside(prev, from_s) : PredictedObstacles::StartInside{};
+  // The map's inflation it starts inside: likewise (static_start.hpp).
+  StaticStart leaving(grid, prev, from_s);
   for (int k = 0; k <= steps; ++k) {
     const double t = from_s + (to_s - from_s) * k / steps;
     const Eigen::Vector3d p = traj.position(t);
@@ -66,9 +70,15 @@ CheckResult check_trajectory(const UniformBspline& traj, double from_s, double t
     } else if (grid) {
       Eigen::Vector3i idx;
       // The sample's voxel, and every voxel of the chord from the previous sample (exact
-      // traversal), so that nothing slips between samples.
-      if ((grid->index_of(p, &idx) && (grid->inflated(idx) || (cfg.unknown_is_occupied && grid->unknown(idx)))) ||
-          (k > 0 && !grid->segment_free(chord_start, p, cfg.unknown_is_occupied)))
+      // traversal), so that nothing slips between samples; while leaving the inflation it
+      // started in, the sample's voxel by the leaving rule and no chord (samples are close).
+      const bool in_grid = grid->index_of(p, &idx);
+      const bool unknown_blocks = in_grid && cfg.unknown_is_occupied && grid->unknown(idx);
+      const bool inflated = in_grid && grid->inflated(idx);
+      const bool was_leaving = leaving.leaving();
+      if (!inflated) leaving.left();
+      if (unknown_blocks || (inflated && !leaving.allows(p, t)) ||
+          (k > 0 && !was_leaving && !grid->segment_free(chord_start, p, cfg.unknown_is_occupied)))
         hit = CheckResult::Hit::kStatic;
     }
     if (hit == CheckResult::Hit::kNone && cfg.check_dynamic && obstacles &&

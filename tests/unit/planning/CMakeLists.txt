@@ -9,6 +9,7 @@ kestrel_gtest(NAME test_planning
     test_planner_parameters.cpp
     test_flight_area.cpp
     test_predicted_obstacles.cpp
+    test_static_start.cpp
     test_replan_fsm_process_inputs.cpp
     test_brakes.cpp
   LIBS kestrel_planning)

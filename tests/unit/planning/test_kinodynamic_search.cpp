@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "kestrel/planning/kinodynamic_search.hpp"
+#include "kestrel/planning/static_start.hpp"
 
 namespace kestrel::planning {
 namespace {
@@ -153,6 +154,36 @@ TEST(KinodynamicSearch, GoesAroundAWallInTheGrid) {
   ASSERT_EQ(r.status, SearchStatus::kReachedGoal);
   EXPECT_GT(r.rejected_static, 0);
   for (double t = 0.0; t <= r.path.duration(); t += 0.01) EXPECT_FALSE(grid.inflated(r.path.position_at(t)));
+}
+
+TEST(KinodynamicSearch, AStartInsideTheMapsInflationLeavesIt) {
+  // The wall of GoesAroundAWallInTheGrid, inflation 0.25: the vehicle hovers at x = 1.85, 0.2 m
+  // from the wall's nearest centre, inside its inflation; the goal is 3 m behind it. Every
+  // primitive starts in inflated voxels: without the rule no path. With it the path never gets
+  // nearer the wall than at the start, is never in it, and once out of the inflation stays out.
+  mapping::LocalGrid grid(Vector3d(-2, -4, 0), 0.1, Eigen::Vector3i(80, 80, 30), 0.25);
+  for (int ix = 40; ix < 43; ++ix)
+    for (int iy = 25; iy < 55; ++iy)
+      for (int iz = 0; iz < 30; ++iz) grid.set_occupied(Eigen::Vector3i(ix, iy, iz), true);
+  grid.update_inflation();
+  KinodynamicSearch search(config());
+  SearchRequest req;
+  req.start_position = Vector3d(1.85, 0.05, 1.05);
+  req.goal_position = Vector3d(-1.0, 0.05, 1.05);
+  req.grid = &grid;
+  ASSERT_TRUE(grid.inflated(req.start_position));
+  const SearchResult r = search.search(req);
+  ASSERT_EQ(r.status, SearchStatus::kReachedGoal);
+  double left_at = -1.0;
+  for (double t = 0.0; t <= r.path.duration(); t += 0.01) {
+    const Vector3d p = r.path.position_at(t);
+    EXPECT_FALSE(grid.occupied(p)) << t;
+    if (!grid.inflated(p) && left_at < 0.0) left_at = t;
+    if (left_at >= 0.0) EXPECT_FALSE(grid.inflated(p)) << t;
+    else EXPECT_GE(occupied_clearance(grid, p, 1.0), 0.2 - 1e-9) << t;
+  }
+  EXPECT_GT(left_at, 0.0);
+  EXPECT_LE(left_at, StaticStart::kLeaveWithinS);
 }
 
 TEST(KinodynamicSearch, StopsAtTheHorizonOrReportsNoPath) {

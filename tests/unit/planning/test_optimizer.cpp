@@ -3,6 +3,7 @@
 
 #include "kestrel/planning/bspline_fit.hpp"
 #include "kestrel/planning/bspline_optimizer.hpp"
+#include "kestrel/planning/static_start.hpp"
 #include "kestrel/planning/trajectory_checker.hpp"
 
 namespace kestrel::planning {
@@ -121,6 +122,32 @@ TEST(TrajectoryChecker, ATrajectoryStartingInsideAMovingEllipsoidMayLeaveIt) {
   ASSERT_EQ(r2.hit, CheckResult::Hit::kDynamic);
   EXPECT_EQ(r2.obstacle, 1);
   EXPECT_NEAR(r2.time_s, 11.25, 0.02 + 1e-9);  // x = 2.5, the ball's surface
+}
+
+TEST(TrajectoryChecker, ATrajectoryStartingInsideTheMapsInflationMayLeaveIt) {
+  // Wall x in [2.0, 2.3), inflation 0.25: voxels [1.8, 2.0) are inflated. The start (1.85, 0.05,
+  // 1.05) is 0.2 m from the wall's nearest centre, in the inflation but clear of the wall.
+  mapping::LocalGrid grid(Vector3d(-1, -3, 0), 0.1, Eigen::Vector3i(60, 60, 30), 0.25);
+  for (int ix = 30; ix < 33; ++ix)
+    for (int iy = 0; iy < 60; ++iy)
+      for (int iz = 0; iz < 30; ++iz) grid.set_occupied(Eigen::Vector3i(ix, iy, iz), true);
+  grid.update_inflation();
+  const Vector3d start(1.85, 0.05, 1.05);
+  auto check = [&](const Vector3d& v, double duration) {
+    const FittedBspline f = straight(start, v, duration, 20);
+    const UniformBspline b(f.control_points, 3, f.knot_span_s, 10.0);
+    return check_trajectory(b, 10.0, b.end_time(), &grid, nullptr, check_config());
+  };
+  // Away from the wall: out of the inflation after 0.05 m, free.
+  EXPECT_TRUE(check(Vector3d(-2, 0, 0), 1.0).collision_free());
+  // Toward it: deeper at once.
+  const CheckResult toward = check(Vector3d(1, 0, 0), 1.0);
+  ASSERT_EQ(toward.hit, CheckResult::Hit::kStatic);
+  EXPECT_LT(toward.time_s, 10.0 + 0.02 + 1e-9);
+  // Along it, as far from it as at the start: allowed for 0.8 s, then a hit.
+  const CheckResult along = check(Vector3d(0, 1, 0), 2.0);
+  ASSERT_EQ(along.hit, CheckResult::Hit::kStatic);
+  EXPECT_NEAR(along.time_s, 10.0 + StaticStart::kLeaveWithinS, 0.02 + 1e-9);
 }
 
 TEST(TrajectoryChecker, ChecksMovingEllipsoidsAtTheSameTime) {
