@@ -62,9 +62,9 @@ check:                           # final collision check (§V "with enough clear
   prediction_horizon_s: 3.0      # constant-velocity predictions are used this far ahead of now (search, J_d, check), s; range [0.1, 60]
   hold_s: 1.0                    # a trajectory ending at rest holds its end point: the hold is checked this long after the end, s; range [0, 60]
   prediction_growth_mps: 0.0     # every semi-axis grows this much per second after the obstacle's stamp (prediction uncertainty; paper: 0), m/s; range [0, 10]
-  velocity_uncertainty_sigmas: 1.0  # ... and this many of the obstacle's velocity sigmas (perception's velocity_covariance: ~1 m/s for a new track, ~0.3 m/s for a walker tracked a second; 0 for the simulator's truth) per second; 0: off; range [0, 10]
-  velocity_uncertainty_horizon_s: 1.0  # ... for at most this long: a prediction grows by at most sigmas x its own sigma x this (a well tracked walker ~0.3 m, a new track up to the cap), s; range [0, 60]
-  uncertainty_growth_max_m: 0.5  # those two growths together reach at most this (crossing wants more, the corridor hover dodge less: planning README), m; range [0, 100]
+  velocity_uncertainty_sigmas: 0.0  # off: each setting measured so far cost corridor_person or the hover dodge (planning README); ... and this many of the obstacle's velocity sigmas (perception's velocity_covariance: ~1 m/s for a new track, ~0.3 m/s for a walker tracked a second; 0 for the simulator's truth) per second; 0: off; range [0, 10]
+  velocity_uncertainty_horizon_s: 60.0  # ... for at most this long: a prediction grows by at most sigmas x its own sigma x this (1 s: a well tracked walker ~0.3 m, a new track up to the cap; 60: no limit within the prediction horizon; 1 s with a 0.5 m cap cost the corridor dodge, planning README), s; range [0, 60]
+  uncertainty_growth_max_m: 0.3  # those two growths together reach at most this (crossing wants more, the corridor hover dodge less: planning README), m; range [0, 100]
   use_moving_obstacles: true     # false: the check ignores moving ellipsoids (diagnostics only)
 
 replan:

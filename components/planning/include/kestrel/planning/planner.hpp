@@ -38,8 +38,9 @@ struct PlannerConfig {
   double check_clearance_m = 0.05;    // ... in the final check
   double prediction_horizon_s = 3.0;  // moving-obstacle predictions are used this far ahead of now
   double prediction_growth_mps = 0.0;  // semi-axes grow this much per second of prediction ...
-  // ... plus 1 velocity sigma per second for at most 1 s, the two up to 0.5 m (predicted_obstacles.hpp).
-  UncertaintyGrowth uncertainty{1.0, 1.0, 0.5};
+  // ... plus this many velocity sigmas per second (off: 0), for at most 60 s, the two up to 0.3 m
+  // (predicted_obstacles.hpp; the planning README has the measurements behind it).
+  UncertaintyGrowth uncertainty{0.0, 60.0, 0.3};
   double hold_check_s = 1.0;           // the end point, held, is checked this long after the end
   double bound_growth_max_m = 1.0;     // growth of a prediction stopped at the bounds, at most (predicted_obstacles.hpp)
   void validate() const;              // throws std::invalid_argument naming the field

@@ -7,7 +7,8 @@
 // up to its max_m: the prediction's uncertainty grows with how far ahead it reaches (a walker may
 // turn; a young track's velocity σ_j is a guess). T bounds the σ part by the track's own σ: a
 // well tracked walker (σ ≈ 0.3 m/s) grows by ~0.3 m and still leaves room to pass him in a
-// corridor, a track one frame old (σ ≈ 1 m/s) by up to 1 m (kestrel-planner caps both at 0.5 m).
+// corridor, a track one frame old (σ ≈ 1 m/s) by up to 1 m. (kestrel-planner ships the growth off:
+// every setting measured cost corridor_person or the hover dodge; planning README.)
 // With bounds set, a predicted centre never leaves the bounds box, inset horizontally by the
 // obstacle's own body radius (its smaller horizontal semi-axis less body_inflation_m, the
 // inflation perception added): a walker heading into the room's walls stops there rather than
