@@ -4,6 +4,7 @@
 
 #include "kestrel/planning/kinodynamic_search.hpp"
 #include "kestrel/planning/static_start.hpp"
+#include "wall_grid.hpp"
 
 namespace kestrel::planning {
 namespace {
@@ -140,11 +141,7 @@ TEST(KinodynamicSearch, AvoidsAnEllipsoidCrossingTheStraightLine) {
 
 TEST(KinodynamicSearch, GoesAroundAWallInTheGrid) {
   // 8 x 8 x 3 m grid at 0.1 m; a wall at x in [2, 2.3], y in [-1.5, 1.5], all heights.
-  mapping::LocalGrid grid(Vector3d(-2, -4, 0), 0.1, Eigen::Vector3i(80, 80, 30), 0.2);
-  for (int ix = 40; ix < 43; ++ix)
-    for (int iy = 25; iy < 55; ++iy)
-      for (int iz = 0; iz < 30; ++iz) grid.set_occupied(Eigen::Vector3i(ix, iy, iz), true);
-  grid.update_inflation();
+  const mapping::LocalGrid grid = test::wall_grid(Vector3d(-2, -4, 0), Eigen::Vector3i(80, 80, 30), 0.2, 40, 43, 25, 55);
   KinodynamicSearch search(config());
   SearchRequest req;
   req.start_position = Vector3d(0, 0, 1);
@@ -161,11 +158,7 @@ TEST(KinodynamicSearch, AStartInsideTheMapsInflationLeavesIt) {
   // from the wall's nearest centre, inside its inflation; the goal is 3 m behind it. Every
   // primitive starts in inflated voxels: without the rule no path. With it the path never gets
   // nearer the wall than at the start, is never in it, and once out of the inflation stays out.
-  mapping::LocalGrid grid(Vector3d(-2, -4, 0), 0.1, Eigen::Vector3i(80, 80, 30), 0.25);
-  for (int ix = 40; ix < 43; ++ix)
-    for (int iy = 25; iy < 55; ++iy)
-      for (int iz = 0; iz < 30; ++iz) grid.set_occupied(Eigen::Vector3i(ix, iy, iz), true);
-  grid.update_inflation();
+  const mapping::LocalGrid grid = test::wall_grid(Vector3d(-2, -4, 0), Eigen::Vector3i(80, 80, 30), 0.25, 40, 43, 25, 55);
   KinodynamicSearch search(config());
   SearchRequest req;
   req.start_position = Vector3d(1.85, 0.05, 1.05);

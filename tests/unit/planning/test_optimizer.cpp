@@ -5,6 +5,7 @@
 #include "kestrel/planning/bspline_optimizer.hpp"
 #include "kestrel/planning/static_start.hpp"
 #include "kestrel/planning/trajectory_checker.hpp"
+#include "wall_grid.hpp"
 
 namespace kestrel::planning {
 namespace {
@@ -85,11 +86,7 @@ TEST(BsplineFit, ShortPathsGetFewerControlPoints) {
 TEST(TrajectoryChecker, RefusesATrajectoryThroughAWall) {
   // Wall x in [2.0, 2.3), inflation 0.2: the first inflated voxel is [1.8, 1.9) (its centre is
   // 0.2 m from the occupied centre 2.05). At 2 m/s from x = 0 the curve enters it at t = 0.9 s.
-  mapping::LocalGrid grid(Vector3d(-1, -3, 0), 0.1, Eigen::Vector3i(60, 60, 30), 0.2);
-  for (int ix = 30; ix < 33; ++ix)
-    for (int iy = 0; iy < 60; ++iy)
-      for (int iz = 0; iz < 30; ++iz) grid.set_occupied(Eigen::Vector3i(ix, iy, iz), true);
-  grid.update_inflation();
+  const mapping::LocalGrid grid = test::wall_grid(Vector3d(-1, -3, 0), Eigen::Vector3i(60, 60, 30), 0.2, 30, 33, 0, 60);
   const FittedBspline fit = straight(Vector3d(0, 0.05, 1.05), Vector3d(2, 0, 0), 2.0, 20);
   const UniformBspline b(fit.control_points, 3, fit.knot_span_s, 0.0);
   const CheckResult r = check_trajectory(b, 0.0, b.end_time(), &grid, nullptr, check_config());
@@ -127,11 +124,7 @@ TEST(TrajectoryChecker, ATrajectoryStartingInsideAMovingEllipsoidMayLeaveIt) {
 TEST(TrajectoryChecker, ATrajectoryStartingInsideTheMapsInflationMayLeaveIt) {
   // Wall x in [2.0, 2.3), inflation 0.25: voxels [1.8, 2.0) are inflated. The start (1.85, 0.05,
   // 1.05) is 0.2 m from the wall's nearest centre, in the inflation but clear of the wall.
-  mapping::LocalGrid grid(Vector3d(-1, -3, 0), 0.1, Eigen::Vector3i(60, 60, 30), 0.25);
-  for (int ix = 30; ix < 33; ++ix)
-    for (int iy = 0; iy < 60; ++iy)
-      for (int iz = 0; iz < 30; ++iz) grid.set_occupied(Eigen::Vector3i(ix, iy, iz), true);
-  grid.update_inflation();
+  const mapping::LocalGrid grid = test::wall_grid(Vector3d(-1, -3, 0), Eigen::Vector3i(60, 60, 30), 0.25, 30, 33, 0, 60);
   const Vector3d start(1.85, 0.05, 1.05);
   auto check = [&](const Vector3d& v, double duration) {
     const FittedBspline f = straight(start, v, duration, 20);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "kestrel/planning/static_start.hpp"
+#include "wall_grid.hpp"
 
 namespace kestrel::planning {
 namespace {
@@ -15,12 +16,7 @@ using Eigen::Vector3d;
 // ix 30..32 (x in [2.0, 2.3)) at every y and z; inflation 0.25 m: ix 28 (centre 1.85, 0.2 m from
 // the wall's first centre 2.05) and ix 29 (0.1 m) are inflated, ix 27 (0.3 m) is not.
 mapping::LocalGrid wall_grid() {
-  mapping::LocalGrid grid(Vector3d(-1, -3, 0), 0.1, Eigen::Vector3i(60, 60, 30), 0.25);
-  for (int ix = 30; ix < 33; ++ix)
-    for (int iy = 0; iy < 60; ++iy)
-      for (int iz = 0; iz < 30; ++iz) grid.set_occupied(Eigen::Vector3i(ix, iy, iz), true);
-  grid.update_inflation();
-  return grid;
+  return test::wall_grid(Vector3d(-1, -3, 0), Eigen::Vector3i(60, 60, 30), 0.25, 30, 33, 0, 60);
 }
 
 TEST(OccupiedClearance, IsTheDistanceToTheNearestOccupiedCentreWithinTheSearchRadius) {
