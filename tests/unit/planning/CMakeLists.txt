@@ -12,6 +12,7 @@ kestrel_gtest(NAME test_planning
     test_static_start.cpp
     test_replan_fsm_process_inputs.cpp
     test_brakes.cpp
+    test_yaw_planner.cpp
   LIBS kestrel_planning)
 # kestrel-planner's message conversions (needs the DDS types: only with the runtime).
 if(TARGET kestrel_planning_msgs)

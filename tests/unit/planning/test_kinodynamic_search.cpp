@@ -4,6 +4,7 @@
 
 #include "kestrel/planning/kinodynamic_search.hpp"
 #include "kestrel/planning/static_start.hpp"
+#include "moving_sphere.hpp"
 #include "wall_grid.hpp"
 
 namespace kestrel::planning {
@@ -11,14 +12,7 @@ namespace {
 
 using Eigen::Vector3d;
 
-MovingEllipsoid sphere(const Vector3d& p, const Vector3d& v, double r, double stamp) {
-  MovingEllipsoid e;
-  e.position = p;
-  e.velocity = v;
-  e.semi_axes = Vector3d(r, r, r);
-  e.stamp = stamp;
-  return e;
-}
+using test::sphere;
 
 KinodynamicSearchConfig config() {
   KinodynamicSearchConfig c;

@@ -5,6 +5,7 @@
 #include "kestrel/planning/bspline_optimizer.hpp"
 #include "kestrel/planning/static_start.hpp"
 #include "kestrel/planning/trajectory_checker.hpp"
+#include "moving_sphere.hpp"
 #include "wall_grid.hpp"
 
 namespace kestrel::planning {
@@ -12,14 +13,7 @@ namespace {
 
 using Eigen::Vector3d;
 
-MovingEllipsoid sphere(const Vector3d& p, const Vector3d& v, double r, double stamp) {
-  MovingEllipsoid e;
-  e.position = p;
-  e.velocity = v;
-  e.semi_axes = Vector3d(r, r, r);
-  e.stamp = stamp;
-  return e;
-}
+using test::sphere;
 
 // Control points of the straight flight p(t) = from + v t (t in [0, duration]) with N points.
 FittedBspline straight(const Vector3d& from, const Vector3d& v, double duration, int n) {

@@ -10,20 +10,14 @@
 
 #include "kestrel/planning/brake.hpp"
 #include "kestrel/planning/predicted_obstacles.hpp"
+#include "moving_sphere.hpp"
 
 namespace kestrel::planning {
 namespace {
 
 using Eigen::Vector3d;
 
-MovingEllipsoid sphere(const Vector3d& p, const Vector3d& v, double r, double stamp) {
-  MovingEllipsoid e;
-  e.position = p;
-  e.velocity = v;
-  e.semi_axes = Vector3d(r, r, r);
-  e.stamp = stamp;
-  return e;
-}
+using test::sphere;
 
 TEST(PredictedObstacles, ConstantVelocityAndTheEllipsoidMetric) {
   MovingEllipsoid e = sphere(Vector3d(1, 2, 1), Vector3d(1, 0, 0), 0.5, 10.0);

@@ -10,6 +10,7 @@
 
 #include "kestrel/planning/replan_fsm.hpp"
 #include "kestrel/planning/trajectory_checker.hpp"
+#include "moving_sphere.hpp"
 
 namespace kestrel::planning {
 namespace {
@@ -17,14 +18,7 @@ namespace {
 using Eigen::Vector3d;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-MovingEllipsoid sphere(const Vector3d& p, const Vector3d& v, double r, double stamp) {
-  MovingEllipsoid e;
-  e.position = p;
-  e.velocity = v;
-  e.semi_axes = Vector3d(r, r, r);
-  e.stamp = stamp;
-  return e;
-}
+using test::sphere;
 
 PlannerConfig planner_config() {
   PlannerConfig c;

@@ -41,6 +41,13 @@ struct World {
     odom.position = Vector3d(0, 0, 1);
     odom.stamp_s = t;
   }
+  // The clock at t_s and the vehicle exactly on spline there, as if it flew it.
+  void fly_along(const UniformBspline& spline, double t_s) {
+    t = t_s;
+    odom.position = spline.position(t);
+    odom.velocity = spline.velocity(t);
+    odom.stamp_s = t;
+  }
   FsmInputs inputs() const {
     FsmInputs in;
     in.now_s = t;
@@ -74,10 +81,7 @@ TEST(PlannerFsmInputs, RequiredObstaclesMissingOrStaleStopPlanningAndBrake) {
   // 1 s into the flight the list stops coming: 0.31 s after its stamp the vehicle brakes.
   const Trajectory flying = *out.trajectory;
   const UniformBspline spline = flying.position_spline();
-  w.t += 1.0;
-  w.odom.position = spline.position(w.t);
-  w.odom.velocity = spline.velocity(w.t);
-  w.odom.stamp_s = w.t;
+  w.fly_along(spline, w.t + 1.0);
   in = w.inputs();
   in.obstacles_stamp_s = w.t - 0.31;
   out = fsm.step(in);
@@ -173,10 +177,7 @@ TEST(PlannerFsmInputs, OwnTrajectoryWinsWhileTheBridgeFliesItAndStaleCommandsAre
 
   // 0.5 s on, the bridge samples our trajectory (from_planner) -- its numbers, 2 cm off, do not
   // matter: the plan continues our own curve exactly.
-  w.t += 0.5;
-  w.odom.position = s.position(w.t);
-  w.odom.velocity = s.velocity(w.t);
-  w.odom.stamp_s = w.t;
+  w.fly_along(s, w.t + 0.5);
   FsmInputs in = w.inputs();
   CommandedState cmd;
   cmd.stamp_s = w.t;
@@ -191,10 +192,7 @@ TEST(PlannerFsmInputs, OwnTrajectoryWinsWhileTheBridgeFliesItAndStaleCommandsAre
 
   // A bridge hold 0.3 s old (odometry timeout 0.2 s) is not trusted either.
   const UniformBspline s2 = second.position_spline();
-  w.t += 0.1;
-  w.odom.position = s2.position(w.t);
-  w.odom.velocity = s2.velocity(w.t);
-  w.odom.stamp_s = w.t;
+  w.fly_along(s2, w.t + 0.1);
   in = w.inputs();
   cmd.from_planner = false;
   cmd.stamp_s = w.t - 0.3;
@@ -254,10 +252,7 @@ TEST(PlannerFsmInputs, PeriodSlackLetsATimerDrivenReplanComeHalfAStepEarly) {
   const UniformBspline s = out.trajectory->position_spline();
   const double t0 = w.t;
   auto at = [&](double dt) {
-    w.t = t0 + dt;
-    w.odom.position = s.position(w.t);
-    w.odom.velocity = s.velocity(w.t);
-    w.odom.stamp_s = w.t;
+    w.fly_along(s, t0 + dt);
     return w.inputs();
   };
   out = fsm.step(at(0.08));  // 0.1 - 0.0167 = 0.0833 s not yet reached
@@ -281,10 +276,7 @@ TEST(PlannerFsmInputs, APeriodicReplanWaitsForTheNextObstacleListUpToTheWait) {
   const UniformBspline s = out.trajectory->position_spline();
   const double t0 = w.t;
   auto at = [&](double dt, double list_stamp_dt) {
-    w.t = t0 + dt;
-    w.odom.position = s.position(w.t);
-    w.odom.velocity = s.velocity(w.t);
-    w.odom.stamp_s = w.t;
+    w.fly_along(s, t0 + dt);
     FsmInputs in = w.inputs();
     in.obstacles_stamp_s = t0 + list_stamp_dt;
     return in;
@@ -316,10 +308,7 @@ TEST(PlannerFsmInputs, WithoutRequiredObstaclesAPeriodicReplanDoesNotWait) {
   StepOutput out = fsm.step(w.inputs());
   ASSERT_TRUE(out.trajectory);
   const UniformBspline s = out.trajectory->position_spline();
-  w.t += 0.1;
-  w.odom.position = s.position(w.t);
-  w.odom.velocity = s.velocity(w.t);
-  w.odom.stamp_s = w.t;
+  w.fly_along(s, w.t + 0.1);
   out = fsm.step(w.inputs());
   EXPECT_TRUE(out.replanned);
   EXPECT_EQ(out.reason, "period");
