@@ -24,9 +24,9 @@ processes:
     # vehicle limits cap the planner's (corridor_person: 1.5 m/s, as the paper flew it).
     # map.bound_predictions=false: bounded predictions grow at the walker's speed once he reaches
     # a wall; uncapped that filled the end of the 2.8 m corridor and the hover dodge failed (0 of
-    # 3 with, 8 of 8 without). With the 1 m cap (map.bound_prediction_growth_max_m) the dodge
-    # passed 4 of 4 with them on, but that was before the planner's last changes; kept off until
-    # the system benchmark has been rerun with them on.
+    # 3 with, 8 of 8 without). With the 1 m cap (map.bound_prediction_growth_max_m) and today's
+    # planner the dodge passes 11 of 14 with them on (10 of 10 off); they save
+    # paper_table2_n20_v1 seed 16 with true obstacles, not with perception. So: off.
     command: [kestrel-planner, --flight-area, "${scenario}", --set, "map.bound_predictions=false", --set, "process.obstacles_source=${obstacles}",
               --set, "process.obstacles_required=${obstacles_required}"]
   - name: mission
