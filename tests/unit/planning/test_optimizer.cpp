@@ -216,11 +216,7 @@ TEST(BsplineOptimizer, PushesControlPointsOutOfAPredictedEllipsoid) {
 
 TEST(BsplineOptimizer, BendsAroundAStaticBoxWithAnchors) {
   // A 0.6 x 0.6 m pillar on the straight line from (0,0,1) to (4,0,1).
-  mapping::LocalGrid grid(Vector3d(-1, -3, 0), 0.1, Eigen::Vector3i(60, 60, 30), 0.2);
-  for (int ix = 27; ix < 33; ++ix)
-    for (int iy = 27; iy < 33; ++iy)
-      for (int iz = 0; iz < 30; ++iz) grid.set_occupied(Eigen::Vector3i(ix, iy, iz), true);
-  grid.update_inflation();
+  const mapping::LocalGrid grid = test::wall_grid(Vector3d(-1, -3, 0), Eigen::Vector3i(60, 60, 30), 0.2, 27, 33, 27, 33);
   const FittedBspline fit = straight(Vector3d(0, 0.02, 1.0), Vector3d(2, 0, 0), 2.0, 20);
   BsplineOptimizerConfig cfg;
   cfg.max_velocity_mps = 3.0;

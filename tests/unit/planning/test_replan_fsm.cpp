@@ -11,6 +11,7 @@
 #include "kestrel/planning/replan_fsm.hpp"
 #include "kestrel/planning/trajectory_checker.hpp"
 #include "moving_sphere.hpp"
+#include "wall_grid.hpp"
 
 namespace kestrel::planning {
 namespace {
@@ -248,10 +249,7 @@ TEST(ReplanFsm, EmergencyStopWhenNothingIsSafeThenRecovers) {
 
 TEST(ReplanFsm, GoalInsideAnObstacleIsRefused) {
   Script s;
-  for (int ix = 90; ix < 100; ++ix)
-    for (int iy = 45; iy < 55; ++iy)
-      for (int iz = 0; iz < 30; ++iz) s.grid.set_occupied(Eigen::Vector3i(ix, iy, iz), true);
-  s.grid.update_inflation();
+  test::add_wall(s.grid, 90, 100, 45, 55);
   s.fsm.set_goal(Vector3d(4.5, 0, 1));
   const StepOutput out = s.step();
   EXPECT_FALSE(out.trajectory);
