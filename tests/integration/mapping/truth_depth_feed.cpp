@@ -1,5 +1,6 @@
 #include "truth_depth_feed.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include "kestrel/runtime/convert.hpp"
@@ -25,7 +26,7 @@ void TruthDepthFeed::on_truth(const kestrel_msgs::msg::SimTruth& m) {
   const Eigen::Isometry3d T = runtime::from_msg(m.vehicle_pose());
   const double stamp = runtime::to_seconds(m.header().stamp());
   truth_.push_back({stamp, T.translation(), Eigen::Quaterniond(T.linear())});
-  sim_offset_s_ = stamp - m.sim_time_s();
+  if (m.agents_moving()) agents_offset_s_ = stamp - m.agents_time_s();
   while (truth_.size() > kTruthKept) truth_.pop_front();
   while (!waiting_.empty() && runtime::to_seconds(waiting_.front()->header().stamp()) <= truth_.back().stamp_s) {
     process(*waiting_.front());
@@ -89,7 +90,9 @@ void TruthDepthFeed::process(const sensor_msgs::msg::Image& m) {
   std::memcpy(depth_.data(), m.data().data(), depth_.size() * 2);  // little endian, as the message says
   f.depth = depth_.data();
   f.T_world_camera = T_world_body * T_body_camera_;
-  f.sim_time_s = f.stamp_s - sim_offset_s_;
+  // Before the agents walk they stand at their t = 0 places; a frame taken just before they
+  // started (but delivered after) is clamped to that.
+  f.agents_time_s = agents_offset_s_ ? std::max(0.0, f.stamp_s - *agents_offset_s_) : 0.0;
   on_frame_(f);
 }
 

@@ -12,6 +12,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "kestrel/common/camera.hpp"
@@ -26,8 +27,8 @@ struct TruthDepthFrame {
   const std::uint16_t* depth;  // camera.width * camera.height millimetres, row major
   PinholeCamera camera;
   Eigen::Isometry3d T_world_camera;
-  double stamp_s;     // the image's stamp (system clock)
-  double sim_time_s;  // the same instant on the simulator's clock
+  double stamp_s;        // the image's stamp (system clock)
+  double agents_time_s;  // the same instant on the agents' clock (0 until they start walking)
 };
 
 class TruthDepthFeed {
@@ -51,7 +52,11 @@ class TruthDepthFeed {
   std::function<void(const TruthDepthFrame&)> on_frame_;
   runtime::Latest<sensor_msgs::msg::CameraInfo> info_;
   std::deque<PoseSample> truth_;
-  double sim_offset_s_ = 0.0;  // system-clock stamp minus sim time, from the latest truth
+  // System-clock stamp minus the agents' clock, from the latest truth once they walk. The agents'
+  // clock is not the sim clock: it starts when the vehicle enters OFFBOARD (sim agents_start), so
+  // the world's agent_states() must be asked at agents_time_s, else every agent is placed
+  // seconds ahead on its path and its points are taken for static ones.
+  std::optional<double> agents_offset_s_;
   std::deque<std::shared_ptr<sensor_msgs::msg::Image>> waiting_;
   std::vector<std::uint16_t> depth_;
   // Last: they deliver once everything above exists.

@@ -14,7 +14,8 @@
 //   - sim/truth: the vehicle reaches each goal with no collision;
 //   - with --obstacles yes (perception/obstacles published, process.obstacles_required): every
 //     trajectory's header.stamp is the stamp of a published obstacle list (0 only for a brake
-//     made without fresh obstacles);
+//     made without fresh obstacles), and the obstacles it reported dynamic were the true agents
+//     (at least 10 such reports, each within 0.2 m of an agent's true centre);
 //   - with --stale-leg N --stop-file F: 1 s into leg N the judge creates F, which stops the
 //     obstacle publisher; the planner must brake (EMERGENCY_STOP, "moving obstacles missing or
 //     stale", health degraded, only brakes published) and the vehicle stop short of the goal;
@@ -88,11 +89,13 @@ struct TruthSample {
   uint32_t collisions;
   double min_clearance_m;
   double clearance_m;
+  std::vector<Vector3d> agents;  // every agent's true centre
 };
 
 struct ObstacleListSeen {
   int64_t stamp_ns;
   std::vector<Vector3d> positions;
+  std::vector<Vector3d> dynamic_in_view;  // positions of the obstacles reported dynamic and not lost
 };
 
 kestrel::planning::Trajectory trajectory_from_msg(const kestrel_msgs::msg::BsplineTrajectory& m) {
@@ -142,9 +145,11 @@ class Judge {
                    Subscriber<kestrel_msgs::msg::SimTruth>::Callback(
                        [this](const kestrel_msgs::msg::SimTruth& m, const SampleMeta&) {
                          std::lock_guard<std::mutex> l(mutex_);
-                         truth_.push_back({to_seconds(m.header().stamp()), from_msg(m.vehicle_pose().position()),
-                                           from_msg(m.vehicle_velocity()).norm(), m.collisions(), m.min_clearance_m(),
-                                           m.clearance_m()});
+                         TruthSample s{to_seconds(m.header().stamp()), from_msg(m.vehicle_pose().position()),
+                                       from_msg(m.vehicle_velocity()).norm(), m.collisions(), m.min_clearance_m(),
+                                       m.clearance_m(), {}};
+                         for (const auto& a : m.agents()) s.agents.push_back(from_msg(a.position()));
+                         truth_.push_back(std::move(s));
                        }),
                    SubscriberOptions{Delivery::Immediate, 0}),
         ack_sub_(node, kestrel::topics::vehicle_command_ack,
@@ -188,8 +193,12 @@ class Judge {
                            [this](const kestrel_msgs::msg::ObstacleArray& m, const SampleMeta&) {
                              std::lock_guard<std::mutex> l(mutex_);
                              obstacle_stamps_.insert(to_ns(m.header().stamp()));
-                             ObstacleListSeen seen{to_ns(m.header().stamp()), {}};
-                             for (const auto& o : m.obstacles()) seen.positions.push_back(from_msg(o.position()));
+                             ObstacleListSeen seen{to_ns(m.header().stamp()), {}, {}};
+                             for (const auto& o : m.obstacles()) {
+                               seen.positions.push_back(from_msg(o.position()));
+                               if (o.classification() == kestrel_msgs::msg::Obstacle_Constants::CLASS_DYNAMIC && !o.lost())
+                                 seen.dynamic_in_view.push_back(from_msg(o.position()));
+                             }
                              obstacle_lists_.push_back(std::move(seen));
                            }),
                        SubscriberOptions{Delivery::Immediate, 0}) {
@@ -455,6 +464,38 @@ class Judge {
     return os.str();
   }
 
+  // The moving obstacles the planner was told of were the true ones: the walker was reported
+  // dynamic (in view) in at least kMinDynamicReports lists, each such report within
+  // kMaxReportError_m of a true agent at the list's stamp (the nearest sim/truth sample, 30 Hz).
+  // A perception whose agents are placed on the wrong clock fails here, not by chance later.
+  void judge_obstacles_against_truth(const std::vector<TruthSample>& truth) {
+    constexpr std::size_t kMinDynamicReports = 10;
+    constexpr double kMaxReportError_m = 0.2;
+    std::vector<ObstacleListSeen> lists;
+    {
+      std::lock_guard<std::mutex> l(mutex_);
+      lists = obstacle_lists_;
+    }
+    std::size_t reports = 0;
+    double worst = 0.0;
+    for (const ObstacleListSeen& list : lists) {
+      if (list.dynamic_in_view.empty() || truth.empty()) continue;
+      const double t = 1e-9 * static_cast<double>(list.stamp_ns);
+      const TruthSample* at = &truth.front();
+      for (const TruthSample& s : truth)
+        if (std::abs(s.stamp_s - t) < std::abs(at->stamp_s - t)) at = &s;
+      for (const Vector3d& p : list.dynamic_in_view) {
+        double nearest = 1e9;
+        for (const Vector3d& a : at->agents) nearest = std::min(nearest, (p - a).norm());
+        worst = std::max(worst, nearest);
+        ++reports;
+      }
+    }
+    check(reports >= kMinDynamicReports && worst <= kMaxReportError_m,
+          std::to_string(reports) + " dynamic obstacle reports (>= " + std::to_string(kMinDynamicReports) +
+              "), each within " + fmt(kMaxReportError_m) + " m of a true agent (worst " + fmt(worst) + " m)");
+  }
+
   void judge_streams() {
     std::vector<Received> trajectories;
     std::vector<kestrel_msgs::msg::PlannerStatus> statuses;
@@ -510,6 +551,7 @@ class Judge {
     if (o_.obstacles) {
       check(stamps_ok && stamped > 0, std::to_string(stamped) + " trajectories stamped with the depth stamp of a published "
                                       "obstacle list, the others brakes");
+      judge_obstacles_against_truth(truth);
     } else {
       check(stamps_ok, "header.stamp 0 on every trajectory (no obstacle list used)");
     }

@@ -10,7 +10,8 @@
 //     header.stamp = the depth image's stamp and frame_index = the scan's, as perception sends
 //     them; inflation_m --inflation-m (perception's output.inflation_m).
 // The world (agents) is the one kestrel-sim runs: same --scenario and --seed; the image stamps
-// map onto its sim time through sim/truth (stamp − sim_time_s). Frames and the camera's true
+// map onto the agents' clock through sim/truth (stamp − agents_time_s; the agents start walking
+// when the vehicle enters OFFBOARD, not at the sim's t = 0). Frames and the camera's true
 // pose (the mount of --sim-config) are paired by tests/integration/mapping/truth_depth_feed.hpp.
 //
 // --stop-file PATH: while that file exists no obstacle list is published (a perception whose
@@ -63,8 +64,8 @@ class TruthPerception {
   void process(const test::TruthDepthFrame& f) {
     mapping::Scan scan;
     builder_.build(f.depth, f.camera, f.T_world_camera, frame_index_++, f.stamp_s, &scan);
-    // Agents at the frame's sim time; every stamp of the list is the image's (wall clock).
-    const mapping::ObstacleList list = obstacles_.update(&scan, f.sim_time_s);
+    // Agents at the frame's instant on their clock; every stamp of the list is the image's (wall clock).
+    const mapping::ObstacleList list = obstacles_.update(&scan, f.agents_time_s);
     kestrel_msgs::msg::Scan scan_msg;
     mapping::msgs::to_msg(scan, &scan_msg);
     scan_pub_.publish(scan_msg);
