@@ -12,6 +12,9 @@
 //                    everything it sees (no Re-Free) - the ablation
 //
 //   build/bin/kestrel-bench-system [--scenarios all|a,b] [--seeds 20] [--variants ...] [--out report/system]
+// Every flight is launched from a copy of config/ taken at start (<out>/config, through
+// KESTREL_CONFIG_DIR and KESTREL_SCENARIO_DIR): editing the working tree's YAML during an
+// hour-long run changes none of its flights, and the folder records what was flown.
 // Not part of CI: 10 scenarios x 20 seeds x 3 variants is ~7 hours of real-time flight.
 #include <sys/wait.h>
 #include <unistd.h>
@@ -77,16 +80,26 @@ int main(int argc, char** argv) {
   const std::string source = KESTREL_SOURCE_DIR;
   std::error_code ec;
   const std::string bin = fs::read_symlink("/proc/self/exe", ec).parent_path().string();
+  // The configuration snapshot every flight of this run reads.
+  out = fs::absolute(out).lexically_normal().string();
+  const std::string config = out + "/config";
+  fs::create_directories(out, ec);
+  fs::remove_all(config, ec);
+  fs::copy(source + "/config", config, fs::copy_options::recursive, ec);
+  if (ec) {
+    std::cerr << "kestrel-bench-system: cannot copy " << source << "/config to " << config << ": " << ec.message() << "\n";
+    return 2;
+  }
   std::vector<std::string> scenarios;
   if (scenarios_arg == "all") {
-    for (const auto& e : fs::directory_iterator(source + "/config/scenarios"))
+    for (const auto& e : fs::directory_iterator(config + "/scenarios"))
       if (e.path().extension() == ".yaml") scenarios.push_back(e.path().stem().string());
     std::sort(scenarios.begin(), scenarios.end());
   } else {
     scenarios = split(scenarios_arg);
   }
   for (const auto& s : scenarios) {
-    if (!fs::exists(source + "/config/scenarios/" + s + ".yaml")) {
+    if (!fs::exists(config + "/scenarios/" + s + ".yaml")) {
       std::cerr << "kestrel-bench-system: no scenario '" << s << "' in config/scenarios\n";
       return 2;
     }
@@ -110,9 +123,10 @@ int main(int argc, char** argv) {
         const std::string dir = out + "/" + variant;
         fs::create_directories(dir);
         const std::string log = dir + "/" + scenario + "_seed" + std::to_string(seed) + ".log";
-        std::string cmd = "ROS_DOMAIN_ID=" + std::to_string(domain) + " timeout -s INT -k 20 " +
-                          std::to_string(static_cast<int>(flight_timeout_s)) + " " + bin + "/kestrel launch " + source +
-                          "/config/launch/sim_flight.yaml --arg scenario=" + scenario +
+        std::string cmd = "KESTREL_CONFIG_DIR=" + config + " KESTREL_SCENARIO_DIR=" + config + "/scenarios ROS_DOMAIN_ID=" +
+                          std::to_string(domain) + " timeout -s INT -k 20 " +
+                          std::to_string(static_cast<int>(flight_timeout_s)) + " " + bin + "/kestrel launch " + config +
+                          "/launch/sim_flight.yaml --arg scenario=" + scenario +
                           " --arg seed=" + std::to_string(seed) + " --arg report_dir=" + dir;
         for (const auto& a : kVariants.at(variant)) cmd += " --arg " + a;
         cmd += " > " + log + " 2>&1";
@@ -135,7 +149,8 @@ int main(int argc, char** argv) {
   std::strftime(when, sizeof(when), "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
   pre << "Run " << when << ", " << seeds << " seeds (" << first_seed << ".." << first_seed + seeds - 1 << ") per scenario "
       << "and variant, flown in real time through `kestrel launch config/launch/sim_flight.yaml`; " << flights.size()
-      << " flights in " << std::fixed << std::setprecision(2) << hours << " h on " << sysconf(_SC_NPROCESSORS_ONLN)
+      << " flights (configuration: the copy of config/ in `" << fs::path(config).filename().string()
+      << "/` beside this file) in " << std::fixed << std::setprecision(2) << hours << " h on " << sysconf(_SC_NPROCESSORS_ONLN)
       << " cores; load average before / after " << load_before << " / " << load_average()
       << ". Success = goal reached with zero collisions, judged by sim/truth. Latencies: median of the flights' p50, "
          "worst flight's p99.";
