@@ -10,6 +10,7 @@
 
 #include "kestrel/runtime/convert.hpp"
 #include "kestrel/sim/top_down_plot.hpp"
+#include "kestrel/sim/truth.hpp"
 
 namespace kestrel::mission {
 
@@ -130,6 +131,7 @@ void MissionProcess::on_truth(const kestrel_msgs::msg::SimTruth& t) {
       return;
     }
   }
+  const bool collision_began = truth_ && t.collisions() > truth_->collisions();
   truth_ = t;
   truth_offset_s_ = to_seconds(t.header().stamp()) - t.sim_time_s();
   if (t.agents_moving()) agents_offset_s_ = t.sim_time_s() - t.agents_time_s();
@@ -141,6 +143,23 @@ void MissionProcess::on_truth(const kestrel_msgs::msg::SimTruth& t) {
   p.collisions = t.collisions();
   p.goal_reached = t.goal_reached();
   record_.add(p);
+  if (collision_began && record_.flying() && !first_collision_) note_first_collision(t);
+}
+
+void MissionProcess::note_first_collision(const kestrel_msgs::msg::SimTruth& t) {
+  CollisionContext c;
+  c.t_s = t.sim_time_s() - record_.flight_start_s();
+  c.position_m = from_msg(t.vehicle_pose().position());
+  c.speed_mps = from_msg(t.vehicle_velocity()).norm();
+  // What it hit, judged as the simulator judges it (sim/truth says only that it did).
+  const sim::SphereClearance sc = sim::sphere_clearance(*world_, c.position_m, t.agents_time_s(), t.vehicle_radius_m());
+  c.with = sc.static_m <= sc.agents_m ? "static obstacle " + std::to_string(sc.static_index)
+                                      : "agent " + std::to_string(sc.agent_index);
+  c.planner_state = planner_ ? planner_state(planner_->state()) : "-";
+  c.planner_last_failure = planner_ ? planner_->last_failure() : "";
+  c.since_emergency_stop_s = emergency_stop_since_s_ ? t.sim_time_s() - *emergency_stop_since_s_ : -1.0;
+  spdlog::warn("first collision: {}", describe(c));
+  first_collision_ = c;
 }
 
 void MissionProcess::on_obstacles(const kestrel_msgs::msg::ObstacleArray& o, const runtime::SampleMeta& meta) {
@@ -184,6 +203,8 @@ void MissionProcess::on_status(const kestrel_msgs::msg::PlannerStatus& s) {
     if (truth_) replan_points_.push_back(from_msg(truth_->vehicle_pose().position()));
   }
   last_replans_ = s.replans();
+  const bool entered_stop = s.state() == PS::EMERGENCY_STOP && (!planner_ || planner_->state() != PS::EMERGENCY_STOP);
+  if (entered_stop && truth_) emergency_stop_since_s_ = truth_->sim_time_s();
   planner_ = s;
 }
 
@@ -422,6 +443,7 @@ void MissionProcess::write_report() {
   }
   r.replans = replan_ms_.size();
   r.planner_failures = planner_ ? planner_->failures() : 0;
+  r.first_collision = first_collision_;
   for (const auto& [name, c] : components_) {
     if (c.cpu_samples == 0) continue;
     r.cpu_percent[name] = c.cpu_sum / c.cpu_samples;

@@ -67,6 +67,7 @@ class MissionProcess {
   void on_trajectory(const kestrel_msgs::msg::BsplineTrajectory& t, const runtime::SampleMeta& meta);
   void on_status(const kestrel_msgs::msg::PlannerStatus& s);
   void on_health(const kestrel_msgs::msg::Health& h);
+  void note_first_collision(const kestrel_msgs::msg::SimTruth& t);
   void send(uint8_t command, float altitude_m = 0.0f);
   bool command_done(bool* accepted);
   void finish(const std::string& outcome);
@@ -113,6 +114,8 @@ class MissionProcess {
   double last_ellipse_s_ = -1.0;
   std::string outcome_;
   bool failed_abort_ = false;
+  std::optional<double> emergency_stop_since_s_;  // sim time the planner last entered EMERGENCY_STOP
+  std::optional<CollisionContext> first_collision_;
 
   runtime::Publisher<kestrel_msgs::msg::VehicleCommand> command_pub_;
   runtime::Publisher<geometry_msgs::msg::PoseStamped> goal_pub_;

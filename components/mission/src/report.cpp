@@ -64,7 +64,26 @@ std::string to_json(const MissionReport& r) {
     o << (first ? "" : ", ") << quote(name) << ": " << num(v, 1);
     first = false;
   }
-  o << "}\n}\n";
+  o << "}";
+  if (const auto& c = r.first_collision) {
+    o << ",\n  \"first_collision\": {\"t_s\": " << num(c->t_s) << ", \"position_m\": [" << num(c->position_m.x()) << ", "
+      << num(c->position_m.y()) << ", " << num(c->position_m.z()) << "], \"speed_mps\": " << num(c->speed_mps)
+      << ", \"with\": " << quote(c->with) << ", \"planner_state\": " << quote(c->planner_state)
+      << ", \"planner_last_failure\": " << quote(c->planner_last_failure)
+      << ", \"since_emergency_stop_s\": " << num(c->since_emergency_stop_s) << ", \"description\": " << quote(describe(*c))
+      << "}";
+  }
+  o << "\n}\n";
+  return o.str();
+}
+
+std::string describe(const CollisionContext& c) {
+  std::ostringstream o;
+  o << num(c.t_s, 1) << " s after the goal, at (" << num(c.position_m.x(), 2) << ", " << num(c.position_m.y(), 2) << ", "
+    << num(c.position_m.z(), 2) << ") at " << num(c.speed_mps, 2) << " m/s, with " << c.with << "; planner "
+    << c.planner_state;
+  if (c.since_emergency_stop_s >= 0.0) o << " (last EMERGENCY_STOP " << num(c.since_emergency_stop_s, 2) << " s before)";
+  if (!c.planner_last_failure.empty()) o << ", last failure: " << c.planner_last_failure;
   return o.str();
 }
 
@@ -80,6 +99,7 @@ std::string to_markdown(const MissionReport& r, const std::string& picture_file)
   o << "| path length | " << num(f.path_length_m, 1) << " m |\n";
   o << "| mean speed / max speed | " << num(f.mean_speed_mps, 2) << " / " << num(f.max_speed_mps, 2) << " m/s |\n";
   o << "| replans (failures) | " << r.replans << " (" << r.planner_failures << ") |\n\n";
+  if (r.first_collision) o << "First collision: " << describe(*r.first_collision) << ".\n\n";
   const auto& p = r.perception;
   o << "## Perception against truth\n\n";
   o << "Dynamic obstacles reported: " << p.dynamic_reports << " over " << p.frames << " frames; matched to an agent: "

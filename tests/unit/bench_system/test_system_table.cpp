@@ -26,7 +26,11 @@ std::string write_report(const std::string& name, bool success, int collisions, 
                       << ", \"max_speed_mps\": 2.5},\n  \"timings_ms\": {\"latency depth -> obstacles\": {\"p50\": "
                       << obst_p50 << ", \"p99\": " << obst_p99
                       << ", \"max\": 99.0, \"mean\": 1.0, \"count\": 300}},\n  \"cpu_percent\": {\"perception\": "
-                      << cpu_perception << "},\n  \"rss_mb\": {\"perception\": 50.0}\n}\n";
+                      << cpu_perception << "},\n  \"rss_mb\": {\"perception\": 50.0}"
+                      << (collisions > 0 ? ",\n  \"first_collision\": {\"t_s\": 3.0, \"description\": \"3.0 s after the goal, "
+                                           "with agent 4; planner EMERGENCY_STOP\"}"
+                                         : "")
+                      << "\n}\n";
   return path;
 }
 
@@ -66,6 +70,20 @@ TEST(SystemTable, FoldsFlightsOfOneScenarioAndVariant) {
   EXPECT_EQ(rows[1].variant, "truth_obstacles");
   EXPECT_EQ(rows[1].successes, 1);
 
-  const std::string md = kestrel::bench::to_markdown(rows, "test");
+  EXPECT_EQ(flights[2].first_collision, "3.0 s after the goal, with agent 4; planner EMERGENCY_STOP");
+  EXPECT_EQ(flights[0].first_collision, "");
+
+  const std::string md = kestrel::bench::to_markdown(rows, flights, "test");
   EXPECT_NE(md.find("| crossing | perception | 2/4 (50 %), 1 no report | 2 (1) |"), std::string::npos) << md;
+  // The failed flights, each on its own line; the successful ones are not listed.
+  EXPECT_NE(md.find("| crossing | perception | 3 | goal reached with collisions | 2 | -0.10 | 3.0 s after the goal, with "
+                    "agent 4; planner EMERGENCY_STOP |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| crossing | perception | 4 | no report (/nonexistent/report.json) | 0 | - | - |"), std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("| crossing | perception | 1 |"), std::string::npos) << md;
+  const std::string json = kestrel::bench::to_json(rows, flights, "");
+  EXPECT_NE(json.find("\"first_collision\": \"3.0 s after the goal, with agent 4; planner EMERGENCY_STOP\""),
+            std::string::npos);
 }

@@ -158,8 +158,8 @@ int main(int argc, char** argv) {
   fields << "  \"seeds\": " << seeds << ", \"first_seed\": " << first_seed << ", \"hours\": " << hours
          << ", \"load_before\": \"" << load_before << "\", \"load_after\": \"" << load_average() << "\",\n";
   std::ofstream(out + "/system.json") << kestrel::bench::to_json(rows, flights, fields.str());
-  std::ofstream(out + "/system.md") << kestrel::bench::to_markdown(rows, pre.str());
-  std::cout << kestrel::bench::to_markdown(rows, pre.str());
+  std::ofstream(out + "/system.md") << kestrel::bench::to_markdown(rows, flights, pre.str());
+  std::cout << kestrel::bench::to_markdown(rows, flights, pre.str());
   std::cerr << "[bench] wrote " << out << "/system.json and " << out << "/system.md\n";
   return 0;
 }

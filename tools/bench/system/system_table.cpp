@@ -67,6 +67,7 @@ FlightResult read_flight(const std::string& path, const std::string& scenario, c
                                                      : fl["min_clearance_m"].as<double>();
   f.time_s = fl["time_s"].IsNull() ? 0.0 : fl["time_s"].as<double>();
   f.mean_speed_mps = fl["mean_speed_mps"].IsNull() ? 0.0 : fl["mean_speed_mps"].as<double>();
+  if (const YAML::Node c = j["first_collision"]; c && c["description"]) f.first_collision = c["description"].as<std::string>();
   const YAML::Node t = j["timings_ms"];
   f.depth_to_obstacles_ms = read_percentiles(t, "latency depth -> obstacles");
   f.depth_to_trajectory_ms = read_percentiles(t, "latency depth -> trajectory");
@@ -175,21 +176,27 @@ std::string to_json(const std::vector<TableRow>& rows, const std::vector<FlightR
   o << "  ],\n  \"flights\": [\n";
   for (std::size_t i = 0; i < flights.size(); ++i) {
     const FlightResult& f = flights[i];
-    std::string outcome;
-    for (char c : f.outcome) {
-      if (c == '"' || c == '\\') outcome += '\\';
-      outcome += c;
-    }
+    const auto escaped = [](const std::string& in) {
+      std::string e;
+      for (char c : in) {
+        if (c == '"' || c == '\\') e += '\\';
+        e += c;
+      }
+      return e;
+    };
     o << "    {\"scenario\": \"" << f.scenario << "\", \"variant\": \"" << f.variant << "\", \"seed\": " << f.seed
       << ", \"success\": " << (f.success ? "true" : "false") << ", \"collisions\": " << f.collisions
       << ", \"min_clearance_m\": " << num(f.min_clearance_m, 3) << ", \"time_s\": " << num(f.time_s, 2)
-      << ", \"outcome\": \"" << outcome << "\"}" << (i + 1 < flights.size() ? "," : "") << "\n";
+      << ", \"outcome\": \"" << escaped(f.outcome) << "\""
+      << (f.first_collision.empty() ? "" : ", \"first_collision\": \"" + escaped(f.first_collision) + "\"") << "}"
+      << (i + 1 < flights.size() ? "," : "") << "\n";
   }
   o << "  ]\n}\n";
   return o.str();
 }
 
-std::string to_markdown(const std::vector<TableRow>& rows, const std::string& preamble) {
+std::string to_markdown(const std::vector<TableRow>& rows, const std::vector<FlightResult>& flights,
+                        const std::string& preamble) {
   std::ostringstream o;
   o << "# System benchmark\n\n" << preamble << "\n\n";
   o << "| scenario | variant | success | collisions (flights) | min clearance min / median (m) | v_mean (m/s) | "
@@ -214,6 +221,21 @@ std::string to_markdown(const std::vector<TableRow>& rows, const std::string& pr
       first = false;
     }
     o << " |\n";
+  }
+  bool any_failed = false;
+  for (const auto& f : flights) any_failed = any_failed || !f.success;
+  if (any_failed) {
+    o << "\nFailed flights (first collision: from the flight's report; the planner's state and last failure as "
+         "planner/status gave them):\n\n| scenario | variant | seed | outcome | collisions | min clearance (m) | "
+         "first collision |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& f : flights) {
+      if (f.success) continue;
+      std::string first = f.first_collision.empty() ? "-" : f.first_collision;
+      for (char& c : first)
+        if (c == '|') c = '/';  // a table cell
+      o << "| " << f.scenario << " | " << f.variant << " | " << f.seed << " | " << f.outcome << " | " << f.collisions
+        << " | " << (f.report_found ? num(f.min_clearance_m, 2) : "-") << " | " << first << " |\n";
+    }
   }
   return o.str();
 }

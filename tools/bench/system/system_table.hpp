@@ -22,6 +22,7 @@ struct FlightResult {
   double min_clearance_m = 0.0;
   double time_s = 0.0, mean_speed_mps = 0.0;
   std::string outcome;
+  std::string first_collision;  // report.json first_collision.description ("" when none)
   Percentiles depth_to_obstacles_ms, depth_to_trajectory_ms, replan_ms;
   std::map<std::string, double> cpu_percent, rss_mb;
 };
@@ -53,6 +54,8 @@ std::vector<TableRow> fold(const std::vector<FlightResult>& flights);
 
 std::string to_json(const std::vector<TableRow>& rows, const std::vector<FlightResult>& flights,
                     const std::string& preamble_json_fields);
-std::string to_markdown(const std::vector<TableRow>& rows, const std::string& preamble);
+// The table, then every failed flight (seed, outcome, collisions, clearance, the first collision).
+std::string to_markdown(const std::vector<TableRow>& rows, const std::vector<FlightResult>& flights,
+                        const std::string& preamble);
 
 }  // namespace kestrel::bench

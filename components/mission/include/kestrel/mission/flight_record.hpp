@@ -36,6 +36,7 @@ class FlightRecord {
   // Ends the flight phase (goal reached, timeout or abort) at sim time t_s.
   void end_flight(double t_s);
   bool flying() const { return started_ && !ended_; }
+  double flight_start_s() const { return start_s_; }  // sim time the goal was sent (0 before)
   FlightSummary summary() const;
   const std::vector<TruthPoint>& points() const { return points_; }
   // Samples within the flight phase.

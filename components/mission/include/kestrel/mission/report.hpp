@@ -2,7 +2,9 @@
 // report.json (for scripts and the system benchmark) and report.md (for people).
 #pragma once
 
+#include <Eigen/Core>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "kestrel/common/stats.hpp"
@@ -10,6 +12,19 @@
 #include "kestrel/mission/perception_score.hpp"
 
 namespace kestrel::mission {
+
+// What was going on at the flight's first collision (sim/truth's count rising during the flight),
+// so a failed flight says why without its log: where and how fast the vehicle was, what it hit
+// (the simulator's world, as the simulator judges it), and what the planner was doing.
+struct CollisionContext {
+  double t_s = 0.0;  // since the goal was sent
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  double speed_mps = 0.0;
+  std::string with;                  // "agent 12", "static obstacle 3"
+  std::string planner_state;         // planner/status state at that moment ("-": none seen)
+  std::string planner_last_failure;  // its last_failure
+  double since_emergency_stop_s = -1.0;  // since the planner last entered EMERGENCY_STOP (-1: it never did)
+};
 
 struct MissionReport {
   std::string scenario;
@@ -25,11 +40,14 @@ struct MissionReport {
   uint64_t planner_failures = 0;
   std::map<std::string, double> cpu_percent;  // mean per component
   std::map<std::string, double> rss_mb;       // max per component
+  std::optional<CollisionContext> first_collision;
 };
 
 std::string to_json(const MissionReport& r);
 std::string to_markdown(const MissionReport& r, const std::string& picture_file);
 // One line for the console at the end.
 std::string one_line(const MissionReport& r);
+// The first collision in one sentence (report.md, the console, the system benchmark's table).
+std::string describe(const CollisionContext& c);
 
 }  // namespace kestrel::mission
