@@ -163,6 +163,9 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
   const double dt = 1.0 / opt.step_hz;
   const int sub = std::max(1, static_cast<int>(std::round(opt.truth_hz / opt.step_hz)));
   const double inflate = opt.vehicle_radius_m + opt.inflation_margin_m;
+  // The moving ellipsoids as kestrel-planner inflates a perception message's: by the larger of
+  // the harness's inflation and the planner's obstacles.inflation_m (planner_messages.cpp).
+  const double inflate_moving = std::max(inflate, params.replan.obstacles.inflation_m);
   std::unique_ptr<mapping::LocalGrid> grid = make_grid(world, p, opt);
   Vector3d grid_center = p;
   bool in_collision = false;
@@ -233,7 +236,7 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
     std::vector<MovingEllipsoid> obstacles;
     for (const sim::AgentState& a : world.agent_states(t)) {
       MovingEllipsoid e = a.moving_ellipsoid(t);
-      e.semi_axes.array() += inflate;
+      e.semi_axes.array() += inflate_moving;
       obstacles.push_back(e);
     }
     planning::FsmInputs in;
