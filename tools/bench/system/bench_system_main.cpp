@@ -12,6 +12,7 @@
 //                    everything it sees (no Re-Free) - the ablation
 //
 //   build/bin/kestrel-bench-system [--scenarios all|a,b] [--seeds 20] [--variants ...] [--out report/system]
+//   ... --fold-only: fly nothing, fold the reports a stopped run left under --out into the table.
 // Every flight is launched from a copy of config/ taken at start (<out>/config, through
 // KESTREL_CONFIG_DIR and KESTREL_SCENARIO_DIR): editing the working tree's YAML during an
 // hour-long run changes none of its flights, and the folder records what was flown.
@@ -75,6 +76,9 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "output folder (system.json, system.md, one folder per flight)")->capture_default_str();
   app.add_option("--flight-timeout", flight_timeout_s, "a flight still running after this is stopped, s")->capture_default_str();
   app.add_option("--domain", domain, "ROS_DOMAIN_ID of the flights")->capture_default_str();
+  bool fold_only = false;
+  app.add_flag("--fold-only", fold_only,
+               "fly nothing: fold the report.json files already under --out (a run stopped early) into the table");
   CLI11_PARSE(app, argc, argv);
 
   const std::string source = KESTREL_SOURCE_DIR;
@@ -84,10 +88,16 @@ int main(int argc, char** argv) {
   out = fs::absolute(out).lexically_normal().string();
   const std::string config = out + "/config";
   fs::create_directories(out, ec);
-  fs::remove_all(config, ec);
-  fs::copy(source + "/config", config, fs::copy_options::recursive, ec);
-  if (ec) {
-    std::cerr << "kestrel-bench-system: cannot copy " << source << "/config to " << config << ": " << ec.message() << "\n";
+  if (!fold_only) {
+    fs::remove_all(config, ec);
+    fs::copy(source + "/config", config, fs::copy_options::recursive, ec);
+  }
+  if (ec || !fs::is_directory(config + "/scenarios")) {
+    if (fold_only) {
+      std::cerr << "kestrel-bench-system: --fold-only: " << out << " holds no run (no config/scenarios in it)\n";
+    } else {
+      std::cerr << "kestrel-bench-system: cannot copy " << source << "/config to " << config << ": " << ec.message() << "\n";
+    }
     return 2;
   }
   std::vector<std::string> scenarios;
@@ -121,6 +131,11 @@ int main(int argc, char** argv) {
     for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
       for (const auto& variant : variants) {
         const std::string dir = out + "/" + variant;
+        const std::string report = dir + "/" + scenario + "_seed" + std::to_string(seed) + "/report.json";
+        if (fold_only) {
+          flights.push_back(kestrel::bench::read_flight(report, scenario, variant, static_cast<uint32_t>(seed)));
+          continue;
+        }
         fs::create_directories(dir);
         const std::string log = dir + "/" + scenario + "_seed" + std::to_string(seed) + ".log";
         std::string cmd = "KESTREL_CONFIG_DIR=" + config + " KESTREL_SCENARIO_DIR=" + config + "/scenarios ROS_DOMAIN_ID=" +
@@ -134,8 +149,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "[bench] %d/%d %s seed %d %s ... ", n, total, scenario.c_str(), seed, variant.c_str());
         const int rc = std::system(cmd.c_str());
         if (WIFSIGNALED(rc) && (WTERMSIG(rc) == SIGINT || WTERMSIG(rc) == SIGQUIT)) return 130;
-        auto f = kestrel::bench::read_flight(dir + "/" + scenario + "_seed" + std::to_string(seed) + "/report.json",
-                                             scenario, variant, static_cast<uint32_t>(seed));
+        auto f = kestrel::bench::read_flight(report, scenario, variant, static_cast<uint32_t>(seed));
         std::fprintf(stderr, "%s: %s\n", f.success ? "success" : "FAILURE", f.outcome.c_str());
         flights.push_back(f);
       }
@@ -147,12 +161,20 @@ int main(int argc, char** argv) {
   char when[64];
   const std::time_t now = std::time(nullptr);
   std::strftime(when, sizeof(when), "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-  pre << "Run " << when << ", " << seeds << " seeds (" << first_seed << ".." << first_seed + seeds - 1 << ") per scenario "
-      << "and variant, flown in real time through `kestrel launch config/launch/sim_flight.yaml`; " << flights.size()
-      << " flights (configuration: the copy of config/ in `" << fs::path(config).filename().string()
-      << "/` beside this file) in " << std::fixed << std::setprecision(2) << hours << " h on " << sysconf(_SC_NPROCESSORS_ONLN)
-      << " cores; load average before / after " << load_before << " / " << load_average()
-      << ". Success = goal reached with zero collisions, judged by sim/truth. Latencies: median of the flights' p50, "
+  if (fold_only) {
+    pre << "Folded " << when << " from the report.json files a stopped run left in this folder (this invocation flew "
+        << "nothing), " << seeds << " seeds (" << first_seed << ".." << first_seed + seeds - 1 << ") per scenario and "
+        << "variant, " << flights.size() << " flights, flown in real time through `kestrel launch "
+        << "config/launch/sim_flight.yaml` with the copy of config/ in `config/` beside this file.";
+  } else {
+    pre << "Run " << when << ", " << seeds << " seeds (" << first_seed << ".." << first_seed + seeds - 1 << ") per scenario "
+        << "and variant, flown in real time through `kestrel launch config/launch/sim_flight.yaml`; " << flights.size()
+        << " flights (configuration: the copy of config/ in `" << fs::path(config).filename().string()
+        << "/` beside this file) in " << std::fixed << std::setprecision(2) << hours << " h on "
+        << sysconf(_SC_NPROCESSORS_ONLN) << " cores; load average before / after " << load_before << " / " << load_average()
+        << ".";
+  }
+  pre << " Success = goal reached with zero collisions, judged by sim/truth. Latencies: median of the flights' p50, "
          "worst flight's p99.";
   std::ostringstream fields;
   fields << "  \"seeds\": " << seeds << ", \"first_seed\": " << first_seed << ", \"hours\": " << hours
