@@ -468,7 +468,7 @@ class Judge {
   // dynamic (in view) in at least kMinDynamicReports lists, each such report within
   // kMaxReportError_m of a true agent at the list's stamp (the nearest sim/truth sample, 30 Hz).
   // A perception whose agents are placed on the wrong clock fails here, not by chance later.
-  void judge_obstacles_against_truth(const std::vector<TruthSample>& truth) {
+  void judge_obstacles_against_truth() {
     constexpr std::size_t kMinDynamicReports = 10;
     constexpr double kMaxReportError_m = 0.2;
     std::vector<ObstacleListSeen> lists;
@@ -479,11 +479,9 @@ class Judge {
     std::size_t reports = 0;
     double worst = 0.0;
     for (const ObstacleListSeen& list : lists) {
-      if (list.dynamic_in_view.empty() || truth.empty()) continue;
-      const double t = 1e-9 * static_cast<double>(list.stamp_ns);
-      const TruthSample* at = &truth.front();
-      for (const TruthSample& s : truth)
-        if (std::abs(s.stamp_s - t) < std::abs(at->stamp_s - t)) at = &s;
+      if (list.dynamic_in_view.empty()) continue;
+      const std::optional<TruthSample> at = truth_at(1e-9 * static_cast<double>(list.stamp_ns));
+      if (!at) continue;
       for (const Vector3d& p : list.dynamic_in_view) {
         double nearest = 1e9;
         for (const Vector3d& a : at->agents) nearest = std::min(nearest, (p - a).norm());
@@ -551,7 +549,7 @@ class Judge {
     if (o_.obstacles) {
       check(stamps_ok && stamped > 0, std::to_string(stamped) + " trajectories stamped with the depth stamp of a published "
                                       "obstacle list, the others brakes");
-      judge_obstacles_against_truth(truth);
+      judge_obstacles_against_truth();
     } else {
       check(stamps_ok, "header.stamp 0 on every trajectory (no obstacle list used)");
     }
