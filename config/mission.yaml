@@ -10,4 +10,5 @@ command_timeout_s: 10.0     # a command without a final answer after this has fa
 health_timeout_s: 3.0       # a required component silent this long aborts the flight, s
 perception_gate_m: 1.0      # a dynamic obstacle matches a true agent within this distance, m
 hover_s: 0.0                # > 0: hold the start position this long instead of flying to the goal (dodge test), s
+end_at_first_collision: false  # true: a collision ends the flight there and lands (dense-world benchmarks)
 report_dir: report          # report/<scenario>_seed<N>/{report.md, report.json, flight.png}

@@ -4,6 +4,7 @@ args:
   seed: "0"              # 0: the scenario file's own seed
   report_dir: report
   hover_s: "0"           # > 0: hold the start position this long instead of flying to the goal
+  end_at_first_collision: "false"  # true: a collision ends the flight and lands (success is judged the same)
   obstacles: perception  # the planner's moving obstacles: perception, or sim (the true agents: the benchmark's upper bound), or none
   obstacles_required: "true"  # must be false with obstacles=none
   refree: "true"         # false: the map keeps everything it sees (with obstacles=none: no dynamic handling at all)
@@ -30,6 +31,7 @@ processes:
     command: [kestrel-planner, --flight-area, "${scenario}", --set, "map.bound_predictions=false", --set, "process.obstacles_source=${obstacles}",
               --set, "process.obstacles_required=${obstacles_required}"]
   - name: mission
-    command: [kestrel-mission, --report-dir, "${report_dir}", --set, "hover_s=${hover_s}"]
+    command: [kestrel-mission, --report-dir, "${report_dir}", --set, "hover_s=${hover_s}",
+              --set, "end_at_first_collision=${end_at_first_collision}"]
     exit_with: true
     delay_s: 1.0

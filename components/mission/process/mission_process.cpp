@@ -82,6 +82,7 @@ MissionParams MissionParams::from_config(const Config& c, const std::string& rep
   p.health_timeout_s = c.get_double("health_timeout_s", 1.5, 60.0);
   p.perception_gate_m = c.get_double("perception_gate_m", 0.1, 5.0);
   p.hover_s = c.get_double("hover_s", 0.0, 3600.0);
+  p.end_at_first_collision = c.get<bool>("end_at_first_collision");
   p.report_dir = c.get<std::string>("report_dir");
   if (!report_dir_flag.empty()) p.report_dir = report_dir_flag;
   return p;
@@ -359,7 +360,12 @@ void MissionProcess::tick() {
       }
       break;
     case Phase::Fly:
-      if (params_.hover_s > 0) {
+      if (params_.end_at_first_collision && first_collision_) {
+        record_.end_flight(truth_->sim_time_s());
+        outcome_ = "collided (the flight ends at its first collision)";
+        send(VC::LAND);
+        go(Phase::Land);
+      } else if (params_.hover_s > 0) {
         if (in_phase > params_.hover_s) {
           record_.end_flight(truth_->sim_time_s());
           outcome_ = "held position for " + std::to_string(static_cast<int>(params_.hover_s)) + " s";

@@ -50,6 +50,10 @@ struct MissionParams {
   // > 0: instead of flying to the goal, hold the start position this long (the planner keeps it
   // safe: the corridor_person dodge test); success is then zero collisions over the hold.
   double hover_s = 0.0;
+  // true: a collision ends the flight there (outcome "collided", then LAND), as it would end a
+  // real one. Success is unchanged - any collision fails the flight - but a benchmark of dense
+  // worlds is not kept flying into people for the rest of goal_timeout_s.
+  bool end_at_first_collision = false;
   std::string report_dir;
   static MissionParams from_config(const Config& c, const std::string& report_dir_flag);
 };

@@ -13,6 +13,8 @@
 //
 //   build/bin/kestrel-bench-system [--scenarios all|a,b] [--seeds 20] [--variants ...] [--out report/system]
 //   ... --fold-only: fly nothing, fold the reports a stopped run left under --out into the table.
+//   ... --end-at-first-collision: a collision ends the flight (and lands) instead of flying on; for
+//       the dense worlds, whose failed flights otherwise fly out the mission's 120 s goal timeout.
 // Every flight is launched from a copy of config/ taken at start (<out>/config, through
 // KESTREL_CONFIG_DIR and KESTREL_SCENARIO_DIR): editing the working tree's YAML during an
 // hour-long run changes none of its flights, and the folder records what was flown.
@@ -76,7 +78,10 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "output folder (system.json, system.md, one folder per flight)")->capture_default_str();
   app.add_option("--flight-timeout", flight_timeout_s, "a flight still running after this is stopped, s")->capture_default_str();
   app.add_option("--domain", domain, "ROS_DOMAIN_ID of the flights")->capture_default_str();
-  bool fold_only = false;
+  bool fold_only = false, end_at_first_collision = false;
+  app.add_flag("--end-at-first-collision", end_at_first_collision,
+               "each flight ends at its first collision (success is judged the same; collisions then count one "
+               "contact per failed flight): the dense worlds' failed flights do not fly on for 120 s");
   app.add_flag("--fold-only", fold_only,
                "fly nothing: fold the report.json files already under --out (a run stopped early) into the table");
   CLI11_PARSE(app, argc, argv);
@@ -144,6 +149,7 @@ int main(int argc, char** argv) {
                           "/launch/sim_flight.yaml --arg scenario=" + scenario +
                           " --arg seed=" + std::to_string(seed) + " --arg report_dir=" + dir;
         for (const auto& a : kVariants.at(variant)) cmd += " --arg " + a;
+        if (end_at_first_collision) cmd += " --arg end_at_first_collision=true";
         cmd += " > " + log + " 2>&1";
         ++n;
         std::fprintf(stderr, "[bench] %d/%d %s seed %d %s ... ", n, total, scenario.c_str(), seed, variant.c_str());
@@ -176,6 +182,10 @@ int main(int argc, char** argv) {
   }
   pre << " Success = goal reached with zero collisions, judged by sim/truth. Latencies: median of the flights' p50, "
          "worst flight's p99.";
+  // Read from the reports, so a folded run says it too.
+  if (std::any_of(flights.begin(), flights.end(), [](const auto& f) { return f.outcome.rfind("collided", 0) == 0; }))
+    pre << " Flights flown with `--end-at-first-collision`: each ended at its first collision, so the collisions "
+           "column counts the contacts of that first one and the minimum clearance is the first contact's.";
   std::ostringstream fields;
   fields << "  \"seeds\": " << seeds << ", \"first_seed\": " << first_seed << ", \"hours\": " << hours
          << ", \"load_before\": \"" << load_before << "\", \"load_after\": \"" << load_average() << "\",\n";
