@@ -11,4 +11,5 @@ kestrel_library(NAME kestrel_sim_vehicle
     ${CMAKE_CURRENT_SOURCE_DIR}/src/vehicle_autopilot.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/fc_endpoint.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/fc_endpoint_telemetry.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/realtime_stamps.cpp
   PUBLIC_LIBS kestrel_mavlink kestrel_common)

@@ -6,6 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "kestrel/sim/realtime_stamps.hpp"
 #include "kestrel/sim/truth.hpp"
 #include "kestrel/sim/vehicle_params.hpp"
 
@@ -122,6 +123,7 @@ void SimProcess::physics_loop() {
   const double dt = 1.0 / params_.physics_rate_hz;
   const int64_t period_ns = static_cast<int64_t>(std::llround(1e9 * dt));
   const int64_t start_ns = monotonic_ns();
+  RealtimeStamps stamps(system_now_ns(), start_ns);  // sim time t -> the stack's clock
   std::vector<uint8_t> buffer(65536);
   std::vector<mavlink::EncodedFrame> out;
   uint64_t steps = 0, late_steps = 0;
@@ -134,6 +136,13 @@ void SimProcess::physics_loop() {
     // due run back to back, so time_boot, agents and stamps never fall behind the wall clock.
     const uint64_t due = static_cast<uint64_t>((monotonic_ns() - start_ns) / period_ns);
     if (due > steps + 1) late_steps += due - steps - 1;
+    {
+      const int64_t before = monotonic_ns(), realtime = system_now_ns();
+      if (const int64_t step = stamps.measure(before, realtime, monotonic_ns())) {
+        spdlog::warn("system clock stepped by {:+.3f} s against the monotonic clock: stamps follow it ({} step(s))",
+                     1e-9 * static_cast<double>(step), stamps.steps());
+      }
+    }
     while (steps < due && !stop_) {
       while (std::size_t n = link_.receive(buffer.data(), buffer.size(), 0.0)) {
         endpoint_.handle_datagram(buffer.data(), n, out);
@@ -169,7 +178,7 @@ void SimProcess::physics_loop() {
         truth_.t_s = t;
         truth_.agents_t_s = agents_t;
         truth_.agents_moving = agents_origin_s.has_value();
-        truth_.stamp_ns = start_system_ns_ + static_cast<int64_t>(std::llround(t * 1e9));
+        truth_.stamp_ns = stamps.stamp_ns(t);
         truth_.position_m = s.position_m;
         truth_.velocity_mps = s.velocity_mps;
         truth_.acceleration_mps2 = s.acceleration_mps2;
@@ -192,6 +201,7 @@ void SimProcess::physics_loop() {
         h.set_counter("setpoints_accepted", k.setpoints_accepted);
         h.set_counter("physics_late_steps", late_steps);
         h.set_counter("collisions", collisions);
+        h.set_counter("realtime_clock_steps", stamps.steps());
       }
     }
     sleep_until_monotonic(start_ns + static_cast<int64_t>(steps + 1) * period_ns);

@@ -9,4 +9,5 @@ kestrel_gtest(NAME test_sim_vehicle
     vehicle_params_test.cpp
     vehicle_autopilot_test.cpp
     fc_endpoint_test.cpp
+    realtime_stamps_test.cpp
   LIBS kestrel_sim_vehicle)
