@@ -351,6 +351,19 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
     unsafe_ = false;
   }
 
+  // A goal where the vehicle already hovers (a hold command, or a goal given at rest within
+  // goal_tolerance_m): nothing was planned, so nothing would be checked and a walker could walk
+  // into the hovering vehicle. Command the hold - a stop from the commanded state, at rest at
+  // once at these speeds - so the next steps guard it like any held end.
+  if (at_goal && !current_) {
+    const Start s = plan_start(in, true);
+    Trajectory t = brake_trajectory(s.state, s.time_s, config_.brake_deceleration_mps2,
+                                    config_.brake_max_control_acceleration_mps2);
+    if (config_.yaw.enabled) t.yaw_control_points.assign(t.control_points.size(), s.yaw);
+    publish(std::move(t), &out);
+    current_is_brake_ = false;
+  }
+
   // At the goal the vehicle holds it, and keeps guarding the hold: a walker coming at the
   // hovering vehicle makes it unsafe, and the vehicle gets out of the way (the escape plans
   // below, as the goal itself is then inside his predicted ellipsoid) and comes back after.

@@ -200,6 +200,37 @@ TEST(ReplanFsm, AHeldGoalIsGuardedAndTheVehicleDodgesAWalkerThenReturns) {
   EXPECT_LT((s.odom.position - goal).norm(), 0.3);
 }
 
+// A hold command: the goal is where the vehicle already hovers, so there is nothing to plan. The
+// hold must still be commanded and guarded; before, no trajectory was ever published and a walker
+// walked through the vehicle (kestrel-bench-planner --hold: 2 collisions in every corridor_person
+// seed).
+TEST(ReplanFsm, AGoalWhereTheVehicleHoversIsCommandedAndGuarded) {
+  Script s;
+  const Vector3d here = s.odom.position;
+  s.fsm.set_goal(here);
+  const StepOutput first = s.step();
+  ASSERT_TRUE(first.trajectory) << "the hold is commanded";
+  EXPECT_EQ(s.fsm.state(), PlannerState::kGoalReached);
+  const UniformBspline hold = first.trajectory->position_spline();
+  EXPECT_LT((hold.position(hold.end_time()) - here).norm(), 1e-9);
+  EXPECT_LT(hold.velocity(hold.end_time()).norm(), 1e-9);
+  // The same walker as above: 6 m ahead at 1.5 m/s, straight at the vehicle.
+  const Vector3d walker_start = here + Vector3d(6.0, 0.0, 0.0);
+  const Vector3d walker_v(-1.5, 0.0, 0.0);
+  const double walker_t0 = s.t;
+  double min_gap = 1e9;
+  for (int k = 0; k < 500; ++k) {
+    const Vector3d walker = walker_start + (s.t - walker_t0) * walker_v;
+    s.obstacles = {sphere(walker, walker_v, 0.3 + 0.35, s.t)};
+    s.step();
+    s.advance(0.02);
+    const Vector3d now_walker = walker_start + (s.t - walker_t0) * walker_v;
+    min_gap = std::min(min_gap, (s.odom.position - now_walker).norm() - 0.3);
+  }
+  EXPECT_GT(s.published.size(), 1u) << "it got out of the way";
+  EXPECT_GT(min_gap, 0.2) << "the walker's surface came within " << min_gap << " m of the vehicle's centre";
+}
+
 TEST(ReplanFsm, EmergencyStopWhenNothingIsSafeThenRecovers) {
   Script s;
   s.fsm.set_goal(Vector3d(12, 0, 1));
