@@ -47,12 +47,15 @@ planning::PlannerParameters for_scenario(planning::PlannerParameters p, const si
   return p;
 }
 
-void draw(const sim::World& world, const bench::LoopResult& r, const std::string& variant, const std::string& path) {
+// Times in the picture are the agents' (flight time + head start), so the agents' paths and the
+// flown path's colours agree.
+void draw(const sim::World& world, const bench::LoopResult& r, const std::string& variant, double head_start_s,
+          const std::string& path) {
   sim::TopDownOverlays ov;
-  ov.window_begin_s = 0.0;
-  ov.window_end_s = std::max(1.0, r.flown_t.empty() ? 1.0 : r.flown_t.back());
+  ov.window_begin_s = head_start_s;
+  ov.window_end_s = head_start_s + std::max(1.0, r.flown_t.empty() ? 1.0 : r.flown_t.back());
   ov.flown_path = r.flown;
-  ov.flown_stamps_s = r.flown_t;
+  for (double t : r.flown_t) ov.flown_stamps_s.push_back(t + head_start_s);
   ov.replan_markers = r.replan_points;
   ov.collision_markers = r.collision_points;
   for (std::size_t i = 0; i < r.plans.size(); i += 10) {
@@ -105,6 +108,14 @@ int main(int argc, char** argv) {
   app.add_option("--min-altitude", z_min, "flight band floor, m");
   app.add_option("--max-altitude", z_max, "flight band ceiling, m (2.0: no flying over the 1.8 m agents)");
   app.add_option("--inflation-margin", opt.inflation_margin_m, "added to the vehicle radius for inflation, m");
+  app.add_option("--agents-head-start", opt.agents_head_start_s,
+                 "the agents' clock when the goal is set, s (kestrel-sim starts them at OFFBOARD, ~1.6 s before "
+                 "the mission's goal: 1.6 flies what the system benchmark flies)")
+      ->check(CLI::Range(0.0, 60.0));
+  app.add_option("--hold", opt.hold_s,
+                 "> 0: hold the start this long instead of flying to the goal (the hover dodge), s; success = no "
+                 "collision")
+      ->check(CLI::Range(0.0, 600.0));
   app.add_flag("--verbose", opt.verbose, "print every failed replan and emergency stop");
   std::string tracker = "quadrotor";
   app.add_option("--tracker", tracker, "the vehicle: quadrotor (sim dynamics + PX4-like controller) or perfect")
@@ -142,7 +153,7 @@ int main(int argc, char** argv) {
           o.keep_plans = picture;
           bench::LoopResult r = bench::run_closed_loop(world, p, o);
           if (picture)
-            draw(world, r, variant,
+            draw(world, r, variant, opt.agents_head_start_s,
                  out_dir + "/pictures/" + name + "_" + variant + "_seed" + std::to_string(world.seed()) + ".png");
           std::printf("%-22s %-17s seed %3u: %-14s t=%5.1f s l=%5.1f m v=%4.2f m/s coll=%d clr=%5.2f m replans=%d "
                       "fail=%d estop=%d track=%.2f m\n",
@@ -177,6 +188,11 @@ int main(int argc, char** argv) {
           << "velocity prediction) and a 10x10x4 m grid at 0.1 m rasterised from the true static world; timings "
           << "are per replan attempt, single-threaded: wall clock (the planner's own timers) and the thread's CPU "
           << "time for the whole planner step; the no_dynamic_terms variant keeps the final check.";
+    if (opt.hold_s > 0)
+      notes << " Every flight holds its start for " << opt.hold_s << " s (--hold) instead of flying to the goal.";
+    if (opt.agents_head_start_s > 0)
+      notes << " The agents' clock reads " << opt.agents_head_start_s << " s when the goal is set (--agents-head-start, "
+            << "as in the system benchmark, where they start at OFFBOARD and the goal follows the climb).";
     ctx.notes = notes.str();
     std::ofstream(out_dir + "/results.json") << bench::to_json(results, ctx);
     std::ofstream(out_dir + "/results.md") << bench::to_markdown(results, ctx);

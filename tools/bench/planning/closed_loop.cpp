@@ -149,7 +149,7 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
   r.scenario = world.spec().name;
   r.seed = world.seed();
   planning::ReplanFsm fsm(params.planner, params.replan);
-  fsm.set_goal(world.goal());
+  fsm.set_goal(opt.hold_s > 0 ? world.start() : world.goal());
 
   std::vector<planning::Trajectory> published;  // the vehicle follows the latest that has started
   std::size_t active = 0;
@@ -163,6 +163,7 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
   const double dt = 1.0 / opt.step_hz;
   const int sub = std::max(1, static_cast<int>(std::round(opt.truth_hz / opt.step_hz)));
   const double inflate = opt.vehicle_radius_m + opt.inflation_margin_m;
+  const double head_start = opt.agents_head_start_s;
   // The moving ellipsoids as kestrel-planner inflates a perception message's: by the larger of
   // the harness's inflation and the planner's obstacles.inflation_m (planner_messages.cpp).
   const double inflate_moving = std::max(inflate, params.replan.obstacles.inflation_m);
@@ -177,14 +178,14 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
     p = pj;
     v = vj;
     r.v_max_flown_mps = std::max(r.v_max_flown_mps, v.norm());
-    const sim::SphereClearance c = sim::sphere_clearance(world, p, tj, opt.vehicle_radius_m);
+    const sim::SphereClearance c = sim::sphere_clearance(world, p, tj + head_start, opt.vehicle_radius_m);
     r.min_clearance_agents_m = std::min(r.min_clearance_agents_m, c.agents_m);
     r.min_clearance_static_m = std::min(r.min_clearance_static_m, c.static_m);
     if (c.in_collision && !in_collision) {
       ++r.collision_episodes;
       r.collision_points.push_back(p);
       if (opt.verbose) {
-        const sim::AgentState a = c.agent_index >= 0 ? world.agent(c.agent_index).state(tj) : sim::AgentState{};
+        const sim::AgentState a = c.agent_index >= 0 ? world.agent(c.agent_index).state(tj + head_start) : sim::AgentState{};
         std::printf("    t=%6.2f COLLISION agent %d (clearance %.2f m) vehicle (%.2f %.2f) v=(%.2f %.2f) agent (%.2f %.2f) "
                     "v=(%.2f %.2f)\n",
                     tj, c.agent_index, c.min_m, p.x(), p.y(), v.x(), v.y(), a.position.x(), a.position.y(),
@@ -196,6 +197,12 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
 
   for (int k = 0;; ++k) {
     const double t = k * dt;
+    if (opt.hold_s > 0 && t >= opt.hold_s) {
+      r.reached = true;
+      r.t_arrive_s = t;
+      r.end_reason = "held";
+      break;
+    }
     if (t > duration) {
       r.end_reason = "time out";
       break;
@@ -219,10 +226,10 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
       r.flown.push_back(p);
       r.flown_t.push_back(t);
       if (opt.verbose && k % 15 == 0) {
-        const sim::SphereClearance c = sim::sphere_clearance(world, p, t, opt.vehicle_radius_m);
+        const sim::SphereClearance c = sim::sphere_clearance(world, p, t + head_start, opt.vehicle_radius_m);
         std::printf("    t=%6.2f p=(%.2f %.2f %.2f) |v|=%.2f", t, p.x(), p.y(), p.z(), v.norm());
         if (c.agent_index >= 0) {
-          const sim::AgentState a = world.agent(c.agent_index).state(t);
+          const sim::AgentState a = world.agent(c.agent_index).state(t + head_start);
           std::printf("  nearest agent %d at %.2f m: (%.2f %.2f) v=(%.2f %.2f)", c.agent_index, c.agents_m,
                       a.position.x(), a.position.y(), a.velocity.x(), a.velocity.y());
         }
@@ -234,8 +241,8 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
       grid_center = p;
     }
     std::vector<MovingEllipsoid> obstacles;
-    for (const sim::AgentState& a : world.agent_states(t)) {
-      MovingEllipsoid e = a.moving_ellipsoid(t);
+    for (const sim::AgentState& a : world.agent_states(t + head_start)) {
+      MovingEllipsoid e = a.moving_ellipsoid(t);  // where the agent is on its clock, stamped with ours
       e.semi_axes.array() += inflate_moving;
       obstacles.push_back(e);
     }
@@ -286,7 +293,7 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
         r.plans.push_back(std::move(pts));
       }
     }
-    if (out.status.state == planning::PlannerState::kGoalReached) {
+    if (out.status.state == planning::PlannerState::kGoalReached && opt.hold_s <= 0) {
       r.reached = true;
       r.t_arrive_s = t;
       r.end_reason = "goal reached";

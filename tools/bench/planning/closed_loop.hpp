@@ -30,6 +30,14 @@ struct LoopOptions {
   Eigen::Vector3d grid_size_m = Eigen::Vector3d(10.0, 10.0, 4.0);
   double grid_resolution_m = 0.1;
   double grid_recenter_m = 0.5;   // re-rasterise when the vehicle is this far from the grid centre
+  // The agents' clock when the goal is set (t = 0). kestrel-sim starts the agents when the
+  // vehicle enters OFFBOARD, and the mission sends the goal once the climb is done, about 1.6 s
+  // later: so in the system benchmark the agents meet the vehicle that much further along their
+  // paths than here by default (0). With ~1.6 this harness flies what the system flies.
+  double agents_head_start_s = 0.0;
+  // > 0: the goal is the start, held this long (kestrel-mission's hover_s, the corridor_person
+  // dodge test); success is then no collision over the hold.
+  double hold_s = 0.0;
   bool keep_plans = false;        // keep every published trajectory (for pictures)
   bool verbose = false;           // print every failed replan and emergency stop
 };
