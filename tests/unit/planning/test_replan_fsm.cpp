@@ -80,6 +80,25 @@ struct Script {
   }
 };
 
+// A walker of radius 0.3 m starting 6 m ahead of the vehicle (+x) at 1.5 m/s straight at it,
+// sent as perception sends him (inflated by vehicle radius + margin, 0.35 m), stepped for 10 s at
+// 50 Hz. Returns the smallest distance from the vehicle's centre to his surface.
+double walk_at_vehicle(Script& s) {
+  const Vector3d walker_start = s.odom.position + Vector3d(6.0, 0.0, 0.0);
+  const Vector3d walker_v(-1.5, 0.0, 0.0);
+  const double walker_t0 = s.t;
+  double min_gap = 1e9;
+  for (int k = 0; k < 500; ++k) {
+    const Vector3d walker = walker_start + (s.t - walker_t0) * walker_v;
+    s.obstacles = {sphere(walker, walker_v, 0.3 + 0.35, s.t)};
+    s.step();
+    s.advance(0.02);
+    const Vector3d now_walker = walker_start + (s.t - walker_t0) * walker_v;
+    min_gap = std::min(min_gap, (s.odom.position - now_walker).norm() - 0.3);
+  }
+  return min_gap;
+}
+
 void expect_continuous(const Trajectory& old_t, const Trajectory& new_t) {
   const UniformBspline a = old_t.position_spline(), b = new_t.position_spline();
   const double t = new_t.start_time_s;
@@ -175,18 +194,8 @@ TEST(ReplanFsm, AHeldGoalIsGuardedAndTheVehicleDodgesAWalkerThenReturns) {
   const std::size_t published_before = s.published.size();
   // A walker of radius 0.3 m 6 m ahead at 1.5 m/s, straight at the vehicle (reaching it in ~4 s),
   // sent as perception sends him: inflated by vehicle radius + margin (0.35 m).
-  const Vector3d walker_start = s.odom.position + Vector3d(6.0, 0.0, 0.0);
-  const Vector3d walker_v(-1.5, 0.0, 0.0);
-  const double walker_t0 = s.t;
-  double min_gap = 1e9;
-  for (int k = 0; k < 500; ++k) {  // 10 s: he walks through the goal and 9 m past it
-    const Vector3d walker = walker_start + (s.t - walker_t0) * walker_v;
-    s.obstacles = {sphere(walker, walker_v, 0.3 + 0.35, s.t)};
-    s.step();
-    s.advance(0.02);
-    const Vector3d now_walker = walker_start + (s.t - walker_t0) * walker_v;
-    min_gap = std::min(min_gap, (s.odom.position - now_walker).norm() - 0.3);
-  }
+  // 10 s: he walks through the goal and 9 m past it.
+  const double min_gap = walk_at_vehicle(s);
   EXPECT_GT(s.published.size(), published_before);  // it moved
   // His body never touched a vehicle of radius 0.2 m (escapes may give up 0.15 m of the margin).
   EXPECT_GT(min_gap, 0.2) << "the walker's surface came within " << min_gap << " m of the vehicle's centre";
@@ -215,18 +224,7 @@ TEST(ReplanFsm, AGoalWhereTheVehicleHoversIsCommandedAndGuarded) {
   EXPECT_LT((hold.position(hold.end_time()) - here).norm(), 1e-9);
   EXPECT_LT(hold.velocity(hold.end_time()).norm(), 1e-9);
   // The same walker as above: 6 m ahead at 1.5 m/s, straight at the vehicle.
-  const Vector3d walker_start = here + Vector3d(6.0, 0.0, 0.0);
-  const Vector3d walker_v(-1.5, 0.0, 0.0);
-  const double walker_t0 = s.t;
-  double min_gap = 1e9;
-  for (int k = 0; k < 500; ++k) {
-    const Vector3d walker = walker_start + (s.t - walker_t0) * walker_v;
-    s.obstacles = {sphere(walker, walker_v, 0.3 + 0.35, s.t)};
-    s.step();
-    s.advance(0.02);
-    const Vector3d now_walker = walker_start + (s.t - walker_t0) * walker_v;
-    min_gap = std::min(min_gap, (s.odom.position - now_walker).norm() - 0.3);
-  }
+  const double min_gap = walk_at_vehicle(s);
   EXPECT_GT(s.published.size(), 1u) << "it got out of the way";
   EXPECT_GT(min_gap, 0.2) << "the walker's surface came within " << min_gap << " m of the vehicle's centre";
 }
