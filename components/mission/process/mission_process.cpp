@@ -359,31 +359,27 @@ void MissionProcess::tick() {
         go(Phase::Fly);
       }
       break;
-    case Phase::Fly:
+    case Phase::Fly: {
+      // What ends the flight, if anything did this tick; then LAND, and the report once landed.
+      std::string ending;
       if (params_.end_at_first_collision && first_collision_) {
-        record_.end_flight(truth_->sim_time_s());
-        outcome_ = "collided (the flight ends at its first collision)";
-        send(VC::LAND);
-        go(Phase::Land);
+        ending = "collided (the flight ends at its first collision)";
       } else if (params_.hover_s > 0) {
-        if (in_phase > params_.hover_s) {
-          record_.end_flight(truth_->sim_time_s());
-          outcome_ = "held position for " + std::to_string(static_cast<int>(params_.hover_s)) + " s";
-          send(VC::LAND);
-          go(Phase::Land);
-        }
+        if (in_phase > params_.hover_s)
+          ending = "held position for " + std::to_string(static_cast<int>(params_.hover_s)) + " s";
       } else if (truth_->goal_reached()) {
-        record_.end_flight(truth_->sim_time_s());
-        outcome_ = "goal reached";
-        send(VC::LAND);
-        go(Phase::Land);
+        ending = "goal reached";
       } else if (in_phase > params_.goal_timeout_s) {
+        ending = "goal not reached within " + std::to_string(static_cast<int>(params_.goal_timeout_s)) + " s";
+      }
+      if (!ending.empty()) {
         record_.end_flight(truth_->sim_time_s());
-        outcome_ = "goal not reached within " + std::to_string(static_cast<int>(params_.goal_timeout_s)) + " s";
+        outcome_ = ending;
         send(VC::LAND);
         go(Phase::Land);
       }
       break;
+    }
     case Phase::Land:
       if ((truth_->vehicle_pose().position().z() < 0.1 && !truth_->armed()) || in_phase > params_.land_timeout_s) {
         if (in_phase > params_.land_timeout_s) spdlog::warn("not landed and disarmed within {} s", params_.land_timeout_s);
