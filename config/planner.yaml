@@ -34,6 +34,7 @@ map:
   bounds_margin_m: 0.3           # the vehicle keeps this far inside the bounds horizontally (walkers turn at the walls); goals beyond are refused, m; range [0, 100]
   bound_predictions: true        # moving obstacles are predicted to stop at these bounds (the room's walls), not walk through
   bound_prediction_growth_max_m: 1.0  # ... and may then turn any way: the prediction grows at the walker's speed, up to this much (unlimited, one walker fills a corridor's end or a corner), m; range [0, 100]
+  bound_prediction_reflect: false     # ... or turn back there (x, y), along the mirror image of their line, as the simulator's walkers do
 
 optimization:                    # §IV-B ESDF-free B-spline optimisation, J = J_s + λ_f J_f + λ_c J_c + λ_d J_d
   control_points: 20             # N_c (paper: 20); range [7, 200]

@@ -77,9 +77,9 @@ PlanResult Planner::plan(const PlanRequest& req) {
   const Eigen::Vector3d& bhi = req.prediction_bounds_max;
   const double infl = req.obstacle_inflation_m - req.obstacle_shrink_m;
   // One prediction, three clearances (search, J_d, final check).
+  const PredictionBounds bounds{blo, bhi, infl, config_.bound_growth_max_m, config_.bound_reflect};
   auto predicted = [&](double clearance_m) {
-    return PredictedObstacles(ellipsoids, clearance_m, horizon_end, g, blo, bhi, infl, config_.bound_growth_max_m,
-                              config_.uncertainty);
+    return PredictedObstacles(ellipsoids, clearance_m, horizon_end, g, bounds, config_.uncertainty);
   };
   const PredictedObstacles search_obstacles = predicted(config_.search_clearance_m);
   const PredictedObstacles cost_obstacles = predicted(config_.cost_clearance_m);

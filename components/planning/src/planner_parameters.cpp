@@ -49,6 +49,7 @@ PlannerParameters load_planner_parameters(const Config& root) {
   r.bounds_max_m = Eigen::Vector3d(bmax[0], bmax[1], bmax[2]);
   r.bound_predictions = root.get<bool>("map.bound_predictions");
   p.bound_growth_max_m = root.get_double("map.bound_prediction_growth_max_m", 0.0, 100.0);
+  p.bound_reflect = root.get<bool>("map.bound_prediction_reflect");
   if (!(r.bounds_min_m.array() < r.bounds_max_m.array()).all())
     root.fail("map.bounds_min_m", "must be below map.bounds_max_m on every axis");
   // The flight box: the map bounds less a margin horizontally (walkers turn at the walls), the

@@ -6,15 +6,67 @@
 
 namespace kestrel::planning {
 
+namespace {
+
+// A point moving along an unbounded line, seen between lo and hi where it turns back at each end
+// (a billiard in one dimension: period 2 (hi - lo)). *mirrored: after an odd number of turns.
+double fold(double x, double lo, double hi, bool* mirrored) {
+  *mirrored = false;
+  if (x >= lo && x <= hi) return x;
+  const double span = hi - lo;
+  if (!(span > 0.0)) return lo;
+  double s = std::fmod(x - lo, 2.0 * span);
+  if (s < 0.0) s += 2.0 * span;
+  *mirrored = s > span;
+  return *mirrored ? lo + 2.0 * span - s : lo + s;
+}
+
+// The interval [*out_lo, *out_hi] that fold() maps [a, b] (a <= b) onto: the folded ends, and the
+// bounds themselves where a turn (x = hi or x = lo modulo the period) lies between them.
+void fold_interval(double a, double b, double lo, double hi, double* out_lo, double* out_hi) {
+  const double span = hi - lo;
+  bool m;
+  const double fa = fold(a, lo, hi, &m), fb = fold(b, lo, hi, &m);
+  *out_lo = std::min(fa, fb);
+  *out_hi = std::max(fa, fb);
+  if (!(span > 0.0)) return;
+  const double period = 2.0 * span;
+  if (b - a >= period) {
+    *out_lo = lo;
+    *out_hi = hi;
+    return;
+  }
+  auto turn_between = [&](double at) { return at + period * std::ceil((a - at) / period) <= b; };
+  if (turn_between(hi)) *out_hi = hi;
+  if (turn_between(lo)) *out_lo = lo;
+}
+
+}  // namespace
+
+Eigen::Vector3d PredictedObstacles::Item::reflected_center_at(double t, Eigen::Vector3d* mirror) const {
+  const Eigen::Vector3d free = position + (t - stamp) * velocity;
+  if (mirror) mirror->setOnes();
+  Eigen::Vector3d c;
+  for (int k = 0; k < 2; ++k) {
+    bool mirrored;
+    c[k] = fold(free[k], lo[k], hi[k], &mirrored);
+    if (mirror && mirrored) (*mirror)[k] = -1.0;
+  }
+  c.z() = std::clamp(free.z(), lo.z(), hi.z());
+  return c;
+}
+
 Eigen::Matrix3d PredictedObstacles::Item::theta_at(double t) const {
   const Eigen::Vector3d a = axes_at(t);
-  return rotation * a.cwiseProduct(a).cwiseInverse().asDiagonal() * rotation.transpose();
+  Eigen::Vector3d mirror;
+  center_at(t, &mirror);
+  const Eigen::Matrix3d r = mirror.asDiagonal() * rotation;
+  return r * a.cwiseProduct(a).cwiseInverse().asDiagonal() * r.transpose();
 }
 
 PredictedObstacles::PredictedObstacles(const std::vector<MovingEllipsoid>& ellipsoids, double extra_clearance_m,
-                                       double horizon_end_s, double growth_mps, const Eigen::Vector3d& bounds_min,
-                                       const Eigen::Vector3d& bounds_max, double body_inflation_m,
-                                       double bound_growth_max_m, const UncertaintyGrowth& uncertainty)
+                                       double horizon_end_s, double growth_mps, const PredictionBounds& bounds,
+                                       const UncertaintyGrowth& uncertainty)
     : horizon_end_s_(horizon_end_s) {
   items_.reserve(ellipsoids.size());
   for (const MovingEllipsoid& e : ellipsoids) {
@@ -31,15 +83,16 @@ PredictedObstacles::PredictedObstacles(const std::vector<MovingEllipsoid>& ellip
     item.growth_max = std::max(0.0, uncertainty.max_m);
     // The centre keeps its body radius from the walls; one already outside stays where it is
     // measured (never teleported in).
-    const double body = std::max(0.0, std::min(e.semi_axes.x(), e.semi_axes.y()) - body_inflation_m);
-    Eigen::Vector3d lo = bounds_min, hi = bounds_max;
+    const double body = std::max(0.0, std::min(e.semi_axes.x(), e.semi_axes.y()) - bounds.body_inflation_m);
+    Eigen::Vector3d lo = bounds.min, hi = bounds.max;
     lo.head<2>().array() += body;
     hi.head<2>().array() -= body;
     hi = hi.cwiseMax(lo);
     item.lo = lo.cwiseMin(e.position);
     item.hi = hi.cwiseMax(e.position);
     item.speed = e.velocity.norm();
-    item.bound_growth_max = std::max(0.0, bound_growth_max_m);
+    item.bound_growth_max = std::max(0.0, bounds.growth_max_m);
+    item.reflect = bounds.reflect;
     item.bound_time = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 3; ++k) {
       const double vk = e.velocity[k];
@@ -131,9 +184,10 @@ void PredictedObstacles::near(const Eigen::Vector3d& center, double radius, doub
     const double reach = radius + it.radius_at(t1);
     const Eigen::Vector3d a = it.position + (t0 - it.stamp) * it.velocity;
     const Eigen::Vector3d b = it.position + (t1 - it.stamp) * it.velocity;
-    const Eigen::Vector3d ca = a.cwiseMax(it.lo).cwiseMin(it.hi), cb = b.cwiseMax(it.lo).cwiseMin(it.hi);
+    const bool inside = (a.array() >= it.lo.array()).all() && (a.array() <= it.hi.array()).all() &&
+                        (b.array() >= it.lo.array()).all() && (b.array() <= it.hi.array()).all();
     double d2;
-    if (ca == a && cb == b) {
+    if (inside) {
       // Unclamped: closest approach of the centre's segment to `center`.
       const Eigen::Vector3d ab = b - a;
       const double len2 = ab.squaredNorm();
@@ -141,8 +195,12 @@ void PredictedObstacles::near(const Eigen::Vector3d& center, double radius, doub
       d2 = (a + s * ab - center).squaredNorm();
     } else {
       // Clamped per axis, each coordinate stays monotone in t: the path lies in the box its
-      // clamped end points span.
-      const Eigen::Vector3d lo = ca.cwiseMin(cb), hi = ca.cwiseMax(cb);
+      // clamped end points span. Turned back at the bounds, each coordinate covers what its
+      // unbounded interval folds onto.
+      const Eigen::Vector3d ca = a.cwiseMax(it.lo).cwiseMin(it.hi), cb = b.cwiseMax(it.lo).cwiseMin(it.hi);
+      Eigen::Vector3d lo = ca.cwiseMin(cb), hi = ca.cwiseMax(cb);
+      if (it.reflect)
+        for (int k = 0; k < 2; ++k) fold_interval(std::min(a[k], b[k]), std::max(a[k], b[k]), it.lo[k], it.hi[k], &lo[k], &hi[k]);
       d2 = (center - center.cwiseMax(lo).cwiseMin(hi)).squaredNorm();
     }
     if (d2 <= reach * reach) out->push_back(static_cast<int>(j));

@@ -108,8 +108,9 @@ Eigen::Vector3d ReplanFsm::prediction_max() const {
 
 PredictedObstacles ReplanFsm::check_predictions(double now) const {
   return PredictedObstacles(obstacles_, planner_config_.check_clearance_m, now + planner_config_.prediction_horizon_s,
-                            planner_config_.prediction_growth_mps, prediction_min(), prediction_max(),
-                            config_.obstacles.inflation_m, planner_config_.bound_growth_max_m,
+                            planner_config_.prediction_growth_mps,
+                            PredictionBounds{prediction_min(), prediction_max(), config_.obstacles.inflation_m,
+                                             planner_config_.bound_growth_max_m, planner_config_.bound_reflect},
                             planner_config_.uncertainty);
 }
 

@@ -43,6 +43,7 @@ struct PlannerConfig {
   UncertaintyGrowth uncertainty{0.0, 60.0, 0.3};
   double hold_check_s = 1.0;           // the end point, held, is checked this long after the end
   double bound_growth_max_m = 1.0;     // growth of a prediction stopped at the bounds, at most (predicted_obstacles.hpp)
+  bool bound_reflect = false;          // predictions turn back at the bounds instead of stopping (predicted_obstacles.hpp)
   void validate() const;              // throws std::invalid_argument naming the field
 };
 

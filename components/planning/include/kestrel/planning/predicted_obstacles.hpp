@@ -16,6 +16,10 @@
 // it reaches the bounds its semi-axes also grow by |v| per second (what it can reach), up to
 // bound_growth_max_m: grown without a limit, one walker at a wall fills a corridor's end or a
 // room's corner for the rest of the horizon, and a vehicle there has nowhere left to go.
+// PredictionBounds::reflect turns it back there instead, horizontally: the centre goes on along the
+// mirror image of its line (a billiard between the inset bounds), the ellipsoid mirrored with it —
+// a walker at the end of a corridor walks back the way he came, as the simulator's walkers do
+// (they reflect specularly at the arena bounds). The growth after the bounds still applies.
 //
 // Predictions are trusted up to horizon_end_s (absolute time): queries at a later time see no
 // obstacle. The search, the optimiser and the checker share one horizon so that what one
@@ -40,6 +44,15 @@ struct UncertaintyGrowth {
   double max_m = std::numeric_limits<double>::infinity();            // with growth_mps, at most this
 };
 
+// The box a predicted centre stays in (above); the default is no bounds.
+struct PredictionBounds {
+  Eigen::Vector3d min = Eigen::Vector3d::Constant(-1e300);
+  Eigen::Vector3d max = Eigen::Vector3d::Constant(1e300);
+  double body_inflation_m = 0.0;  // inflation perception added: the semi-axis less this is the body
+  double growth_max_m = std::numeric_limits<double>::infinity();  // growth once at the bounds, at most
+  bool reflect = false;           // turn back at the bounds (x, y) instead of stopping there
+};
+
 class PredictedObstacles {
  public:
   struct Item {
@@ -56,9 +69,14 @@ class PredictedObstacles {
     double bound_time;         // when the centre reaches [lo, hi]'s boundary (+inf: never)
     double speed;              // |velocity|
     double bound_growth_max;   // cap on the growth after bound_time, m
-    Eigen::Vector3d center_at(double t) const {
+    bool reflect;              // x and y turn back at [lo, hi] (z stops there)
+    // *mirror (if given): +1 or -1 per axis, -1 where the centre has turned back an odd number of times.
+    Eigen::Vector3d center_at(double t, Eigen::Vector3d* mirror = nullptr) const {
+      if (reflect) return reflected_center_at(t, mirror);
+      if (mirror) mirror->setOnes();
       return (position + (t - stamp) * velocity).cwiseMax(lo).cwiseMin(hi);
     }
+    Eigen::Vector3d reflected_center_at(double t, Eigen::Vector3d* mirror) const;
     double growth_at(double t) const {
       const double dt = std::max(0.0, t - stamp);
       return std::min(growth_max, growth * dt + sigma_growth * std::min(dt, sigma_growth_s)) +
@@ -66,16 +84,13 @@ class PredictedObstacles {
     }
     Eigen::Vector3d axes_at(double t) const { return axes.array() + growth_at(t); }
     double radius_at(double t) const { return axes.maxCoeff() + growth_at(t); }
-    Eigen::Matrix3d theta_at(double t) const;  // R diag(1 / axes_at(t)^2) R^T
+    Eigen::Matrix3d theta_at(double t) const;  // M R diag(1 / axes_at(t)^2) R^T M, M the mirror at t
   };
 
   PredictedObstacles() = default;
   PredictedObstacles(const std::vector<MovingEllipsoid>& ellipsoids, double extra_clearance_m,
                      double horizon_end_s = std::numeric_limits<double>::infinity(), double growth_mps = 0.0,
-                     const Eigen::Vector3d& bounds_min = Eigen::Vector3d::Constant(-1e300),
-                     const Eigen::Vector3d& bounds_max = Eigen::Vector3d::Constant(1e300), double body_inflation_m = 0.0,
-                     double bound_growth_max_m = std::numeric_limits<double>::infinity(),
-                     const UncertaintyGrowth& uncertainty = {});
+                     const PredictionBounds& bounds = {}, const UncertaintyGrowth& uncertainty = {});
 
   std::size_t size() const { return items_.size(); }
   bool empty() const { return items_.empty(); }
@@ -84,7 +99,9 @@ class PredictedObstacles {
 
   double mahalanobis_sq(std::size_t j, const Eigen::Vector3d& p, double t) const {
     const Item& it = items_[j];
-    const Eigen::Vector3d local = it.rotation.transpose() * (p - it.center_at(t));
+    Eigen::Vector3d mirror;
+    const Eigen::Vector3d d = p - it.center_at(t, &mirror);
+    const Eigen::Vector3d local = it.rotation.transpose() * d.cwiseProduct(mirror);
     return local.cwiseQuotient(it.axes_at(t)).squaredNorm();
   }
   // True if p is inside (<= 1) obstacle j at t; false after the horizon.
