@@ -10,7 +10,7 @@
 #                                  perception-pub; obstacles required); there and
 #                                  back, the obstacle stream cut for 1 s on the way back: brake,
 #                                  report, recover
-kestrel_executable(NAME kestrel-test-planner-flight SOURCES planner_flight_main.cpp
+kestrel_executable(NAME kestrel-test-planner-flight SOURCES planner_flight_main.cpp flight_streams.cpp
   LIBS kestrel_planning kestrel_runtime spdlog::spdlog)
 
 set(here ${CMAKE_CURRENT_SOURCE_DIR})

@@ -21,7 +21,8 @@
 //     stale", health degraded, only brakes published) and the vehicle stop short of the goal;
 //     then F is removed and the planner must recover and reach the goal.
 // It prints the replan times of planner/status (search/optimise/check/total p50/p99) and the
-// latencies. Exit 0 when every check passed, 1 otherwise.
+// latencies. Exit 0 when every check passed, 1 otherwise. The checks on the recorded streams,
+// once the flight is over, are in flight_streams.cpp; this file flies and records.
 #include <spdlog/spdlog.h>
 
 #include <unistd.h>
@@ -40,7 +41,6 @@
 #include <thread>
 #include <vector>
 
-#include "kestrel/common/stats.hpp"
 #include "kestrel/planning/trajectory.hpp"
 #include "kestrel/runtime/component.hpp"
 #include "kestrel/runtime/convert.hpp"
@@ -54,6 +54,7 @@
 #include "kestrel_msgs/msg/VehicleCommand.h"
 #include "kestrel_msgs/msg/VehicleCommandAck.h"
 #include "kestrel_msgs/msg/VehicleStatus.h"
+#include "flight_streams.hpp"
 #include "geometry_msgs/msg/PoseStamped.h"
 
 using namespace kestrel::runtime;
@@ -61,6 +62,12 @@ namespace VC = kestrel_msgs::msg::VehicleCommand_Constants;
 namespace PS = kestrel_msgs::msg::PlannerStatus_Constants;
 namespace SP = kestrel_msgs::msg::PositionSetpoint_Constants;
 using Eigen::Vector3d;
+using kestrel::test::three_digits;
+using kestrel::test::FlightStreams;
+using kestrel::test::ObstacleListSeen;
+using kestrel::test::Received;
+using kestrel::test::StreamLimits;
+using kestrel::test::TruthSample;
 
 namespace {
 
@@ -74,28 +81,6 @@ struct Options {
   bool obstacles = false;
   int stale_leg = 0;  // 0: none
   std::string stop_file;
-};
-
-struct Received {
-  kestrel::planning::Trajectory trajectory;
-  int64_t reception_ns;
-  int64_t header_stamp_ns;
-};
-
-struct TruthSample {
-  double stamp_s;
-  Vector3d position;
-  double speed;
-  uint32_t collisions;
-  double min_clearance_m;
-  double clearance_m;
-  std::vector<Vector3d> agents;  // every agent's true centre
-};
-
-struct ObstacleListSeen {
-  int64_t stamp_ns;
-  std::vector<Vector3d> positions;
-  std::vector<Vector3d> dynamic_in_view;  // positions of the obstacles reported dynamic and not lost
 };
 
 kestrel::planning::Trajectory trajectory_from_msg(const kestrel_msgs::msg::BsplineTrajectory& m) {
@@ -122,18 +107,6 @@ bool is_turn(const kestrel::planning::Trajectory& t) {
 bool is_brake(const kestrel::planning::Trajectory& t) {
   const auto s = t.position_spline();
   return s.velocity(s.end_time()).norm() < 1e-6 && (s.position(s.end_time()) - s.position(s.start_time())).norm() < 1.0;
-}
-
-const kestrel_msgs::msg::Timing* timing(const kestrel_msgs::msg::Health& h, const std::string& name) {
-  for (const auto& t : h.timings())
-    if (t.name() == name) return &t;
-  return nullptr;
-}
-
-uint64_t counter(const kestrel_msgs::msg::Health& h, const std::string& name) {
-  for (const auto& c : h.counters())
-    if (c.name() == name) return c.value();
-  return 0;
 }
 
 class Judge {
@@ -244,10 +217,7 @@ class Judge {
   }
   std::optional<TruthSample> truth_at(double t) {
     std::lock_guard<std::mutex> l(mutex_);
-    std::optional<TruthSample> best;
-    for (const auto& s : truth_)
-      if (!best || std::abs(s.stamp_s - t) < std::abs(best->stamp_s - t)) best = s;
-    return best;
+    return kestrel::test::nearest_truth(truth_, t);
   }
   std::optional<kestrel_msgs::msg::Health> health(const std::string& component) {
     std::lock_guard<std::mutex> l(mutex_);
@@ -343,14 +313,14 @@ class Judge {
       const Vector3d p_sp = from_msg(sp->position()) + v_sp * dt + 0.5 * a_sp * dt * dt;
       const double d = (p0 - p_sp).norm(), dv = (v0 - (v_sp + a_sp * dt)).norm();
       check(d < 0.02 && dv < 0.1, "leg " + std::to_string(leg) + ": first trajectory starts on the bridge's setpoint (" +
-                                      fmt(d) + " m, " + fmt(dv) + " m/s away; source " + std::to_string(sp->source()) +
-                                      ", speed " + fmt(v0.norm()) + " m/s)");
+                                      three_digits(d) + " m, " + three_digits(dv) + " m/s away; source " + std::to_string(sp->source()) +
+                                      ", speed " + three_digits(v0.norm()) + " m/s)");
     } else {
       check(false, "leg " + std::to_string(leg) + ": a setpoint before the first trajectory");
     }
     if (const auto tr = truth_at(t0)) {
       const double d = (p0 - tr->position).norm();
-      check(d < 0.2, "leg " + std::to_string(leg) + ": first trajectory starts at the vehicle (" + fmt(d) + " m from sim/truth)");
+      check(d < 0.2, "leg " + std::to_string(leg) + ": first trajectory starts at the vehicle (" + three_digits(d) + " m from sim/truth)");
     }
     // A goal off the camera's heading is faced first: a turn in place, then the first plan.
     const std::string l = "leg " + std::to_string(leg) + ": ";
@@ -362,7 +332,7 @@ class Judge {
       const double heading = std::atan2(to_goal.y(), to_goal.x());
       const double off = yaw ? std::abs(std::remainder(yaw->evaluate(spline.end_time()) - heading, 2 * M_PI)) : 10.0;
       if (is_turn(first.trajectory)) {
-        check(off < 0.05, l + "first a turn in place to face the goal (ends " + fmt(off * 180 / M_PI) + " deg off it)");
+        check(off < 0.05, l + "first a turn in place to face the goal (ends " + three_digits(off * 180 / M_PI) + " deg off it)");
       } else {
         spdlog::warn("{}first a brake (status '{}')", l, status()->last_failure());
       }
@@ -383,8 +353,8 @@ class Judge {
     }
     const auto ms = moving->trajectory.position_spline();
     const double d_start = (ms.position(ms.start_time()) - goal).norm(), d_end = (ms.position(ms.end_time()) - goal).norm();
-    check(d_end < 0.05 || d_end < d_start - 1.0, l + "the first plan ends toward the goal (" + fmt(d_start) + " m -> " +
-                                                      fmt(d_end) + " m)");
+    check(d_end < 0.05 || d_end < d_start - 1.0, l + "the first plan ends toward the goal (" + three_digits(d_start) + " m -> " +
+                                                      three_digits(d_end) + " m)");
 
     if (leg == o_.stale_leg && !stale_phase(goal, leg)) return false;
 
@@ -402,8 +372,8 @@ class Judge {
     }
     const auto t = truth();
     const auto s = status();
-    check(reached, "leg " + std::to_string(leg) + ": GOAL_REACHED and the vehicle within " + fmt(o_.goal_tolerance_m) +
-                       " m of the goal (" + fmt((t->position - goal).norm()) + " m; status " +
+    check(reached, "leg " + std::to_string(leg) + ": GOAL_REACHED and the vehicle within " + three_digits(o_.goal_tolerance_m) +
+                       " m of the goal (" + three_digits((t->position - goal).norm()) + " m; status " +
                        std::to_string(s->state()) + " '" + s->last_failure() + "')");
     check(s->replans() > replans_before, "leg " + std::to_string(leg) + ": replans rose (" +
                                              std::to_string(replans_before) + " -> " + std::to_string(s->replans()) + ")");
@@ -427,7 +397,7 @@ class Judge {
     const int64_t braked_ns = now_ns();
     const bool stopped = wait([&] { return truth()->speed < 0.1; }, 5.0, "the vehicle to stop");
     const double d_goal = (truth()->position - goal).norm();
-    check(stopped && d_goal > 0.5, l + "the vehicle stopped short of the goal (" + fmt(d_goal) + " m from it)");
+    check(stopped && d_goal > 0.5, l + "the vehicle stopped short of the goal (" + three_digits(d_goal) + " m from it)");
     const bool degraded = wait([&] {
       const auto h = health("planner");
       return h && h->state() == kestrel_msgs::msg::Health_Constants::STATE_DEGRADED &&
@@ -457,189 +427,6 @@ class Judge {
     return braked && stopped && recovered;
   }
 
-  static std::string fmt(double v) {
-    std::ostringstream os;
-    os.precision(3);
-    os << v;
-    return os.str();
-  }
-
-  // The moving obstacles the planner was told of were the true ones: the walker was reported
-  // dynamic (in view) in at least kMinDynamicReports lists, each such report within
-  // kMaxReportError_m of a true agent at the list's stamp (the nearest sim/truth sample, 30 Hz).
-  // A perception whose agents are placed on the wrong clock fails here, not by chance later.
-  void judge_obstacles_against_truth() {
-    constexpr std::size_t kMinDynamicReports = 10;
-    constexpr double kMaxReportError_m = 0.2;
-    std::vector<ObstacleListSeen> lists;
-    {
-      std::lock_guard<std::mutex> l(mutex_);
-      lists = obstacle_lists_;
-    }
-    std::size_t reports = 0;
-    double worst = 0.0;
-    for (const ObstacleListSeen& list : lists) {
-      if (list.dynamic_in_view.empty()) continue;
-      const std::optional<TruthSample> at = truth_at(1e-9 * static_cast<double>(list.stamp_ns));
-      if (!at) continue;
-      for (const Vector3d& p : list.dynamic_in_view) {
-        double nearest = 1e9;
-        for (const Vector3d& a : at->agents) nearest = std::min(nearest, (p - a).norm());
-        worst = std::max(worst, nearest);
-        ++reports;
-      }
-    }
-    check(reports >= kMinDynamicReports && worst <= kMaxReportError_m,
-          std::to_string(reports) + " dynamic obstacle reports (>= " + std::to_string(kMinDynamicReports) +
-              "), each within " + fmt(kMaxReportError_m) + " m of a true agent (worst " + fmt(worst) + " m)");
-  }
-
-  void judge_streams() {
-    std::vector<Received> trajectories;
-    std::vector<kestrel_msgs::msg::PlannerStatus> statuses;
-    std::vector<TruthSample> truth;
-    {
-      std::lock_guard<std::mutex> l(mutex_);
-      trajectories = trajectories_;
-      statuses = statuses_;
-      truth = truth_;
-    }
-    // Continuity and the altitude band.
-    double worst_jump = 0.0, worst_vjump = 0.0, z_min = 1e9, z_max = -1e9;
-    std::size_t worst_at = 0;
-    bool ids_rise = true, stamps_ok = true;
-    int stamped = 0;
-    for (std::size_t i = 0; i < trajectories.size(); ++i) {
-      const auto& t = trajectories[i].trajectory;
-      const auto s = t.position_spline();
-      for (double x = s.start_time(); x <= s.end_time(); x += 0.02) {
-        z_min = std::min(z_min, s.position(x).z());
-        z_max = std::max(z_max, s.position(x).z());
-      }
-      const int64_t stamp = trajectories[i].header_stamp_ns;
-      if (!o_.obstacles) {
-        stamps_ok = stamps_ok && stamp == 0;
-      } else if (stamp != 0) {
-        ++stamped;
-        std::lock_guard<std::mutex> l(mutex_);
-        stamps_ok = stamps_ok && obstacle_stamps_.count(stamp) == 1 && stamp <= trajectories[i].reception_ns;
-      } else {
-        stamps_ok = stamps_ok && s.velocity(s.end_time()).norm() < 1e-6;  // a brake without fresh obstacles
-      }
-      if (i == 0) continue;
-      const auto& prev = trajectories[i - 1].trajectory;
-      ids_rise = ids_rise && t.trajectory_id == prev.trajectory_id + 1;
-      const auto p = prev.position_spline();
-      const double ts = t.start_time_s;
-      if (ts > p.end_time() + 1.0) continue;  // a new goal after a hold: judged against the hold above
-      const double jump = (p.position(ts) - s.position(ts)).norm(), vjump = (p.velocity(ts) - s.velocity(ts)).norm();
-      if (std::max(jump / 0.05, vjump / 0.1) > std::max(worst_jump / 0.05, worst_vjump / 0.1)) worst_at = i;
-      worst_jump = std::max(worst_jump, jump);
-      worst_vjump = std::max(worst_vjump, vjump);
-    }
-    check(trajectories.size() >= 10, std::to_string(trajectories.size()) + " trajectories received");
-    check(ids_rise, "trajectory ids rise by one");
-    check(worst_jump < 0.05 && worst_vjump < 0.1,
-          "each trajectory starts on its predecessor (worst " + fmt(worst_jump) + " m, " + fmt(worst_vjump) + " m/s" +
-              (worst_at > 0 ? ", trajectory " + std::to_string(trajectories[worst_at].trajectory.trajectory_id) + " at " +
-                                  fmt(trajectories[worst_at].trajectory.start_time_s - trajectories.front().trajectory.start_time_s) +
-                                  " s" : std::string()) + ")");
-    check(z_min >= o_.min_altitude_m - 0.05 && z_max <= o_.max_altitude_m + 0.05,
-          "every trajectory inside the altitude band (z " + fmt(z_min) + " .. " + fmt(z_max) + " m)");
-    if (o_.obstacles) {
-      check(stamps_ok && stamped > 0, std::to_string(stamped) + " trajectories stamped with the depth stamp of a published "
-                                      "obstacle list, the others brakes");
-      judge_obstacles_against_truth();
-    } else {
-      check(stamps_ok, "header.stamp 0 on every trajectory (no obstacle list used)");
-    }
-    // The bridge flew them all.
-    if (const auto b = health("fc_bridge")) {
-      check(counter(*b, "trajectories_refused") == 0 && counter(*b, "trajectories_accepted") >= trajectories.size() / 2,
-            "kestrel-fc-bridge accepted " + std::to_string(counter(*b, "trajectories_accepted")) + " and refused " +
-                std::to_string(counter(*b, "trajectories_refused")) + " trajectories");
-    } else {
-      check(false, "kestrel-fc-bridge health");
-    }
-    // Status progression.
-    bool saw_executing = false, replans_monotonic = true;
-    for (std::size_t i = 0; i < statuses.size(); ++i) {
-      saw_executing = saw_executing || statuses[i].state() == PS::EXECUTING;
-      if (i > 0 && statuses[i].replans() < statuses[i - 1].replans()) replans_monotonic = false;
-    }
-    check(saw_executing && replans_monotonic, "planner/status went EXECUTING with replans never falling");
-    // Truth.
-    uint32_t collisions = truth.empty() ? 1 : truth.back().collisions;
-    double clearance = truth.empty() ? -1 : truth.back().min_clearance_m;
-    check(collisions == 0, "no collision in sim/truth (" + std::to_string(collisions) + ")");
-    spdlog::info("minimum clearance in sim/truth {:.2f} m", clearance);
-    // Where the clearance was smallest: what perception had reported just before.
-    if (!truth.empty()) {
-      std::size_t k = 0;
-      for (std::size_t i = 0; i < truth.size(); ++i)
-        if (truth[i].clearance_m < truth[k].clearance_m) k = i;
-      const TruthSample& c = truth[k];
-      std::lock_guard<std::mutex> l(mutex_);
-      const ObstacleListSeen* last = nullptr;
-      for (const auto& o : obstacle_lists_)
-        if (1e-9 * static_cast<double>(o.stamp_ns) <= c.stamp_s) last = &o;
-      std::string seen = "no obstacle list";
-      if (last) {
-        double nearest = 1e9;
-        for (const auto& p : last->positions) nearest = std::min(nearest, (p - c.position).norm());
-        seen = std::to_string(last->positions.size()) + " obstacles in the list " +
-               fmt(c.stamp_s - 1e-9 * static_cast<double>(last->stamp_ns)) + " s before, nearest centre " + fmt(nearest) + " m";
-      }
-      spdlog::info("closest approach {:.2f} m at ({:.2f}, {:.2f}, {:.2f}), {:.1f} m/s; {}", c.clearance_m, c.position.x(),
-                   c.position.y(), c.position.z(), c.speed, seen);
-    }
-
-    // Measurements.
-    std::vector<double> search, optimize, chk, total;
-    uint32_t last_replans = 0;
-    for (const auto& s : statuses) {
-      if (s.replans() == last_replans) continue;  // a periodic status repeats the last replan's times
-      last_replans = s.replans();
-      search.push_back(s.search_ms());
-      optimize.push_back(s.optimize_ms());
-      chk.push_back(s.check_ms());
-      total.push_back(s.total_ms());
-    }
-    auto pct = [](std::vector<double> v) {
-      const auto p = kestrel::summarize(v);
-      return fmt(p.p50) + " / " + fmt(p.p99) + " / " + fmt(p.max);
-    };
-    spdlog::info("replans seen on planner/status: {} of {}; p50 / p99 / max ms: search {}, optimize {}, check {}, total {}",
-                 total.size(), last_replans, pct(search), pct(optimize), pct(chk), pct(total));
-    spdlog::info("goal -> first trajectory, published -> received here: {} ms (p50 / p99 / max over {} goals)",
-                 pct(e2e_ms_), e2e_ms_.size());
-    if (!trajectories.empty() && trajectories.size() > 1) {
-      const double span = trajectories.back().trajectory.start_time_s - trajectories.front().trajectory.start_time_s;
-      spdlog::info("{} trajectories over {:.1f} s", trajectories.size(), span);
-    }
-    // The planner's own goal-reception-to-trajectory time, from its health.
-    double worst_goal_ms = -1.0;
-    int goal_samples = 0;
-    std::vector<kestrel_msgs::msg::Health> planner_health;
-    {
-      std::lock_guard<std::mutex> l(mutex_);
-      planner_health = health_["planner"];
-    }
-    for (const auto& h : planner_health) {
-      if (const auto* t = timing(h, "goal_to_trajectory"); t && t->samples() > 0) {
-        worst_goal_ms = std::max(worst_goal_ms, t->max_ms());
-        goal_samples += static_cast<int>(t->samples());
-      }
-      if (const auto* t = timing(h, "total"); t && t->samples() > 0)
-        spdlog::info("planner health: {} replans, total p50 {:.2f} p99 {:.2f} max {:.2f} ms", t->samples(), t->p50_ms(),
-                     t->p99_ms(), t->max_ms());
-    }
-    check(goal_samples == static_cast<int>(o_.goals.size()) && worst_goal_ms >= 0.0 &&
-              worst_goal_ms <= o_.latency_limit_ms,
-          "the planner published each goal's first trajectory within " + fmt(o_.latency_limit_ms) +
-              " ms of receiving it (worst " + fmt(worst_goal_ms) + " ms over " + std::to_string(goal_samples) + " goals)");
-  }
-
   bool run() {
     if (!start_up()) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
@@ -649,7 +436,20 @@ class Judge {
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the planner's next health report
-    judge_streams();
+    FlightStreams recorded;
+    {
+      std::lock_guard<std::mutex> l(mutex_);
+      recorded = {trajectories_, statuses_, truth_, obstacle_lists_, obstacle_stamps_, health_["planner"], std::nullopt, e2e_ms_};
+      if (const auto it = health_.find("fc_bridge"); it != health_.end() && !it->second.empty())
+        recorded.bridge_health = it->second.back();
+    }
+    StreamLimits limits;
+    limits.obstacles = o_.obstacles;
+    limits.min_altitude_m = o_.min_altitude_m;
+    limits.max_altitude_m = o_.max_altitude_m;
+    limits.goals = o_.goals.size();
+    limits.latency_limit_ms = o_.latency_limit_ms;
+    kestrel::test::judge_streams(recorded, limits, [this](bool ok, const std::string& what) { return check(ok, what); });
     return !failed_;
   }
 
