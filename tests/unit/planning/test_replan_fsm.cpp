@@ -10,6 +10,7 @@
 
 #include "kestrel/planning/replan_fsm.hpp"
 #include "kestrel/planning/trajectory_checker.hpp"
+#include "fsm_test_config.hpp"
 #include "moving_sphere.hpp"
 #include "wall_grid.hpp"
 
@@ -21,19 +22,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 using test::sphere;
 
-PlannerConfig planner_config() {
-  PlannerConfig c;
-  c.search.min_altitude_m = c.check.min_altitude_m = 0.3;
-  c.search.max_altitude_m = c.check.max_altitude_m = 2.7;
-  return c;
-}
-
-ReplanConfig replan_config() {
-  ReplanConfig r;
-  r.bounds_min_m = Vector3d(-10, -10, 0);
-  r.bounds_max_m = Vector3d(20, 10, 3);
-  return r;
-}
+PlannerConfig planner_config() { return test::planner_config_in_band(0.3, 2.7); }
+ReplanConfig replan_config() { return test::replan_config_in_room(); }
 
 // A scripted world: a free grid (optionally with boxes), obstacles set by the test, and a vehicle
 // that follows the published trajectories perfectly (each takes over at its start time).

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "kestrel/planning/replan_fsm.hpp"
+#include "fsm_test_config.hpp"
 
 namespace kestrel::planning {
 namespace {
@@ -18,19 +19,8 @@ using Eigen::Vector3d;
 // ------------------------------------------------------------------------------------------
 // The state machine with the process's inputs
 
-PlannerConfig planner_config() {
-  PlannerConfig c;
-  c.search.min_altitude_m = c.check.min_altitude_m = 0.5;
-  c.search.max_altitude_m = c.check.max_altitude_m = 2.0;
-  return c;
-}
-
-ReplanConfig replan_config() {
-  ReplanConfig r;
-  r.bounds_min_m = Vector3d(-10, -10, 0);
-  r.bounds_max_m = Vector3d(20, 10, 3);
-  return r;
-}
+PlannerConfig planner_config() { return test::planner_config_in_band(0.5, 2.0); }
+ReplanConfig replan_config() { return test::replan_config_in_room(); }
 
 struct World {
   mapping::LocalGrid grid{Vector3d(-5, -5, 0), 0.1, Eigen::Vector3i(200, 100, 30), 0.3};
