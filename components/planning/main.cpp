@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
     kestrel::Config c = config;  // shares the document: keys read here count for finish()
     if (!flight_area.empty()) {
       const auto area = kestrel::planning::load_flight_area(
-          kestrel::planning::flight_area_path(flight_area, kestrel::runtime::find_config_dir()));
+          kestrel::planning::flight_area_path(flight_area,
+                                              kestrel::planning::scenario_dir(kestrel::runtime::find_config_dir())));
       kestrel::planning::apply_flight_area(area, &c);
     }
     return std::make_shared<kestrel::planning::PlannerProcess>(node, c);
