@@ -23,12 +23,15 @@ processes:
   - name: planner
     # The scenario is also the planner's flight area: its bounds are the flight box, and its
     # vehicle limits cap the planner's (corridor_person: 1.5 m/s, as the paper flew it).
-    # map.bound_predictions=false: bounded predictions grow at the walker's speed once he reaches
-    # a wall; uncapped that filled the end of the 2.8 m corridor and the hover dodge failed (0 of
-    # 3 with, 8 of 8 without). With the 1 m cap (map.bound_prediction_growth_max_m) and today's
-    # planner the dodge passes 11 of 14 with them on (10 of 10 off); they save
-    # paper_table2_n20_v1 seed 16 with true obstacles, not with perception. So: off.
-    command: [kestrel-planner, --flight-area, "${scenario}", --set, "map.bound_predictions=false", --set, "process.obstacles_source=${obstacles}",
+    # Predictions turn back at the scenario's bounds, mirrored (map.bound_prediction_reflect), as
+    # the simulator's walkers do, with no growth there (bound_prediction_growth_max_m 0): stopped
+    # at the walls instead, or walking through them (the setting before 2026-12-15), the vehicle
+    # met the walker coming back - paper_table2_n20_v1 seed 16 and the corridor hover dodge with
+    # true obstacles. yaw.min_speed_mps 1.2: below it the heading is kept, so a slow dodge keeps
+    # the camera on the walker it dodges (turned to the direction of travel, perception lost him
+    # and the vehicle came back into him: 4 of 14 hover dodges). Planning README, "Prediction".
+    command: [kestrel-planner, --flight-area, "${scenario}", --set, "map.bound_prediction_reflect=true", --set, "map.bound_prediction_growth_max_m=0",
+              --set, "yaw.min_speed_mps=1.2", --set, "process.obstacles_source=${obstacles}",
               --set, "process.obstacles_required=${obstacles_required}"]
   - name: mission
     command: [kestrel-mission, --report-dir, "${report_dir}", --set, "hover_s=${hover_s}",
