@@ -101,16 +101,18 @@ class PredictedObstacles {
     const Item& it = items_[j];
     Eigen::Vector3d mirror;
     const Eigen::Vector3d d = p - it.center_at(t, &mirror);
-    const Eigen::Vector3d local = it.rotation.transpose() * d.cwiseProduct(mirror);
-    return local.cwiseQuotient(it.axes_at(t)).squaredNorm();
+    return offset_mahalanobis_sq(it, d, mirror, t);
   }
-  // True if p is inside (<= 1) obstacle j at t; false after the horizon.
+  // True if p is inside (<= 1) obstacle j at t; false after the horizon. The centre (a fold
+  // when reflecting) is computed once for the sphere test and the metric: the search's hot loop.
   bool collides(std::size_t j, const Eigen::Vector3d& p, double t) const {
     if (t > horizon_end_s_) return false;
-    const Eigen::Vector3d d = p - items_[j].center_at(t);
-    const double r = items_[j].radius_at(t);
+    const Item& it = items_[j];
+    Eigen::Vector3d mirror;
+    const Eigen::Vector3d d = p - it.center_at(t, &mirror);
+    const double r = it.radius_at(t);
     if (d.squaredNorm() > r * r) return false;
-    return mahalanobis_sq(j, p, t) <= 1.0;
+    return offset_mahalanobis_sq(it, d, mirror, t) <= 1.0;
   }
   // Any obstacle (or any of `subset`); *which (if given) receives the first one hit.
   bool collides(const Eigen::Vector3d& p, double t, int* which = nullptr) const;
@@ -146,6 +148,12 @@ class PredictedObstacles {
   void near(const Eigen::Vector3d& center, double radius, double t0, double t1, std::vector<int>* out) const;
 
  private:
+  // (d in the ellipsoid's axes, mirrored as its line is at t) / semi-axes at t, squared.
+  static double offset_mahalanobis_sq(const Item& it, const Eigen::Vector3d& d, const Eigen::Vector3d& mirror, double t) {
+    const Eigen::Vector3d local = it.rotation.transpose() * d.cwiseProduct(mirror);
+    return local.cwiseQuotient(it.axes_at(t)).squaredNorm();
+  }
+
   std::vector<Item> items_;
   double horizon_end_s_ = std::numeric_limits<double>::infinity();
 };
