@@ -1,6 +1,7 @@
 # kestrel_fc: the flight-controller bridge library (no DDS): MAVLink link handling, odometry
-# conversion NED/FRD -> ENU/FLU with FC-to-system clock mapping, B-spline sampling with the planner
-# library's evaluation, yaw policy, failsafe state machine, PX4/ArduPilot command sequences.
+# conversion NED/FRD -> ENU/FLU with FC-to-system clock mapping, B-spline sampling
+# (kestrel_trajectory: the bridge links neither the planner nor the map), yaw policy, failsafe
+# state machine, PX4/ArduPilot command sequences.
 # kestrel-fc-bridge (main.cpp + process/) is the DDS shell around it.
 kestrel_library(NAME kestrel_fc
   SOURCES
@@ -23,9 +24,9 @@ kestrel_library(NAME kestrel_fc
     src/parameters.cpp
     src/periodic_loop.cpp
     src/pi_mutex.cpp
-  PUBLIC_LIBS kestrel_common kestrel_mavlink kestrel_planning Eigen3::Eigen
+  PUBLIC_LIBS kestrel_common kestrel_mavlink kestrel_trajectory Eigen3::Eigen
   PRIVATE_LIBS Threads::Threads)
 
 kestrel_executable(NAME kestrel-fc-bridge
   SOURCES main.cpp process/fc_bridge_process.cpp process/messages.cpp
-  LIBS kestrel_fc kestrel_runtime spdlog::spdlog)
+  LIBS kestrel_fc kestrel_trajectory_msgs kestrel_runtime spdlog::spdlog)

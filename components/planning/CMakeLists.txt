@@ -3,8 +3,6 @@
 # The kestrel-planner process (main.cpp, process/) is below.
 kestrel_library(NAME kestrel_planning
   SOURCES
-    src/uniform_bspline.cpp
-    src/trajectory.cpp
     src/obvp.cpp
     src/predicted_obstacles.cpp
     src/static_start.cpp
@@ -23,7 +21,7 @@ kestrel_library(NAME kestrel_planning
     src/replan_fsm.cpp
     src/planner_parameters.cpp
     src/flight_area.cpp
-  PUBLIC_LIBS kestrel_common kestrel_mapping Eigen3::Eigen)
+  PUBLIC_LIBS kestrel_common kestrel_trajectory kestrel_mapping Eigen3::Eigen)
 
 # The process kestrel-planner: message conversions (a library: the integration test's programs
 # and tests use them too) and the thin shell around ReplanFsm.
@@ -31,7 +29,7 @@ if(TARGET kestrel_runtime)
   add_library(kestrel_planning_msgs STATIC process/planner_messages.cpp)
   target_include_directories(kestrel_planning_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/process)
   target_compile_options(kestrel_planning_msgs PRIVATE ${KESTREL_WARNINGS})
-  target_link_libraries(kestrel_planning_msgs PUBLIC kestrel_planning kestrel_runtime)
+  target_link_libraries(kestrel_planning_msgs PUBLIC kestrel_planning kestrel_runtime PRIVATE kestrel_trajectory_msgs)
   kestrel_executable(NAME kestrel-planner
     SOURCES main.cpp process/planner_process.cpp
     LIBS kestrel_planning_msgs kestrel_runtime spdlog::spdlog)

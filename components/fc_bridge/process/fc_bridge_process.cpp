@@ -5,8 +5,9 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "messages.hpp"
 #include "kestrel/runtime/topics.hpp"
+#include "kestrel/trajectory/trajectory_msg.hpp"
+#include "messages.hpp"
 
 namespace kestrel::fc::process {
 
@@ -43,7 +44,7 @@ FcBridgeProcess::FcBridgeProcess(runtime::Node& node, const Config& config)
               waiting_since_ns_ = meta.reception_stamp_ns > 0 ? meta.reception_stamp_ns : runtime::now_ns();
               waiting_ = true;
             }
-            bridge_->on_trajectory(from_msg(m), system_time_s());
+            bridge_->on_trajectory(trajectory::from_msg(m), system_time_s());
           }),
       immediate);
   command_sub_ = std::make_unique<runtime::Subscriber<kestrel_msgs::msg::VehicleCommand>>(

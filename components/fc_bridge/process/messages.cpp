@@ -11,18 +11,6 @@ using kestrel::runtime::to_seconds;
 using kestrel::runtime::to_time_msg;
 using kestrel::runtime::to_vector3;
 
-planning::Trajectory from_msg(const kestrel_msgs::msg::BsplineTrajectory& m) {
-  planning::Trajectory t;
-  t.trajectory_id = m.trajectory_id();
-  t.start_time_s = to_seconds(m.start_time());
-  t.degree = m.degree();
-  t.knot_span_s = m.knot_span_s();
-  t.control_points.reserve(m.control_points().size());
-  for (const auto& p : m.control_points()) t.control_points.push_back(runtime::from_msg(p));
-  t.yaw_control_points = m.yaw_control_points();
-  return t;
-}
-
 CommandRequest from_msg(const kestrel_msgs::msg::VehicleCommand& m) {
   return CommandRequest{m.request_id(), m.command(), m.altitude_m()};
 }

@@ -2,7 +2,6 @@
 #pragma once
 
 #include "kestrel/fc/bridge.hpp"
-#include "kestrel_msgs/msg/BsplineTrajectory.h"
 #include "kestrel_msgs/msg/PositionSetpoint.h"
 #include "kestrel_msgs/msg/VehicleCommand.h"
 #include "kestrel_msgs/msg/VehicleCommandAck.h"
@@ -14,7 +13,6 @@ namespace kestrel::fc::process {
 constexpr const char* kWorldFrame = "world";    // ENU
 constexpr const char* kBodyFrame = "base_link"; // FLU
 
-planning::Trajectory from_msg(const kestrel_msgs::msg::BsplineTrajectory& m);
 CommandRequest from_msg(const kestrel_msgs::msg::VehicleCommand& m);
 
 nav_msgs::msg::Odometry to_msg(const VehicleOdometry& o);

@@ -146,7 +146,7 @@ void Bridge::Impl::handle_frame(const ml::Frame& frame, double now_s) {
 // ---------------------------------------------------------------------------------------------
 // Trajectories
 
-void Bridge::Impl::on_trajectory(const planning::Trajectory& t, double now_s) {
+void Bridge::Impl::on_trajectory(const trajectory::Trajectory& t, double now_s) {
   count("trajectories_received");
   // A latched topic delivers the last sample again to a reconnecting reader: same id, same start.
   if (have_last_trajectory_id && t.trajectory_id == last_trajectory_id && generator.pending() == nullptr &&
@@ -462,7 +462,7 @@ void Bridge::on_mavlink_bytes(const std::uint8_t* data, std::size_t size, bool d
   while (impl_->parser.next(frame)) impl_->handle_frame(frame, now_s);
 }
 
-void Bridge::on_trajectory(const planning::Trajectory& trajectory, double now_s) {
+void Bridge::on_trajectory(const trajectory::Trajectory& trajectory, double now_s) {
   std::lock_guard<PiMutex> lock(impl_->mutex);
   impl_->on_trajectory(trajectory, now_s);
 }

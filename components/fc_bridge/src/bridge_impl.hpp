@@ -19,7 +19,7 @@ struct Bridge::Impl {
   // bridge.cpp
   void handle_frame(const mavlink::Frame& frame, double now_s);
   void tick(double now_s);
-  void on_trajectory(const planning::Trajectory& t, double now_s);
+  void on_trajectory(const trajectory::Trajectory& t, double now_s);
   void on_link_change(double now_s);
   void update_phase(double now_s);
   FailsafeConditions evaluate_conditions(double now_s);

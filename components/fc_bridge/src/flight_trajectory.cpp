@@ -13,7 +13,7 @@ std::string fmt(const char* format, double a, double b = 0.0) {
   return buf;
 }
 
-TrajectoryCheck refuse(const planning::Trajectory& t, TrajectoryRefusal r, const std::string& why) {
+TrajectoryCheck refuse(const trajectory::Trajectory& t, TrajectoryRefusal r, const std::string& why) {
   TrajectoryCheck c;
   c.refusal = r;
   c.message = "trajectory " + std::to_string(t.trajectory_id) + " refused (" + to_string(r) + "): " + why;
@@ -65,7 +65,7 @@ double FlightTrajectory::yaw_rate(double t) const {
   return yaw_->evaluate(t, 1);
 }
 
-TrajectoryCheck check_trajectory(const planning::Trajectory& t, double received_s, const TrajectoryLimits& limits,
+TrajectoryCheck check_trajectory(const trajectory::Trajectory& t, double received_s, const TrajectoryLimits& limits,
                                  const Geofence& fence) {
   using R = TrajectoryRefusal;
   if (!std::isfinite(t.start_time_s) || !std::isfinite(t.knot_span_s)) return refuse(t, R::NonFinite, "start time or knot span is not finite");
@@ -92,8 +92,8 @@ TrajectoryCheck check_trajectory(const planning::Trajectory& t, double received_
     return refuse(t, R::TooEarly, fmt("starts %.3f s after its arrival (limit %.3f s)", t.start_time_s - received_s, limits.max_start_lead_s));
 
   // Everything below can no longer throw: shape and values are checked.
-  planning::UniformBspline position(t.control_points, t.degree, t.knot_span_s, t.start_time_s);
-  std::optional<planning::ScalarBspline> yaw;
+  trajectory::UniformBspline position(t.control_points, t.degree, t.knot_span_s, t.start_time_s);
+  std::optional<trajectory::ScalarBspline> yaw;
   if (!t.yaw_control_points.empty()) yaw.emplace(t.yaw_control_points, t.degree, t.knot_span_s, t.start_time_s);
 
   const auto& v = position.derivative_control_points(1);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "kestrel/runtime/convert.hpp"
+#include "kestrel/trajectory/trajectory_msg.hpp"
 
 namespace kestrel::planning::msgs {
 namespace {
@@ -141,15 +142,7 @@ std::string from_msg(const kestrel_msgs::msg::PositionSetpoint& msg, Setpoint* o
 void to_msg(const Trajectory& t, double obstacles_stamp_s, kestrel_msgs::msg::BsplineTrajectory* msg) {
   msg->header().stamp(obstacles_stamp_s > 0.0 ? runtime::to_time_msg(obstacles_stamp_s) : builtin_interfaces::msg::Time{});
   msg->header().frame_id(kWorldFrame);
-  msg->trajectory_id(t.trajectory_id);
-  msg->start_time(runtime::to_time_msg(t.start_time_s));
-  msg->degree(static_cast<uint8_t>(t.degree));
-  msg->knot_span_s(t.knot_span_s);
-  std::vector<geometry_msgs::msg::Point> points;
-  points.reserve(t.control_points.size());
-  for (const Eigen::Vector3d& p : t.control_points) points.push_back(runtime::to_point(p));
-  msg->control_points(std::move(points));
-  msg->yaw_control_points(t.yaw_control_points);
+  trajectory::to_msg(t, msg);
 }
 
 void to_msg(const PlannerStatusReport& s, double now_s, kestrel_msgs::msg::PlannerStatus* msg) {

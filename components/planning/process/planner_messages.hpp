@@ -14,7 +14,7 @@
 #include "kestrel/common/ellipsoid.hpp"
 #include "kestrel/mapping/local_grid.hpp"
 #include "kestrel/planning/replan_fsm.hpp"
-#include "kestrel/planning/trajectory.hpp"
+#include "kestrel/planning/trajectory_types.hpp"
 #include "kestrel_msgs/msg/BsplineTrajectory.h"
 #include "kestrel_msgs/msg/LocalMap.h"
 #include "kestrel_msgs/msg/ObstacleArray.h"

@@ -31,6 +31,7 @@
 #include "kestrel/runtime/component.hpp"
 #include "kestrel/runtime/convert.hpp"
 #include "kestrel/runtime/pubsub.hpp"
+#include "kestrel/trajectory/trajectory_msg.hpp"
 #include "kestrel_msgs/msg/BsplineTrajectory.h"
 #include "kestrel_msgs/msg/SimTruth.h"
 #include "kestrel_msgs/msg/VehicleCommand.h"
@@ -149,20 +150,16 @@ class Pilot {
     spdlog::info("command {} -> result {}: {}", code, ack->result(), ack->message());
     return ack->result() == 0;
   }
-  void publish(const kestrel::planning::Trajectory& t) {
+  void publish(const kestrel::trajectory::Trajectory& t) {
     kestrel_msgs::msg::BsplineTrajectory m;
     m.header().stamp(to_time_msg(now_ns()));
     m.header().frame_id("world");
-    m.trajectory_id(t.trajectory_id);
-    m.start_time(to_time_msg(t.start_time_s));
-    m.degree(static_cast<uint8_t>(t.degree));
-    m.knot_span_s(t.knot_span_s);
-    for (const auto& p : t.control_points) m.control_points().push_back(to_point(p));
+    kestrel::trajectory::to_msg(t, &m);
     trajectory_pub_.publish(m);
   }
   // Tracking error against a trajectory over its duration: of the true vehicle (sim/truth) when
   // there is truth, also of the odometry (which checks the bridge's clock map and frames too).
-  std::pair<double, double> rms_and_max(const kestrel::planning::Trajectory& t) {
+  std::pair<double, double> rms_and_max(const kestrel::trajectory::Trajectory& t) {
     const auto spline = t.position_spline();
     auto error = [&](const std::vector<OdomSample>& samples, const char* what) -> std::pair<double, double> {
       double sum = 0, max = 0;
@@ -199,7 +196,7 @@ class Pilot {
       return false;
     return command(VC::START_FOLLOWING);
   }
-  kestrel::planning::Trajectory figure_eight(std::uint32_t id, double laps) {
+  kestrel::trajectory::Trajectory figure_eight(std::uint32_t id, double laps) {
     kestrel::fc::test::FigureEight fig;
     const Eigen::Vector3d here = odom()->position;
     fig.centre_m = Eigen::Vector3d(here.x(), here.y(), 1.5);

@@ -12,14 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "kestrel/planning/trajectory.hpp"
+#include "kestrel/trajectory/trajectory.hpp"
 #include "kestrel_msgs/msg/Health.h"
 #include "kestrel_msgs/msg/PlannerStatus.h"
 
 namespace kestrel::test {
 
 struct Received {
-  planning::Trajectory trajectory;
+  trajectory::Trajectory trajectory;
   int64_t reception_ns;
   int64_t header_stamp_ns;
 };

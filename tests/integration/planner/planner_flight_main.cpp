@@ -41,10 +41,12 @@
 #include <thread>
 #include <vector>
 
-#include "kestrel/planning/trajectory.hpp"
+#include "flight_streams.hpp"
+#include "geometry_msgs/msg/PoseStamped.h"
 #include "kestrel/runtime/component.hpp"
 #include "kestrel/runtime/convert.hpp"
 #include "kestrel/runtime/pubsub.hpp"
+#include "kestrel/trajectory/trajectory_msg.hpp"
 #include "kestrel_msgs/msg/BsplineTrajectory.h"
 #include "kestrel_msgs/msg/Health.h"
 #include "kestrel_msgs/msg/ObstacleArray.h"
@@ -54,8 +56,6 @@
 #include "kestrel_msgs/msg/VehicleCommand.h"
 #include "kestrel_msgs/msg/VehicleCommandAck.h"
 #include "kestrel_msgs/msg/VehicleStatus.h"
-#include "flight_streams.hpp"
-#include "geometry_msgs/msg/PoseStamped.h"
 
 using namespace kestrel::runtime;
 namespace VC = kestrel_msgs::msg::VehicleCommand_Constants;
@@ -83,20 +83,9 @@ struct Options {
   std::string stop_file;
 };
 
-kestrel::planning::Trajectory trajectory_from_msg(const kestrel_msgs::msg::BsplineTrajectory& m) {
-  kestrel::planning::Trajectory t;
-  t.trajectory_id = m.trajectory_id();
-  t.start_time_s = to_seconds(m.start_time());
-  t.degree = m.degree();
-  t.knot_span_s = m.knot_span_s();
-  for (const auto& p : m.control_points()) t.control_points.push_back(from_msg(p));
-  t.yaw_control_points = m.yaw_control_points();
-  return t;
-}
-
 // A turn in place toward a goal off the heading: it barely moves (it may finish a slow stop) and
 // its yaw turns.
-bool is_turn(const kestrel::planning::Trajectory& t) {
+bool is_turn(const kestrel::trajectory::Trajectory& t) {
   const auto s = t.position_spline();
   const auto yaw = t.yaw_spline();
   return (s.position(s.end_time()) - s.position(s.start_time())).norm() < 0.3 && yaw &&
@@ -104,7 +93,7 @@ bool is_turn(const kestrel::planning::Trajectory& t) {
 }
 
 // A brake (inputs stale when the goal came, a walker): at rest within a metre.
-bool is_brake(const kestrel::planning::Trajectory& t) {
+bool is_brake(const kestrel::trajectory::Trajectory& t) {
   const auto s = t.position_spline();
   return s.velocity(s.end_time()).norm() < 1e-6 && (s.position(s.end_time()) - s.position(s.start_time())).norm() < 1.0;
 }
@@ -136,7 +125,7 @@ class Judge {
                         Subscriber<kestrel_msgs::msg::BsplineTrajectory>::Callback(
                             [this](const kestrel_msgs::msg::BsplineTrajectory& m, const SampleMeta& meta) {
                               std::lock_guard<std::mutex> l(mutex_);
-                              trajectories_.push_back({trajectory_from_msg(m), meta.reception_stamp_ns > 0 ? meta.reception_stamp_ns : now_ns(),
+                              trajectories_.push_back({kestrel::trajectory::from_msg(m), meta.reception_stamp_ns > 0 ? meta.reception_stamp_ns : now_ns(),
                                                        to_ns(m.header().stamp())});
                             }),
                         SubscriberOptions{Delivery::Immediate, 0}),

@@ -26,10 +26,10 @@
 
 #include "geometry_msgs/msg/PoseStamped.h"
 #include "kestrel/mapping/local_grid.hpp"
-#include "kestrel/planning/trajectory.hpp"
 #include "kestrel/runtime/component.hpp"
 #include "kestrel/runtime/convert.hpp"
 #include "kestrel/runtime/pubsub.hpp"
+#include "kestrel/trajectory/trajectory_msg.hpp"
 #include "kestrel_msgs/msg/BsplineTrajectory.h"
 #include "kestrel_msgs/msg/Health.h"
 #include "kestrel_msgs/msg/LocalMap.h"
@@ -74,12 +74,7 @@ class Poke {
         trajectory_sub_(node, kestrel::topics::planner_trajectory,
                         Subscriber<kestrel_msgs::msg::BsplineTrajectory>::Callback(
                             [this](const kestrel_msgs::msg::BsplineTrajectory& m, const SampleMeta&) {
-                              kestrel::planning::Trajectory t;
-                              t.trajectory_id = m.trajectory_id();
-                              t.start_time_s = to_seconds(m.start_time());
-                              t.degree = m.degree();
-                              t.knot_span_s = m.knot_span_s();
-                              for (const auto& p : m.control_points()) t.control_points.push_back(from_msg(p));
+                              const kestrel::trajectory::Trajectory t = kestrel::trajectory::from_msg(m);
                               std::lock_guard<std::mutex> l(mutex_);
                               trajectories_.push_back(t);
                               stamps_.push_back(to_ns(m.header().stamp()));
@@ -340,7 +335,7 @@ class Poke {
     check(wait([&] { return trajectories() > n_back; }, 3.0, "a trajectory"), "inputs back: the next goal is planned");
 
     // Every trajectory keeps out of the wall's inflated voxels.
-    std::vector<kestrel::planning::Trajectory> all;
+    std::vector<kestrel::trajectory::Trajectory> all;
     {
       std::lock_guard<std::mutex> l(mutex_);
       all = trajectories_;
@@ -374,7 +369,7 @@ class Poke {
   std::mutex mutex_;
   std::optional<kestrel_msgs::msg::PlannerStatus> status_;
   std::size_t statuses_ = 0;
-  std::vector<kestrel::planning::Trajectory> trajectories_;
+  std::vector<kestrel::trajectory::Trajectory> trajectories_;
   std::vector<int64_t> stamps_, received_ns_;  // header stamps and arrival of trajectories_
   std::optional<kestrel_msgs::msg::Health> health_;
   std::atomic<bool> stop_{false}, odometry_on_{true}, obstacles_on_{true};

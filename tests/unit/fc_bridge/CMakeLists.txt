@@ -15,9 +15,9 @@ kestrel_gtest(NAME test_fc_bridge
     parameters_test.cpp
     ardupilot_sequence_test.cpp
     periodic_loop_test.cpp
-  LIBS kestrel_fc kestrel_sim_vehicle)
+  LIBS kestrel_fc kestrel_planning kestrel_sim_vehicle)  # kestrel_planning: the tests fit their B-splines with bspline_fit
 
 kestrel_gtest(NAME test_fc_bridge_loop
   SOURCES sim_harness.cpp closed_loop_test.cpp closed_loop_failsafe_test.cpp serial_pty_test.cpp
-  LIBS kestrel_fc kestrel_sim_vehicle
+  LIBS kestrel_fc kestrel_planning kestrel_sim_vehicle
   TIMEOUT 300)

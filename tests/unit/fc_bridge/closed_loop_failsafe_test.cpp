@@ -43,7 +43,7 @@ TEST(ClosedLoopFailsafe, TrajectoryEndingInMotionBrakesToAHold) {
   h.bridge->on_trajectory(t, h.now());
   ASSERT_TRUE(h.run_until([&] { return h.status().failsafe == Failsafe::TrajectoryStale; }, 10.0)) << h.log_text();
   // From the end state (x_end at 1 m/s) a 2 m/s^2 brake stops 0.25 m further.
-  const planning::UniformBspline ref = t.position_spline();
+  const trajectory::UniformBspline ref = t.position_spline();
   const double x_end = ref.position(ref.end_time()).x();
   EXPECT_NEAR(ref.velocity(ref.end_time()).x(), 1.0, 1e-6);
   ASSERT_TRUE(h.run_until([&] { return h.status().rule == RuleKind::Hold; }, 3.0));
@@ -157,14 +157,14 @@ TEST(ClosedLoopFailsafe, ReplansSwitchWithoutAJump) {
   ASSERT_TRUE(h.arm_takeoff_follow(1.5));
   FigureEight fig;
   fig.centre_m = kHover;
-  const planning::Trajectory whole = fig.trajectory(1, h.now() + 0.1);
+  const trajectory::Trajectory whole = fig.trajectory(1, h.now() + 0.1);
   h.bridge->on_trajectory(whole, h.now());
   // Like the planner: every 0.3 s a new trajectory starting 0.1 s ahead, from the old one's state
   // there (its control points shifted by whole knot spans, i.e. the same curve re-issued).
   const std::size_t first = h.setpoints.size();
   for (int k = 1; k <= 30; ++k) {
     h.run_for(0.3);
-    planning::Trajectory next = whole;
+    trajectory::Trajectory next = whole;
     next.trajectory_id = 1 + k;
     const int shift = static_cast<int>(std::floor((h.now() + 0.1 - whole.start_time_s) / whole.knot_span_s));
     next.control_points.erase(next.control_points.begin(), next.control_points.begin() + shift);
@@ -194,7 +194,7 @@ TEST(ClosedLoopBadInput, BadTrajectoriesAreRefusedAndTheVehicleHolds) {
   FigureEight fig;
   fig.centre_m = kHover;
 
-  planning::Trajectory nan = fig.trajectory(10, h.now());
+  trajectory::Trajectory nan = fig.trajectory(10, h.now());
   nan.control_points[5].x() = std::numeric_limits<double>::quiet_NaN();
   h.bridge->on_trajectory(nan, h.now());
   EXPECT_NE(h.status().last_event.find("trajectory 10 refused (non-finite)"), std::string::npos) << h.status().last_event;
@@ -203,7 +203,7 @@ TEST(ClosedLoopBadInput, BadTrajectoriesAreRefusedAndTheVehicleHolds) {
   EXPECT_NE(h.status().last_event.find("trajectory 11 refused (too-old)"), std::string::npos) << h.status().last_event;
   h.bridge->on_trajectory(fig.trajectory(12, h.now() + 100.0), h.now());
   EXPECT_NE(h.status().last_event.find("trajectory 12 refused (too-early)"), std::string::npos) << h.status().last_event;
-  planning::Trajectory empty;
+  trajectory::Trajectory empty;
   empty.trajectory_id = 13;
   empty.start_time_s = h.now();
   h.bridge->on_trajectory(empty, h.now());
@@ -282,8 +282,8 @@ TEST(ClosedLoopBadInput, CorruptedAndTruncatedStreamIsSurvived) {
   FigureEight fig;
   fig.centre_m = kHover;
   fig.laps = 1.0;
-  const planning::Trajectory t = fig.trajectory(1, h.now() + 0.1);
-  const planning::UniformBspline ref = t.position_spline();
+  const trajectory::Trajectory t = fig.trajectory(1, h.now() + 0.1);
+  const trajectory::UniformBspline ref = t.position_spline();
   h.bridge->on_trajectory(t, h.now());
   double sum_sq = 0.0;
   int n = 0;
@@ -340,7 +340,7 @@ TEST(ClosedLoop, HundredHertz) {
   FigureEight fig;
   fig.centre_m = kHover;
   fig.laps = 1.0;
-  const planning::Trajectory t = fig.trajectory(1, h.now() + 0.1);
+  const trajectory::Trajectory t = fig.trajectory(1, h.now() + 0.1);
   h.bridge->on_trajectory(t, h.now());
   const std::size_t before = h.setpoints.size();
   h.run_for(5.0);

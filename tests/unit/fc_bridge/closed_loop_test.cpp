@@ -10,7 +10,7 @@
 
 #include "figure_eight.hpp"
 #include "kestrel/fc/angles.hpp"
-#include "kestrel/planning/uniform_bspline.hpp"
+#include "kestrel/trajectory/uniform_bspline.hpp"
 #include "sim_harness.hpp"
 
 namespace kestrel::fc::test {
@@ -38,8 +38,8 @@ TEST(ClosedLoop, FigureEightTrackingThenLand) {
 
   FigureEight fig;
   fig.centre_m = h.status().phase == FlightPhase::Airborne ? kHover : kHover;
-  const planning::Trajectory traj = fig.trajectory(1, h.now() + 0.2);
-  const planning::UniformBspline reference = traj.position_spline();
+  const trajectory::Trajectory traj = fig.trajectory(1, h.now() + 0.2);
+  const trajectory::UniformBspline reference = traj.position_spline();
   h.bridge->on_trajectory(traj, h.now());
 
   TrackingError error;
@@ -157,13 +157,13 @@ TEST(ClosedLoop, LinkDroppedForTwoSecondsThenTheFlightGoesOn) {
   FigureEight again;
   again.centre_m = h.true_position();
   again.laps = 1.0;
-  const planning::Trajectory next = again.trajectory(2, h.now() + 0.1);
+  const trajectory::Trajectory next = again.trajectory(2, h.now() + 0.1);
   h.bridge->on_trajectory(next, h.now());
   h.run_for(1.0);
   EXPECT_EQ(h.status().rule, RuleKind::Trajectory) << h.log_text();
   EXPECT_EQ(h.status().failsafe, Failsafe::None);
   TrackingError error;
-  const planning::UniformBspline ref = next.position_spline();
+  const trajectory::UniformBspline ref = next.position_spline();
   h.after_tick = [&] {
     if (h.now() <= ref.end_time()) error.add((h.true_position() - ref.position(h.now())).norm());
   };

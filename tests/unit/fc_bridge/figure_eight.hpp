@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "kestrel/planning/bspline_fit.hpp"
-#include "kestrel/planning/trajectory.hpp"
+#include "kestrel/trajectory/trajectory.hpp"
 
 namespace kestrel::fc::test {
 
@@ -41,14 +41,14 @@ struct FigureEight {
     return centre_m + Eigen::Vector3d(amplitude_m * std::sin(th), 0.5 * amplitude_m * std::sin(2 * th), 0.0);
   }
 
-  planning::Trajectory trajectory(std::uint32_t id, double start_time_s) const {
+  trajectory::Trajectory trajectory(std::uint32_t id, double start_time_s) const {
     const int spans = static_cast<int>(std::ceil(duration_s() / knot_span_s));
     std::vector<Eigen::Vector3d> knots;
     for (int i = 0; i <= spans; ++i) knots.push_back(position(i * knot_span_s));
     planning::BoundaryState rest_start, rest_end;
     rest_start.position = knots.front();
     rest_end.position = knots.back();
-    planning::Trajectory t;
+    trajectory::Trajectory t;
     t.trajectory_id = id;
     t.start_time_s = start_time_s;
     t.degree = 3;

@@ -14,8 +14,8 @@ namespace {
 constexpr double kT0 = 1.7e9;
 
 // A straight line along +x at speed v from x0, as a cubic B-spline (equally spaced control points).
-planning::Trajectory line(std::uint32_t id, double start_s, double x0, double v, int n = 20, double dt = 0.1) {
-  planning::Trajectory t;
+trajectory::Trajectory line(std::uint32_t id, double start_s, double x0, double v, int n = 20, double dt = 0.1) {
+  trajectory::Trajectory t;
   t.trajectory_id = id;
   t.start_time_s = start_s;
   t.knot_span_s = dt;
@@ -24,7 +24,7 @@ planning::Trajectory line(std::uint32_t id, double start_s, double x0, double v,
   return t;
 }
 
-std::shared_ptr<const FlightTrajectory> checked(const planning::Trajectory& t, double received) {
+std::shared_ptr<const FlightTrajectory> checked(const trajectory::Trajectory& t, double received) {
   auto c = check_trajectory(t, received, TrajectoryLimits{}, Geofence{});
   EXPECT_TRUE(c.trajectory) << c.message;
   return c.trajectory;
@@ -174,7 +174,7 @@ TEST(SetpointGenerator, YawTurnsTowardTravelAtTheRateLimit) {
   o.position_enu = {0, 0, 1.5};         // heading 0 (east)
   g.hold(o.position_enu);
   g.set_following(true);
-  planning::Trajectory north = line(1, kT0, 0.0, 1.0);
+  trajectory::Trajectory north = line(1, kT0, 0.0, 1.0);
   for (auto& q : north.control_points) q = Eigen::Vector3d(0.0, q.x(), 1.5);  // along +y: yaw pi/2
   g.offer(checked(north, kT0));
   g.sample(kT0, &o);
@@ -207,7 +207,7 @@ TEST(SetpointGenerator, TrajectoryYawSpline) {
   SetpointGenerator g(c);
   g.hold({0, 0, 1.5});
   g.set_following(true);
-  planning::Trajectory t = line(1, kT0, 0.0, 1.0);  // travels along +x (yaw 0) ...
+  trajectory::Trajectory t = line(1, kT0, 0.0, 1.0);  // travels along +x (yaw 0) ...
   t.yaw_control_points.assign(t.control_points.size(), 0.4);  // ... but its yaw spline says 0.4
   g.offer(checked(t, kT0));
   for (int i = 0; i < 5; ++i) g.sample(kT0 + 0.02 * i, nullptr);  // 0.2 rad per tick: there after 2

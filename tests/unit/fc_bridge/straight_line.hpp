@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "kestrel/planning/bspline_fit.hpp"
-#include "kestrel/planning/trajectory.hpp"
+#include "kestrel/trajectory/trajectory.hpp"
 
 namespace kestrel::fc::test {
 
@@ -38,7 +38,7 @@ struct StraightLine {
     return end_at_rest ? 2 * ta + (distance_m - 2 * da) / speed_mps : ta + (distance_m - da) / speed_mps;
   }
 
-  planning::Trajectory trajectory(std::uint32_t id, double start_time_s) const {
+  trajectory::Trajectory trajectory(std::uint32_t id, double start_time_s) const {
     const Eigen::Vector3d d = direction.normalized();
     const int spans = static_cast<int>(std::ceil(duration_s() / knot_span_s));
     std::vector<Eigen::Vector3d> knots;
@@ -47,7 +47,7 @@ struct StraightLine {
     start.position = knots.front();
     end.position = knots.back();
     if (!end_at_rest) end.velocity = d * speed_mps;
-    planning::Trajectory t;
+    trajectory::Trajectory t;
     t.trajectory_id = id;
     t.start_time_s = start_time_s;
     t.knot_span_s = knot_span_s;

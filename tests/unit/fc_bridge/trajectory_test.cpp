@@ -7,15 +7,15 @@
 
 #include "kestrel/fc/flight_trajectory.hpp"
 #include "kestrel/fc/setpoint_generator.hpp"
-#include "kestrel/planning/uniform_bspline.hpp"
+#include "kestrel/trajectory/uniform_bspline.hpp"
 
 namespace kestrel::fc {
 namespace {
 
 constexpr double kT0 = 1.7e9;
 
-planning::Trajectory wavy_trajectory(double start_s) {
-  planning::Trajectory t;
+trajectory::Trajectory wavy_trajectory(double start_s) {
+  trajectory::Trajectory t;
   t.trajectory_id = 7;
   t.start_time_s = start_s;
   t.degree = 3;
@@ -26,7 +26,7 @@ planning::Trajectory wavy_trajectory(double start_s) {
 }
 
 // The uniform cubic B-spline of one segment, from its basis matrix (independent of de Boor).
-Eigen::Vector3d cubic_by_hand(const planning::Trajectory& t, double time, int derivative) {
+Eigen::Vector3d cubic_by_hand(const trajectory::Trajectory& t, double time, int derivative) {
   const double rel = (time - t.start_time_s) / t.knot_span_s;
   const int s = std::min(static_cast<int>(std::floor(rel)), static_cast<int>(t.control_points.size()) - 4);
   const double u = rel - s, dt = t.knot_span_s;
@@ -45,10 +45,10 @@ Eigen::Vector3d cubic_by_hand(const planning::Trajectory& t, double time, int de
 }
 
 TEST(FlightTrajectory, SamplesAreThePlannerLibrarysEvaluation) {
-  const planning::Trajectory t = wavy_trajectory(kT0);
+  const trajectory::Trajectory t = wavy_trajectory(kT0);
   const TrajectoryCheck c = check_trajectory(t, kT0, TrajectoryLimits{}, Geofence{});
   ASSERT_TRUE(c.trajectory) << c.message;
-  const planning::UniformBspline reference(t.control_points, 3, 0.2, kT0);
+  const trajectory::UniformBspline reference(t.control_points, 3, 0.2, kT0);
   for (double dt = 0.0; dt < reference.duration(); dt += 0.02) {  // the 50 Hz grid
     const Kinematics k = c.trajectory->sample(kT0 + dt);
     EXPECT_EQ(k.position, reference.position(kT0 + dt));
@@ -64,7 +64,7 @@ TEST(FlightTrajectory, SamplesAreThePlannerLibrarysEvaluation) {
 
 TEST(FlightTrajectory, GeneratorStreamIsThePlannerLibrarysEvaluation) {
   // What the bridge would send: each 50 Hz setpoint equals the library's evaluation at its stamp.
-  const planning::Trajectory t = wavy_trajectory(kT0 + 0.01);
+  const trajectory::Trajectory t = wavy_trajectory(kT0 + 0.01);
   const auto c = check_trajectory(t, kT0, TrajectoryLimits{}, Geofence{});
   ASSERT_TRUE(c.trajectory);
   GeneratorConfig config;
@@ -74,7 +74,7 @@ TEST(FlightTrajectory, GeneratorStreamIsThePlannerLibrarysEvaluation) {
   g.hold(t.control_points[0]);
   g.set_following(true);
   g.offer(c.trajectory);
-  const planning::UniformBspline reference(t.control_points, 3, 0.2, t.start_time_s);
+  const trajectory::UniformBspline reference(t.control_points, 3, 0.2, t.start_time_s);
   int sampled = 0;
   for (int i = 0; i < 100; ++i) {
     const double now = kT0 + 0.02 * i;
@@ -94,7 +94,7 @@ TEST(FlightTrajectory, GeneratorStreamIsThePlannerLibrarysEvaluation) {
 }
 
 TEST(FlightTrajectory, EndsAtRestWhenTheLastControlPointsAreEqual) {
-  planning::Trajectory t = wavy_trajectory(kT0);
+  trajectory::Trajectory t = wavy_trajectory(kT0);
   TrajectoryLimits limits;
   limits.max_acceleration_mps2 = 50.0;  // stopping within one knot span is abrupt
   auto c = check_trajectory(t, kT0, limits, {});
@@ -108,7 +108,7 @@ TEST(FlightTrajectory, EndsAtRestWhenTheLastControlPointsAreEqual) {
 }
 
 TEST(FlightTrajectory, YawSpline) {
-  planning::Trajectory t = wavy_trajectory(kT0);
+  trajectory::Trajectory t = wavy_trajectory(kT0);
   for (std::size_t i = 0; i < t.control_points.size(); ++i) t.yaw_control_points.push_back(0.1 * i);
   const auto c = check_trajectory(t, kT0, {}, {});
   ASSERT_TRUE(c.trajectory && c.trajectory->has_yaw());
@@ -116,7 +116,7 @@ TEST(FlightTrajectory, YawSpline) {
   EXPECT_NEAR(c.trajectory->yaw_rate(kT0 + 0.9), 0.5, 1e-6);
 }
 
-void expect_refused(const planning::Trajectory& t, double received, TrajectoryRefusal r, const std::string& words,
+void expect_refused(const trajectory::Trajectory& t, double received, TrajectoryRefusal r, const std::string& words,
                     const TrajectoryLimits& limits = {}, const Geofence& fence = {}) {
   const TrajectoryCheck c = check_trajectory(t, received, limits, fence);
   EXPECT_FALSE(c.trajectory);
@@ -127,7 +127,7 @@ void expect_refused(const planning::Trajectory& t, double received, TrajectoryRe
 
 TEST(FlightTrajectory, Refusals) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  planning::Trajectory t = wavy_trajectory(kT0);
+  trajectory::Trajectory t = wavy_trajectory(kT0);
   t.control_points[4].y() = nan;
   expect_refused(t, kT0, TrajectoryRefusal::NonFinite, "control point 4 is not finite");
 

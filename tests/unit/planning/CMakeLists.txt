@@ -1,6 +1,5 @@
 kestrel_gtest(NAME test_planning
   SOURCES
-    test_uniform_bspline.cpp
     test_obvp.cpp
     test_cost_terms.cpp
     test_kinodynamic_search.cpp

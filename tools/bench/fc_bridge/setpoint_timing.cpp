@@ -36,6 +36,7 @@
 #include <thread>
 #include <vector>
 
+#include "figure_eight.hpp"  // tests/unit/fc_bridge: the scenario the tests fly
 #include "kestrel/common/stats.hpp"
 #include "kestrel/fc/bridge.hpp"
 #include "kestrel/fc/periodic_loop.hpp"
@@ -44,7 +45,6 @@
 #include "kestrel/mavlink/udp_link.hpp"
 #include "kestrel/sim/fc_endpoint.hpp"
 #include "kestrel/sim/vehicle_autopilot.hpp"
-#include "figure_eight.hpp"  // tests/unit/fc_bridge: the scenario the tests fly
 
 namespace ml = kestrel::mavlink;
 using namespace kestrel::fc;
@@ -319,7 +319,7 @@ RunResult run(double rate_hz, double duration_s, int priority, bool off_tick_sen
   if (r.flew) {
     kestrel::fc::test::FigureEight fig;
     fig.laps = duration_s / 8.9 + 1.0;  // a lap takes 8.9 s: longer than the measurement
-    const kestrel::planning::Trajectory whole = fig.trajectory(1, system_time_s() + 0.1);
+    const kestrel::trajectory::Trajectory whole = fig.trajectory(1, system_time_s() + 0.1);
     bridge.on_trajectory(whole, system_time_s());
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     // Baseline in the same run: what this machine gives any thread that sleeps to absolute
@@ -339,7 +339,7 @@ RunResult run(double rate_hz, double duration_s, int priority, bool off_tick_sen
       // A replan from the current trajectory's state: the same curve re-issued from the knot
       // before now, so it starts at once (up to 0.1 s in the past) and joins without a jump.
       const double now = system_time_s();
-      kestrel::planning::Trajectory next = whole;
+      kestrel::trajectory::Trajectory next = whole;
       const int shift = static_cast<int>(std::floor((now - whole.start_time_s) / whole.knot_span_s));
       if (shift < 1 || shift + 4 >= static_cast<int>(whole.control_points.size())) continue;
       next.control_points.erase(next.control_points.begin(), next.control_points.begin() + shift);

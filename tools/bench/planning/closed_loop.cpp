@@ -66,10 +66,10 @@ class Vehicle {
     p_ = world.start();
   }
   // Advances to t following `spline` (nullptr: hold the start).
-  void advance_to(double t, const planning::Trajectory* traj) {
+  void advance_to(double t, const trajectory::Trajectory* traj) {
     if (!quad_) {
       if (traj) {
-        const planning::UniformBspline s = traj->position_spline();
+        const trajectory::UniformBspline s = traj->position_spline();
         p_ = s.position(t);
         v_ = s.velocity(t);
       }
@@ -81,7 +81,7 @@ class Vehicle {
       if (sample_due_ <= t_ + 1e-9) {  // 100 Hz setpoints, as the fc bridge sends them
         setpoint_ = sim::TrajectorySetpoint{};
         if (traj) {
-          const planning::UniformBspline s = traj->position_spline();
+          const trajectory::UniformBspline s = traj->position_spline();
           setpoint_.position_m = s.position(t_);
           setpoint_.velocity_mps = s.velocity(t_);
           setpoint_.acceleration_mps2 = s.acceleration(t_);
@@ -151,9 +151,9 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
   planning::ReplanFsm fsm(params.planner, params.replan);
   fsm.set_goal(opt.hold_s > 0 ? world.start() : world.goal());
 
-  std::vector<planning::Trajectory> published;  // the vehicle follows the latest that has started
+  std::vector<trajectory::Trajectory> published;  // the vehicle follows the latest that has started
   std::size_t active = 0;
-  auto active_at = [&](double t) -> const planning::Trajectory* {
+  auto active_at = [&](double t) -> const trajectory::Trajectory* {
     while (active + 1 < published.size() && published[active + 1].start_time_s <= t + 1e-12) ++active;
     return published.empty() ? nullptr : &published[active];
   };
@@ -287,7 +287,7 @@ LoopResult run_closed_loop(const sim::World& world, const planning::PlannerParam
       published.push_back(*out.trajectory);
       if (out.status.state == planning::PlannerState::kEmergencyStop) r.emergency_points.push_back(p);
       if (opt.keep_plans) {
-        const planning::UniformBspline s = out.trajectory->position_spline();
+        const trajectory::UniformBspline s = out.trajectory->position_spline();
         std::vector<Vector3d> pts;
         for (double ts = s.start_time(); ts <= s.end_time(); ts += 0.05) pts.push_back(s.position(ts));
         r.plans.push_back(std::move(pts));

@@ -24,7 +24,7 @@
 #include "kestrel/fc/bridge_config.hpp"
 #include "kestrel/fc/bridge_status.hpp"
 #include "kestrel/mavlink/parser.hpp"
-#include "kestrel/planning/trajectory.hpp"
+#include "kestrel/trajectory/trajectory.hpp"
 
 namespace kestrel::fc {
 
@@ -50,7 +50,7 @@ class Bridge {
 
   // Bytes from the link; datagram: they are one whole UDP datagram (Parser::end_of_datagram).
   void on_mavlink_bytes(const std::uint8_t* data, std::size_t size, bool datagram, double now_s);
-  void on_trajectory(const planning::Trajectory& trajectory, double now_s);
+  void on_trajectory(const trajectory::Trajectory& trajectory, double now_s);
   void on_command(const CommandRequest& command, double now_s);
   // A system/health sample of any component (state: kestrel_msgs/Health STATE_*).
   void on_health(const std::string& instance, std::uint8_t state, double now_s);

@@ -1,4 +1,4 @@
-// A planner trajectory (kestrel_msgs/BsplineTrajectory as kestrel::planning::Trajectory) checked
+// A planner trajectory (kestrel_msgs/BsplineTrajectory as kestrel::trajectory::Trajectory) checked
 // and ready to sample. Sampling is the planner library's own evaluation (UniformBspline, paper
 // §IV-B), so the bridge flies exactly the curve the planner optimised.
 //
@@ -21,7 +21,7 @@
 
 #include "kestrel/fc/geofence.hpp"
 #include "kestrel/fc/motion_rules.hpp"
-#include "kestrel/planning/trajectory.hpp"
+#include "kestrel/trajectory/trajectory.hpp"
 
 namespace kestrel::fc {
 
@@ -50,18 +50,18 @@ class FlightTrajectory {
   Kinematics sample(double t_s) const;   // clamped to [start, end]
   double yaw(double t_s) const;          // has_yaw() only: rad, ENU
   double yaw_rate(double t_s) const;     // rad/s
-  const planning::UniformBspline& position_spline() const { return position_; }
+  const trajectory::UniformBspline& position_spline() const { return position_; }
 
  private:
-  friend struct TrajectoryCheck check_trajectory(const planning::Trajectory&, double, const TrajectoryLimits&,
+  friend struct TrajectoryCheck check_trajectory(const trajectory::Trajectory&, double, const TrajectoryLimits&,
                                                  const Geofence&);
-  FlightTrajectory(uint32_t id, planning::UniformBspline position, std::optional<planning::ScalarBspline> yaw,
+  FlightTrajectory(uint32_t id, trajectory::UniformBspline position, std::optional<trajectory::ScalarBspline> yaw,
                    double received_s, bool ends_at_rest)
       : id_(id), position_(std::move(position)), yaw_(std::move(yaw)), received_s_(received_s),
         ends_at_rest_(ends_at_rest) {}
   uint32_t id_;
-  planning::UniformBspline position_;
-  std::optional<planning::ScalarBspline> yaw_;
+  trajectory::UniformBspline position_;
+  std::optional<trajectory::ScalarBspline> yaw_;
   double received_s_;
   bool ends_at_rest_;
 };
@@ -73,7 +73,7 @@ struct TrajectoryCheck {
 };
 
 // received_s: system-clock time of arrival. Never throws on bad data.
-TrajectoryCheck check_trajectory(const planning::Trajectory& t, double received_s, const TrajectoryLimits& limits,
+TrajectoryCheck check_trajectory(const trajectory::Trajectory& t, double received_s, const TrajectoryLimits& limits,
                                  const Geofence& fence);
 
 }  // namespace kestrel::fc

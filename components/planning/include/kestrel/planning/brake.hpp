@@ -22,8 +22,8 @@
 #include "kestrel/mapping/local_grid.hpp"
 #include "kestrel/planning/bspline_fit.hpp"
 #include "kestrel/planning/predicted_obstacles.hpp"
-#include "kestrel/planning/trajectory.hpp"
 #include "kestrel/planning/trajectory_checker.hpp"
+#include "kestrel/planning/trajectory_types.hpp"
 
 namespace kestrel::planning {
 

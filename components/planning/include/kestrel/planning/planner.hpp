@@ -22,8 +22,8 @@
 #include "kestrel/planning/bspline_optimizer.hpp"
 #include "kestrel/planning/kinodynamic_search.hpp"
 #include "kestrel/planning/predicted_obstacles.hpp"
-#include "kestrel/planning/trajectory.hpp"
 #include "kestrel/planning/trajectory_checker.hpp"
+#include "kestrel/planning/trajectory_types.hpp"
 
 namespace kestrel::planning {
 

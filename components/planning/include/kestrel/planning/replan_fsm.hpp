@@ -46,7 +46,7 @@
 #include "kestrel/planning/input_checks.hpp"
 #include "kestrel/planning/planner.hpp"
 #include "kestrel/planning/predicted_obstacles.hpp"
-#include "kestrel/planning/trajectory.hpp"
+#include "kestrel/planning/trajectory_types.hpp"
 #include "kestrel/planning/yaw_planner.hpp"
 
 namespace kestrel::planning {

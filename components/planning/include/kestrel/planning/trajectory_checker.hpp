@@ -15,7 +15,7 @@
 
 #include "kestrel/mapping/local_grid.hpp"
 #include "kestrel/planning/predicted_obstacles.hpp"
-#include "kestrel/planning/uniform_bspline.hpp"
+#include "kestrel/planning/trajectory_types.hpp"
 
 namespace kestrel::planning {
 

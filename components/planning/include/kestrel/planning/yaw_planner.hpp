@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "kestrel/planning/uniform_bspline.hpp"
+#include "kestrel/planning/trajectory_types.hpp"
 
 namespace kestrel::planning {
 

@@ -1,8 +1,8 @@
-#include "kestrel/planning/trajectory.hpp"
+#include "kestrel/trajectory/trajectory.hpp"
 
 #include <stdexcept>
 
-namespace kestrel::planning {
+namespace kestrel::trajectory {
 
 std::optional<ScalarBspline> Trajectory::yaw_spline() const {
   if (yaw_control_points.empty()) return std::nullopt;
@@ -11,4 +11,4 @@ std::optional<ScalarBspline> Trajectory::yaw_spline() const {
   return ScalarBspline(yaw_control_points, degree, knot_span_s, start_time_s);
 }
 
-}  // namespace kestrel::planning
+}  // namespace kestrel::trajectory

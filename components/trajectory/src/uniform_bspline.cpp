@@ -1,11 +1,11 @@
-#include "kestrel/planning/uniform_bspline.hpp"
+#include "kestrel/trajectory/uniform_bspline.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace kestrel::planning {
+namespace kestrel::trajectory {
 namespace {
 
 constexpr int kMaxDegree = 7;
@@ -106,4 +106,4 @@ double ScalarBspline::evaluate(double t, int k) const {
   return evaluate_impl(control_points_, degree_, knot_span_s_, start_time_s_, t, k, 0.0);
 }
 
-}  // namespace kestrel::planning
+}  // namespace kestrel::trajectory

@@ -1,7 +1,7 @@
-// The planner's output trajectory: field for field kestrel_msgs/BsplineTrajectory (idl/), so the
-// process copies it into the message 1:1 and the fc bridge rebuilds the same curve with
-// UniformBspline (uniform_bspline.hpp). Times are seconds on the planner's clock; the process
-// converts start_time_s to builtin_interfaces/Time.
+// The planner's output trajectory: field for field kestrel_msgs/BsplineTrajectory (idl/), so
+// kestrel_trajectory_msgs (trajectory_msg.hpp) copies it into the message 1:1 and the fc bridge
+// rebuilds the same curve with UniformBspline (uniform_bspline.hpp). Times are seconds on the
+// planner's clock (the system clock, as the message's start_time).
 #pragma once
 
 #include <Eigen/Core>
@@ -9,9 +9,9 @@
 #include <optional>
 #include <vector>
 
-#include "kestrel/planning/uniform_bspline.hpp"
+#include "kestrel/trajectory/uniform_bspline.hpp"
 
-namespace kestrel::planning {
+namespace kestrel::trajectory {
 
 struct Trajectory {
   uint32_t trajectory_id = 0;
@@ -32,4 +32,4 @@ struct Trajectory {
   }
 };
 
-}  // namespace kestrel::planning
+}  // namespace kestrel::trajectory

@@ -5,10 +5,10 @@
 #include <random>
 #include <stdexcept>
 
-#include "kestrel/planning/trajectory.hpp"
-#include "kestrel/planning/uniform_bspline.hpp"
+#include "kestrel/trajectory/trajectory.hpp"
+#include "kestrel/trajectory/uniform_bspline.hpp"
 
-namespace kestrel::planning {
+namespace kestrel::trajectory {
 namespace {
 
 using Eigen::Vector3d;
@@ -152,4 +152,4 @@ TEST(Trajectory, YawSplineSharesTheTiming) {
 }
 
 }  // namespace
-}  // namespace kestrel::planning
+}  // namespace kestrel::trajectory

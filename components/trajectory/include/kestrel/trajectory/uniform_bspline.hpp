@@ -22,7 +22,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-namespace kestrel::planning {
+namespace kestrel::trajectory {
 
 class UniformBspline {
  public:
@@ -78,4 +78,4 @@ class ScalarBspline {
   std::vector<std::vector<double>> control_points_;
 };
 
-}  // namespace kestrel::planning
+}  // namespace kestrel::trajectory
