@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "kestrel/common/log.hpp"
+#include "kestrel/common/parameter_docs.hpp"
 
 namespace kestrel::runtime {
 
@@ -76,9 +77,16 @@ int run_component(int argc, char** argv, const ComponentSpec& spec) {
   options.dds_profile = env_or("KESTREL_DDS_PROFILE", "shm");
   std::string domain = env_or("ROS_DOMAIN_ID", "0");
   std::string log_level = "info";
+  std::string print_params;
   if (spec.has_config) {
     app.add_option("--config", config_file, "parameter file (default <config dir>/" + spec.name + ".yaml)");
     app.add_option("--set", overrides, "override a parameter: key=value (repeatable)");
+  }
+  if (spec.parameters) {
+    app.add_option("--print-params", print_params,
+                   "print the declared parameters (defaults, units, ranges, meanings) as the shipped YAML file or "
+                   "as the README's Markdown table, and exit")
+        ->check(CLI::IsMember({"yaml", "markdown"}));
   }
   app.add_option("--vehicle", options.vehicle, "vehicle namespace: topics are rt/<vehicle>/... (env KESTREL_VEHICLE)");
   app.add_option("--domain", domain, "DDS domain id (env ROS_DOMAIN_ID)");
@@ -95,6 +103,11 @@ int run_component(int argc, char** argv, const ComponentSpec& spec) {
     return 2;
   }
 
+  if (!print_params.empty()) {
+    const ParameterDocs docs = spec.parameters();
+    std::cout << (print_params == "yaml" ? render_parameters_yaml(docs) : render_parameters_markdown(docs));
+    return 0;
+  }
   init_logging(options.instance.empty() ? spec.name : options.instance, log_level);
   try {
     std::size_t used = 0;

@@ -27,7 +27,7 @@ namespace kestrel::perception {
 struct MeasurementConfig {
   enum class Method { kVisibilityAware, kCentroid };
   Method method = Method::kVisibilityAware;
-  double surface_offset_ratio = 0.7853981633974483;  // pi / 4
+  double surface_offset_ratio = 0.785;  // ~pi / 4: the visible half of a round body
   double floor_touch_margin_m = 0.1;  // above floor_z_m + ground_cut_m, still touching
   double occluder_margin_m = 0.25;    // a neighbour this much nearer hides the silhouette
   double noise_m = 0.05;              // sigma of a centre seen whole, per axis

@@ -15,14 +15,14 @@
 namespace kestrel::perception {
 
 struct KalmanConfig {
-  double accel_noise_mps2 = 1.0;           // sigma of the white-noise acceleration, horizontal
+  double accel_noise_mps2 = 0.5;           // sigma of the white-noise acceleration, horizontal
   double vertical_accel_noise_mps2 = 0.2;  // and vertical (walkers and furniture stay on the floor)
   double measurement_noise_m = 0.05;       // sigma of a measured centre, per axis
   double initial_velocity_sigma_mps = 1.0; // a new track's velocity is 0 +- this
   // The manoeuvre model of ManoeuvreFilter (motion_filter.hpp): a second constant-velocity
   // model with this much horizontal white acceleration (0: no second model), entered at
   // manoeuvre_rate_per_s and left at manoeuvre_end_rate_per_s (Markov switching rates).
-  double manoeuvre_accel_mps2 = 6.0;
+  double manoeuvre_accel_mps2 = 4.0;
   double manoeuvre_rate_per_s = 0.5;
   double manoeuvre_end_rate_per_s = 4.0;
   double size_noise_m_per_sqrt_s = 0.05;   // random walk of the size

@@ -12,7 +12,8 @@
 //
 // Common flags: --config FILE (default <config dir>/<component>.yaml), --set key=value (repeatable),
 // --vehicle NAME (env KESTREL_VEHICLE, default uav1), --domain N (env ROS_DOMAIN_ID, default 0),
-// --dds-profile shm|udp|FILE (env KESTREL_DDS_PROFILE, default shm), --name INSTANCE, --log-level.
+// --dds-profile shm|udp|FILE (env KESTREL_DDS_PROFILE, default shm), --name INSTANCE, --log-level,
+// and --print-params yaml|markdown for a component that declares its parameters.
 // Every key of the parameter file must be read by start(): an unread key is an "unknown key" error.
 #pragma once
 
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "kestrel/common/config.hpp"
+#include "kestrel/common/parameters.hpp"
 #include "kestrel/runtime/node.hpp"
 
 namespace kestrel::runtime {
@@ -41,6 +43,9 @@ struct ComponentSpec {
   bool has_config = true;  // false: no parameter file (test programs)
   std::vector<ExtraFlag> extra_flags;
   std::string binary;  // the executable's name in messages; default "kestrel-<name>"
+  // The component's parameter declarations (common/parameters.hpp), described; when set,
+  // --print-params yaml|markdown prints the shipped file or the README table and exits.
+  std::function<ParameterDocs()> parameters;
 };
 
 int run_component(int argc, char** argv, const ComponentSpec& spec);
