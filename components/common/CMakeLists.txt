@@ -4,3 +4,7 @@ kestrel_library(NAME kestrel_common
   SOURCES src/config.cpp src/stats.cpp src/log.cpp src/camera.cpp src/ellipsoid.cpp src/process_stats.cpp
   PUBLIC_LIBS Eigen3::Eigen
   PRIVATE_LIBS yaml-cpp spdlog::spdlog)
+
+# kestrel_json: JSON writing and reading (nlohmann-json) for the reports, benchmark results and
+# test fixtures; linked only by what writes or reads JSON.
+kestrel_library(NAME kestrel_json SOURCES src/json.cpp PUBLIC_LIBS kestrel_common nlohmann_json::nlohmann_json)
