@@ -3,7 +3,8 @@
 # stack's topics and writes that report.
 kestrel_library(NAME kestrel_mission
   SOURCES src/flight_record.cpp src/perception_score.cpp src/report.cpp
-  PUBLIC_LIBS kestrel_common)
+  PUBLIC_LIBS kestrel_common
+  PRIVATE_LIBS kestrel_json)
 
 kestrel_executable(NAME kestrel-mission
   SOURCES process/main.cpp process/mission_process.cpp

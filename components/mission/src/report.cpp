@@ -4,9 +4,13 @@
 #include <iomanip>
 #include <sstream>
 
+#include "kestrel/common/json.hpp"
+
 namespace kestrel::mission {
 
 namespace {
+
+using json::Json;
 
 std::string num(double v, int precision = 3) {
   if (!std::isfinite(v)) return "null";
@@ -15,66 +19,50 @@ std::string num(double v, int precision = 3) {
   return os.str();
 }
 
-std::string json_percentiles(const Percentiles& p) {
-  return "{\"p50\": " + num(p.p50) + ", \"p99\": " + num(p.p99) + ", \"max\": " + num(p.max) +
-         ", \"mean\": " + num(p.mean) + ", \"count\": " + std::to_string(p.count) + "}";
-}
-
-std::string quote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 }  // namespace
 
+// report.json: 3 decimals for the figures, 1 for CPU % and MB, as report.md shows them.
 std::string to_json(const MissionReport& r) {
-  std::ostringstream o;
-  o << "{\n  \"scenario\": " << quote(r.scenario) << ",\n  \"seed\": " << r.seed << ",\n  \"outcome\": " << quote(r.outcome)
-    << ",\n  \"success\": " << (r.success ? "true" : "false") << ",\n";
+  using json::rounded;
+  Json j;
+  j["scenario"] = r.scenario;
+  j["seed"] = r.seed;
+  j["outcome"] = r.outcome;
+  j["success"] = r.success;
   const auto& f = r.flight;
-  o << "  \"flight\": {\"goal_reached\": " << (f.goal_reached ? "true" : "false") << ", \"collisions\": " << f.collisions
-    << ", \"min_clearance_m\": " << num(f.min_clearance_m) << ", \"time_s\": " << num(f.flight_time_s)
-    << ", \"path_length_m\": " << num(f.path_length_m) << ", \"mean_speed_mps\": " << num(f.mean_speed_mps)
-    << ", \"max_speed_mps\": " << num(f.max_speed_mps) << "},\n";
+  j["flight"] = {{"goal_reached", f.goal_reached},
+                 {"collisions", f.collisions},
+                 {"min_clearance_m", rounded(f.min_clearance_m, 3)},
+                 {"time_s", rounded(f.flight_time_s, 3)},
+                 {"path_length_m", rounded(f.path_length_m, 3)},
+                 {"mean_speed_mps", rounded(f.mean_speed_mps, 3)},
+                 {"max_speed_mps", rounded(f.max_speed_mps, 3)}};
   const auto& p = r.perception;
-  o << "  \"perception\": {\"frames\": " << p.frames << ", \"dynamic_reports\": " << p.dynamic_reports
-    << ", \"matched\": " << p.matched << ", \"false_dynamic\": " << p.false_dynamic
-    << ", \"position_error_m\": " << json_percentiles(p.position_error_m)
-    << ", \"velocity_error_mps\": " << json_percentiles(p.velocity_error_mps) << "},\n";
-  o << "  \"planner\": {\"replans\": " << r.replans << ", \"failures\": " << r.planner_failures << "},\n";
-  o << "  \"timings_ms\": {";
-  bool first = true;
-  for (const auto& [name, t] : r.timings_ms) {
-    o << (first ? "" : ", ") << quote(name) << ": " << json_percentiles(t);
-    first = false;
-  }
-  o << "},\n  \"cpu_percent\": {";
-  first = true;
-  for (const auto& [name, v] : r.cpu_percent) {
-    o << (first ? "" : ", ") << quote(name) << ": " << num(v, 1);
-    first = false;
-  }
-  o << "},\n  \"rss_mb\": {";
-  first = true;
-  for (const auto& [name, v] : r.rss_mb) {
-    o << (first ? "" : ", ") << quote(name) << ": " << num(v, 1);
-    first = false;
-  }
-  o << "}";
+  j["perception"] = {{"frames", p.frames},
+                     {"dynamic_reports", p.dynamic_reports},
+                     {"matched", p.matched},
+                     {"false_dynamic", p.false_dynamic},
+                     {"position_error_m", json::percentiles(p.position_error_m, 3)},
+                     {"velocity_error_mps", json::percentiles(p.velocity_error_mps, 3)}};
+  j["planner"] = {{"replans", r.replans}, {"failures", r.planner_failures}};
+  Json& timings = j["timings_ms"] = Json::object();
+  for (const auto& [name, t] : r.timings_ms) timings[name] = json::percentiles(t, 3);
+  Json& cpu = j["cpu_percent"] = Json::object();
+  for (const auto& [name, v] : r.cpu_percent) cpu[name] = rounded(v, 1);
+  Json& rss = j["rss_mb"] = Json::object();
+  for (const auto& [name, v] : r.rss_mb) rss[name] = rounded(v, 1);
   if (const auto& c = r.first_collision) {
-    o << ",\n  \"first_collision\": {\"t_s\": " << num(c->t_s) << ", \"position_m\": [" << num(c->position_m.x()) << ", "
-      << num(c->position_m.y()) << ", " << num(c->position_m.z()) << "], \"speed_mps\": " << num(c->speed_mps)
-      << ", \"with\": " << quote(c->with) << ", \"planner_state\": " << quote(c->planner_state)
-      << ", \"planner_last_failure\": " << quote(c->planner_last_failure)
-      << ", \"since_emergency_stop_s\": " << num(c->since_emergency_stop_s) << ", \"description\": " << quote(describe(*c))
-      << "}";
+    j["first_collision"] = {
+        {"t_s", rounded(c->t_s, 3)},
+        {"position_m", {rounded(c->position_m.x(), 3), rounded(c->position_m.y(), 3), rounded(c->position_m.z(), 3)}},
+        {"speed_mps", rounded(c->speed_mps, 3)},
+        {"with", c->with},
+        {"planner_state", c->planner_state},
+        {"planner_last_failure", c->planner_last_failure},
+        {"since_emergency_stop_s", rounded(c->since_emergency_stop_s, 3)},
+        {"description", describe(*c)}};
   }
-  o << "\n}\n";
-  return o.str();
+  return json::to_text(j);
 }
 
 std::string describe(const CollisionContext& c) {
