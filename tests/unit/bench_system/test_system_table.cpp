@@ -3,15 +3,31 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
+#include "kestrel/mission/report.hpp"
 #include "system_table.hpp"
 
 namespace fs = std::filesystem;
 using kestrel::bench::FlightResult;
+using nlohmann::ordered_json;
 
 namespace {
+
+// A quote, a backslash, a newline, a tab and a control character.
+const std::string kNasty = "say \"stop\" \\ now\nsecond line\tcol \x01 end";
+
+std::string temp_file(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / ("kestrel_system_table_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
 
 std::string write_report(const std::string& name, bool success, int collisions, double clearance, double time_s,
                          double speed, double obst_p50, double obst_p99, double cpu_perception) {
@@ -83,7 +99,108 @@ TEST(SystemTable, FoldsFlightsOfOneScenarioAndVariant) {
   EXPECT_NE(md.find("| crossing | perception | 4 | no report (/nonexistent/report.json) | 0 | - | - |"), std::string::npos)
       << md;
   EXPECT_EQ(md.find("| crossing | perception | 1 |"), std::string::npos) << md;
-  const std::string json = kestrel::bench::to_json(rows, flights, "");
+  const std::string json = kestrel::bench::to_json(rows, flights, {});
   EXPECT_NE(json.find("\"first_collision\": \"3.0 s after the goal, with agent 4; planner EMERGENCY_STOP\""),
             std::string::npos);
+}
+
+// The report kestrel-mission writes (components/mission's to_json) reads back whole, whatever
+// its strings hold.
+TEST(SystemTable, ReadsTheReportTheMissionWrites) {
+  kestrel::mission::MissionReport m;
+  m.scenario = "crossing";
+  m.outcome = "aborted: " + kNasty;
+  m.flight.goal_reached = true;
+  m.flight.collisions = 3;
+  m.flight.min_clearance_m = -0.125;
+  m.flight.flight_time_s = 17.25;
+  m.flight.mean_speed_mps = 1.875;
+  m.timings_ms["latency depth -> obstacles"] = kestrel::summarize({8.0, 9.0, 30.0});
+  m.timings_ms["replan (search + optimise + check)"] = kestrel::summarize({0.5});
+  m.cpu_percent["planner " + kNasty] = 6.5;
+  m.rss_mb["planner " + kNasty] = 64.0;
+  kestrel::mission::CollisionContext c;
+  c.with = "agent 7";
+  c.planner_state = "EMERGENCY_STOP";
+  c.planner_last_failure = kNasty;
+  m.first_collision = c;
+  const FlightResult f = kestrel::bench::read_flight(temp_file("mission.json", kestrel::mission::to_json(m)), "crossing",
+                                                     "perception", 5);
+  ASSERT_TRUE(f.report_found) << f.outcome;
+  EXPECT_FALSE(f.success);
+  EXPECT_TRUE(f.goal_reached);
+  EXPECT_EQ(f.outcome, "aborted: " + kNasty);
+  EXPECT_EQ(f.collisions, 3u);
+  EXPECT_EQ(f.min_clearance_m, -0.125);
+  EXPECT_EQ(f.time_s, 17.25);
+  EXPECT_EQ(f.mean_speed_mps, 1.875);
+  EXPECT_EQ(f.first_collision, kestrel::mission::describe(c));
+  EXPECT_EQ(f.depth_to_obstacles_ms.p50, 9.0);  // nearest rank of 8, 9, 30
+  EXPECT_EQ(f.depth_to_obstacles_ms.p99, 30.0);
+  EXPECT_EQ(f.depth_to_obstacles_ms.count, 3u);
+  EXPECT_EQ(f.depth_to_trajectory_ms.count, 0u);  // not in the report
+  EXPECT_EQ(f.replan_ms.p50, 0.5);
+  EXPECT_EQ(f.cpu_percent.at("planner " + kNasty), 6.5);
+  EXPECT_EQ(f.rss_mb.at("planner " + kNasty), 64.0);
+}
+
+// No clearance measured: the mission writes infinity as null, and the table reads it back as
+// infinity (no flight's minimum).
+TEST(SystemTable, NullClearanceIsNoneMeasured) {
+  kestrel::mission::MissionReport m;
+  m.flight.min_clearance_m = std::numeric_limits<double>::infinity();
+  const FlightResult f =
+      kestrel::bench::read_flight(temp_file("null.json", kestrel::mission::to_json(m)), "crossing", "perception", 1);
+  ASSERT_TRUE(f.report_found) << f.outcome;
+  EXPECT_EQ(f.min_clearance_m, std::numeric_limits<double>::infinity());
+}
+
+// A report cut short or missing a key is no report, and the outcome says where it went wrong.
+TEST(SystemTable, UnreadableReportNamesFileAndPlace) {
+  const std::string cut = temp_file("cut.json", "{\"success\": true, \"outcome\": \"goal");
+  const FlightResult a = kestrel::bench::read_flight(cut, "crossing", "perception", 1);
+  EXPECT_FALSE(a.report_found);
+  EXPECT_EQ(a.outcome.rfind("unreadable report (" + cut + ": invalid JSON at byte 35", 0), 0u) << a.outcome;
+  const std::string keyless =
+      temp_file("keyless.json", R"({"success": true, "outcome": "goal reached", "flight": {"goal_reached": true}})");
+  const FlightResult b = kestrel::bench::read_flight(keyless, "crossing", "perception", 1);
+  EXPECT_FALSE(b.report_found);
+  EXPECT_EQ(b.outcome, "unreadable report (" + keyless + ": /flight/collisions: missing)");
+  const auto rows = kestrel::bench::fold({a, b});
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].no_report, 2);
+}
+
+// system.json is valid whatever the scenario, variant, outcome, collision and process names hold.
+TEST(SystemTable, JsonEscapesEveryString) {
+  FlightResult f;
+  f.scenario = "scenario " + kNasty;
+  f.variant = "variant " + kNasty;
+  f.seed = 9;
+  f.report_found = true;
+  f.outcome = "outcome " + kNasty;
+  f.first_collision = "collision " + kNasty;
+  f.min_clearance_m = 0.5;
+  f.cpu_percent["cpu " + kNasty] = 10.0;
+  f.rss_mb["rss " + kNasty] = 50.0;
+  const std::vector<FlightResult> flights{f};
+  const auto rows = kestrel::bench::fold(flights);
+  const kestrel::bench::RunInfo run{20, 1, 0.5, "1.00 " + kNasty, "2.00"};
+  const std::string text = kestrel::bench::to_json(rows, flights, run);
+  ordered_json j;
+  ASSERT_NO_THROW(j = ordered_json::parse(text)) << text;
+  EXPECT_EQ(j["seeds"], 20);
+  EXPECT_EQ(j["load_before"], "1.00 " + kNasty);
+  ASSERT_EQ(j["rows"].size(), 1u);
+  EXPECT_EQ(j["rows"][0]["scenario"], "scenario " + kNasty);
+  EXPECT_EQ(j["rows"][0]["variant"], "variant " + kNasty);
+  EXPECT_EQ(j["rows"][0]["min_clearance_m"], 0.5);
+  EXPECT_EQ(j["rows"][0]["cpu_percent"]["cpu " + kNasty], 10.0);
+  EXPECT_EQ(j["rows"][0]["rss_mb"]["rss " + kNasty], 50.0);
+  ASSERT_EQ(j["flights"].size(), 1u);
+  EXPECT_EQ(j["flights"][0]["scenario"], "scenario " + kNasty);
+  EXPECT_EQ(j["flights"][0]["variant"], "variant " + kNasty);
+  EXPECT_EQ(j["flights"][0]["seed"], 9);
+  EXPECT_EQ(j["flights"][0]["outcome"], "outcome " + kNasty);
+  EXPECT_EQ(j["flights"][0]["first_collision"], "collision " + kNasty);
 }

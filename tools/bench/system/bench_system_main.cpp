@@ -186,10 +186,8 @@ int main(int argc, char** argv) {
   if (std::any_of(flights.begin(), flights.end(), [](const auto& f) { return f.outcome.rfind("collided", 0) == 0; }))
     pre << " Flights flown with `--end-at-first-collision`: each ended at its first collision, so the collisions "
            "column counts the contacts of that first one and the minimum clearance is the first contact's.";
-  std::ostringstream fields;
-  fields << "  \"seeds\": " << seeds << ", \"first_seed\": " << first_seed << ", \"hours\": " << hours
-         << ", \"load_before\": \"" << load_before << "\", \"load_after\": \"" << load_average() << "\",\n";
-  std::ofstream(out + "/system.json") << kestrel::bench::to_json(rows, flights, fields.str());
+  const kestrel::bench::RunInfo run{seeds, first_seed, hours, load_before, load_average()};
+  std::ofstream(out + "/system.json") << kestrel::bench::to_json(rows, flights, run);
   std::ofstream(out + "/system.md") << kestrel::bench::to_markdown(rows, flights, pre.str());
   std::cout << kestrel::bench::to_markdown(rows, flights, pre.str());
   std::cerr << "[bench] wrote " << out << "/system.json and " << out << "/system.md\n";

@@ -1,31 +1,52 @@
 #include "system_table.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <limits>
 #include <sstream>
+
+#include "kestrel/common/json.hpp"
 
 namespace kestrel::bench {
 
 namespace {
 
-Percentiles read_percentiles(const YAML::Node& timings, const std::string& name) {
+using json::Json;
+
+// A figure of report.json; null (not finite when written) reads as 0.
+double figure(const Json& v, const std::string& where) {
+  if (v.is_null()) return 0.0;
+  if (!v.is_number()) throw std::runtime_error(where + ": not a number");
+  return v.get<double>();
+}
+
+// A timing's distribution in report.json (components/mission); absent gives zeros (count 0:
+// the flight did not measure it).
+Percentiles read_percentiles(const Json& timings, const std::string& name) {
   Percentiles p;
-  const YAML::Node n = timings[name];
-  if (!n || !n.IsMap()) return p;
-  auto get = [&](const char* key) {
-    const YAML::Node v = n[key];
-    return v && !v.IsNull() ? v.as<double>() : 0.0;
-  };
+  const auto it = timings.find(name);
+  if (it == timings.end()) return p;
+  const std::string where = "/timings_ms/" + name;
+  if (!it->is_object()) throw std::runtime_error(where + ": not an object");
+  auto get = [&](const char* key) { return it->contains(key) ? figure(it->at(key), where + "/" + key) : 0.0; };
   p.p50 = get("p50");
   p.p99 = get("p99");
   p.max = get("max");
   p.mean = get("mean");
-  p.count = n["count"] ? n["count"].as<std::size_t>() : 0;
+  p.count = static_cast<std::size_t>(get("count"));
   return p;
+}
+
+// "name": figure pairs (cpu_percent, rss_mb); absent gives none.
+std::map<std::string, double> read_figures(const Json& report, const std::string& key) {
+  std::map<std::string, double> out;
+  const auto it = report.find(key);
+  if (it == report.end()) return out;
+  if (!it->is_object()) throw std::runtime_error("/" + key + ": not an object");
+  for (const auto& [name, v] : it->items()) out[name] = figure(v, "/" + key + "/" + name);
+  return out;
 }
 
 double median(std::vector<double> v) { return v.empty() ? 0.0 : percentile(std::move(v), 0.5); }
@@ -50,30 +71,43 @@ FlightResult read_flight(const std::string& path, const std::string& scenario, c
   f.scenario = scenario;
   f.variant = variant;
   f.seed = seed;
-  YAML::Node j;
-  try {
-    j = YAML::LoadFile(path);  // JSON is YAML
-  } catch (const std::exception& e) {
+  if (!std::filesystem::exists(path)) {
     f.outcome = "no report (" + path + ")";
     return f;
   }
+  // A report that cannot be read counts as no report, and the table says why.
+  const FlightResult none = f;
+  auto unreadable = [&](const std::string& why) {
+    FlightResult r = none;
+    r.outcome = "unreadable report (" + why + ")";
+    return r;
+  };
+  Json j;
+  try {
+    j = json::read_file(path);  // its errors name the file and the byte
+  } catch (const std::exception& e) {
+    return unreadable(e.what());
+  }
+  try {
+    f.success = json::at<bool>(j, "/success");
+    f.outcome = json::at<std::string>(j, "/outcome");
+    f.goal_reached = json::at<bool>(j, "/flight/goal_reached");
+    f.collisions = json::at<uint32_t>(j, "/flight/collisions");
+    // null: no clearance was measured (written as infinity).
+    f.min_clearance_m = json::number_at(j, "/flight/min_clearance_m", std::numeric_limits<double>::infinity());
+    f.time_s = json::number_at(j, "/flight/time_s", 0.0);
+    f.mean_speed_mps = json::number_at(j, "/flight/mean_speed_mps", 0.0);
+    if (j.contains("first_collision")) f.first_collision = json::at<std::string>(j, "/first_collision/description");
+    const Json& t = j.contains("timings_ms") ? j["timings_ms"] : Json::object();
+    f.depth_to_obstacles_ms = read_percentiles(t, "latency depth -> obstacles");
+    f.depth_to_trajectory_ms = read_percentiles(t, "latency depth -> trajectory");
+    f.replan_ms = read_percentiles(t, "replan (search + optimise + check)");
+    f.cpu_percent = read_figures(j, "cpu_percent");
+    f.rss_mb = read_figures(j, "rss_mb");
+  } catch (const std::exception& e) {
+    return unreadable(path + ": " + e.what());
+  }
   f.report_found = true;
-  f.success = j["success"].as<bool>();
-  f.outcome = j["outcome"].as<std::string>();
-  const YAML::Node fl = j["flight"];
-  f.goal_reached = fl["goal_reached"].as<bool>();
-  f.collisions = fl["collisions"].as<uint32_t>();
-  f.min_clearance_m = fl["min_clearance_m"].IsNull() ? std::numeric_limits<double>::infinity()
-                                                     : fl["min_clearance_m"].as<double>();
-  f.time_s = fl["time_s"].IsNull() ? 0.0 : fl["time_s"].as<double>();
-  f.mean_speed_mps = fl["mean_speed_mps"].IsNull() ? 0.0 : fl["mean_speed_mps"].as<double>();
-  if (const YAML::Node c = j["first_collision"]; c && c["description"]) f.first_collision = c["description"].as<std::string>();
-  const YAML::Node t = j["timings_ms"];
-  f.depth_to_obstacles_ms = read_percentiles(t, "latency depth -> obstacles");
-  f.depth_to_trajectory_ms = read_percentiles(t, "latency depth -> trajectory");
-  f.replan_ms = read_percentiles(t, "replan (search + optimise + check)");
-  for (const auto& kv : j["cpu_percent"]) f.cpu_percent[kv.first.as<std::string>()] = kv.second.as<double>();
-  for (const auto& kv : j["rss_mb"]) f.rss_mb[kv.first.as<std::string>()] = kv.second.as<double>();
   return f;
 }
 
@@ -141,58 +175,54 @@ std::vector<TableRow> fold(const std::vector<FlightResult>& flights) {
   return rows;
 }
 
-std::string to_json(const std::vector<TableRow>& rows, const std::vector<FlightResult>& flights,
-                    const std::string& preamble_fields) {
-  std::ostringstream o;
-  o << "{\n" << preamble_fields << "  \"rows\": [\n";
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const TableRow& r = rows[i];
-    o << "    {\"scenario\": \"" << r.scenario << "\", \"variant\": \"" << r.variant << "\", \"flights\": " << r.flights
-      << ", \"successes\": " << r.successes << ", \"success_rate\": " << num(r.success_rate, 3)
-      << ", \"no_report\": " << r.no_report << ", \"collisions\": " << r.collisions
-      << ", \"flights_with_collision\": " << r.flights_with_collision
-      << ", \"min_clearance_m\": " << num(r.min_clearance_m, 3)
-      << ", \"median_min_clearance_m\": " << num(r.median_min_clearance_m, 3)
-      << ", \"mean_speed_mps\": " << num(r.mean_speed_mps, 3) << ", \"time_to_goal_s\": " << num(r.time_to_goal_s, 2)
-      << ", \"depth_to_obstacles_ms\": {\"p50\": " << num(r.depth_to_obstacles_p50_ms, 2)
-      << ", \"p99\": " << num(r.depth_to_obstacles_p99_ms, 2) << "}"
-      << ", \"depth_to_trajectory_ms\": {\"p50\": " << num(r.depth_to_trajectory_p50_ms, 2)
-      << ", \"p99\": " << num(r.depth_to_trajectory_p99_ms, 2) << "}"
-      << ", \"replan_ms\": {\"p50\": " << num(r.replan_p50_ms, 2) << ", \"p99\": " << num(r.replan_p99_ms, 2) << "}";
-    o << ", \"cpu_percent\": {";
-    bool first = true;
-    for (const auto& [n, v] : r.cpu_percent) {
-      o << (first ? "" : ", ") << "\"" << n << "\": " << num(v, 1);
-      first = false;
-    }
-    o << "}, \"rss_mb\": {";
-    first = true;
-    for (const auto& [n, v] : r.rss_mb) {
-      o << (first ? "" : ", ") << "\"" << n << "\": " << num(v, 1);
-      first = false;
-    }
-    o << "}}" << (i + 1 < rows.size() ? "," : "") << "\n";
+// system.json: clearances and speeds to 3 decimals, times and latencies to 2, CPU % and MB to 1.
+std::string to_json(const std::vector<TableRow>& rows, const std::vector<FlightResult>& flights, const RunInfo& run) {
+  using json::rounded;
+  Json j;
+  j["seeds"] = run.seeds;
+  j["first_seed"] = run.first_seed;
+  j["hours"] = rounded(run.hours, 4);
+  j["load_before"] = run.load_before;
+  j["load_after"] = run.load_after;
+  Json& rows_json = j["rows"] = Json::array();
+  for (const TableRow& r : rows) {
+    Json row = {{"scenario", r.scenario},
+                {"variant", r.variant},
+                {"flights", r.flights},
+                {"successes", r.successes},
+                {"success_rate", rounded(r.success_rate, 3)},
+                {"no_report", r.no_report},
+                {"collisions", r.collisions},
+                {"flights_with_collision", r.flights_with_collision},
+                {"min_clearance_m", rounded(r.min_clearance_m, 3)},
+                {"median_min_clearance_m", rounded(r.median_min_clearance_m, 3)},
+                {"mean_speed_mps", rounded(r.mean_speed_mps, 3)},
+                {"time_to_goal_s", rounded(r.time_to_goal_s, 2)},
+                {"depth_to_obstacles_ms",
+                 {{"p50", rounded(r.depth_to_obstacles_p50_ms, 2)}, {"p99", rounded(r.depth_to_obstacles_p99_ms, 2)}}},
+                {"depth_to_trajectory_ms",
+                 {{"p50", rounded(r.depth_to_trajectory_p50_ms, 2)}, {"p99", rounded(r.depth_to_trajectory_p99_ms, 2)}}},
+                {"replan_ms", {{"p50", rounded(r.replan_p50_ms, 2)}, {"p99", rounded(r.replan_p99_ms, 2)}}}};
+    Json& cpu = row["cpu_percent"] = Json::object();
+    for (const auto& [n, v] : r.cpu_percent) cpu[n] = rounded(v, 1);
+    Json& rss = row["rss_mb"] = Json::object();
+    for (const auto& [n, v] : r.rss_mb) rss[n] = rounded(v, 1);
+    rows_json.push_back(std::move(row));
   }
-  o << "  ],\n  \"flights\": [\n";
-  for (std::size_t i = 0; i < flights.size(); ++i) {
-    const FlightResult& f = flights[i];
-    const auto escaped = [](const std::string& in) {
-      std::string e;
-      for (char c : in) {
-        if (c == '"' || c == '\\') e += '\\';
-        e += c;
-      }
-      return e;
-    };
-    o << "    {\"scenario\": \"" << f.scenario << "\", \"variant\": \"" << f.variant << "\", \"seed\": " << f.seed
-      << ", \"success\": " << (f.success ? "true" : "false") << ", \"collisions\": " << f.collisions
-      << ", \"min_clearance_m\": " << num(f.min_clearance_m, 3) << ", \"time_s\": " << num(f.time_s, 2)
-      << ", \"outcome\": \"" << escaped(f.outcome) << "\""
-      << (f.first_collision.empty() ? "" : ", \"first_collision\": \"" + escaped(f.first_collision) + "\"") << "}"
-      << (i + 1 < flights.size() ? "," : "") << "\n";
+  Json& flights_json = j["flights"] = Json::array();
+  for (const FlightResult& f : flights) {
+    Json flight = {{"scenario", f.scenario},
+                   {"variant", f.variant},
+                   {"seed", f.seed},
+                   {"success", f.success},
+                   {"collisions", f.collisions},
+                   {"min_clearance_m", rounded(f.min_clearance_m, 3)},
+                   {"time_s", rounded(f.time_s, 2)},
+                   {"outcome", f.outcome}};
+    if (!f.first_collision.empty()) flight["first_collision"] = f.first_collision;
+    flights_json.push_back(std::move(flight));
   }
-  o << "  ]\n}\n";
-  return o.str();
+  return json::to_text(j);
 }
 
 std::string to_markdown(const std::vector<TableRow>& rows, const std::vector<FlightResult>& flights,

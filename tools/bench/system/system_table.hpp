@@ -27,7 +27,8 @@ struct FlightResult {
   std::map<std::string, double> cpu_percent, rss_mb;
 };
 
-// Reads <dir>/report.json; report_found = false (and outcome says why) when absent or unreadable.
+// Reads <dir>/report.json; report_found = false (and outcome says why: "no report (path)", or
+// "unreadable report (path: the byte offset or the key)") when absent or unreadable.
 FlightResult read_flight(const std::string& report_json_path, const std::string& scenario, const std::string& variant,
                          uint32_t seed);
 
@@ -52,8 +53,14 @@ struct TableRow {
 // One row per (scenario, variant), in first-seen order.
 std::vector<TableRow> fold(const std::vector<FlightResult>& flights);
 
-std::string to_json(const std::vector<TableRow>& rows, const std::vector<FlightResult>& flights,
-                    const std::string& preamble_json_fields);
+// What the run was, written first in system.json.
+struct RunInfo {
+  int seeds = 0, first_seed = 0;
+  double hours = 0.0;
+  std::string load_before, load_after;  // /proc/loadavg's three figures
+};
+
+std::string to_json(const std::vector<TableRow>& rows, const std::vector<FlightResult>& flights, const RunInfo& run);
 // The table, then every failed flight (seed, outcome, collisions, clearance, the first collision).
 std::string to_markdown(const std::vector<TableRow>& rows, const std::vector<FlightResult>& flights,
                         const std::string& preamble);
