@@ -1,5 +1,11 @@
 # kestrel-bench-planner: the planner's closed-loop scenario benchmark (paper Table II and the
 # mixed scenarios, with the ablation). Never run by ctest.
+# Its report (results.json, results.md) is a library of its own so tests/unit/bench_planning
+# checks it without flying.
+kestrel_library(NAME kestrel_bench_planning_report SOURCES report.cpp
+  PUBLIC_LIBS kestrel_planning kestrel_sim_world kestrel_common PRIVATE_LIBS kestrel_json)
+target_include_directories(kestrel_bench_planning_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 kestrel_benchmark(NAME kestrel-bench-planner
-  SOURCES bench_planner_scenarios.cpp closed_loop.cpp report.cpp
-  LIBS kestrel_planning kestrel_sim_world kestrel_sim_vehicle kestrel_mapping kestrel_common CLI11::CLI11)
+  SOURCES bench_planner_scenarios.cpp closed_loop.cpp
+  LIBS kestrel_bench_planning_report kestrel_planning kestrel_sim_world kestrel_sim_vehicle kestrel_mapping kestrel_common
+       CLI11::CLI11)

@@ -5,10 +5,13 @@
 #include <map>
 #include <sstream>
 
+#include "kestrel/common/json.hpp"
 #include "kestrel/common/stats.hpp"
 
 namespace kestrel::bench {
 namespace {
+
+using json::Json;
 
 struct Summary {
   int runs = 0, successes = 0, reached = 0, collisions = 0, runs_with_collision = 0, emergency_stops = 0;
@@ -66,24 +69,6 @@ std::string num(double v, int digits = 3) {
   return buf;
 }
 
-std::string escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (c == '\n') {
-      o += "\\n";
-      continue;
-    }
-    o += c;
-  }
-  return o;
-}
-
-std::string pct_json(const Percentiles& p) {
-  return "{\"p50\": " + num(p.p50, 4) + ", \"p99\": " + num(p.p99, 4) + ", \"max\": " + num(p.max, 4) +
-         ", \"mean\": " + num(p.mean, 4) + ", \"samples\": " + std::to_string(p.count) + "}";
-}
-
 // Paper Table II ("Ours") for the matching scenarios.
 struct PaperRow {
   double t_arrive, l_traj, v_mean, t_opt;
@@ -99,48 +84,63 @@ const std::map<std::string, PaperRow>& paper() {
 
 }  // namespace
 
+// results.json: distances, times and speeds to 3 decimals, timing distributions (ms) to 4.
 std::string to_json(const std::vector<ConfigurationResult>& results, const ReportContext& ctx) {
-  std::ostringstream o;
-  o << "{\n  \"benchmark\": \"kestrel planning closed loop (paper Table II + mixed scenarios)\",\n";
-  o << "  \"config\": \"" << escape(ctx.config_path) << "\",\n";
-  o << "  \"tracker\": \"" << escape(ctx.tracker) << "\",\n";
-  o << "  \"altitude_band_m\": [" << num(ctx.min_altitude_m, 2) << ", " << num(ctx.max_altitude_m, 2) << "],\n";
-  o << "  \"obstacle_inflation_m\": " << num(ctx.inflation_m, 3) << ",\n";
-  o << "  \"notes\": \"" << escape(ctx.notes) << "\",\n";
-  o << "  \"load_average\": \"" << escape(ctx.load_average) << "\",\n";
-  o << "  \"configurations\": [\n";
-  for (std::size_t c = 0; c < results.size(); ++c) {
-    const ConfigurationResult& cr = results[c];
+  using json::rounded;
+  auto timing = [](const Percentiles& p) { return json::percentiles(p, 4, "samples"); };
+  Json j;
+  j["benchmark"] = "kestrel planning closed loop (paper Table II + mixed scenarios)";
+  j["config"] = ctx.config_path;
+  j["tracker"] = ctx.tracker;
+  j["altitude_band_m"] = {rounded(ctx.min_altitude_m, 2), rounded(ctx.max_altitude_m, 2)};
+  j["obstacle_inflation_m"] = rounded(ctx.inflation_m, 3);
+  j["notes"] = ctx.notes;
+  j["load_average"] = ctx.load_average;
+  Json& configurations = j["configurations"] = Json::array();
+  for (const ConfigurationResult& cr : results) {
     const Summary s = summarize_runs(cr.runs);
-    o << "    {\"scenario\": \"" << cr.scenario << "\", \"variant\": \"" << cr.variant << "\",\n";
-    o << "     \"summary\": {\"runs\": " << s.runs << ", \"successes\": " << s.successes << ", \"reached\": " << s.reached
-      << ", \"collision_episodes\": " << s.collisions << ", \"runs_with_collision\": " << s.runs_with_collision
-      << ", \"emergency_stops\": " << s.emergency_stops << ", \"replans\": " << s.replans
-      << ", \"failed_replans\": " << s.failures << ",\n       \"t_arrive_s\": " << num(s.t_arrive)
-      << ", \"l_traj_m\": " << num(s.l_traj) << ", \"v_mean_mps\": " << num(s.v_mean)
-      << ", \"v_max_flown_mps\": " << num(s.v_max) << ", \"max_tracking_error_m\": " << num(s.tracking)
-      << ", \"min_clearance_agents_m\": " << num(s.min_clear_agents)
-      << ", \"min_clearance_static_m\": " << num(s.min_clear_static) << ",\n       \"search_ms\": " << pct_json(s.search)
-      << ",\n       \"t_opt_ms\": " << pct_json(s.optimize) << ",\n       \"check_ms\": " << pct_json(s.check)
-      << ",\n       \"replan_total_ms\": " << pct_json(s.total) << ",\n       \"replan_step_cpu_ms\": " << pct_json(s.cpu)
-      << "},\n";
-    o << "     \"runs\": [\n";
-    for (std::size_t i = 0; i < cr.runs.size(); ++i) {
-      const LoopResult& r = cr.runs[i];
-      o << "       {\"seed\": " << r.seed << ", \"success\": " << (r.success() ? "true" : "false")
-        << ", \"reached\": " << (r.reached ? "true" : "false") << ", \"collision_episodes\": " << r.collision_episodes
-        << ", \"t_arrive_s\": " << num(r.t_arrive_s) << ", \"l_traj_m\": " << num(r.l_traj_m)
-        << ", \"v_mean_mps\": " << num(r.v_mean_mps) << ", \"v_max_flown_mps\": " << num(r.v_max_flown_mps)
-        << ", \"max_tracking_error_m\": " << num(r.max_tracking_error_m)
-        << ", \"min_clearance_agents_m\": " << num(r.min_clearance_agents_m)
-        << ", \"min_clearance_static_m\": " << num(r.min_clearance_static_m) << ", \"replans\": " << r.replans
-        << ", \"failed_replans\": " << r.failures << ", \"emergency_stops\": " << r.emergency_stops
-        << ", \"end\": \"" << escape(r.end_reason) << "\"}" << (i + 1 < cr.runs.size() ? "," : "") << "\n";
+    Json c = {{"scenario", cr.scenario}, {"variant", cr.variant}};
+    c["summary"] = {{"runs", s.runs},
+                    {"successes", s.successes},
+                    {"reached", s.reached},
+                    {"collision_episodes", s.collisions},
+                    {"runs_with_collision", s.runs_with_collision},
+                    {"emergency_stops", s.emergency_stops},
+                    {"replans", s.replans},
+                    {"failed_replans", s.failures},
+                    {"t_arrive_s", rounded(s.t_arrive, 3)},
+                    {"l_traj_m", rounded(s.l_traj, 3)},
+                    {"v_mean_mps", rounded(s.v_mean, 3)},
+                    {"v_max_flown_mps", rounded(s.v_max, 3)},
+                    {"max_tracking_error_m", rounded(s.tracking, 3)},
+                    {"min_clearance_agents_m", rounded(s.min_clear_agents, 3)},
+                    {"min_clearance_static_m", rounded(s.min_clear_static, 3)},
+                    {"search_ms", timing(s.search)},
+                    {"t_opt_ms", timing(s.optimize)},
+                    {"check_ms", timing(s.check)},
+                    {"replan_total_ms", timing(s.total)},
+                    {"replan_step_cpu_ms", timing(s.cpu)}};
+    Json& runs = c["runs"] = Json::array();
+    for (const LoopResult& r : cr.runs) {
+      runs.push_back({{"seed", r.seed},
+                      {"success", r.success()},
+                      {"reached", r.reached},
+                      {"collision_episodes", r.collision_episodes},
+                      {"t_arrive_s", rounded(r.t_arrive_s, 3)},
+                      {"l_traj_m", rounded(r.l_traj_m, 3)},
+                      {"v_mean_mps", rounded(r.v_mean_mps, 3)},
+                      {"v_max_flown_mps", rounded(r.v_max_flown_mps, 3)},
+                      {"max_tracking_error_m", rounded(r.max_tracking_error_m, 3)},
+                      {"min_clearance_agents_m", rounded(r.min_clearance_agents_m, 3)},
+                      {"min_clearance_static_m", rounded(r.min_clearance_static_m, 3)},
+                      {"replans", r.replans},
+                      {"failed_replans", r.failures},
+                      {"emergency_stops", r.emergency_stops},
+                      {"end", r.end_reason}});
     }
-    o << "     ]}" << (c + 1 < results.size() ? "," : "") << "\n";
+    configurations.push_back(std::move(c));
   }
-  o << "  ]\n}\n";
-  return o.str();
+  return json::to_text(j);
 }
 
 std::string to_markdown(const std::vector<ConfigurationResult>& results, const ReportContext& ctx) {
