@@ -14,7 +14,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "json_writer.hpp"
+#include "kestrel/common/json.hpp"
 #include "kestrel/common/stats.hpp"
 #include "kestrel/perception/perception.hpp"
 #include "sim_flight_run.hpp"
@@ -40,13 +40,15 @@ struct Series {
     return {{"project", &project}, {"filter", &filter},     {"cluster", &cluster}, {"track", &track},
             {"classify", &classify}, {"output", &output}, {"total", &total}};
   }
-  JsonObject json() const {
-    JsonObject j;
+  // Per stage {p50_ms, p99_ms, mean_ms, max_ms}, to 6 significant digits.
+  json::Json stages_json() const {
+    json::Json j;
     for (const auto& [name, v] : stages()) {
       const Percentiles p = summarize(*v);
-      JsonObject s;
-      s.add("p50_ms", p.p50).add("p99_ms", p.p99).add("mean_ms", p.mean).add("max_ms", p.max);
-      j.add(name, s);
+      j[name] = {{"p50_ms", json::significant(p.p50, 6)},
+                 {"p99_ms", json::significant(p.p99, 6)},
+                 {"mean_ms", json::significant(p.mean, 6)},
+                 {"max_ms", json::significant(p.max, 6)}};
     }
     return j;
   }
@@ -108,20 +110,26 @@ int main(int argc, char** argv) {
 
   const double classify_ratio = summarize(kd_cpu.classify).p50 / std::max(1e-9, summarize(image_cpu.classify).p50);
   const double total_ratio = summarize(kd_cpu.total).p50 / std::max(1e-9, summarize(image_cpu.total).p50);
-  JsonObject load;
-  load.add("raw_points_p50", summarize(raw_points).p50).add("filtered_points_p50", summarize(voxels).p50)
-      .add("clusters_p50", summarize(clusters).p50);
-  JsonObject root;
-  root.add("benchmark", "perception_latency").add("scenario", scenario).add("seed", static_cast<std::uint64_t>(seed))
-      .add("frames", static_cast<std::uint64_t>(image_wall.total.size())).add("image", "848x480 16UC1")
-      .add("pinned_cpu", cpu).add("load", load)
-      .add("ours_wall", image_wall.json()).add("ours_cpu", image_cpu.json())
-      .add("kdtree_reference_wall", kd_wall.json()).add("kdtree_reference_cpu", kd_cpu.json())
-      .add("kdtree_over_image_classify_cpu_p50", classify_ratio)
-      .add("kdtree_over_image_total_cpu_p50", total_ratio)
-      .add("target", JsonObject().add("total_p50_ms", 8.0).add("total_p99_ms", 15.0));
+  using json::significant;
+  json::Json root;
+  root["benchmark"] = "perception_latency";
+  root["scenario"] = scenario;
+  root["seed"] = seed;
+  root["frames"] = image_wall.total.size();
+  root["image"] = "848x480 16UC1";
+  root["pinned_cpu"] = cpu;
+  root["load"] = {{"raw_points_p50", summarize(raw_points).p50},
+                  {"filtered_points_p50", summarize(voxels).p50},
+                  {"clusters_p50", summarize(clusters).p50}};
+  root["ours_wall"] = image_wall.stages_json();
+  root["ours_cpu"] = image_cpu.stages_json();
+  root["kdtree_reference_wall"] = kd_wall.stages_json();
+  root["kdtree_reference_cpu"] = kd_cpu.stages_json();
+  root["kdtree_over_image_classify_cpu_p50"] = significant(classify_ratio, 6);
+  root["kdtree_over_image_total_cpu_p50"] = significant(total_ratio, 6);
+  root["target"] = {{"total_p50_ms", 8.0}, {"total_p99_ms", 15.0}};
   std::filesystem::create_directories(out);
-  std::ofstream(out + "/latency.json") << root.str() << "\n";
+  std::ofstream(out + "/latency.json") << json::to_text(root);
 
   std::printf("%zu frames of %s (seed %u), 848x480, pinned to cpu %d; %.0f raw points, %.0f filtered, %.0f clusters (medians)\n",
               image_wall.total.size(), scenario.c_str(), seed, cpu, summarize(raw_points).p50, summarize(voxels).p50,

@@ -18,11 +18,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include "json_writer.hpp"
 #include "kestrel/common/stats.hpp"
 #include "kestrel/perception/perception.hpp"
 #include "mot_eval.hpp"
 #include "sim_flight_run.hpp"
+#include "table1_report.hpp"
 
 using namespace kestrel;
 using namespace kestrel::perception;
@@ -155,31 +155,6 @@ std::vector<eval::Hypothesis> hypotheses(const Perception& p, bool with_lost = f
   return out;
 }
 
-JsonObject summary_json(const eval::MotSummary& s) {
-  JsonObject j;
-  j.add("position_error_mean_m", s.position_error_mean_m)
-      .add("position_error_median_m", s.position_error_median_m)
-      .add("position_error_p90_m", s.position_error_p90_m)
-      .add("velocity_error_mean_mps", s.velocity_error_mean_mps)
-      .add("velocity_error_median_mps", s.velocity_error_median_mps)
-      .add("velocity_error_p90_mps", s.velocity_error_p90_mps)
-      .add("mota", s.mota)
-      .add("recall", s.recall)
-      .add("precision", s.precision)
-      .add("recall_all_visible", s.recall_all_visible)
-      .add("false_dynamic_share", s.false_dynamic_share)
-      .add("id_switches", s.id_switches)
-      .add("gt", s.gt)
-      .add("tp", s.tp)
-      .add("fn", s.fn)
-      .add("fp", s.fp)
-      .add("visible_agent_frames", s.visible)
-      .add("static_cluster_frames", s.static_cluster_frames)
-      .add("static_called_dynamic", s.static_called_dynamic)
-      .add("frames", s.frames);
-  return j;
-}
-
 std::string fmt(const char* f, double v) {
   char b[64];
   std::snprintf(b, sizeof b, f, v);
@@ -219,7 +194,7 @@ int main(int argc, char** argv) {
     trace.open(o.trace);
     trace << "seed,t,kind,agent,track,visible,eligible,err_pos,err_vel,ax,ay,avx,avy,hx,hy,hvx,hvy,lost,points,class,nc_dist,nc_track,nc_class,nc_votes,nc_voters,nc_size,nc_track_age,nc_outside,nc_occluded,nc_self\n";
   }
-  std::vector<JsonObject> per_seed;
+  Table1Results results;
   std::vector<double> total_wall, total_cpu;
   std::map<std::string, std::uint64_t> counters;
   std::uint64_t frames = 0;
@@ -356,12 +331,7 @@ int main(int argc, char** argv) {
       }
     }
     for (const auto& [name, value] : ours.health().counters()) counters[name] += value;
-    JsonObject j;
-    j.add("seed", static_cast<std::uint64_t>(seed))
-        .add("flight_length_m", run.flight().length_m())
-        .add("ours", summary_json(seed_ours.summary()))
-        .add("baseline", summary_json(seed_base.summary()));
-    per_seed.push_back(j);
+    results.per_seed.push_back({seed, run.flight().length_m(), seed_ours.summary(), seed_base.summary()});
     const auto so = seed_ours.summary();
     std::cerr << "seed " << seed << ": " << n << " frames, pos " << so.position_error_mean_m << " m, vel "
               << so.velocity_error_mean_mps << " m/s, MOTA " << so.mota << ", recall " << so.recall
@@ -370,30 +340,27 @@ int main(int argc, char** argv) {
 
   const eval::MotSummary ours = ours_eval.summary(), base = base_eval.summary();
   const eval::MotSummary coasting = ours_with_lost.summary(), paper_thresholds = paper_eval.summary();
-  JsonObject counters_json;
-  for (const auto& [name, value] : counters) counters_json.add(name, value);
-  JsonObject paper, targets, setup, latency;
-  paper.add("ours_position_error_m", 0.11).add("ours_velocity_error_mps", 0.19)
-      .add("baseline_position_error_m", 0.14).add("baseline_velocity_error_mps", 0.36);
-  targets.add("position_error_m", 0.08).add("velocity_error_mps", 0.15).add("mota", 0.90)
-      .add("recall", 0.95).add("false_dynamic_share", 0.01);
-  setup.add("scenario", o.scenario).add("agents", static_cast<std::uint64_t>(agent_count))
-      .add("frames", frames).add("flight_length_m", flight_length).add("flight_time_s", flight_time)
-      .add("speed_mps", o.flight.speed_mps).add("gate_m", o.gate_m)
-      .add("visible_min_points", o.visible_min_points).add("visible_min_fraction", o.visible_min_fraction)
-      .add("grace_s", o.grace_s)
-      .add("config", o.config);
-  const Percentiles w = summarize(total_wall), c = summarize(total_cpu);
-  latency.add("total_wall_p50_ms", w.p50).add("total_wall_p99_ms", w.p99)
-      .add("total_cpu_p50_ms", c.p50).add("total_cpu_p99_ms", c.p99);
-  JsonObject root;
-  root.add("benchmark", "perception_table1").add("setup", setup).add("ours", summary_json(ours))
-      .add("baseline", summary_json(base)).add("ours_with_lost_tracks", summary_json(coasting))
-      .add("ours_with_paper_vote_thresholds", summary_json(paper_thresholds)).add("paper", paper).add("targets", targets)
-      .add("per_seed", per_seed).add("latency_in_this_run", latency).add("counters", counters_json);
-
+  results.ours = ours;
+  results.baseline = base;
+  results.ours_with_lost_tracks = coasting;
+  results.ours_with_paper_vote_thresholds = paper_thresholds;
+  Table1Setup& setup = results.setup;
+  setup.scenario = o.scenario;
+  setup.config = o.config;
+  setup.agents = agent_count;
+  setup.frames = frames;
+  setup.flight_length_m = flight_length;
+  setup.flight_time_s = flight_time;
+  setup.speed_mps = o.flight.speed_mps;
+  setup.gate_m = o.gate_m;
+  setup.visible_min_points = o.visible_min_points;
+  setup.visible_min_fraction = o.visible_min_fraction;
+  setup.grace_s = o.grace_s;
+  results.total_wall_ms = summarize(total_wall);
+  results.total_cpu_ms = summarize(total_cpu);
+  results.counters = counters;
   std::filesystem::create_directories(o.out);
-  std::ofstream(o.out + "/table1.json") << root.str() << "\n";
+  std::ofstream(o.out + "/table1.json") << to_json(results);
 
   std::ostringstream md;
   md << "| | error_pos (m) | error_vel (m/s) | MOTA | recall | false-dynamic | ID switches |\n"
