@@ -21,6 +21,7 @@
 
 #include "kestrel/capture/depth_png.hpp"
 #include "kestrel/capture/depth_units.hpp"
+#include "kestrel/common/json.hpp"
 #include "kestrel/common/stats.hpp"
 #include "kestrel/sim/depth_camera.hpp"
 #include "kestrel/sim/world.hpp"
@@ -41,11 +42,9 @@ Percentiles time_ms(int reps, const std::function<void()>& fn) {
   return summarize(ms);
 }
 
-std::string json(const char* name, const Percentiles& p, const std::string& extra = "") {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "\"%s\": {\"median_ms\": %.4f, \"p99_ms\": %.4f, \"max_ms\": %.4f%s}", name, p.p50,
-                p.p99, p.max, extra.c_str());
-  return buf;
+// {"median_ms", "p99_ms", "max_ms"}, to 4 decimals.
+json::Json timing(const Percentiles& p) {
+  return {{"median_ms", json::rounded(p.p50, 4)}, {"p99_ms", json::rounded(p.p99, 4)}, {"max_ms", json::rounded(p.max, 4)}};
 }
 
 }  // namespace
@@ -89,25 +88,26 @@ int main(int argc, char** argv) {
   const Percentiles divide = time_ms(reps * 5, [&] {
     for (std::size_t i = 0; i < tum.size(); ++i) converted[i] = static_cast<uint16_t>(std::lround(tum[i] * 0.2));
   });
-  std::vector<std::string> records;
+  std::vector<std::pair<std::string, json::Json>> records;
   for (int level : {0, 1, 9}) {
     const std::string path = dir + "/rec" + std::to_string(level) + ".png";
     const Percentiles p = time_ms(reps, [&] { write_depth_png(path, w, h, mm.data(), level); });
-    const auto bytes = std::filesystem::file_size(path);
-    const std::string name = "record_png" + std::to_string(level);
-    records.push_back(json(name.c_str(), p, ", \"file_kb\": " + std::to_string(bytes / 1024)));
+    json::Json record = timing(p);
+    record["file_kb"] = std::filesystem::file_size(path) / 1024;
+    records.emplace_back("record_png" + std::to_string(level), std::move(record));
   }
   std::filesystem::remove_all(dir);
 
-  std::string s = "{\"frame\": \"848x480 16UC1, sim-rendered (crossing), " + std::to_string(100 * valid / mm.size()) +
-                  " % valid pixels, " + std::to_string(reps) + " reps\",\n  " +
-                  json("replay_tum", replay_tum) + ",\n  " + json("replay_kestrel", replay_kestrel) + ",\n  " +
-                  json("convert_lut", lut) + ",\n  " + json("convert_divide_baseline", divide) + ",\n  ";
-  char ratio[96];
-  std::snprintf(ratio, sizeof ratio, "\"lut_speedup_over_divide\": %.2f,\n  ", divide.p50 / std::max(1e-9, lut.p50));
-  s += ratio;
-  for (std::size_t i = 0; i < records.size(); ++i) s += records[i] + (i + 1 < records.size() ? ",\n  " : "\n");
-  s += "}\n";
+  json::Json j;
+  j["frame"] = "848x480 16UC1, sim-rendered (crossing), " + std::to_string(100 * valid / mm.size()) + " % valid pixels, " +
+               std::to_string(reps) + " reps";
+  j["replay_tum"] = timing(replay_tum);
+  j["replay_kestrel"] = timing(replay_kestrel);
+  j["convert_lut"] = timing(lut);
+  j["convert_divide_baseline"] = timing(divide);
+  j["lut_speedup_over_divide"] = json::rounded(divide.p50 / std::max(1e-9, lut.p50), 2);
+  for (auto& [name, record] : records) j[name] = std::move(record);
+  const std::string s = json::to_text(j);
   std::fputs(s.c_str(), stdout);
   if (!out_path.empty()) std::ofstream(out_path) << s;
   return 0;

@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "figure_eight.hpp"  // tests/unit/fc_bridge: the scenario the tests fly
+#include "kestrel/common/json.hpp"
 #include "kestrel/common/stats.hpp"
 #include "kestrel/fc/bridge.hpp"
 #include "kestrel/fc/periodic_loop.hpp"
@@ -402,12 +403,8 @@ RunResult run(double rate_hz, double duration_s, int priority, bool off_tick_sen
   return r;
 }
 
-std::string json(const kestrel::Percentiles& p) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "{\"p50\": %.3f, \"p99\": %.3f, \"max\": %.3f, \"mean\": %.3f, \"count\": %zu}", p.p50,
-                p.p99, p.max, p.mean, p.count);
-  return buf;
-}
+// {"p50", "p99", "max", "mean", "count"} in ms, to 3 decimals.
+kestrel::json::Json json(const kestrel::Percentiles& p) { return kestrel::json::percentiles(p, 3); }
 
 double load_average() {
   std::ifstream f("/proc/loadavg");
@@ -438,18 +435,24 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "the simulated vehicle did not take off\n");
     return 1;
   }
-  std::printf("{\n  \"benchmark\": \"fc_bridge setpoint timing\",\n  \"rate_hz\": %.1f,\n  \"duration_s\": %.1f,\n"
-              "  \"scheduling\": \"%s\",\n  \"load_average_1min\": %.2f,\n  \"setpoints_received\": %zu,\n"
-              "  \"off_tick_setpoints\": %zu,\n"
-              "  \"period_ms\": %s,\n  \"jitter_ms\": %s,\n  \"sent_jitter_ms\": %s,\n  \"wake_late_ms\": %s,\n  \"tick_ms\": %s,\n"
-              "  \"skipped_deadlines\": %lu,\n  \"baseline_empty_loop_jitter_ms\": %s,\n"
-              "  \"trajectory_to_first_setpoint_ms\": %s,\n"
-              "  \"tick_only\": {\"jitter_ms\": %s, \"trajectory_to_first_setpoint_ms\": %s}\n}\n",
-              rate, duration, with.scheduling.c_str(), load, with.setpoints, with.off_tick, json(with.period_ms).c_str(),
-              json(with.jitter_ms).c_str(), json(with.sent_jitter_ms).c_str(), json(with.wake_late_ms).c_str(),
-              json(with.tick_ms).c_str(),
-              static_cast<unsigned long>(with.skipped_deadlines), json(with.bare_jitter_ms).c_str(),
-              json(with.latency_ms).c_str(),
-              json(without.jitter_ms).c_str(), json(without.latency_ms).c_str());
+  using kestrel::json::rounded;
+  kestrel::json::Json j;
+  j["benchmark"] = "fc_bridge setpoint timing";
+  j["rate_hz"] = rounded(rate, 1);
+  j["duration_s"] = rounded(duration, 1);
+  j["scheduling"] = with.scheduling;  // may carry the OS's reason SCHED_FIFO was refused
+  j["load_average_1min"] = rounded(load, 2);
+  j["setpoints_received"] = with.setpoints;
+  j["off_tick_setpoints"] = with.off_tick;
+  j["period_ms"] = json(with.period_ms);
+  j["jitter_ms"] = json(with.jitter_ms);
+  j["sent_jitter_ms"] = json(with.sent_jitter_ms);
+  j["wake_late_ms"] = json(with.wake_late_ms);
+  j["tick_ms"] = json(with.tick_ms);
+  j["skipped_deadlines"] = with.skipped_deadlines;
+  j["baseline_empty_loop_jitter_ms"] = json(with.bare_jitter_ms);
+  j["trajectory_to_first_setpoint_ms"] = json(with.latency_ms);
+  j["tick_only"] = {{"jitter_ms", json(without.jitter_ms)}, {"trajectory_to_first_setpoint_ms", json(without.latency_ms)}};
+  std::fputs(kestrel::json::to_text(j).c_str(), stdout);
   return 0;
 }

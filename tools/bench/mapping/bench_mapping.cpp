@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "kestrel/common/json.hpp"
 #include "kestrel/common/stats.hpp"
 #include "kestrel/mapping/global_map.hpp"
 #include "kestrel/mapping/local_map.hpp"
@@ -68,11 +69,12 @@ class Stopwatch {
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-std::string json_stats(const Percentiles& p) {
-  std::ostringstream os;
-  os << "{\"median_ms\": " << p.p50 << ", \"p99_ms\": " << p.p99 << ", \"mean_ms\": " << p.mean
-     << ", \"max_ms\": " << p.max << ", \"count\": " << p.count << "}";
-  return os.str();
+// Six significant digits, as the committed results files have them.
+double fig(double v) { return kestrel::json::significant(v, 6); }
+
+kestrel::json::Json json_stats(const Percentiles& p) {
+  return {{"median_ms", fig(p.p50)}, {"p99_ms", fig(p.p99)}, {"mean_ms", fig(p.mean)}, {"max_ms", fig(p.max)},
+          {"count", p.count}};
 }
 
 using StaticBox = std::function<bool(const Eigen::Vector3d&, const Eigen::Vector3d&)>;
@@ -329,33 +331,36 @@ int main(int argc, char** argv) {
   std::printf(".bt save %.1f ms, %zu bytes, %zu leaves; scrolls %zu\n", save_ms, static_cast<std::size_t>(bt_bytes),
               global.leaf_count(), recenters);
 
-  std::ofstream out(json_path);
-  out << "{\n  \"benchmark\": \"mapping\",\n  \"scene\": \"" << scene_text << ", max range "
-      << input.front().scan.max_range_m << " m\",\n";
-  out << "  \"frames\": " << frames << ",\n  \"points_per_scan\": {\"median\": " << pts.p50 << ", \"max\": " << pts.max
-      << ", \"raw_median\": " << raws.p50 << "},\n";
-  out << "  \"local_threads\": " << threads << ",\n";
-  out << "  \"local_grid\": {\"size_voxels\": [" << local.size().x() << ", " << local.size().y() << ", "
-      << local.size().z() << "], \"resolution_m\": " << lc.resolution_m << ", \"inflation_m\": " << lc.inflation_m
-      << "},\n";
-  out << "  \"timings\": {\n";
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    out << "    \"" << all[i]->name << "\": {\"wall\": " << json_stats(s[all[i]->name])
-        << ", \"thread_cpu\": " << json_stats(cpu[all[i]->name]) << "}" << (i + 1 < all.size() ? ",\n" : "\n");
+  std::ostringstream scene_line;
+  scene_line << scene_text << ", max range " << input.front().scan.max_range_m << " m";
+  kestrel::json::Json j;
+  j["benchmark"] = "mapping";
+  j["scene"] = scene_line.str();
+  j["frames"] = frames;
+  j["points_per_scan"] = {{"median", fig(pts.p50)}, {"max", fig(pts.max)}, {"raw_median", fig(raws.p50)}};
+  j["local_threads"] = threads;
+  j["local_grid"] = {{"size_voxels", {local.size().x(), local.size().y(), local.size().z()}},
+                     {"resolution_m", fig(lc.resolution_m)},
+                     {"inflation_m", fig(lc.inflation_m)}};
+  kestrel::json::Json& timings = j["timings"] = kestrel::json::Json::object();
+  for (const Series* x : all) {
+    timings[x->name] = {{"wall", json_stats(s[x->name])}, {"thread_cpu", json_stats(cpu[x->name])}};
   }
-  out << "  },\n";
-  out << "  \"ratio_insertPointCloud_over_octomap_integrate\": " << ratio_octo << ",\n";
-  out << "  \"ratio_insertPointCloud_over_local_update\": " << ratio_local << ",\n";
-  out << "  \"cpu_ratio_insertPointCloud_over_octomap_integrate\": " << cpu_ratio_octo << ",\n";
-  out << "  \"cpu_ratio_insertPointCloud_over_local_update\": " << cpu_ratio_local << ",\n";
-  out << "  \"agreement_with_insertPointCloud\": {\"voxels\": " << compared << ", \"equal_state\": " << agree << "},\n";
-  out << "  \"local_vs_octomap\": {\"voxels\": " << both << ", \"equal_state\": " << same_state
-      << ", \"equal_log_odds\": " << same_value << "},\n";
-  out << "  \"false_occupied\": {\"with_refree\": " << wrong_refree << ", \"occupied_with_refree\": " << occ_refree
-      << ", \"without_refree\": " << wrong_plain << ", \"occupied_without_refree\": " << occ_plain << "},\n";
-  out << "  \"bt_save_ms\": " << save_ms << ",\n  \"bt_bytes\": " << bt_bytes << ",\n  \"octomap_leaves\": "
-      << global.leaf_count() << ",\n  \"cells_updated_per_scan_mean\": "
-      << static_cast<double>(cells_updated) / frames << "\n}\n";
+  j["ratio_insertPointCloud_over_octomap_integrate"] = fig(ratio_octo);
+  j["ratio_insertPointCloud_over_local_update"] = fig(ratio_local);
+  j["cpu_ratio_insertPointCloud_over_octomap_integrate"] = fig(cpu_ratio_octo);
+  j["cpu_ratio_insertPointCloud_over_local_update"] = fig(cpu_ratio_local);
+  j["agreement_with_insertPointCloud"] = {{"voxels", compared}, {"equal_state", agree}};
+  j["local_vs_octomap"] = {{"voxels", both}, {"equal_state", same_state}, {"equal_log_odds", same_value}};
+  j["false_occupied"] = {{"with_refree", wrong_refree},
+                         {"occupied_with_refree", occ_refree},
+                         {"without_refree", wrong_plain},
+                         {"occupied_without_refree", occ_plain}};
+  j["bt_save_ms"] = fig(save_ms);
+  j["bt_bytes"] = bt_bytes;
+  j["octomap_leaves"] = global.leaf_count();
+  j["cells_updated_per_scan_mean"] = fig(static_cast<double>(cells_updated) / frames);
+  std::ofstream(json_path) << kestrel::json::to_text(j);
   std::printf("wrote %s\n", json_path.c_str());
   return 0;
 }

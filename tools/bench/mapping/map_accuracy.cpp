@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "kestrel/common/config.hpp"
+#include "kestrel/common/json.hpp"
 #include "kestrel/mapping/map_server.hpp"
 #include "kestrel/mapping/map_server_config.hpp"
 #include "kestrel/mapping_sim/sim_feed.hpp"
@@ -138,16 +139,25 @@ Score score_global(const VoxelTruth& truth, MapServer& server, const std::vector
                [&](const Eigen::Vector3i& k) { return int{states[idx(k)]}; });
 }
 
-std::string json_score(const Score& s) {
-  std::ostringstream os;
-  os << "{\"recall\": " << s.recall() << ", \"static_seen\": " << s.static_seen
-     << ", \"static_seen_occupied\": " << s.static_seen_occupied << ", \"false_occupied\": " << s.false_occupied()
-     << ", \"free_seen\": " << s.free_seen << ", \"free_seen_occupied\": " << s.free_seen_occupied
-     << ", \"false_occupied_beyond_one_voxel\": " << s.false_occupied_far() << ", \"free_beyond_one_voxel\": " << s.free_far
-     << ", \"free_beyond_one_voxel_occupied\": " << s.free_far_occupied << ", \"ghost_candidates\": " << s.ghost_candidates
-     << ", \"ghosts\": " << s.ghosts << ", \"ghost_candidates_beyond_one_voxel\": " << s.ghost_candidates_far
-     << ", \"ghosts_beyond_one_voxel\": " << s.ghosts_far << ", \"occupied\": " << s.occupied << ", \"known\": " << s.known << "}";
-  return os.str();
+// Six significant digits, as the committed results files have them.
+double fig(double v) { return kestrel::json::significant(v, 6); }
+
+kestrel::json::Json json_score(const Score& s) {
+  return {{"recall", fig(s.recall())},
+          {"static_seen", s.static_seen},
+          {"static_seen_occupied", s.static_seen_occupied},
+          {"false_occupied", fig(s.false_occupied())},
+          {"free_seen", s.free_seen},
+          {"free_seen_occupied", s.free_seen_occupied},
+          {"false_occupied_beyond_one_voxel", fig(s.false_occupied_far())},
+          {"free_beyond_one_voxel", s.free_far},
+          {"free_beyond_one_voxel_occupied", s.free_far_occupied},
+          {"ghost_candidates", s.ghost_candidates},
+          {"ghosts", s.ghosts},
+          {"ghost_candidates_beyond_one_voxel", s.ghost_candidates_far},
+          {"ghosts_beyond_one_voxel", s.ghosts_far},
+          {"occupied", s.occupied},
+          {"known", s.known}};
 }
 
 const char* pass(bool ok) { return ok ? "**met**" : "**not met**"; }
@@ -263,24 +273,34 @@ int main(int argc, char** argv) {
     const bool recall_ok = global_with.recall() >= 0.95 && local_with.recall() >= 0.95;
     const bool false_ok = global_with.false_occupied() <= 0.02 && local_with.false_occupied() <= 0.02;
     const bool ghost_ok = removed_global >= 0.95 && removed_local >= 0.95;
-    const char* tf[] = {"false", "true"};
-
-    std::ofstream js(json_path);
-    js << "{\n  \"benchmark\": \"mapping_accuracy\",\n  \"scenario\": \"" << scenario << "\",\n  \"seed\": " << world.seed()
-       << ",\n  \"frames\": " << frames << ",\n  \"duration_s\": " << t_end << ",\n  \"path_length_m\": "
-       << feed.path().length_m() << ",\n  \"speed_mps\": " << speed << ",\n  \"path_min_clearance_m\": "
-       << feed.path().min_clearance_m() << ",\n  \"points_per_scan\": {\"median\": " << pts.p50 << ", \"max\": " << pts.max
-       << ", \"raw_median\": " << raws.p50 << ", \"on_agents_median\": " << apts.p50 << ", \"on_agents_max\": " << apts.max
-       << "},\n  \"scans_refused\": " << refused << ",\n  \"dynamic_obstacle_frames\": " << refree_applied
-       << ",\n  \"local_samples\": " << samples << ",\n  \"global_with_refree\": " << json_score(global_with)
-       << ",\n  \"global_without_refree\": " << json_score(global_without) << ",\n  \"local_with_refree\": "
-       << json_score(local_with) << ",\n  \"local_without_refree\": " << json_score(local_without)
-       << ",\n  \"ghosts_removed_global\": " << removed_global << ",\n  \"ghosts_removed_local\": " << removed_local
-       << ",\n  \"ghosts_removed_global_including_next_to_static\": " << removed_global_all
-       << ",\n  \"ghosts_removed_local_including_next_to_static\": " << removed_local_all
-       << ",\n  \"targets\": {\"recall_min\": 0.95, \"false_occupied_max\": 0.02, \"ghosts_removed_min\": 0.95},\n"
-       << "  \"met\": {\"recall\": " << tf[recall_ok] << ", \"false_occupied\": " << tf[false_ok]
-       << ", \"ghosts_removed\": " << tf[ghost_ok] << "}\n}\n";
+    kestrel::json::Json j;
+    j["benchmark"] = "mapping_accuracy";
+    j["scenario"] = scenario;
+    j["seed"] = world.seed();
+    j["frames"] = frames;
+    j["duration_s"] = fig(t_end);
+    j["path_length_m"] = fig(feed.path().length_m());
+    j["speed_mps"] = fig(speed);
+    j["path_min_clearance_m"] = fig(feed.path().min_clearance_m());
+    j["points_per_scan"] = {{"median", fig(pts.p50)},
+                            {"max", fig(pts.max)},
+                            {"raw_median", fig(raws.p50)},
+                            {"on_agents_median", fig(apts.p50)},
+                            {"on_agents_max", fig(apts.max)}};
+    j["scans_refused"] = refused;
+    j["dynamic_obstacle_frames"] = refree_applied;
+    j["local_samples"] = samples;
+    j["global_with_refree"] = json_score(global_with);
+    j["global_without_refree"] = json_score(global_without);
+    j["local_with_refree"] = json_score(local_with);
+    j["local_without_refree"] = json_score(local_without);
+    j["ghosts_removed_global"] = fig(removed_global);
+    j["ghosts_removed_local"] = fig(removed_local);
+    j["ghosts_removed_global_including_next_to_static"] = fig(removed_global_all);
+    j["ghosts_removed_local_including_next_to_static"] = fig(removed_local_all);
+    j["targets"] = {{"recall_min", 0.95}, {"false_occupied_max", 0.02}, {"ghosts_removed_min", 0.95}};
+    j["met"] = {{"recall", recall_ok}, {"false_occupied", false_ok}, {"ghosts_removed", ghost_ok}};
+    std::ofstream(json_path) << kestrel::json::to_text(j);
 
     std::ofstream md(md_path);
     char line[640];

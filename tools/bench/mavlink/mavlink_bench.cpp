@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "kestrel/common/json.hpp"
 #include "kestrel/common/stats.hpp"
 #include "kestrel/mavlink/crc.hpp"
 #include "kestrel/mavlink/messages.hpp"
@@ -117,11 +118,9 @@ double parse_all(const std::vector<std::uint8_t>& stream, std::size_t chunk) {
   return static_cast<double>(frames);
 }
 
-std::string json(const char* name, const kestrel::Percentiles& p, const char* unit) {
-  char text[256];
-  std::snprintf(text, sizeof text, "    \"%s\": {\"median\": %.2f, \"p99\": %.2f, \"unit\": \"%s\"}", name, p.p50, p.p99,
-                unit);
-  return text;
+// {"median", "p99", "unit"}, to 2 decimals.
+kestrel::json::Json result(const kestrel::Percentiles& p, const char* unit) {
+  return {{"median", kestrel::json::rounded(p.p50, 2)}, {"p99", kestrel::json::rounded(p.p99, 2)}, {"unit", unit}};
 }
 
 }  // namespace
@@ -151,16 +150,21 @@ int main(int argc, char** argv) {
   const auto crc_clean = time_blocks(blocks, clean_frames, [&] { g_sink += km::crc16_mcrf4xx(clean.data(), clean.size()); });
 
   const double mb = static_cast<double>(clean.size()) / 1e6;
-  std::printf("{\n  \"benchmark\": \"kestrel_mavlink\",\n  \"blocks\": %d,\n  \"stream\": {\"frames\": %.0f, \"bytes\": %zu, "
-              "\"garbage_bytes\": %zu},\n  \"results\": {\n",
-              blocks, clean_frames, clean.size(), dirty.size() - clean.size());
-  std::printf("%s,\n%s,\n%s,\n%s,\n%s,\n%s\n  },\n", json("encode_odometry_ns", encode_odom, "ns/frame").c_str(),
-              json("encode_heartbeat_ns", encode_hb, "ns/frame").c_str(),
-              json("parse_clean_ns", parse_clean, "ns/frame").c_str(),
-              json("parse_clean_bytewise_ns", parse_clean_bytewise, "ns/frame").c_str(),
-              json("parse_10pct_garbage_ns", parse_dirty, "ns/frame").c_str(),
-              json("crc_only_ns", crc_clean, "ns/frame").c_str());
-  std::printf("  \"parse_clean_MB_per_s\": %.1f,\n  \"parse_vs_crc_only_ratio\": %.2f\n}\n",
-              mb / (parse_clean.p50 * clean_frames * 1e-9), parse_clean.p50 / crc_clean.p50);
+  using kestrel::json::rounded;
+  kestrel::json::Json j;
+  j["benchmark"] = "kestrel_mavlink";
+  j["blocks"] = blocks;
+  j["stream"] = {{"frames", static_cast<std::uint64_t>(clean_frames)},
+                 {"bytes", clean.size()},
+                 {"garbage_bytes", dirty.size() - clean.size()}};
+  j["results"] = {{"encode_odometry_ns", result(encode_odom, "ns/frame")},
+                  {"encode_heartbeat_ns", result(encode_hb, "ns/frame")},
+                  {"parse_clean_ns", result(parse_clean, "ns/frame")},
+                  {"parse_clean_bytewise_ns", result(parse_clean_bytewise, "ns/frame")},
+                  {"parse_10pct_garbage_ns", result(parse_dirty, "ns/frame")},
+                  {"crc_only_ns", result(crc_clean, "ns/frame")}};
+  j["parse_clean_MB_per_s"] = rounded(mb / (parse_clean.p50 * clean_frames * 1e-9), 1);
+  j["parse_vs_crc_only_ratio"] = rounded(parse_clean.p50 / crc_clean.p50, 2);
+  std::fputs(kestrel::json::to_text(j).c_str(), stdout);
   return 0;
 }

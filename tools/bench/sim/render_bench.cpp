@@ -17,6 +17,7 @@
 #include <string>
 
 #include "kestrel/common/config.hpp"
+#include "kestrel/common/json.hpp"
 #include "kestrel/common/stats.hpp"
 #include "kestrel/sim/depth_camera.hpp"
 #include "kestrel/sim/world.hpp"
@@ -100,15 +101,19 @@ Result time_frames(const std::string& name, const World& w, const DepthCamera& c
   return r;
 }
 
-std::string json_of(const Result& r) {
-  char buf[768];
-  std::snprintf(buf, sizeof buf,
-                "{\"name\": \"%s\", \"frames\": %zu, \"median_ms\": %.3f, \"p99_ms\": %.3f, \"max_ms\": %.3f, "
-                "\"mean_ms\": %.3f, \"cpu_median_ms\": %.3f, \"cpu_p99_ms\": %.3f, \"static_in_view\": %.1f, "
-                "\"agents_in_view\": %.1f}",
-                r.name.c_str(), r.ms.count, r.ms.p50, r.ms.p99, r.ms.max, r.ms.mean, r.cpu_ms.p50, r.cpu_ms.p99,
-                r.mean_static, r.mean_agents);
-  return buf;
+// One renderer on one scene: times to 3 decimals, objects in view to 1.
+kestrel::json::Json json_of(const Result& r) {
+  using kestrel::json::rounded;
+  return {{"name", r.name},
+          {"frames", r.ms.count},
+          {"median_ms", rounded(r.ms.p50, 3)},
+          {"p99_ms", rounded(r.ms.p99, 3)},
+          {"max_ms", rounded(r.ms.max, 3)},
+          {"mean_ms", rounded(r.ms.mean, 3)},
+          {"cpu_median_ms", rounded(r.cpu_ms.p50, 3)},
+          {"cpu_p99_ms", rounded(r.cpu_ms.p99, 3)},
+          {"static_in_view", rounded(r.mean_static, 1)},
+          {"agents_in_view", rounded(r.mean_agents, 1)}};
 }
 
 }  // namespace
@@ -131,7 +136,7 @@ int main(int argc, char** argv) {
   quiet.noise.enabled = false;
 
   std::vector<Result> results;
-  std::string scenes_json;
+  kestrel::json::Json scenes_json = kestrel::json::Json::array();
   for (const World* w : {&clutter, &dense}) {
     const std::string scene = w == &clutter ? "clutter" : "dense_env1";
     const DepthCamera cam(*w, noisy), cam_quiet(*w, quiet);
@@ -155,19 +160,21 @@ int main(int argc, char** argv) {
     if (baseline_frames > 0)
       std::printf("%-34s raycast/rasterize %.1fx, brute/rasterize %.1fx (cpu medians)\n", scene.c_str(), ray_ratio,
                   brute_ratio);
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "%s{\"scene\": \"%s\", \"static_primitives\": %zu, \"agents\": %zu, \"cpu_ratio_raycast_over_rasterize\": %.2f, "
-                  "\"cpu_ratio_brute_force_over_rasterize\": %.2f}",
-                  scenes_json.empty() ? "" : ", ", scene.c_str(), w->static_obstacles().size(), w->agent_count(),
-                  ray_ratio, brute_ratio);
-    scenes_json += buf;
+    scenes_json.push_back({{"scene", scene},
+                           {"static_primitives", w->static_obstacles().size()},
+                           {"agents", w->agent_count()},
+                           {"cpu_ratio_raycast_over_rasterize", kestrel::json::rounded(ray_ratio, 2)},
+                           {"cpu_ratio_brute_force_over_rasterize", kestrel::json::rounded(brute_ratio, 2)}});
   }
-  std::ofstream f(out);
-  f << "{\n  \"benchmark\": \"sim_depth_render\",\n  \"resolution\": [848, 480],\n  \"threads\": 1,\n"
-    << "  \"target_median_ms\": 10.0,\n  \"scenes\": [" << scenes_json << "],\n  \"results\": [\n";
-  for (std::size_t i = 0; i < results.size(); ++i) f << "    " << json_of(results[i]) << (i + 1 < results.size() ? ",\n" : "\n");
-  f << "  ]\n}\n";
+  kestrel::json::Json j;
+  j["benchmark"] = "sim_depth_render";
+  j["resolution"] = {848, 480};
+  j["threads"] = 1;
+  j["target_median_ms"] = 10.0;
+  j["scenes"] = std::move(scenes_json);
+  j["results"] = kestrel::json::Json::array();
+  for (const Result& r : results) j["results"].push_back(json_of(r));
+  std::ofstream(out) << kestrel::json::to_text(j);
   std::printf("wrote %s\n", out.c_str());
   return 0;
 }

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <vector>
 
+#include "kestrel/common/json.hpp"
 #include "kestrel/common/stats.hpp"
 #include "kestrel/mavlink/enums.hpp"
 #include "kestrel/mavlink/messages.hpp"
@@ -66,9 +67,11 @@ ks::VehicleAutopilot flying() {
   return ap;
 }
 
-void print(const char* name, const kestrel::Percentiles& p, bool last = false) {
-  std::printf("    \"%s\": {\"median_ns\": %.1f, \"p99_ns\": %.1f, \"blocks\": %zu}%s\n", name, p.p50, p.p99, p.count,
-              last ? "" : ",");
+// {"median_ns", "p99_ns"} to 1 decimal, and the blocks timed.
+kestrel::json::Json result(const kestrel::Percentiles& p) {
+  return {{"median_ns", kestrel::json::rounded(p.p50, 1)},
+          {"p99_ns", kestrel::json::rounded(p.p99, 1)},
+          {"blocks", p.count}};
 }
 
 }  // namespace
@@ -129,15 +132,18 @@ int main(int argc, char** argv) {
     for (int i = 0; i < kDatagrams; ++i) endpoint.handle_datagram(frame.data(), frame.size, replies);
   });
 
-  std::printf("{\n  \"benchmark\": \"sim_vehicle\",\n  \"step_dt_s\": %.3f,\n  \"cases\": {\n", kDt);
-  print("quadrotor_step", model);
-  print("autopilot_step", autopilot);
-  print("autopilot_step_with_endpoint", with_endpoint);
-  print("setpoint_datagram_in", setpoint_in, true);
-  std::printf("  },\n");
-  std::printf("  \"endpoint_over_autopilot_ratio\": %.3f,\n", with_endpoint.p50 / autopilot.p50);
-  std::printf("  \"real_time_factor_at_500hz\": %.0f,\n", kDt * 1e9 / with_endpoint.p50);
-  std::printf("  \"telemetry_bytes_per_simulated_s\": %.0f\n}\n",
-              static_cast<double>(bytes) / (static_cast<double>(blocks + 1) * kStepsPerBlock * kDt));
+  using kestrel::json::rounded;
+  kestrel::json::Json j;
+  j["benchmark"] = "sim_vehicle";
+  j["step_dt_s"] = rounded(kDt, 3);
+  j["cases"] = {{"quadrotor_step", result(model)},
+                {"autopilot_step", result(autopilot)},
+                {"autopilot_step_with_endpoint", result(with_endpoint)},
+                {"setpoint_datagram_in", result(setpoint_in)}};
+  j["endpoint_over_autopilot_ratio"] = rounded(with_endpoint.p50 / autopilot.p50, 3);
+  j["real_time_factor_at_500hz"] = std::llround(kDt * 1e9 / with_endpoint.p50);
+  j["telemetry_bytes_per_simulated_s"] =
+      std::llround(static_cast<double>(bytes) / (static_cast<double>(blocks + 1) * kStepsPerBlock * kDt));
+  std::fputs(kestrel::json::to_text(j).c_str(), stdout);
   return g_sink == 12345.678 ? 1 : 0;
 }
