@@ -12,6 +12,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "kestrel/common/json.hpp"
 #include "kestrel/common/stats.hpp"
 #include "kestrel/runtime/component.hpp"
 #include "kestrel/runtime/convert.hpp"
@@ -71,12 +72,17 @@ struct ImageSubscriber {
                  "p99 {:.3f} ms max {:.3f} ms",
                  received.size(), expected, lost, mismatched, duplicates, malformed, lat.p50, lat.p99, lat.max);
     if (!json_path.empty()) {
-      std::ofstream out(json_path);
-      out << "{\"expected\": " << expected << ", \"received\": " << received.size() << ", \"lost\": " << lost
-          << ", \"mismatched\": " << mismatched << ", \"latency_ms\": {\"p50\": " << lat.p50 << ", \"p99\": " << lat.p99
-          << ", \"max\": " << lat.max << ", \"mean\": " << lat.mean << "}, \"samples_ms\": [";
-      for (std::size_t i = 0; i < latencies.size(); ++i) out << (i ? ", " : "") << latencies[i];
-      out << "]}\n";
+      // Six significant digits (ns at these latencies); kestrel-bench-transport reads samples_ms.
+      const auto fig = [](double v) { return kestrel::json::significant(v, 6); };
+      kestrel::json::Json j;
+      j["expected"] = expected;
+      j["received"] = received.size();
+      j["lost"] = lost;
+      j["mismatched"] = mismatched;
+      j["latency_ms"] = {{"p50", fig(lat.p50)}, {"p99", fig(lat.p99)}, {"max", fig(lat.max)}, {"mean", fig(lat.mean)}};
+      kestrel::json::Json& samples = j["samples_ms"] = kestrel::json::Json::array();
+      for (double v : latencies) samples.push_back(fig(v));
+      std::ofstream(json_path) << kestrel::json::to_text(j, -1);
     }
     bool ok = lost == 0 && mismatched == 0 && malformed == 0;
     node.request_stop(ok ? 0 : 1);

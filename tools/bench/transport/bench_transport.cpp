@@ -8,7 +8,6 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +15,7 @@
 #include <iostream>
 
 #include "kestrel/cli/supervisor.hpp"
+#include "kestrel/common/json.hpp"
 #include "kestrel/common/stats.hpp"
 
 namespace fs = std::filesystem;
@@ -49,10 +49,10 @@ Result run_profile(const std::string& bin, const std::string& profile, int frame
   r.profile = profile;
   r.expected = frames;
   try {
-    YAML::Node j = YAML::LoadFile(json);
-    r.received = j["received"].as<int>();
-    r.mismatched = j["mismatched"].as<int>();
-    r.latency_ms = kestrel::summarize(j["samples_ms"].as<std::vector<double>>());
+    const kestrel::json::Json j = kestrel::json::read_file(json);
+    r.received = kestrel::json::at<int>(j, "/received");
+    r.mismatched = kestrel::json::at<int>(j, "/mismatched");
+    r.latency_ms = kestrel::summarize(kestrel::json::at<std::vector<double>>(j, "/samples_ms"));
     r.ok = true;
   } catch (const std::exception& e) {
     std::cerr << "[bench] " << profile << ": no result (" << e.what() << ")\n";
@@ -85,14 +85,19 @@ int main(int argc, char** argv) {
   std::printf("\nUDP / SHM latency ratio: p50 %.2fx, p99 %.2fx\n", ratio_p50, ratio_p99);
 
   fs::create_directories(fs::path(out).parent_path(), ec);
-  std::ofstream o(out);
-  o << "{\n  \"image\": {\"width\": 848, \"height\": 480, \"encoding\": \"16UC1\", \"bytes\": 814080, \"rate_hz\": 30},\n";
+  using kestrel::json::significant;
+  kestrel::json::Json j;
+  j["image"] = {{"width", 848}, {"height", 480}, {"encoding", "16UC1"}, {"bytes", 814080}, {"rate_hz", 30}};
   for (const auto* r : {&shm, &udp}) {
-    o << "  \"" << r->profile << "\": {\"frames\": " << r->expected << ", \"received\": " << r->received
-      << ", \"mismatched\": " << r->mismatched << ", \"p50_ms\": " << r->latency_ms.p50
-      << ", \"p99_ms\": " << r->latency_ms.p99 << ", \"max_ms\": " << r->latency_ms.max << "},\n";
+    j[r->profile] = {{"frames", r->expected},
+                     {"received", r->received},
+                     {"mismatched", r->mismatched},
+                     {"p50_ms", significant(r->latency_ms.p50, 6)},
+                     {"p99_ms", significant(r->latency_ms.p99, 6)},
+                     {"max_ms", significant(r->latency_ms.max, 6)}};
   }
-  o << "  \"udp_over_shm\": {\"p50\": " << ratio_p50 << ", \"p99\": " << ratio_p99 << "}\n}\n";
+  j["udp_over_shm"] = {{"p50", significant(ratio_p50, 6)}, {"p99", significant(ratio_p99, 6)}};
+  std::ofstream(out) << kestrel::json::to_text(j);
   std::cerr << "[bench] wrote " << out << "\n";
   return shm.ok && udp.ok ? 0 : 1;
 }
