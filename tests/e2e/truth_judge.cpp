@@ -19,6 +19,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "kestrel/common/json.hpp"
 #include "kestrel/runtime/component.hpp"
 #include "kestrel/runtime/convert.hpp"
 #include "kestrel/runtime/pubsub.hpp"
@@ -109,11 +110,16 @@ class TruthJudge {
                  pass ? "PASS" : "FAIL", samples_, collisions_, min_clearance_, nearest_agent_, max_offset_,
                  goal_reached_, why.empty() ? "" : " - " + why);
     if (!e_.json_path.empty()) {
-      std::ofstream out(e_.json_path);
-      out << "{\"pass\": " << (pass ? "true" : "false") << ", \"samples\": " << samples_ << ", \"collisions\": "
-          << collisions_ << ", \"min_clearance_m\": " << min_clearance_ << ", \"nearest_agent_m\": " << nearest_agent_
-          << ", \"max_offset_m\": " << max_offset_ << ", \"goal_reached\": " << (goal_reached_ ? "true" : "false")
-          << ", \"failures\": \"" << why << "\"}\n";
+      kestrel::json::Json verdict;
+      verdict["pass"] = pass;
+      verdict["samples"] = samples_;
+      verdict["collisions"] = collisions_;
+      verdict["min_clearance_m"] = kestrel::json::significant(min_clearance_, 6);
+      verdict["nearest_agent_m"] = kestrel::json::significant(nearest_agent_, 6);
+      verdict["max_offset_m"] = kestrel::json::significant(max_offset_, 6);
+      verdict["goal_reached"] = goal_reached_;
+      verdict["failures"] = why;
+      std::ofstream(e_.json_path) << kestrel::json::to_text(verdict, -1);
     }
     node_.request_stop(pass ? 0 : 1);
   }

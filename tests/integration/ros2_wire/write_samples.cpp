@@ -4,15 +4,14 @@
 // name the generated type support registers). check_samples.js then decodes the bytes with
 // Foxglove's ROS 2 CDR reader and ROS 2 Jazzy's own message definitions.
 #include <fstream>
-#include <iomanip>
 #include <iostream>
-#include <sstream>
 
 #include "builtin_interfaces/msg/Duration.h"
 #include "geometry_msgs/msg/PoseStamped.h"
 #include "geometry_msgs/msg/PoseWithCovariance.h"
 #include "geometry_msgs/msg/Twist.h"
 #include "geometry_msgs/msg/TwistWithCovariance.h"
+#include "kestrel/common/json.hpp"
 #include "kestrel/runtime/endpoint.hpp"
 #include "kestrel/runtime/topics.hpp"
 #include "nav_msgs/msg/Odometry.h"
@@ -22,92 +21,77 @@
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os << std::setprecision(17) << v;
-  return os.str();
-}
-std::string str(const std::string& s) { return "\"" + s + "\""; }
-template <class C, class F>
-std::string list(const C& c, F f) {
-  std::string out = "[";
-  for (auto it = c.begin(); it != c.end(); ++it) out += (it == c.begin() ? "" : ",") + f(*it);
-  return out + "]";
-}
-std::string nums(const std::vector<double>& v) { return list(v, [](double x) { return num(x); }); }
-template <std::size_t N>
-std::string nums(const std::array<double, N>& v) {
-  return list(v, [](double x) { return num(x); });
-}
-std::string bytes(const std::vector<uint8_t>& v) { return list(v, [](uint8_t x) { return std::to_string(x); }); }
+using kestrel::json::Json;
 
-// JSON of each type, read through the generated getters.
-std::string json(const builtin_interfaces::msg::Time& t) {
-  return "{\"sec\":" + std::to_string(t.sec()) + ",\"nanosec\":" + std::to_string(t.nanosec()) + "}";
+// JSON of each type, read through the generated getters. Doubles are written so that they read
+// back exactly (nlohmann's shortest round-trip form); byte arrays as arrays of numbers.
+Json json(const builtin_interfaces::msg::Time& t) { return {{"sec", t.sec()}, {"nanosec", t.nanosec()}}; }
+Json json(const builtin_interfaces::msg::Duration& t) { return {{"sec", t.sec()}, {"nanosec", t.nanosec()}}; }
+Json json(const std_msgs::msg::Header& h) { return {{"stamp", json(h.stamp())}, {"frame_id", h.frame_id()}}; }
+Json json(const geometry_msgs::msg::Point& p) { return {{"x", p.x()}, {"y", p.y()}, {"z", p.z()}}; }
+Json json(const geometry_msgs::msg::Vector3& p) { return {{"x", p.x()}, {"y", p.y()}, {"z", p.z()}}; }
+Json json(const geometry_msgs::msg::Quaternion& q) { return {{"x", q.x()}, {"y", q.y()}, {"z", q.z()}, {"w", q.w()}}; }
+Json json(const geometry_msgs::msg::Pose& p) {
+  return {{"position", json(p.position())}, {"orientation", json(p.orientation())}};
 }
-std::string json(const builtin_interfaces::msg::Duration& t) {
-  return "{\"sec\":" + std::to_string(t.sec()) + ",\"nanosec\":" + std::to_string(t.nanosec()) + "}";
+Json json(const geometry_msgs::msg::PoseStamped& p) { return {{"header", json(p.header())}, {"pose", json(p.pose())}}; }
+Json json(const geometry_msgs::msg::Twist& t) { return {{"linear", json(t.linear())}, {"angular", json(t.angular())}}; }
+Json json(const geometry_msgs::msg::PoseWithCovariance& p) {
+  return {{"pose", json(p.pose())}, {"covariance", p.covariance()}};
 }
-std::string json(const std_msgs::msg::Header& h) {
-  return "{\"stamp\":" + json(h.stamp()) + ",\"frame_id\":" + str(h.frame_id()) + "}";
+Json json(const geometry_msgs::msg::TwistWithCovariance& t) {
+  return {{"twist", json(t.twist())}, {"covariance", t.covariance()}};
 }
-std::string json(const geometry_msgs::msg::Point& p) {
-  return "{\"x\":" + num(p.x()) + ",\"y\":" + num(p.y()) + ",\"z\":" + num(p.z()) + "}";
+Json json(const sensor_msgs::msg::RegionOfInterest& r) {
+  return {{"x_offset", r.x_offset()},
+          {"y_offset", r.y_offset()},
+          {"height", r.height()},
+          {"width", r.width()},
+          {"do_rectify", r.do_rectify()}};
 }
-std::string json(const geometry_msgs::msg::Vector3& p) {
-  return "{\"x\":" + num(p.x()) + ",\"y\":" + num(p.y()) + ",\"z\":" + num(p.z()) + "}";
+Json json(const sensor_msgs::msg::Image& i) {
+  return {{"header", json(i.header())},
+          {"height", i.height()},
+          {"width", i.width()},
+          {"encoding", i.encoding()},
+          {"is_bigendian", i.is_bigendian()},
+          {"step", i.step()},
+          {"data", i.data()}};
 }
-std::string json(const geometry_msgs::msg::Quaternion& q) {
-  return "{\"x\":" + num(q.x()) + ",\"y\":" + num(q.y()) + ",\"z\":" + num(q.z()) + ",\"w\":" + num(q.w()) + "}";
+Json json(const sensor_msgs::msg::CameraInfo& c) {
+  return {{"header", json(c.header())},
+          {"height", c.height()},
+          {"width", c.width()},
+          {"distortion_model", c.distortion_model()},
+          {"d", c.d()},
+          {"k", c.k()},
+          {"r", c.r()},
+          {"p", c.p()},
+          {"binning_x", c.binning_x()},
+          {"binning_y", c.binning_y()},
+          {"roi", json(c.roi())}};
 }
-std::string json(const geometry_msgs::msg::Pose& p) {
-  return "{\"position\":" + json(p.position()) + ",\"orientation\":" + json(p.orientation()) + "}";
+Json json(const sensor_msgs::msg::PointField& f) {
+  return {{"name", f.name()}, {"offset", f.offset()}, {"datatype", f.datatype()}, {"count", f.count()}};
 }
-std::string json(const geometry_msgs::msg::PoseStamped& p) {
-  return "{\"header\":" + json(p.header()) + ",\"pose\":" + json(p.pose()) + "}";
+Json json(const sensor_msgs::msg::PointCloud2& c) {
+  Json fields = Json::array();
+  for (const sensor_msgs::msg::PointField& f : c.fields()) fields.push_back(json(f));
+  return {{"header", json(c.header())},
+          {"height", c.height()},
+          {"width", c.width()},
+          {"fields", fields},
+          {"is_bigendian", c.is_bigendian()},
+          {"point_step", c.point_step()},
+          {"row_step", c.row_step()},
+          {"data", c.data()},
+          {"is_dense", c.is_dense()}};
 }
-std::string json(const geometry_msgs::msg::Twist& t) {
-  return "{\"linear\":" + json(t.linear()) + ",\"angular\":" + json(t.angular()) + "}";
-}
-std::string json(const geometry_msgs::msg::PoseWithCovariance& p) {
-  return "{\"pose\":" + json(p.pose()) + ",\"covariance\":" + nums(p.covariance()) + "}";
-}
-std::string json(const geometry_msgs::msg::TwistWithCovariance& t) {
-  return "{\"twist\":" + json(t.twist()) + ",\"covariance\":" + nums(t.covariance()) + "}";
-}
-std::string json(const sensor_msgs::msg::RegionOfInterest& r) {
-  return "{\"x_offset\":" + std::to_string(r.x_offset()) + ",\"y_offset\":" + std::to_string(r.y_offset()) +
-         ",\"height\":" + std::to_string(r.height()) + ",\"width\":" + std::to_string(r.width()) +
-         ",\"do_rectify\":" + (r.do_rectify() ? "true" : "false") + "}";
-}
-std::string json(const sensor_msgs::msg::Image& i) {
-  return "{\"header\":" + json(i.header()) + ",\"height\":" + std::to_string(i.height()) +
-         ",\"width\":" + std::to_string(i.width()) + ",\"encoding\":" + str(i.encoding()) +
-         ",\"is_bigendian\":" + std::to_string(i.is_bigendian()) + ",\"step\":" + std::to_string(i.step()) +
-         ",\"data\":" + bytes(i.data()) + "}";
-}
-std::string json(const sensor_msgs::msg::CameraInfo& c) {
-  return "{\"header\":" + json(c.header()) + ",\"height\":" + std::to_string(c.height()) +
-         ",\"width\":" + std::to_string(c.width()) + ",\"distortion_model\":" + str(c.distortion_model()) +
-         ",\"d\":" + nums(c.d()) + ",\"k\":" + nums(c.k()) + ",\"r\":" + nums(c.r()) + ",\"p\":" + nums(c.p()) +
-         ",\"binning_x\":" + std::to_string(c.binning_x()) + ",\"binning_y\":" + std::to_string(c.binning_y()) +
-         ",\"roi\":" + json(c.roi()) + "}";
-}
-std::string json(const sensor_msgs::msg::PointField& f) {
-  return "{\"name\":" + str(f.name()) + ",\"offset\":" + std::to_string(f.offset()) +
-         ",\"datatype\":" + std::to_string(f.datatype()) + ",\"count\":" + std::to_string(f.count()) + "}";
-}
-std::string json(const sensor_msgs::msg::PointCloud2& c) {
-  return "{\"header\":" + json(c.header()) + ",\"height\":" + std::to_string(c.height()) +
-         ",\"width\":" + std::to_string(c.width()) +
-         ",\"fields\":" + list(c.fields(), [](const sensor_msgs::msg::PointField& f) { return json(f); }) +
-         ",\"is_bigendian\":" + (c.is_bigendian() ? "true" : "false") + ",\"point_step\":" + std::to_string(c.point_step()) +
-         ",\"row_step\":" + std::to_string(c.row_step()) + ",\"data\":" + bytes(c.data()) +
-         ",\"is_dense\":" + (c.is_dense() ? "true" : "false") + "}";
-}
-std::string json(const nav_msgs::msg::Odometry& o) {
-  return "{\"header\":" + json(o.header()) + ",\"child_frame_id\":" + str(o.child_frame_id()) +
-         ",\"pose\":" + json(o.pose()) + ",\"twist\":" + json(o.twist()) + "}";
+Json json(const nav_msgs::msg::Odometry& o) {
+  return {{"header", json(o.header())},
+          {"child_frame_id", o.child_frame_id()},
+          {"pose", json(o.pose())},
+          {"twist", json(o.twist())}};
 }
 
 std::string g_out;
@@ -121,9 +105,10 @@ void emit(const T& sample) {
   auto cdr = kestrel::runtime::detail::serialize(info, &sample);
   std::ofstream(g_out + "/" + file + ".cdr", std::ios::binary).write(reinterpret_cast<const char*>(cdr.data()),
                                                                       static_cast<std::streamsize>(cdr.size()));
-  std::ofstream(g_out + "/" + file + ".json")
-      << "{\"ros_type\":" << str(ros) << ",\"dds_type_name\":"
-      << str(kestrel::runtime::detail::generated_type_name(Name::dds)) << ",\"value\":" << json(sample) << "}\n";
+  const Json meta = {{"ros_type", ros},
+                     {"dds_type_name", kestrel::runtime::detail::generated_type_name(Name::dds)},
+                     {"value", json(sample)}};
+  std::ofstream(g_out + "/" + file + ".json") << kestrel::json::to_text(meta, -1);
 }
 
 void header(std_msgs::msg::Header& h, int32_t sec, const char* frame) {

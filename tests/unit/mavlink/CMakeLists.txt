@@ -9,7 +9,7 @@ kestrel_gtest(NAME test_mavlink_links
   SOURCES udp_link_test.cpp serial_link_test.cpp
   LIBS kestrel_mavlink)
 
-kestrel_executable(NAME kestrel_mavlink_interop SOURCES interop_tool.cpp LIBS kestrel_mavlink)
+kestrel_executable(NAME kestrel_mavlink_interop SOURCES interop_tool.cpp LIBS kestrel_mavlink kestrel_json)
 kestrel_script_test(NAME mavlink_node_interop
   COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/interop_test.js
   LABELS unit

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "kestrel/common/json.hpp"
 #include "kestrel/mavlink/messages.hpp"
 #include "kestrel/mavlink/parser.hpp"
 #include "sample_messages.hpp"
@@ -28,61 +29,41 @@ namespace km = kestrel::mavlink;
 
 namespace {
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char esc[8];
-      std::snprintf(esc, sizeof esc, "\\u%04x", c);
-      out += esc;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
+using kestrel::json::Json;
 
-// "name": value pairs of a message; 64-bit integers as strings (JSON numbers are doubles).
+// "name": value pairs of a message. Floats and doubles as numbers that read back exactly (a
+// float widened to double: Math.fround gives it back), NaN as the string "NaN"; 64-bit integers
+// as decimal strings (JSON numbers are doubles); char arrays as the text before the first NUL.
 struct JsonFields {
-  std::string out;
+  Json out = Json::object();
   template <class T>
-  static std::string value(const T& x) {
-    char text[64];
+  static Json value(const T& x) {
     if constexpr (std::is_floating_point_v<T>) {
-      if (std::isnan(x)) return "\"NaN\"";
-      std::snprintf(text, sizeof text, "%.9g", static_cast<double>(x));  // 9 digits identify a float
-    } else if constexpr (sizeof(T) == 8 && std::is_unsigned_v<T>) {
-      std::snprintf(text, sizeof text, "\"%llu\"", static_cast<unsigned long long>(x));
+      if (std::isnan(x)) return "NaN";
+      return static_cast<double>(x);
     } else if constexpr (sizeof(T) == 8) {
-      std::snprintf(text, sizeof text, "\"%lld\"", static_cast<long long>(x));
+      return std::to_string(x);
     } else {
-      std::snprintf(text, sizeof text, "%lld", static_cast<long long>(x));
+      return static_cast<long long>(x);
     }
-    return text;
   }
-  void key(const char* name) { out += (out.empty() ? "" : ", ") + json_string(name) + ": "; }
   template <class T>
   void operator()(const char* name, const T& x) {
-    key(name);
-    out += value(x);
+    out[name] = value(x);
   }
   template <class T, std::size_t N>
   void operator()(const char* name, const std::array<T, N>& a) {
-    key(name);
     if constexpr (std::is_same_v<T, char>) {
       std::string s;
       for (char c : a) {
         if (c == '\0') break;
         s += c;
       }
-      out += json_string(s);
+      out[name] = s;
     } else {
-      out += "[";
-      for (std::size_t i = 0; i < N; ++i) out += (i ? ", " : "") + value(a[i]);
-      out += "]";
+      Json values = Json::array();
+      for (const T& x : a) values.push_back(value(x));
+      out[name] = std::move(values);
     }
   }
 };
@@ -104,7 +85,7 @@ struct ZeroFrom {
 
 int write(const std::string& dir) {
   std::ofstream bin(dir + "/cpp_frames.bin", std::ios::binary);
-  std::string frames_json;
+  Json frames_json = Json::array();
   km::Sender senders[] = {km::Sender(1, 1), km::Sender(42, 191)};
   int n = 0;
   auto emit = [&](auto m) {
@@ -114,11 +95,14 @@ int write(const std::string& dir) {
     bin.write(reinterpret_cast<const char*>(f.data()), static_cast<std::streamsize>(f.size));
     JsonFields fields;
     M::visit(m, fields);
-    frames_json += std::string(frames_json.empty() ? "" : ",\n") + "  {\"name\": " + json_string(M::kName) +
-                   ", \"id\": " + std::to_string(M::kMessageId) + ", \"seq\": " + std::to_string(f.bytes[4]) +
-                   ", \"sysid\": " + std::to_string(f.bytes[5]) + ", \"compid\": " + std::to_string(f.bytes[6]) +
-                   ", \"payload_length\": " + std::to_string(f.bytes[1]) + ", \"size\": " + std::to_string(f.size) +
-                   ", \"fields\": {" + fields.out + "}}";
+    frames_json.push_back({{"name", M::kName},
+                           {"id", M::kMessageId},
+                           {"seq", f.bytes[4]},
+                           {"sysid", f.bytes[5]},
+                           {"compid", f.bytes[6]},
+                           {"payload_length", f.bytes[1]},
+                           {"size", f.size},
+                           {"fields", std::move(fields.out)}});
   };
   km::testing::for_each_message_type([&](auto m0) {
     using M = decltype(m0);
@@ -138,15 +122,16 @@ int write(const std::string& dir) {
   nan_yaw.yaw = std::nanf("");
   emit(nan_yaw);
 
-  std::string messages_json;
+  Json messages_json = Json::array();
   for (const km::MessageInfo* i = km::known_messages_begin(); i != km::known_messages_end(); ++i) {
-    messages_json += std::string(messages_json.empty() ? "" : ",\n") + "  {\"name\": " + json_string(i->name) +
-                     ", \"id\": " + std::to_string(i->id) + ", \"crc_extra\": " + std::to_string(i->crc_extra) +
-                     ", \"base_length\": " + std::to_string(i->base_length) +
-                     ", \"length\": " + std::to_string(i->length) + "}";
+    messages_json.push_back({{"name", i->name},
+                             {"id", i->id},
+                             {"crc_extra", i->crc_extra},
+                             {"base_length", i->base_length},
+                             {"length", i->length}});
   }
   std::ofstream json(dir + "/cpp_expected.json");
-  json << "{\"messages\": [\n" << messages_json << "\n],\n\"frames\": [\n" << frames_json << "\n]}\n";
+  json << kestrel::json::to_text({{"messages", std::move(messages_json)}, {"frames", std::move(frames_json)}});
   std::cout << "wrote " << n << " frames to " << dir << "/cpp_frames.bin\n";
   return bin && json ? 0 : 1;
 }
@@ -169,7 +154,7 @@ struct Comparer {
     }
     if (!ok) {
       std::ostringstream s;
-      s << name << ": node wrote " << token << ", C++ decoded " << JsonFields::value(actual);
+      s << name << ": node wrote " << token << ", C++ decoded " << JsonFields::value(actual).dump();
       errors.push_back(s.str());
     }
   }
