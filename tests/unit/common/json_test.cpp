@@ -55,7 +55,9 @@ TEST(Json, EveryStringComesBackAsItWent) {
   const std::string text = kestrel::json::to_text(j);
   // No raw control character in the file: only the newlines of the indentation.
   for (char c : text) {
-    if (static_cast<unsigned char>(c) < 0x20) EXPECT_EQ(c, '\n') << text;
+    if (static_cast<unsigned char>(c) < 0x20) {
+      EXPECT_EQ(c, '\n') << text;
+    }
   }
   const Json back = kestrel::json::parse(text, "test");
   ASSERT_TRUE(back.contains(nasty)) << text;
