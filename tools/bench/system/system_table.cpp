@@ -181,7 +181,7 @@ std::string to_json(const std::vector<TableRow>& rows, const std::vector<FlightR
   Json j;
   j["seeds"] = run.seeds;
   j["first_seed"] = run.first_seed;
-  j["hours"] = rounded(run.hours, 4);
+  j["hours"] = json::significant(run.hours, 6);  // as it always was (an ostream's 6 digits)
   j["load_before"] = run.load_before;
   j["load_after"] = run.load_after;
   Json& rows_json = j["rows"] = Json::array();
