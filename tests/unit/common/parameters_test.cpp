@@ -1,0 +1,167 @@
+// ParameterDeclarations: one declaration loads a file, checks it and documents it. A small
+// component's declarations are rendered and compared with the file written out by hand, loaded
+// back, and fed bad files whose errors name the key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "kestrel/common/parameter_docs.hpp"
+#include "kestrel/common/parameters.hpp"
+
+namespace kestrel {
+namespace {
+
+enum class Mode { kFast, kSafe };
+
+struct Example {
+  double speed_mps = 2.5;
+  double turn_rad = M_PI / 2;  // the file holds degrees
+  int retries = 3;
+  uint16_t port = 14540;
+  bool enabled = true;
+  std::string name = "uav1";
+  Mode mode = Mode::kSafe;
+  std::vector<double> origin_m = {0.0, 0.0, 1.5};
+  double min_z_m = 0.5, max_z_m = 2.0;
+  double band_m = 0.0;  // derived: max_z_m - min_z_m
+};
+
+void declare(ParameterDeclarations& d, Example& e) {
+  d.title("example: a component's parameters", {"second line"});
+  d.number("speed_mps", &e.speed_mps, {0.1, 20}, "m/s", "speed limit");
+  d.section("motion", "how it moves");
+  d.scaled_number("motion.turn_deg", &e.turn_rad, M_PI / 180.0, {0, 180}, "deg", "largest turn");
+  d.choice("motion.mode", &e.mode, {{"fast", Mode::kFast}, {"safe", Mode::kSafe}}, "fast or safe");
+  d.numbers("motion.origin_m", &e.origin_m, 3, {}, "m", "where it starts");
+  d.number("motion.band.min_z_m", &e.min_z_m, {-10, 10}, "m", "floor");
+  d.number("motion.band.max_z_m", &e.max_z_m, {-10, 10}, "m", "ceiling");
+  d.rule("motion.band.min_z_m", [&e] { return e.min_z_m < e.max_z_m; }, "must be below motion.band.max_z_m");
+  d.derive([&e] { e.band_m = e.max_z_m - e.min_z_m; });
+  d.section("link", "");
+  d.integer("link.retries", &e.retries, {0, 10}, "", "attempts");
+  d.integer_as("link.port", &e.port, {1, 65535}, "", "UDP port");
+  d.flag("link.enabled", &e.enabled, "false: no link");
+  d.text("link.name", &e.name, "vehicle name");
+}
+
+ParameterDocs docs() {
+  Example e;
+  ParameterDeclarations d = ParameterDeclarations::describing("example");
+  declare(d, e);
+  return d.finish();
+}
+
+Example load(const std::string& yaml) {
+  Example e;
+  ParameterDeclarations d = ParameterDeclarations::loading(Config::from_string(yaml, "example.yaml"));
+  declare(d, e);
+  d.finish();
+  return e;
+}
+
+// The file as a person would write it from the declarations above.
+const char* kExpectedYaml =
+    "# example: a component's parameters\n"
+    "# second line\n"
+    "# Generated from the code's declarations (tools/params-sync): every key is required, unknown keys\n"
+    "# are refused, and each comment is the key's meaning, unit and accepted range.\n"
+    "\n"
+    "speed_mps: 2.5                  # speed limit, m/s; range [0.1, 20]\n"
+    "\n"
+    "motion:                         # how it moves\n"
+    "  turn_deg: 90.0                # largest turn, deg; range [0, 180]\n"
+    "  mode: safe                    # fast or safe; one of fast, safe\n"
+    "  origin_m: [0.0, 0.0, 1.5]     # where it starts, m\n"
+    "  band:\n"
+    "    min_z_m: 0.5                # floor, m; range [-10, 10]\n"
+    "    max_z_m: 2.0                # ceiling, m; range [-10, 10]\n"
+    "\n"
+    "link:\n"
+    "  retries: 3                    # attempts; range [0, 10]\n"
+    "  port: 14540                   # UDP port; range [1, 65535]\n"
+    "  enabled: true                 # false: no link\n"
+    "  name: uav1                    # vehicle name\n";
+
+TEST(Parameters, RendersTheShippedFileFromTheDeclarations) { EXPECT_EQ(render_parameters_yaml(docs()), kExpectedYaml); }
+
+TEST(Parameters, TheRenderedFileLoadsBackToTheDefaults) {
+  const Example e = load(render_parameters_yaml(docs()));
+  EXPECT_DOUBLE_EQ(e.speed_mps, 2.5);
+  EXPECT_NEAR(e.turn_rad, M_PI / 2, 1e-12);
+  EXPECT_EQ(e.mode, Mode::kSafe);
+  EXPECT_EQ(e.origin_m, (std::vector<double>{0.0, 0.0, 1.5}));
+  EXPECT_EQ(e.retries, 3);
+  EXPECT_EQ(e.port, 14540);
+  EXPECT_TRUE(e.enabled);
+  EXPECT_EQ(e.name, "uav1");
+  EXPECT_DOUBLE_EQ(e.band_m, 1.5);  // derived after loading
+}
+
+TEST(Parameters, LoadsOtherValuesWithTheirConversions) {
+  std::string yaml = render_parameters_yaml(docs());
+  yaml.replace(yaml.find("turn_deg: 90.0"), 14, "turn_deg: 45.0");
+  yaml.replace(yaml.find("mode: safe"), 10, "mode: fast");
+  yaml.replace(yaml.find("max_z_m: 2.0"), 12, "max_z_m: 3.0");
+  const Example e = load(yaml);
+  EXPECT_NEAR(e.turn_rad, M_PI / 4, 1e-12);
+  EXPECT_EQ(e.mode, Mode::kFast);
+  EXPECT_DOUBLE_EQ(e.band_m, 2.5);
+}
+
+void expect_error(std::string yaml, const std::string& from, const std::string& to, const std::string& message) {
+  const auto at = yaml.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  yaml.replace(at, from.size(), to);
+  try {
+    load(yaml);
+    ADD_FAILURE() << "no error for " << to;
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
+}
+
+TEST(Parameters, BadValuesStopLoadingNamingTheKey) {
+  const std::string yaml = render_parameters_yaml(docs());
+  expect_error(yaml, "speed_mps: 2.5", "speed_mps: 30.0", "example.yaml: key 'speed_mps'");
+  expect_error(yaml, "mode: safe", "mode: reckless", "key 'motion.mode'");
+  expect_error(yaml, "port: 14540", "port: 70000", "key 'link.port'");
+  expect_error(yaml, "origin_m: [0.0, 0.0, 1.5]", "origin_m: [0.0, 1.5]", "key 'motion.origin_m'");
+  expect_error(yaml, "enabled: true", "enabled: maybe", "key 'link.enabled'");
+  // A rule across keys names its key and says what must hold.
+  expect_error(yaml, "min_z_m: 0.5", "min_z_m: 2.5",
+               "example.yaml: key 'motion.band.min_z_m': must be below motion.band.max_z_m");
+}
+
+TEST(Parameters, TheReadmeTableListsEveryKeyAndRule) {
+  const std::string md = render_parameters_markdown(docs());
+  EXPECT_EQ(md.rfind(kParametersBeginMarker, 0), 0u);
+  EXPECT_NE(md.find("| `motion.turn_deg` | `90.0` | deg | [0, 180] | largest turn |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `motion.mode` | `safe` |  | one of fast, safe | fast or safe |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| **`motion`** | | | | how it moves |"), std::string::npos) << md;
+  EXPECT_NE(md.find("- `motion.band.min_z_m` must be below motion.band.max_z_m"), std::string::npos) << md;
+  EXPECT_NE(md.find(kParametersEndMarker), std::string::npos);
+}
+
+TEST(Parameters, DeclarationMistakesAreProgrammingErrors) {
+  struct Twice {
+    double a = 1.0;
+  };
+  Twice t;
+  ParameterDeclarations d = ParameterDeclarations::describing("twice");
+  d.number("a", &t.a, {}, "", "");
+  EXPECT_THROW(d.number("a", &t.a, {}, "", ""), std::logic_error);
+
+  // Keys of one map declared apart cannot be written as one YAML file.
+  ParameterDeclarations split = ParameterDeclarations::describing("split");
+  split.number("x.a", &t.a, {}, "", "");
+  split.number("y.b", &t.a, {}, "", "");
+  split.number("x.c", &t.a, {}, "", "");
+  EXPECT_THROW(render_parameters_yaml(split.finish()), std::logic_error);
+
+  Mode m = static_cast<Mode>(7);
+  ParameterDeclarations words = ParameterDeclarations::describing("words");
+  EXPECT_THROW(words.choice("m", &m, {{"fast", Mode::kFast}}, ""), std::logic_error);
+}
+
+}  // namespace
+}  // namespace kestrel
