@@ -4,4 +4,4 @@ if(NOT KESTREL_BUILD_BENCHMARKS)
   return()
 endif()
 kestrel_gtest(NAME test_system_table SOURCES test_system_table.cpp
-  LIBS kestrel_bench_system kestrel_mission nlohmann_json::nlohmann_json)
+  LIBS kestrel_bench_system kestrel_evaluation nlohmann_json::nlohmann_json)

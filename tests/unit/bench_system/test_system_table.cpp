@@ -9,7 +9,7 @@
 #include <fstream>
 #include <limits>
 
-#include "kestrel/mission/report.hpp"
+#include "kestrel/evaluation/report.hpp"
 #include "system_table.hpp"
 
 namespace fs = std::filesystem;
@@ -107,7 +107,7 @@ TEST(SystemTable, FoldsFlightsOfOneScenarioAndVariant) {
 // The report kestrel-mission writes (components/mission's to_json) reads back whole, whatever
 // its strings hold.
 TEST(SystemTable, ReadsTheReportTheMissionWrites) {
-  kestrel::mission::MissionReport m;
+  kestrel::evaluation::MissionReport m;
   m.scenario = "crossing";
   m.outcome = "aborted: " + kNasty;
   m.flight.goal_reached = true;
@@ -119,12 +119,12 @@ TEST(SystemTable, ReadsTheReportTheMissionWrites) {
   m.timings_ms["replan (search + optimise + check)"] = kestrel::summarize({0.5});
   m.cpu_percent["planner " + kNasty] = 6.5;
   m.rss_mb["planner " + kNasty] = 64.0;
-  kestrel::mission::CollisionContext c;
+  kestrel::evaluation::CollisionContext c;
   c.with = "agent 7";
   c.planner_state = "EMERGENCY_STOP";
   c.planner_last_failure = kNasty;
   m.first_collision = c;
-  const FlightResult f = kestrel::bench::read_flight(temp_file("mission.json", kestrel::mission::to_json(m)), "crossing",
+  const FlightResult f = kestrel::bench::read_flight(temp_file("mission.json", kestrel::evaluation::to_json(m)), "crossing",
                                                      "perception", 5);
   ASSERT_TRUE(f.report_found) << f.outcome;
   EXPECT_FALSE(f.success);
@@ -134,7 +134,7 @@ TEST(SystemTable, ReadsTheReportTheMissionWrites) {
   EXPECT_EQ(f.min_clearance_m, -0.125);
   EXPECT_EQ(f.time_s, 17.25);
   EXPECT_EQ(f.mean_speed_mps, 1.875);
-  EXPECT_EQ(f.first_collision, kestrel::mission::describe(c));
+  EXPECT_EQ(f.first_collision, kestrel::evaluation::describe(c));
   EXPECT_EQ(f.depth_to_obstacles_ms.p50, 9.0);  // nearest rank of 8, 9, 30
   EXPECT_EQ(f.depth_to_obstacles_ms.p99, 30.0);
   EXPECT_EQ(f.depth_to_obstacles_ms.count, 3u);
@@ -147,10 +147,10 @@ TEST(SystemTable, ReadsTheReportTheMissionWrites) {
 // No clearance measured: the mission writes infinity as null, and the table reads it back as
 // infinity (no flight's minimum).
 TEST(SystemTable, NullClearanceIsNoneMeasured) {
-  kestrel::mission::MissionReport m;
+  kestrel::evaluation::MissionReport m;
   m.flight.min_clearance_m = std::numeric_limits<double>::infinity();
   const FlightResult f =
-      kestrel::bench::read_flight(temp_file("null.json", kestrel::mission::to_json(m)), "crossing", "perception", 1);
+      kestrel::bench::read_flight(temp_file("null.json", kestrel::evaluation::to_json(m)), "crossing", "perception", 1);
   ASSERT_TRUE(f.report_found) << f.outcome;
   EXPECT_EQ(f.min_clearance_m, std::numeric_limits<double>::infinity());
 }

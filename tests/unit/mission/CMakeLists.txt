@@ -1,2 +1,2 @@
-kestrel_gtest(NAME test_mission SOURCES flight_record_test.cpp perception_score_test.cpp report_test.cpp
-  LIBS kestrel_mission nlohmann_json::nlohmann_json)
+# kestrel_mission: the flight sequence and the component watch against hand-made inputs.
+kestrel_gtest(NAME test_mission SOURCES sequencer_test.cpp component_watch_test.cpp LIBS kestrel_mission)

@@ -11,7 +11,7 @@
 
 #include "kestrel/common/stats.hpp"
 
-namespace kestrel::mission {
+namespace kestrel::evaluation {
 
 struct ObservedObstacle {
   Eigen::Vector3d position_m, velocity_mps;
@@ -43,4 +43,4 @@ class PerceptionScore {
   std::vector<double> pos_err_, vel_err_;
 };
 
-}  // namespace kestrel::mission
+}  // namespace kestrel::evaluation

@@ -7,10 +7,11 @@ int main(int argc, char** argv) {
   kestrel::runtime::ComponentSpec spec{
       "mission", "Flies the scenario through the stack's topics and judges it by ground truth",
       [&](kestrel::runtime::Node& node, const kestrel::Config& config) {
-        return std::make_shared<kestrel::mission::MissionProcess>(node, config, report_dir);
+        return std::make_shared<kestrel::evaluation::MissionProcess>(node, config, report_dir);
       },
       true,
       {{"--report-dir", "where the report folder goes (overrides report_dir)", &report_dir}},
-      "kestrel-mission"};
+      "kestrel-mission",
+      kestrel::evaluation::mission_parameter_docs};
   return kestrel::runtime::run_component(argc, argv, spec);
 }

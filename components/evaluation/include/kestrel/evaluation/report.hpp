@@ -8,10 +8,10 @@
 #include <string>
 
 #include "kestrel/common/stats.hpp"
-#include "kestrel/mission/flight_record.hpp"
-#include "kestrel/mission/perception_score.hpp"
+#include "kestrel/evaluation/flight_record.hpp"
+#include "kestrel/evaluation/perception_score.hpp"
 
-namespace kestrel::mission {
+namespace kestrel::evaluation {
 
 // What was going on at the flight's first collision (sim/truth's count rising during the flight),
 // so a failed flight says why without its log: where and how fast the vehicle was, what it hit
@@ -50,4 +50,4 @@ std::string one_line(const MissionReport& r);
 // The first collision in one sentence (report.md, the console, the system benchmark's table).
 std::string describe(const CollisionContext& c);
 
-}  // namespace kestrel::mission
+}  // namespace kestrel::evaluation

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace kestrel::mission {
+namespace kestrel::evaluation {
 
 struct TruthPoint {
   double t_s = 0.0;  // sim time
@@ -48,4 +48,4 @@ class FlightRecord {
   double start_s_ = 0.0, end_s_ = 0.0;
 };
 
-}  // namespace kestrel::mission
+}  // namespace kestrel::evaluation

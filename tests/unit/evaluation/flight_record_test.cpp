@@ -1,8 +1,8 @@
-#include "kestrel/mission/flight_record.hpp"
+#include "kestrel/evaluation/flight_record.hpp"
 
 #include <gtest/gtest.h>
 
-using namespace kestrel::mission;
+using namespace kestrel::evaluation;
 
 namespace {
 TruthPoint at(double t, double x, double y, double clearance, uint32_t collisions, bool goal = false) {

@@ -1,10 +1,12 @@
-// kestrel-mission: flies one scenario through the stack's own topics, as a ground station
-// would, and judges it by the simulator's ground truth (closed-loop issue, "the demo").
+// kestrel-mission: flies the simulator's scenario through the stack's own topics with the mission
+// sequencer (components/mission: ARM -> TAKEOFF -> START_FOLLOWING -> goal -> LAND, decided from
+// vehicle/status and odometry, as a ground station flies a real vehicle), and judges the flight by
+// the simulator's ground truth alone (sim/truth), writing the report.
 //
 //   wait for every required component's health, the flight controller's link and sim/truth
-//   -> ARM -> TAKEOFF to the scenario's start altitude -> START_FOLLOWING -> goal on planner/goal
-//   -> fly until sim/truth says the goal is reached (or the time runs out)
-//   -> LAND -> write the report folder -> exit 0 on success (goal reached, zero collisions).
+//   -> the sequence -> the flight ends when sim/truth says the goal is reached (or the first
+//      collision, with end_at_first_collision), or the plan's hold / goal time runs out
+//   -> LAND -> landed and disarmed -> report folder -> exit 0 on success (goal reached, zero collisions).
 //
 // While it flies it prints one status line per second. A required component that stops
 // reporting health aborts the flight (the launch stops the others) and marks it failed.
@@ -17,15 +19,18 @@
 #include <string>
 #include <vector>
 
-#include "geometry_msgs/msg/PoseStamped.h"
 #include "kestrel/common/config.hpp"
-#include "kestrel/mission/flight_record.hpp"
-#include "kestrel/mission/perception_score.hpp"
-#include "kestrel/mission/report.hpp"
+#include "kestrel/common/parameters.hpp"
+#include "kestrel/evaluation/flight_record.hpp"
+#include "kestrel/evaluation/perception_score.hpp"
+#include "kestrel/evaluation/report.hpp"
+#include "kestrel/mission/component_watch.hpp"
+#include "kestrel/mission/sequencer.hpp"
 #include "kestrel/runtime/node.hpp"
 #include "kestrel/runtime/pubsub.hpp"
 #include "kestrel/sim/top_down_plot.hpp"
 #include "kestrel/sim/world.hpp"
+#include "geometry_msgs/msg/PoseStamped.h"
 #include "kestrel_msgs/msg/BsplineTrajectory.h"
 #include "kestrel_msgs/msg/Health.h"
 #include "kestrel_msgs/msg/ObstacleArray.h"
@@ -34,17 +39,15 @@
 #include "kestrel_msgs/msg/VehicleCommand.h"
 #include "kestrel_msgs/msg/VehicleCommandAck.h"
 #include "kestrel_msgs/msg/VehicleStatus.h"
+#include "nav_msgs/msg/Odometry.h"
 
-namespace kestrel::mission {
+namespace kestrel::evaluation {
 
 struct MissionParams {
-  std::vector<std::string> required_components;
+  std::vector<std::string> required_components = {"sim", "perception", "map", "planner", "fc_bridge"};
   double startup_timeout_s = 60.0;
   double takeoff_altitude_m = 0.0;  // 0: the scenario's start altitude
-  double takeoff_timeout_s = 30.0;
   double goal_timeout_s = 120.0;
-  double land_timeout_s = 30.0;
-  double command_timeout_s = 10.0;
   double health_timeout_s = 3.0;
   double perception_gate_m = 1.0;
   // > 0: instead of flying to the goal, hold the start position this long (the planner keeps it
@@ -54,17 +57,22 @@ struct MissionParams {
   // real one. Success is unchanged - any collision fails the flight - but a benchmark of dense
   // worlds is not kept flying into people for the rest of goal_timeout_s.
   bool end_at_first_collision = false;
-  std::string report_dir;
-  static MissionParams from_config(const Config& c, const std::string& report_dir_flag);
+  std::string report_dir = "report";
+  mission::SequencerConfig sequencer;  // takeoff_timeout_s, land_timeout_s, command_timeout_s
 };
+
+// Every key of config/mission.yaml (parameters.hpp).
+void declare_parameters(ParameterDeclarations& d, MissionParams& p);
+ParameterDocs mission_parameter_docs();
 
 class MissionProcess {
  public:
   MissionProcess(runtime::Node& node, const Config& config, const std::string& report_dir_flag);
 
  private:
-  enum class Phase { WaitComponents, Arm, Takeoff, Follow, Fly, Land, Done };
   void tick();
+  void wait_for_components(double now_s);
+  void judge_flight();
   void status_line();
   void on_truth(const kestrel_msgs::msg::SimTruth& t);
   void on_obstacles(const kestrel_msgs::msg::ObstacleArray& o, const runtime::SampleMeta& meta);
@@ -72,39 +80,35 @@ class MissionProcess {
   void on_status(const kestrel_msgs::msg::PlannerStatus& s);
   void on_health(const kestrel_msgs::msg::Health& h);
   void note_first_collision(const kestrel_msgs::msg::SimTruth& t);
-  void send(uint8_t command, float altitude_m = 0.0f);
-  bool command_done(bool* accepted);
   void finish(const std::string& outcome);
   void write_report();
-  double now() const;  // seconds since start (steady)
-  std::string missing_components() const;
+  MissionReport build_report() const;
+  std::string draw_flight(const MissionReport& r, const std::string& dir) const;
+  double now() const;  // the system clock, s: the stamps' clock
 
   runtime::Node& node_;
   MissionParams params_;
-  Phase phase_ = Phase::WaitComponents;
-  double phase_since_ = 0.0;
-  double start_steady_ = 0.0;
+  mission::MissionSequencer sequencer_;
+  mission::ComponentWatch watch_;
+  bool done_ = false;
+  double started_s_ = 0.0;
 
   // What the stack and the simulator say.
   std::optional<kestrel_msgs::msg::SimTruth> truth_;
   double truth_offset_s_ = 0.0;  // stamp (s since epoch) - sim time
   std::optional<double> agents_offset_s_;  // sim time - the agents' clock, once they walk
   std::unique_ptr<sim::World> world_;
-  std::optional<kestrel_msgs::msg::VehicleStatus> vehicle_;
+  std::optional<mission::VehicleState> vehicle_;
+  std::optional<mission::VehicleOdometry> odometry_;
+  std::optional<mission::CommandAck> ack_;
   std::optional<kestrel_msgs::msg::PlannerStatus> planner_;
   struct ComponentSeen {
     kestrel_msgs::msg::Health last;
-    double received = 0.0;
     double cpu_sum = 0.0;
     int cpu_samples = 0;
     double rss_max = 0.0;
-    bool during_flight = false;
   };
   std::map<std::string, ComponentSeen> components_;
-  uint32_t request_id_ = 0;
-  uint8_t pending_command_ = 0;
-  double command_sent_ = 0.0;
-  std::optional<kestrel_msgs::msg::VehicleCommandAck> ack_;
 
   // The judge.
   FlightRecord record_;
@@ -117,7 +121,6 @@ class MissionProcess {
   std::vector<sim::PlotEllipse> seen_obstacles_;
   double last_ellipse_s_ = -1.0;
   std::string outcome_;
-  bool failed_abort_ = false;
   std::optional<double> emergency_stop_since_s_;  // sim time the planner last entered EMERGENCY_STOP
   std::optional<CollisionContext> first_collision_;
 
@@ -126,10 +129,11 @@ class MissionProcess {
   runtime::Subscriber<kestrel_msgs::msg::VehicleCommandAck> ack_sub_;
   runtime::Subscriber<kestrel_msgs::msg::SimTruth> truth_sub_;
   runtime::Subscriber<kestrel_msgs::msg::VehicleStatus> vehicle_sub_;
+  runtime::Subscriber<nav_msgs::msg::Odometry> odometry_sub_;
   runtime::Subscriber<kestrel_msgs::msg::PlannerStatus> planner_sub_;
   runtime::Subscriber<kestrel_msgs::msg::ObstacleArray> obstacles_sub_;
   runtime::Subscriber<kestrel_msgs::msg::BsplineTrajectory> trajectory_sub_;
   runtime::Subscriber<kestrel_msgs::msg::Health> health_sub_;
 };
 
-}  // namespace kestrel::mission
+}  // namespace kestrel::evaluation

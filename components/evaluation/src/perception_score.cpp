@@ -1,9 +1,9 @@
-#include "kestrel/mission/perception_score.hpp"
+#include "kestrel/evaluation/perception_score.hpp"
 
 #include <algorithm>
 #include <tuple>
 
-namespace kestrel::mission {
+namespace kestrel::evaluation {
 
 void PerceptionScore::add_frame(const std::vector<ObservedObstacle>& obstacles, const std::vector<TrueAgent>& agents) {
   ++frames_;
@@ -41,4 +41,4 @@ PerceptionScoreSummary PerceptionScore::summary() const {
   return s;
 }
 
-}  // namespace kestrel::mission
+}  // namespace kestrel::evaluation

@@ -1,4 +1,4 @@
-#include "kestrel/mission/report.hpp"
+#include "kestrel/evaluation/report.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-using namespace kestrel::mission;
+using namespace kestrel::evaluation;
 using nlohmann::ordered_json;
 
 namespace {

@@ -8,17 +8,16 @@
 
 #include <spdlog/spdlog.h>
 
+#include "kestrel/mission/mission_msgs.hpp"
 #include "kestrel/runtime/convert.hpp"
 #include "kestrel/sim/top_down_plot.hpp"
 #include "kestrel/sim/truth.hpp"
 
-namespace kestrel::mission {
+namespace kestrel::evaluation {
 
 namespace fs = std::filesystem;
 using runtime::from_msg;
 using runtime::to_seconds;
-namespace VC = kestrel_msgs::msg::VehicleCommand_Constants;
-namespace ACK = kestrel_msgs::msg::VehicleCommandAck_Constants;
 namespace PS = kestrel_msgs::msg::PlannerStatus_Constants;
 
 namespace {
@@ -31,19 +30,6 @@ const char* planner_state(uint8_t s) {
     case PS::EMERGENCY_STOP: return "EMERGENCY_STOP";
     case PS::GOAL_REACHED: return "GOAL_REACHED";
     case PS::FAILED: return "FAILED";
-  }
-  return "?";
-}
-
-const char* command_name(uint8_t c) {
-  switch (c) {
-    case VC::ARM: return "ARM";
-    case VC::DISARM: return "DISARM";
-    case VC::TAKEOFF: return "TAKEOFF";
-    case VC::LAND: return "LAND";
-    case VC::HOLD: return "HOLD";
-    case VC::START_FOLLOWING: return "START_FOLLOWING";
-    case VC::STOP_FOLLOWING: return "STOP_FOLLOWING";
   }
   return "?";
 }
@@ -70,35 +56,67 @@ const char* main_topic(const std::string& component) {
 
 }  // namespace
 
-MissionParams MissionParams::from_config(const Config& c, const std::string& report_dir_flag) {
+// One entry per key, in the file's order: a table.
+void declare_parameters(ParameterDeclarations& d, MissionParams& p) {
+  d.title("kestrel-mission: flies the simulator's scenario through the stack and judges it by ground truth",
+          {"(components/evaluation/README.md)."});
+  d.words("required_components", &p.required_components, "health keys that must be alive throughout");
+  d.number("startup_timeout_s", &p.startup_timeout_s, {1.0, 600.0}, "s",
+           "for every component, the flight-controller link and sim/truth");
+  d.number("takeoff_altitude_m", &p.takeoff_altitude_m, {0.0, 50.0}, "m", "0: the scenario's start altitude");
+  d.number("takeoff_timeout_s", &p.sequencer.takeoff_timeout_s, {1.0, 600.0}, "s", "from TAKEOFF to airborne");
+  d.number("goal_timeout_s", &p.goal_timeout_s, {1.0, 3600.0}, "s", "from the goal being sent to sim/truth goal_reached");
+  d.number("land_timeout_s", &p.sequencer.land_timeout_s, {1.0, 600.0}, "s", "from LAND to landed and disarmed");
+  d.number("command_timeout_s", &p.sequencer.command_timeout_s, {0.5, 120.0}, "s",
+           "a command without a final answer after this has failed");
+  d.number("health_timeout_s", &p.health_timeout_s, {1.5, 60.0}, "s",
+           "a required component silent this long aborts the flight");
+  d.number("perception_gate_m", &p.perception_gate_m, {0.1, 5.0}, "m",
+           "a dynamic obstacle matches a true agent within this distance");
+  d.number("hover_s", &p.hover_s, {0.0, 3600.0}, "s",
+           "> 0: hold where the climb ended this long instead of flying to the goal (the dodge test); success is then "
+           "zero collisions");
+  d.flag("end_at_first_collision", &p.end_at_first_collision,
+         "true: the first collision ends the flight there (outcome 'collided …', then LAND), as it would end a real "
+         "one; success is judged the same, but collisions then counts only that first contact "
+         "(kestrel-bench-system --end-at-first-collision sets it for the dense worlds)");
+  d.text("report_dir", &p.report_dir, "report/<scenario>_seed<N>/{report.md, report.json, flight.png}; --report-dir overrides");
+}
+
+ParameterDocs mission_parameter_docs() {
   MissionParams p;
-  p.required_components = c.get<std::vector<std::string>>("required_components");
-  p.startup_timeout_s = c.get_double("startup_timeout_s", 1.0, 600.0);
-  p.takeoff_altitude_m = c.get_double("takeoff_altitude_m", 0.0, 50.0);
-  p.takeoff_timeout_s = c.get_double("takeoff_timeout_s", 1.0, 600.0);
-  p.goal_timeout_s = c.get_double("goal_timeout_s", 1.0, 3600.0);
-  p.land_timeout_s = c.get_double("land_timeout_s", 1.0, 600.0);
-  p.command_timeout_s = c.get_double("command_timeout_s", 0.5, 120.0);
-  p.health_timeout_s = c.get_double("health_timeout_s", 1.5, 60.0);
-  p.perception_gate_m = c.get_double("perception_gate_m", 0.1, 5.0);
-  p.hover_s = c.get_double("hover_s", 0.0, 3600.0);
-  p.end_at_first_collision = c.get<bool>("end_at_first_collision");
-  p.report_dir = c.get<std::string>("report_dir");
+  ParameterDeclarations d = ParameterDeclarations::describing("mission");
+  declare_parameters(d, p);
+  return d.finish();
+}
+
+namespace {
+
+MissionParams load_params(const Config& c, const std::string& report_dir_flag) {
+  MissionParams p;
+  ParameterDeclarations d = ParameterDeclarations::loading(c);
+  declare_parameters(d, p);
+  d.finish();
   if (!report_dir_flag.empty()) p.report_dir = report_dir_flag;
   return p;
 }
 
+}  // namespace
+
 MissionProcess::MissionProcess(runtime::Node& node, const Config& config, const std::string& report_dir_flag)
     : node_(node),
-      params_(MissionParams::from_config(config, report_dir_flag)),
+      params_(load_params(config, report_dir_flag)),
+      sequencer_(params_.sequencer),
+      watch_(params_.required_components, params_.health_timeout_s),
       perception_(params_.perception_gate_m),
       command_pub_(node, topics::vehicle_command),
       goal_pub_(node, topics::planner_goal),
-      ack_sub_(node, topics::vehicle_command_ack, [this](const kestrel_msgs::msg::VehicleCommandAck& a) {
-        if (a.request_id() == request_id_) ack_ = a;
-      }),
+      ack_sub_(node, topics::vehicle_command_ack,
+               [this](const kestrel_msgs::msg::VehicleCommandAck& a) { ack_ = mission::from_msg(a); }),
       truth_sub_(node, topics::sim_truth, [this](const kestrel_msgs::msg::SimTruth& t) { on_truth(t); }),
-      vehicle_sub_(node, topics::vehicle_status, [this](const kestrel_msgs::msg::VehicleStatus& s) { vehicle_ = s; }),
+      vehicle_sub_(node, topics::vehicle_status,
+                   [this](const kestrel_msgs::msg::VehicleStatus& s) { vehicle_ = mission::from_msg(s); }),
+      odometry_sub_(node, topics::odometry, [this](const nav_msgs::msg::Odometry& o) { odometry_ = mission::from_msg(o); }),
       planner_sub_(node, topics::planner_status, [this](const kestrel_msgs::msg::PlannerStatus& s) { on_status(s); }),
       obstacles_sub_(node, topics::perception_obstacles,
                      runtime::Subscriber<kestrel_msgs::msg::ObstacleArray>::Callback(
@@ -111,17 +129,14 @@ MissionProcess::MissionProcess(runtime::Node& node, const Config& config, const 
                             on_trajectory(t, m);
                           })),
       health_sub_(node, topics::health, [this](const kestrel_msgs::msg::Health& h) { on_health(h); }) {
-  start_steady_ = now();
-  phase_since_ = 0.0;
+  started_s_ = now();
   node.every(std::chrono::milliseconds(50), [this] { tick(); });
   node.every(std::chrono::seconds(1), [this] { status_line(); });
   spdlog::info("waiting for {} components, the flight controller link and sim/truth",
                params_.required_components.size());
 }
 
-double MissionProcess::now() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count() - start_steady_;
-}
+double MissionProcess::now() const { return 1e-9 * static_cast<double>(runtime::now_ns()); }
 
 void MissionProcess::on_truth(const kestrel_msgs::msg::SimTruth& t) {
   if (!world_) {
@@ -210,9 +225,9 @@ void MissionProcess::on_status(const kestrel_msgs::msg::PlannerStatus& s) {
 }
 
 void MissionProcess::on_health(const kestrel_msgs::msg::Health& h) {
+  watch_.on_health(h.component_name(), mission::component_state(h.state()), h.last_error(), now());
   auto& c = components_[h.component_name()];
   c.last = h;
-  c.received = now();
   if (record_.flying()) {
     c.cpu_sum += h.cpu_percent();
     ++c.cpu_samples;
@@ -228,171 +243,81 @@ void MissionProcess::on_health(const kestrel_msgs::msg::Health& h) {
   }
 }
 
-std::string MissionProcess::missing_components() const {
-  std::string missing;
-  for (const auto& name : params_.required_components) {
-    auto it = components_.find(name);
-    // Say which way it is missing: a rare abort is only diagnosable from this line.
-    std::string why;
-    if (it == components_.end()) {
-      why = "no health yet";
-    } else if (now() - it->second.received >= params_.health_timeout_s) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "silent on system/health for %.1f s", now() - it->second.received);
-      why = buf;
-    } else if (it->second.last.state() == kestrel_msgs::msg::Health_Constants::STATE_STOPPING) {
-      why = "stopping";
-    } else if (it->second.last.state() == kestrel_msgs::msg::Health_Constants::STATE_ERROR) {
-      why = "in error: " + it->second.last.last_error();
-    }
-    if (!why.empty()) missing += (missing.empty() ? "" : ", ") + name + " (" + why + ")";
-  }
-  return missing;
-}
-
-void MissionProcess::send(uint8_t command, float altitude_m) {
-  kestrel_msgs::msg::VehicleCommand c;
-  c.header().stamp(runtime::to_time_msg(runtime::now_ns()));
-  c.request_id(++request_id_);
-  c.command(command);
-  c.altitude_m(altitude_m);
-  ack_.reset();
-  pending_command_ = command;
-  command_sent_ = now();
-  command_pub_.publish(c);
-  spdlog::info("{} sent", command_name(command));
-}
-
-// True when the pending command has a final answer; *accepted says which.
-bool MissionProcess::command_done(bool* accepted) {
-  if (ack_ && ack_->result() != ACK::RESULT_IN_PROGRESS) {
-    *accepted = ack_->result() == ACK::RESULT_ACCEPTED;
-    if (!*accepted) spdlog::error("{} refused: {}", command_name(pending_command_), ack_->message());
-    return true;
-  }
-  if (now() - command_sent_ > params_.command_timeout_s) {
-    spdlog::error("{}: no answer from the flight-controller bridge within {} s", command_name(pending_command_),
-                  params_.command_timeout_s);
-    *accepted = false;
-    return true;
-  }
-  return false;
-}
-
 void MissionProcess::tick() {
-  if (phase_ == Phase::Done) return;
-  const double in_phase = now() - phase_since_;
-  auto go = [this](Phase p) {
-    phase_ = p;
-    phase_since_ = now();
-  };
-  if (phase_ != Phase::WaitComponents) {
-    std::string missing = missing_components();
-    if (!missing.empty()) return finish("aborted: lost " + missing);
+  if (done_) return;
+  const double t = now();
+  if (sequencer_.phase() == mission::SequencePhase::kIdle) return wait_for_components(t);
+  const std::string missing = watch_.missing(t);
+  if (!missing.empty()) {
+    sequencer_.abort("aborted: lost " + missing);
+  } else if (sequencer_.phase() == mission::SequencePhase::kFly) {
+    judge_flight();
   }
-  bool accepted = false;
-  switch (phase_) {
-    case Phase::WaitComponents: {
-      std::string missing = missing_components();
-      bool link = vehicle_ && vehicle_->link_up();
-      // Commands are volatile: one sent before the bridge's reader matched our writer is lost.
-      const bool heard = command_pub_.matched_subscribers() > 0 && goal_pub_.matched_subscribers() > 0;
-      if (missing.empty() && link && heard && truth_ && world_) {
-        spdlog::info("all components up; scenario {} seed {}; start ({:.1f}, {:.1f}, {:.1f}), goal ({:.1f}, {:.1f}, {:.1f})",
-                     truth_->scenario(), truth_->seed(), world_->start().x(), world_->start().y(), world_->start().z(),
-                     world_->goal().x(), world_->goal().y(), world_->goal().z());
-        send(VC::ARM);
-        go(Phase::Arm);
-      } else if (in_phase > params_.startup_timeout_s) {
-        std::string why = missing.empty() ? "" : "no health from " + missing;
-        if (!link) why += std::string(why.empty() ? "" : "; ") + "no flight-controller link";
-        if (!heard) why += std::string(why.empty() ? "" : "; ") + "nobody subscribes vehicle/command or planner/goal";
-        if (!truth_) why += std::string(why.empty() ? "" : "; ") + "no sim/truth";
-        finish("aborted at start-up: " + why);
-      }
-      break;
+  mission::SequencerInputs in;
+  in.now_s = t;
+  in.vehicle = vehicle_;
+  in.odometry = odometry_;
+  in.ack = ack_;
+  const mission::SequencerStep step = sequencer_.step(in);
+  for (const auto& e : step.events) spdlog::info("{}", e);
+  if (step.command) {
+    ack_.reset();
+    command_pub_.publish(mission::to_msg(*step.command, t));
+  }
+  if (step.goal) {
+    goal_pub_.publish(mission::goal_msg(*step.goal, t));
+    record_.start_flight(truth_->sim_time_s());
+    if (params_.hover_s > 0) {
+      spdlog::info("holding ({:.1f}, {:.1f}, {:.1f}) for {:.0f} s", step.goal->x(), step.goal->y(), step.goal->z(),
+                   params_.hover_s);
+    } else {
+      spdlog::info("goal sent: ({:.1f}, {:.1f}, {:.1f})", step.goal->x(), step.goal->y(), step.goal->z());
     }
-    case Phase::Arm:
-      if (command_done(&accepted)) {
-        if (!accepted) return finish("aborted: ARM refused");
-        const double altitude = params_.takeoff_altitude_m > 0 ? params_.takeoff_altitude_m : world_->start().z();
-        send(VC::TAKEOFF, static_cast<float>(altitude));
-        go(Phase::Takeoff);
-      }
-      break;
-    case Phase::Takeoff: {
-      const double altitude = params_.takeoff_altitude_m > 0 ? params_.takeoff_altitude_m : world_->start().z();
-      if (pending_command_ == VC::TAKEOFF && ack_ && ack_->result() != ACK::RESULT_ACCEPTED &&
-          ack_->result() != ACK::RESULT_IN_PROGRESS) {
-        return finish("aborted: TAKEOFF refused: " + ack_->message());
-      }
-      // The bridge accepts START_FOLLOWING only once its own phase is airborne, which can trail
-      // the true altitude by a status period; asking on the altitude alone was refused under load.
-      const bool bridge_airborne =
-          vehicle_ && vehicle_->flight_phase() == kestrel_msgs::msg::VehicleStatus_Constants::PHASE_AIRBORNE;
-      if (truth_ && bridge_airborne && truth_->vehicle_pose().position().z() > altitude - 0.15) {
-        spdlog::info("airborne at {:.2f} m", truth_->vehicle_pose().position().z());
-        send(VC::START_FOLLOWING);
-        go(Phase::Follow);
-      } else if (in_phase > params_.takeoff_timeout_s) {
-        return finish("aborted: not airborne within " + std::to_string(static_cast<int>(params_.takeoff_timeout_s)) + " s");
-      }
-      break;
+  }
+  if (step.flight_ended) record_.end_flight(truth_->sim_time_s());
+  if (sequencer_.done()) finish(sequencer_.outcome());
+}
+
+void MissionProcess::wait_for_components(double t) {
+  const std::string missing = watch_.missing(t);
+  const bool link = vehicle_ && vehicle_->link_up;
+  // Commands are volatile: one sent before the bridge's reader matched our writer is lost.
+  const bool heard = command_pub_.matched_subscribers() > 0 && goal_pub_.matched_subscribers() > 0;
+  if (missing.empty() && link && heard && truth_ && world_) {
+    spdlog::info("all components up; scenario {} seed {}; start ({:.1f}, {:.1f}, {:.1f}), goal ({:.1f}, {:.1f}, {:.1f})",
+                 truth_->scenario(), truth_->seed(), world_->start().x(), world_->start().y(), world_->start().z(),
+                 world_->goal().x(), world_->goal().y(), world_->goal().z());
+    mission::FlightPlan plan;
+    plan.takeoff_altitude_m = params_.takeoff_altitude_m > 0 ? params_.takeoff_altitude_m : world_->start().z();
+    if (params_.hover_s > 0) {
+      plan.hold_s = params_.hover_s;
+    } else {
+      plan.goal = world_->goal();
+      plan.goal_timeout_s = params_.goal_timeout_s;
     }
-    case Phase::Follow:
-      if (command_done(&accepted)) {
-        if (!accepted) return finish("aborted: START_FOLLOWING refused");
-        geometry_msgs::msg::PoseStamped goal;
-        goal.header().stamp(runtime::to_time_msg(runtime::now_ns()));
-        goal.header().frame_id("world");
-        // Hovering: the goal is where the vehicle took off to, held for hover_s.
-        const Eigen::Vector3d target = params_.hover_s > 0 ? from_msg(truth_->vehicle_pose().position()) : world_->goal();
-        goal.pose().position(runtime::to_point(target));
-        goal.pose().orientation().w(1.0);
-        goal_pub_.publish(goal);
-        record_.start_flight(truth_->sim_time_s());
-        if (params_.hover_s > 0) {
-          spdlog::info("holding ({:.1f}, {:.1f}, {:.1f}) for {:.0f} s", target.x(), target.y(), target.z(), params_.hover_s);
-        } else {
-          spdlog::info("goal sent: ({:.1f}, {:.1f}, {:.1f})", target.x(), target.y(), target.z());
-        }
-        go(Phase::Fly);
-      }
-      break;
-    case Phase::Fly: {
-      // What ends the flight, if anything did this tick; then LAND, and the report once landed.
-      std::string ending;
-      if (params_.end_at_first_collision && first_collision_) {
-        ending = "collided (the flight ends at its first collision)";
-      } else if (params_.hover_s > 0) {
-        if (in_phase > params_.hover_s)
-          ending = "held position for " + std::to_string(static_cast<int>(params_.hover_s)) + " s";
-      } else if (truth_->goal_reached()) {
-        ending = "goal reached";
-      } else if (in_phase > params_.goal_timeout_s) {
-        ending = "goal not reached within " + std::to_string(static_cast<int>(params_.goal_timeout_s)) + " s";
-      }
-      if (!ending.empty()) {
-        record_.end_flight(truth_->sim_time_s());
-        outcome_ = ending;
-        send(VC::LAND);
-        go(Phase::Land);
-      }
-      break;
-    }
-    case Phase::Land:
-      if ((truth_->vehicle_pose().position().z() < 0.1 && !truth_->armed()) || in_phase > params_.land_timeout_s) {
-        if (in_phase > params_.land_timeout_s) spdlog::warn("not landed and disarmed within {} s", params_.land_timeout_s);
-        finish(outcome_);
-      }
-      break;
-    case Phase::Done:
-      break;
+    sequencer_.start(plan);
+    tick();
+  } else if (t - started_s_ > params_.startup_timeout_s) {
+    std::string why = missing.empty() ? "" : "no health from " + missing;
+    if (!link) why += std::string(why.empty() ? "" : "; ") + "no flight-controller link";
+    if (!heard) why += std::string(why.empty() ? "" : "; ") + "nobody subscribes vehicle/command or planner/goal";
+    if (!truth_) why += std::string(why.empty() ? "" : "; ") + "no sim/truth";
+    finish("aborted at start-up: " + why);
+  }
+}
+
+// What the simulator's truth says ends the flight, before the sequencer's own time limits: the
+// first collision (with end_at_first_collision), or the goal reached.
+void MissionProcess::judge_flight() {
+  if (params_.end_at_first_collision && first_collision_) {
+    sequencer_.end_flight("collided (the flight ends at its first collision)");
+  } else if (params_.hover_s <= 0 && truth_->goal_reached()) {
+    sequencer_.end_flight("goal reached");
   }
 }
 
 void MissionProcess::status_line() {
-  if (phase_ == Phase::Done || !truth_) return;
+  if (done_ || !truth_) return;
   const auto& p = truth_->vehicle_pose().position();
   const auto& v = truth_->vehicle_velocity();
   std::string rates;
@@ -411,14 +336,14 @@ void MissionProcess::status_line() {
 }
 
 void MissionProcess::finish(const std::string& outcome) {
-  if (phase_ == Phase::Done) return;
-  phase_ = Phase::Done;
+  if (done_) return;
+  done_ = true;
   record_.end_flight(truth_ ? truth_->sim_time_s() : 0.0);
   outcome_ = outcome;
   write_report();
 }
 
-void MissionProcess::write_report() {
+MissionReport MissionProcess::build_report() const {
   MissionReport r;
   r.scenario = truth_ ? truth_->scenario() : "?";
   r.seed = truth_ ? truth_->seed() : 0;
@@ -451,35 +376,43 @@ void MissionProcess::write_report() {
     r.cpu_percent[name] = c.cpu_sum / c.cpu_samples;
     r.rss_mb[name] = c.rss_max;
   }
+  return r;
+}
 
+// flight.png in dir; returns its name, or "" when there is no world or it cannot be drawn.
+std::string MissionProcess::draw_flight(const MissionReport& r, const std::string& dir) const {
+  if (!world_) return "";
+  try {
+    sim::TopDownOverlays o;
+    auto pts = record_.flight_points();
+    for (const auto& p : pts) {
+      o.flown_path.push_back(p.position_m);
+      o.flown_stamps_s.push_back(p.t_s);
+    }
+    // The agents are drawn on their own clock over the flight.
+    const double to_agents = agents_offset_s_.value_or(0.0);
+    o.window_begin_s = pts.empty() ? 0.0 : std::max(0.0, pts.front().t_s - to_agents);
+    o.window_end_s = pts.empty() ? 10.0 : std::max(0.0, pts.back().t_s - to_agents);
+    o.replan_markers = replan_points_;
+    o.ellipses = seen_obstacles_;
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      if (pts[i].collisions > pts[i - 1].collisions) o.collision_markers.push_back(pts[i].position_m);
+    o.title = r.scenario + "  seed " + std::to_string(r.seed) + "  " + (r.success ? "success" : "FAILURE") + ": " +
+              r.outcome;
+    sim::write_png(sim::draw_top_down(*world_, o), dir + "/flight.png");
+    return "flight.png";
+  } catch (const std::exception& e) {
+    spdlog::error("cannot draw the flight: {}", e.what());
+    return "";
+  }
+}
+
+void MissionProcess::write_report() {
+  const MissionReport r = build_report();
   std::error_code ec;
   const std::string dir = params_.report_dir + "/" + r.scenario + "_seed" + std::to_string(r.seed);
   fs::create_directories(dir, ec);
-  std::string picture;
-  if (world_) {
-    try {
-      sim::TopDownOverlays o;
-      auto pts = record_.flight_points();
-      for (const auto& p : pts) {
-        o.flown_path.push_back(p.position_m);
-        o.flown_stamps_s.push_back(p.t_s);
-      }
-      // The agents are drawn on their own clock over the flight.
-      const double to_agents = agents_offset_s_.value_or(0.0);
-      o.window_begin_s = pts.empty() ? 0.0 : std::max(0.0, pts.front().t_s - to_agents);
-      o.window_end_s = pts.empty() ? 10.0 : std::max(0.0, pts.back().t_s - to_agents);
-      o.replan_markers = replan_points_;
-      o.ellipses = seen_obstacles_;
-      for (std::size_t i = 1; i < pts.size(); ++i)
-        if (pts[i].collisions > pts[i - 1].collisions) o.collision_markers.push_back(pts[i].position_m);
-      o.title = r.scenario + "  seed " + std::to_string(r.seed) + "  " + (r.success ? "success" : "FAILURE") + ": " +
-                r.outcome;
-      sim::write_png(sim::draw_top_down(*world_, o), dir + "/flight.png");
-      picture = "flight.png";
-    } catch (const std::exception& e) {
-      spdlog::error("cannot draw the flight: {}", e.what());
-    }
-  }
+  const std::string picture = draw_flight(r, dir);
   std::ofstream(dir + "/report.json") << to_json(r);
   std::ofstream(dir + "/report.md") << to_markdown(r, picture);
   std::printf("\n%s\nreport: %s/report.md, %s/report.json%s\n", one_line(r).c_str(), dir.c_str(), dir.c_str(),
@@ -488,4 +421,4 @@ void MissionProcess::write_report() {
   node_.request_stop(r.success ? 0 : 1);
 }
 
-}  // namespace kestrel::mission
+}  // namespace kestrel::evaluation

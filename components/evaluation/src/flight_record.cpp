@@ -1,9 +1,9 @@
-#include "kestrel/mission/flight_record.hpp"
+#include "kestrel/evaluation/flight_record.hpp"
 
 #include <algorithm>
 #include <limits>
 
-namespace kestrel::mission {
+namespace kestrel::evaluation {
 
 void FlightRecord::add(const TruthPoint& p) { points_.push_back(p); }
 
@@ -55,4 +55,4 @@ FlightSummary FlightRecord::summary() const {
   return s;
 }
 
-}  // namespace kestrel::mission
+}  // namespace kestrel::evaluation

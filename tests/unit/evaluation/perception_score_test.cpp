@@ -1,8 +1,8 @@
-#include "kestrel/mission/perception_score.hpp"
+#include "kestrel/evaluation/perception_score.hpp"
 
 #include <gtest/gtest.h>
 
-using namespace kestrel::mission;
+using namespace kestrel::evaluation;
 
 TEST(PerceptionScore, GreedyNearestMatchWithinTheGate) {
   PerceptionScore score(1.0);

@@ -1,4 +1,4 @@
-#include "kestrel/mission/report.hpp"
+#include "kestrel/evaluation/report.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -6,7 +6,7 @@
 
 #include "kestrel/common/json.hpp"
 
-namespace kestrel::mission {
+namespace kestrel::evaluation {
 
 namespace {
 
@@ -119,4 +119,4 @@ std::string one_line(const MissionReport& r) {
   return o.str();
 }
 
-}  // namespace kestrel::mission
+}  // namespace kestrel::evaluation
