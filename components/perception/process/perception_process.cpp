@@ -234,6 +234,20 @@ void PerceptionProcess::process_frame(const Frame& f) {
   view.size_bytes = f.data.size();
 
   const FrameStatus status = perception_.process(view, f.camera);
+  // A frame without a single return is what the camera gives on the ground (it sits in the floor
+  // plane) or facing open space: counted every time, reported when such a run begins, and its
+  // end logged, not every frame of it.
+  if (status == FrameStatus::kNoDepth) {
+    if (no_depth_frames_++ == 0) {
+      error("", "depth frame " + stamp_text(f.stamp_ns) +
+                    " dropped: no_depth (frames without a return are counted, not logged, until depth returns)");
+    }
+    return;
+  }
+  if (status == FrameStatus::kOk && no_depth_frames_ > 0) {
+    spdlog::info("depth returns again after {} frames without any", no_depth_frames_);
+    no_depth_frames_ = 0;
+  }
   if (status != FrameStatus::kOk) {
     std::ostringstream why;
     why << "depth frame " << stamp_text(f.stamp_ns) << " dropped: " << to_string(status);

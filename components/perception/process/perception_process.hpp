@@ -86,6 +86,7 @@ class PerceptionProcess {
   // The worker's own.
   Frame work_;
   double newest_odometry_s_ = -1e300;
+  uint64_t no_depth_frames_ = 0;  // frames without a single return since the last frame with one
   kestrel_msgs::msg::ObstacleArray obstacles_msg_;
   kestrel_msgs::msg::Scan scan_msg_;
   SampleWindow total_ms_{1 << 16};       // the run's per-frame processing times, for the exit summary
