@@ -1,7 +1,7 @@
 # The kestrel CLI: topic list/echo/hz, top, launch.
 # kestrel_cli_core (no DDS): launch files, the process supervisor, IDL schemas and the CDR printer.
 kestrel_library(NAME kestrel_cli_core
-  SOURCES src/launch_file.cpp src/supervisor.cpp src/idl_schema.cpp src/cdr_yaml.cpp
+  SOURCES src/launch_file.cpp src/launch_checks.cpp src/supervisor.cpp src/idl_schema.cpp src/cdr_yaml.cpp
   PUBLIC_LIBS kestrel_common
   PRIVATE_LIBS kestrel_idl_sources)
 

@@ -3,6 +3,7 @@
 // Plans B-spline trajectories to planner/goal among the local map's obstacles and perception's
 // moving ellipsoids; replans at replan.period_s and at once on a predicted collision; brakes
 // when its inputs go stale. The work is in the kestrel_planning library.
+#include "kestrel/common/paths.hpp"
 #include "kestrel/planning/flight_area.hpp"
 #include "kestrel/runtime/component.hpp"
 #include "process/planner_process.hpp"
@@ -19,9 +20,7 @@ int main(int argc, char** argv) {
   spec.start = [&](kestrel::runtime::Node& node, const kestrel::Config& config) {
     kestrel::Config c = config;  // shares the document: keys read here count for finish()
     if (!flight_area.empty()) {
-      const auto area = kestrel::planning::load_flight_area(
-          kestrel::planning::flight_area_path(flight_area,
-                                              kestrel::planning::scenario_dir(kestrel::runtime::find_config_dir())));
+      const auto area = kestrel::planning::load_flight_area(kestrel::scenario_path(flight_area));
       kestrel::planning::apply_flight_area(area, &c);
     }
     return std::make_shared<kestrel::planning::PlannerProcess>(node, c);

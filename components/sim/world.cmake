@@ -33,8 +33,6 @@ kestrel_library(NAME kestrel_sim_world
     ${_sim_src}/top_down_plot.cpp
   PUBLIC_LIBS kestrel_common Eigen3::Eigen
   PRIVATE_LIBS kestrel_opencv_draw)
-target_compile_definitions(kestrel_sim_world PRIVATE
-  KESTREL_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/config/scenarios")
 
 # kestrel-sim-draw --scenario NAME [--seed N] [--duration S] --out FILE.png
 kestrel_executable(NAME kestrel-sim-draw SOURCES ${_sim_src}/sim_draw_main.cpp

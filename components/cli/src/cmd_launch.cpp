@@ -6,9 +6,11 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "kestrel/cli/launch_checks.hpp"
 #include "kestrel/cli/launch_file.hpp"
 #include "kestrel/cli/supervisor.hpp"
 #include "kestrel/common/config.hpp"
+#include "kestrel/common/paths.hpp"
 #include "kestrel/runtime/component.hpp"
 
 namespace kestrel::cli {
@@ -28,8 +30,10 @@ int launch(const std::string& path, const std::vector<std::string>& args, double
   }
   LaunchFile file;
   try {
-    file = load_launch_file(path, overrides, kestrel::runtime::find_config_dir(), bin_dir);
+    const std::string config_dir = kestrel::find_config_dir();
+    file = load_launch_file(path, overrides, config_dir, bin_dir);
     resolve_binaries(&file, bin_dir);
+    check_cross_process_rules(file, config_dir);
   } catch (const ConfigError& e) {
     std::cerr << "kestrel launch: " << e.what() << "\n";
     return 2;

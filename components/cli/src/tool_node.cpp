@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "kestrel/common/paths.hpp"
 #include "kestrel/runtime/component.hpp"
 #include "tool_signals.hpp"
 
@@ -29,7 +30,7 @@ kestrel::runtime::NodeOptions tool_node_options(const DdsFlags& flags, bool trac
   o.component = "cli";
   o.vehicle = flags.vehicle;
   o.dds_profile = flags.profile;
-  o.config_dir = kestrel::runtime::find_config_dir();
+  o.config_dir = kestrel::find_config_dir();
   o.publish_health = false;
   o.exclusive = false;
   o.track_discovery = track_discovery;

@@ -27,18 +27,6 @@ std::string yaml_point(const Eigen::Vector3d& p) {
 
 }  // namespace
 
-std::string scenario_dir(const std::string& config_dir) {
-  const char* env = std::getenv("KESTREL_SCENARIO_DIR");
-  if (env && *env) return env;
-  return (std::filesystem::path(config_dir) / "scenarios").string();
-}
-
-std::string flight_area_path(const std::string& name_or_path, const std::string& scenario_dir) {
-  const std::filesystem::path p(name_or_path);
-  if (p.has_extension() || p.has_parent_path()) return name_or_path;
-  return (std::filesystem::path(scenario_dir) / (name_or_path + ".yaml")).string();
-}
-
 FlightArea load_flight_area(const std::string& path) {
   const Config c = Config::from_file(path);
   FlightArea a;

@@ -13,23 +13,11 @@
 
 #include "kestrel/common/log.hpp"
 #include "kestrel/common/parameter_docs.hpp"
+#include "kestrel/common/paths.hpp"
 
 namespace kestrel::runtime {
 
 namespace fs = std::filesystem;
-
-std::string find_config_dir() {
-  if (const char* env = std::getenv("KESTREL_CONFIG_DIR"); env != nullptr && *env) return env;
-  std::error_code ec;
-  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    for (const fs::path& candidate : {exe.parent_path().parent_path() / "share" / "kestrel" / "config",
-                                      exe.parent_path().parent_path().parent_path() / "config"}) {
-      if (fs::is_directory(candidate / "dds")) return candidate.string();
-    }
-  }
-  return "config";
-}
 
 namespace {
 

@@ -6,10 +6,6 @@
 #include <filesystem>
 #include <sstream>
 
-#ifndef KESTREL_SCENARIO_DIR
-#define KESTREL_SCENARIO_DIR "config/scenarios"
-#endif
-
 namespace kestrel::sim {
 
 namespace {
@@ -303,17 +299,6 @@ ScenarioSpec parse_scenario(const Config& root) {
 }
 
 ScenarioSpec load_scenario(const std::string& path) { return parse_scenario(Config::from_file(path)); }
-
-std::string default_scenario_dir() {
-  const char* env = std::getenv("KESTREL_SCENARIO_DIR");
-  return (env && *env) ? std::string(env) : std::string(KESTREL_SCENARIO_DIR);
-}
-
-std::string scenario_path(const std::string& name_or_path) {
-  const std::filesystem::path p(name_or_path);
-  if (p.extension() == ".yaml" || p.extension() == ".yml" || p.has_parent_path()) return name_or_path;
-  return (std::filesystem::path(default_scenario_dir()) / (name_or_path + ".yaml")).string();
-}
 
 std::vector<std::string> list_scenarios(const std::string& dir) {
   std::vector<std::string> names;

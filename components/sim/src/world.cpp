@@ -1,5 +1,7 @@
 #include "kestrel/sim/world.hpp"
 
+#include "kestrel/common/paths.hpp"
+
 #include <limits>
 
 #include "world_impl.hpp"

@@ -14,6 +14,7 @@
 
 #include "kestrel/common/config.hpp"
 #include "kestrel/mapping_sim/depth_scan.hpp"
+#include "kestrel/common/paths.hpp"
 #include "kestrel/runtime/component.hpp"
 #include "kestrel/runtime/pubsub.hpp"
 #include "kestrel/runtime/topics.hpp"
@@ -54,7 +55,7 @@ class TruthScanPublisher {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string sim_config = runtime::find_config_dir() + "/sim.yaml";
+  std::string sim_config = kestrel::find_config_dir() + "/sim.yaml";
   std::string sim_set;
   runtime::ComponentSpec spec{
       "test-truth-scan-pub", "Truth-fed perception/scan from kestrel-sim's depth and truth (tests)",

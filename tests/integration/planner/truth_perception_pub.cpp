@@ -25,6 +25,7 @@
 #include "kestrel/common/config.hpp"
 #include "kestrel/mapping_sim/depth_scan.hpp"
 #include "kestrel/mapping_sim/truth_obstacles.hpp"
+#include "kestrel/common/paths.hpp"
 #include "kestrel/runtime/component.hpp"
 #include "kestrel/runtime/pubsub.hpp"
 #include "kestrel/runtime/topics.hpp"
@@ -96,7 +97,7 @@ class TruthPerception {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string sim_config = runtime::find_config_dir() + "/sim.yaml";
+  std::string sim_config = kestrel::find_config_dir() + "/sim.yaml";
   std::string scenario, seed, inflation = "0.2", stop_file;
   runtime::ComponentSpec spec;
   spec.name = "test-truth-perception-pub";

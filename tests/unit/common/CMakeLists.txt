@@ -1,4 +1,4 @@
-kestrel_gtest(NAME test_common SOURCES config_test.cpp parameters_test.cpp stats_test.cpp camera_test.cpp ellipsoid_test.cpp
+kestrel_gtest(NAME test_common SOURCES config_test.cpp parameters_test.cpp paths_test.cpp stats_test.cpp camera_test.cpp ellipsoid_test.cpp
   LIBS kestrel_common)
 kestrel_gtest(NAME test_json SOURCES json_test.cpp LIBS kestrel_json)
 # The shipped parameter files and README tables are what the components declare (tools/params-sync).

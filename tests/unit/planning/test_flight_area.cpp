@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "kestrel/common/paths.hpp"
 #include "kestrel/planning/flight_area.hpp"
 #include "kestrel/planning/planner_parameters.hpp"
 
@@ -28,30 +29,8 @@ std::string write_temp(const std::string& name, const std::string& text) {
   return path;
 }
 
-TEST(FlightArea, ANameIsAScenarioFileAndAPathIsItself) {
-  EXPECT_EQ(flight_area_path("corridor_person", "/etc/k/scenarios"), "/etc/k/scenarios/corridor_person.yaml");
-  EXPECT_EQ(flight_area_path("site.yaml", "/etc/k/scenarios"), "site.yaml");
-  EXPECT_EQ(flight_area_path("sites/hall", "/etc/k/scenarios"), "sites/hall");
-}
-
-TEST(FlightArea, ScenarioNamesAreLookedUpWhereTheSimulatorLooks) {
-  const char* saved = std::getenv("KESTREL_SCENARIO_DIR");
-  const std::string restore = saved ? saved : "";
-  ::unsetenv("KESTREL_SCENARIO_DIR");
-  EXPECT_EQ(scenario_dir("/etc/k"), "/etc/k/scenarios");
-  ::setenv("KESTREL_SCENARIO_DIR", "/srv/run7/scenarios", 1);
-  EXPECT_EQ(scenario_dir("/etc/k"), "/srv/run7/scenarios");
-  ::setenv("KESTREL_SCENARIO_DIR", "", 1);  // empty: unset
-  EXPECT_EQ(scenario_dir("/etc/k"), "/etc/k/scenarios");
-  if (saved) {
-    ::setenv("KESTREL_SCENARIO_DIR", restore.c_str(), 1);
-  } else {
-    ::unsetenv("KESTREL_SCENARIO_DIR");
-  }
-}
-
 TEST(FlightArea, CorridorPersonGivesItsCorridorAndItsSlowerSpeed) {
-  const FlightArea a = load_flight_area(flight_area_path("corridor_person", std::string(kConfigDir) + "/scenarios"));
+  const FlightArea a = load_flight_area(scenario_path("corridor_person", std::string(kConfigDir) + "/scenarios"));
   EXPECT_EQ(a.bounds_min_m, Eigen::Vector3d(0.0, -1.5, 0.0));  // the scenario file's bounds
   EXPECT_EQ(a.bounds_max_m, Eigen::Vector3d(20.0, 1.5, 3.0));
   EXPECT_EQ(a.max_velocity_mps, 1.5);

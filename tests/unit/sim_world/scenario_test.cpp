@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "kestrel/common/paths.hpp"
 #include "kestrel/sim/world.hpp"
 #include "test_worlds.hpp"
 
@@ -99,13 +100,13 @@ TEST(ScenarioValidation, AgentsInsideObstaclesAndImpossibleGeneration) {
 }
 
 TEST(Scenarios, EveryShippedScenarioLoadsForManySeeds) {
-  const auto names = list_scenarios(default_scenario_dir());
+  const auto names = list_scenarios(kestrel::scenario_dir());
   for (const char* required : {"paper_table1", "paper_table2_n20_v1", "paper_table2_n20_v2", "paper_table2_n50_v1",
                                "corridor_person", "crossing", "dense_env1", "dense_corridor", "accelerating"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), required), names.end()) << required;
   }
   for (const auto& name : names) {
-    const ScenarioSpec spec = load_scenario(scenario_path(name));
+    const ScenarioSpec spec = load_scenario(kestrel::scenario_path(name));
     EXPECT_EQ(spec.name, name);
     for (uint32_t seed = 1; seed <= 8; ++seed) EXPECT_NO_THROW(World(spec, seed)) << name << " seed " << seed;
   }

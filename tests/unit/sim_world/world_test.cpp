@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "kestrel/common/paths.hpp"
 #include "test_worlds.hpp"
 
 using namespace kestrel::sim;
@@ -33,7 +34,7 @@ bool same_motion(const World& a, const World& b) {
 
 TEST(World, SameSeedSameWorldAndMotionDifferentSeedDifferent) {
   for (const char* name : {"paper_table1", "dense_env1", "accelerating"}) {
-    const ScenarioSpec spec = load_scenario(scenario_path(name));
+    const ScenarioSpec spec = load_scenario(kestrel::scenario_path(name));
     const World a(spec), b(spec), c(spec, spec.seed + 1), d(spec, spec.seed + 1);
     EXPECT_EQ(a.seed(), spec.seed);
     EXPECT_EQ(c.seed(), spec.seed + 1);

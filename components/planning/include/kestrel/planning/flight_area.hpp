@@ -24,13 +24,8 @@ struct FlightArea {
   double max_acceleration_mps2 = 0.0;
 };
 
-// The folder scenario names are looked up in: $KESTREL_SCENARIO_DIR when set — kestrel-sim reads
-// it too, so the planner of a launch takes its flight area from the file the simulator flies —
-// else <config_dir>/scenarios.
-std::string scenario_dir(const std::string& config_dir);
-
-// NAME (no extension, no folder) is <scenario_dir>/NAME.yaml; anything else is a path.
-std::string flight_area_path(const std::string& name_or_path, const std::string& scenario_dir);
+// A flight area is looked up as kestrel-sim looks up its scenario (kestrel::scenario_path,
+// common/paths.hpp), so the planner of a launch takes it from the file the simulator flies.
 
 // Throws kestrel::ConfigError naming the file and the key when one is missing, ill-typed,
 // non-finite, or the box is empty on some axis, or a limit is not positive.

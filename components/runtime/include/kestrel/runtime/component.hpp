@@ -50,8 +50,4 @@ struct ComponentSpec {
 
 int run_component(int argc, char** argv, const ComponentSpec& spec);
 
-// Where config/ is: $KESTREL_CONFIG_DIR, else <exe>/../share/kestrel/config (installed),
-// else <exe>/../../config (build tree), else ./config.
-std::string find_config_dir();
-
 }  // namespace kestrel::runtime

@@ -78,11 +78,7 @@ ScenarioSpec load_scenario(const std::string& path);
 // Reads every key of `root` (and rejects the rest) into a spec.
 ScenarioSpec parse_scenario(const Config& root);
 
-// The directory of scenario files: $KESTREL_SCENARIO_DIR if set, else the source tree's
-// config/scenarios (compiled in).
-std::string default_scenario_dir();
-// A scenario name ("paper_table1") resolved in default_scenario_dir(), or a path to a .yaml file.
-std::string scenario_path(const std::string& name_or_path);
+// Scenario names ("paper_table1") are resolved by kestrel::scenario_path (common/paths.hpp).
 // The names of the scenario files in a directory, sorted.
 std::vector<std::string> list_scenarios(const std::string& dir);
 
