@@ -28,3 +28,7 @@ if(TARGET kestrel_runtime)
     SOURCES main.cpp process/perception_process.cpp
     LIBS kestrel_perception_msgs kestrel_runtime spdlog::spdlog Threads::Threads)
 endif()
+
+# PCL adapters (conversions, the reference VoxelGrid + Euclidean clustering, PCD files): tools,
+# tests and benchmarks link them; kestrel_perception and kestrel-perception do not.
+add_subdirectory(pcl)

@@ -19,3 +19,13 @@ kestrel_gtest(NAME test_perception_mot_eval
   SOURCES mot_eval_test.cpp ${CMAKE_SOURCE_DIR}/tools/bench/perception/mot_eval.cpp
   LIBS kestrel_common Eigen3::Eigen)
 target_include_directories(test_perception_mot_eval PRIVATE ${CMAKE_SOURCE_DIR}/tools/bench/perception)
+
+# Against PCL (components/perception/pcl): the conversions, PCD files, and PCL's VoxelGrid +
+# EuclideanClusterExtraction as the reference for the voxel grid and DBSCAN.
+kestrel_gtest(NAME test_perception_pcl
+  SOURCES synthetic_scene.cpp pcl_conversions_test.cpp pcl_pcd_file_test.cpp pcl_reference_test.cpp
+  LIBS kestrel_perception_pcd kestrel_perception_pcl_reference kestrel_pcl_io)
+if(TARGET kestrel_sim_world)
+  kestrel_gtest(NAME test_perception_pcl_sim SOURCES pcl_reference_sim_test.cpp
+    LIBS kestrel_perception_pcl_reference kestrel_sim_world kestrel_common)
+endif()
