@@ -12,3 +12,8 @@ endif()
 if(TARGET kestrel_mapping_sim_feed)
   kestrel_gtest(NAME test_mapping_sim_feed SOURCES test_sim_feed.cpp LIBS kestrel_mapping_sim_feed)
 endif()
+if(TARGET kestrel-map-export)
+  # Reads the tool's output with PCL's own reader.
+  kestrel_gtest(NAME test_mapping_export SOURCES test_map_export.cpp LIBS kestrel_mapping_export kestrel_pcl_io)
+  add_dependencies(test_mapping_export kestrel-map-export)
+endif()
