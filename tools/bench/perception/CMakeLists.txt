@@ -12,3 +12,6 @@ kestrel_benchmark(NAME bench_perception_table1 SOURCES table1_main.cpp
   LIBS kestrel_perception_bench_support CLI11::CLI11)
 kestrel_benchmark(NAME bench_perception_latency SOURCES latency_main.cpp
   LIBS kestrel_perception_bench_support CLI11::CLI11)
+# Against PCL's VoxelGrid + EuclideanClusterExtraction (components/perception/pcl).
+kestrel_benchmark(NAME bench_perception_pcl SOURCES pcl_reference_main.cpp
+  LIBS kestrel_perception_bench_support kestrel_perception_pcl_reference CLI11::CLI11)

@@ -1,0 +1,174 @@
+// Kestrel's voxel filter + DBSCAN against PCL's VoxelGrid + EuclideanClusterExtraction (the
+// reference, kestrel/perception_pcl/reference.hpp) on the same simulated D455 frames: a
+// scripted paper_table1 flight (848 x 480, the camera of config/sim.yaml, noise on), each
+// frame back-projected with the shipped settings, then filtered and clustered by both, one
+// thread pinned to one core. Per stage median and p99 of wall and thread-CPU time, the ratios
+// PCL / Kestrel from the same run, and the agreement on every frame.
+//
+//   bench_perception_pcl [--scenario paper_table1] [--seed 1] [--frames 0] [--cpu 0]
+//                        [--out tools/bench/perception/results]
+#include <sched.h>
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+#include "json_writer.hpp"
+#include "kestrel/common/stats.hpp"
+#include "kestrel/perception/depth_projection.hpp"
+#include "kestrel/perception/perception_config.hpp"
+#include "kestrel/perception_pcl/agreement.hpp"
+#include "kestrel/perception_pcl/reference.hpp"
+#include "sim_flight_run.hpp"
+
+using namespace kestrel;
+using namespace kestrel::perception;
+using namespace kestrel::perception::bench;
+
+namespace {
+
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+// Wall and CPU time of one call, appended to the two series.
+struct Timed {
+  std::vector<double> wall_ms, cpu_ms;
+  void run(const std::function<void()>& fn) {
+    const double c0 = thread_cpu_ms();
+    const auto w0 = std::chrono::steady_clock::now();
+    fn();
+    wall_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count());
+    cpu_ms.push_back(thread_cpu_ms() - c0);
+  }
+  JsonObject json() const {
+    const Percentiles w = summarize(wall_ms), c = summarize(cpu_ms);
+    return JsonObject().add("wall_p50_ms", w.p50).add("wall_p99_ms", w.p99).add("cpu_p50_ms", c.p50).add("cpu_p99_ms", c.p99);
+  }
+};
+
+std::vector<double> sums(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> s(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) s[i] = a[i] + b[i];
+  return s;
+}
+
+// PCL / Kestrel at the median and at p99 of CPU time.
+JsonObject ratio(const std::vector<double>& pcl_cpu, const std::vector<double>& ours_cpu) {
+  const Percentiles p = summarize(pcl_cpu), o = summarize(ours_cpu);
+  return JsonObject().add("cpu_p50", p.p50 / std::max(1e-9, o.p50)).add("cpu_p99", p.p99 / std::max(1e-9, o.p99));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string scenario = "paper_table1", out = std::string(KESTREL_SOURCE_DIR) + "/tools/bench/perception/results";
+  std::string config_path = std::string(KESTREL_SOURCE_DIR) + "/config/perception.yaml";
+  std::uint32_t seed = 1;
+  int frames = 0, cpu = 0, warmup = 30;
+  CLI::App app{"Kestrel's voxel filter + DBSCAN against PCL's VoxelGrid + Euclidean clustering on simulated D455 frames"};
+  app.add_option("--scenario", scenario);
+  app.add_option("--seed", seed);
+  app.add_option("--frames", frames, "frames to time (0: the whole flight)");
+  app.add_option("--cpu", cpu, "core to pin to (-1: do not pin)");
+  app.add_option("--out", out, "directory for pcl_reference.json");
+  app.add_option("--config", config_path);
+  CLI11_PARSE(app, argc, argv);
+  if (cpu >= 0) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(cpu, &set);
+    if (sched_setaffinity(0, sizeof set, &set) != 0) std::perror("sched_setaffinity");
+  }
+  kestrel::Config file = kestrel::Config::from_file(config_path);
+  const PerceptionConfig config = load_perception_config(file);
+  file.finish();
+  SimFlightRun run(scenario, seed, FlightOptions{}, std::string(KESTREL_SOURCE_DIR) + "/config/sim.yaml");
+
+  VoxelFilter ours_filter(config.filter);
+  Dbscan ours_cluster(config.cluster);
+  pcl_bridge::PclVoxelGrid pcl_filter(config.filter);
+  pcl_bridge::PclEuclideanClusters pcl_cluster(config.cluster.eps_m, config.cluster.min_points);
+  Timed ours_f, ours_c, pcl_f, pcl_c;
+  std::vector<Eigen::Vector3f> raw, ours_voxels, pcl_voxels;
+  std::vector<std::uint32_t> counts;
+  std::vector<Eigen::Vector2f> z_ranges;
+  std::vector<int> ours_labels, pcl_labels;
+  std::vector<double> raw_points, voxel_points, ari;
+  std::size_t unmatched_voxels = 0, ours_clusters = 0, pcl_clusters = 0, identical = 0;
+  double max_centroid_diff = 0.0;
+  const int n = frames > 0 ? std::min(frames + warmup, run.frame_count()) : run.frame_count();
+  for (int k = 0; k < n; ++k) {
+    const DepthImageView view = run.render(k);
+    const Eigen::Isometry3d T_world_camera = run.flight().pose(run.stamp(k)) * run.camera_config().T_body_camera;
+    project_depth(view, run.camera_config().intrinsics, T_world_camera, config.projection, &raw);
+    if (raw.empty()) continue;  // on the ground the camera sees nothing
+    const bool timed = k >= warmup;
+    Timed scratch;
+    (timed ? ours_f : scratch).run([&] { ours_filter.filter(raw, &ours_voxels, &counts, &z_ranges); });
+    int ours_n = 0, pcl_n = 0;
+    (timed ? ours_c : scratch).run([&] { ours_n = ours_cluster.cluster(ours_voxels, &ours_labels); });
+    // PCL clusters the same filtered points Kestrel does, so the two cluster stages compare
+    // on identical input (the voxel outputs agree to float rounding anyway).
+    (timed ? pcl_f : scratch).run([&] { pcl_filter.filter(raw, &pcl_voxels); });
+    (timed ? pcl_c : scratch).run([&] { pcl_n = pcl_cluster.cluster(ours_voxels, &pcl_labels); });
+    if (!timed) continue;
+    const pcl_bridge::VoxelAgreement va = pcl_bridge::compare_voxels(ours_voxels, pcl_voxels, config.filter.voxel_size_m);
+    unmatched_voxels += va.unmatched;
+    max_centroid_diff = std::max(max_centroid_diff, va.max_centroid_diff_m);
+    ours_clusters += static_cast<std::size_t>(ours_n);
+    pcl_clusters += static_cast<std::size_t>(pcl_n);
+    identical += static_cast<std::size_t>(pcl_bridge::identical_clusters(pcl_labels, ours_labels));
+    ari.push_back(pcl_bridge::adjusted_rand_index(ours_labels, pcl_labels));
+    raw_points.push_back(static_cast<double>(raw.size()));
+    voxel_points.push_back(static_cast<double>(ours_voxels.size()));
+  }
+
+  const std::vector<double> ours_total = sums(ours_f.cpu_ms, ours_c.cpu_ms), pcl_total = sums(pcl_f.cpu_ms, pcl_c.cpu_ms);
+  Timed ours_t{sums(ours_f.wall_ms, ours_c.wall_ms), ours_total}, pcl_t{sums(pcl_f.wall_ms, pcl_c.wall_ms), pcl_total};
+  const double ari_min = ari.empty() ? 0.0 : *std::min_element(ari.begin(), ari.end());
+  JsonObject root;
+  root.add("benchmark", "perception_pcl_reference").add("scenario", scenario).add("seed", static_cast<std::uint64_t>(seed))
+      .add("frames", static_cast<std::uint64_t>(ari.size())).add("pinned_cpu", cpu)
+      .add("command", "build/bin/bench_perception_pcl --scenario " + scenario + " --seed " + std::to_string(seed) +
+                          " --frames " + std::to_string(frames) + " --cpu " + std::to_string(cpu))
+      .add("settings", JsonObject().add("voxel_size_m", config.filter.voxel_size_m)
+                           .add("min_points_per_voxel", config.filter.min_points_per_voxel)
+                           .add("eps_m", config.cluster.eps_m).add("min_points", config.cluster.min_points))
+      .add("load", JsonObject().add("raw_points_p50", summarize(raw_points).p50).add("voxels_p50", summarize(voxel_points).p50))
+      .add("kestrel", JsonObject().add("voxel_filter", ours_f.json()).add("dbscan", ours_c.json()).add("total", ours_t.json()))
+      .add("pcl", JsonObject().add("voxel_grid", pcl_f.json()).add("euclidean_clusters", pcl_c.json()).add("total", pcl_t.json()))
+      .add("pcl_over_kestrel", JsonObject().add("filter", ratio(pcl_f.cpu_ms, ours_f.cpu_ms))
+                                   .add("cluster", ratio(pcl_c.cpu_ms, ours_c.cpu_ms)).add("total", ratio(pcl_total, ours_total)))
+      .add("agreement", JsonObject().add("unmatched_voxels", static_cast<std::uint64_t>(unmatched_voxels))
+                            .add("max_centroid_diff_m", max_centroid_diff)
+                            .add("dbscan_clusters", static_cast<std::uint64_t>(ours_clusters))
+                            .add("euclidean_clusters", static_cast<std::uint64_t>(pcl_clusters))
+                            .add("identical_clusters", static_cast<std::uint64_t>(identical))
+                            .add("ari_mean", summarize(ari).mean).add("ari_min", ari_min));
+  std::filesystem::create_directories(out);
+  std::ofstream(out + "/pcl_reference.json") << root.str() << "\n";
+
+  std::printf("%zu frames of %s (seed %u), pinned to cpu %d; %.0f raw points, %.0f voxels (medians)\n", ari.size(),
+              scenario.c_str(), seed, cpu, summarize(raw_points).p50, summarize(voxel_points).p50);
+  std::printf("| stage | Kestrel cpu p50 / p99 (ms) | PCL cpu p50 / p99 (ms) | PCL / Kestrel p50 / p99 |\n|---|---|---|---|\n");
+  const std::pair<const char*, std::pair<const Timed*, const Timed*>> rows[] = {
+      {"voxel filter", {&ours_f, &pcl_f}}, {"clustering", {&ours_c, &pcl_c}}, {"total", {&ours_t, &pcl_t}}};
+  for (const auto& [name, pair] : rows) {
+    const Percentiles o = summarize(pair.first->cpu_ms), p = summarize(pair.second->cpu_ms);
+    std::printf("| %s | %.3f / %.3f | %.3f / %.3f | x%.1f / x%.1f |\n", name, o.p50, o.p99, p.p50, p.p99, p.p50 / o.p50,
+                p.p99 / o.p99);
+  }
+  std::printf("agreement: %zu unmatched voxels, centroids within %.2g m; clusters %zu DBSCAN, %zu Euclidean, %zu identical; "
+              "ARI mean %.5f, lowest %.5f\n",
+              unmatched_voxels, max_centroid_diff, ours_clusters, pcl_clusters, identical, summarize(ari).mean, ari_min);
+  return 0;
+}
