@@ -12,11 +12,6 @@ kestrel_library(NAME kestrel_mapping
 target_include_directories(kestrel_mapping SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_include_directories(kestrel_mapping PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
-# The occupied voxels as points and kestrel-map-export (.bt -> PCD; links PCL's I/O).
-if(TARGET kestrel_perception_pcd)
-  add_subdirectory(pcd_export)
-endif()
-
 # Truth-fed inputs for tests and benchmarks (needs the simulator library).
 if(TARGET kestrel_sim_world)
   add_subdirectory(sim_feed)
@@ -32,4 +27,10 @@ if(TARGET kestrel_runtime)
   kestrel_executable(NAME kestrel-map
     SOURCES main.cpp process/map_process.cpp
     LIBS kestrel_mapping_msgs kestrel_runtime spdlog::spdlog)
+endif()
+
+# PCD export (links PCL's I/O): kestrel-map-export (.bt -> PCD) and kestrel-scan-pcd
+# (perception/scan -> PCD). kestrel-map links neither.
+if(TARGET kestrel_perception_pcd)
+  add_subdirectory(pcd_export)
 endif()

@@ -19,3 +19,10 @@ kestrel_script_test(NAME integration_map_sim DOMAIN 140 TIMEOUT 120
   COMMAND ${CMAKE_BINARY_DIR}/bin/kestrel launch ${here}/map_sim.yaml --arg tests_dir=${here}
           --arg fc_port=24690 --arg gcs_port=24650)
 kestrel_script_test(NAME integration_map_bad_input DOMAIN 141 TIMEOUT 180 COMMAND ${here}/map_bad_input.sh)
+
+# kestrel-scan-pcd (components/mapping/pcd_export): perception/scan -> PCD files, over DDS.
+if(TARGET kestrel-scan-pcd)
+  kestrel_executable(NAME kestrel-test-scan-pcd-feed SOURCES scan_pcd_feed.cpp
+    LIBS kestrel_scan_pcd kestrel_pcl_io kestrel_runtime)
+  kestrel_script_test(NAME integration_scan_pcd DOMAIN 142 TIMEOUT 120 COMMAND ${here}/scan_pcd.sh)
+endif()
