@@ -12,14 +12,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
-#include "json_writer.hpp"
 #include "kestrel/common/stats.hpp"
 #include "kestrel/perception/depth_projection.hpp"
 #include "kestrel/perception/perception_config.hpp"
@@ -32,6 +33,11 @@ using namespace kestrel::perception;
 using namespace kestrel::perception::bench;
 
 namespace {
+
+using Json = nlohmann::ordered_json;  // keys in the order written
+
+// Figures to 4 decimals (0.1 µs in ms): what a person reads, and diffs stay small between runs.
+double fig(double v) { return std::round(v * 1e4) / 1e4; }
 
 double thread_cpu_ms() {
   timespec ts{};
@@ -49,9 +55,9 @@ struct Timed {
     wall_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count());
     cpu_ms.push_back(thread_cpu_ms() - c0);
   }
-  JsonObject json() const {
+  Json json() const {
     const Percentiles w = summarize(wall_ms), c = summarize(cpu_ms);
-    return JsonObject().add("wall_p50_ms", w.p50).add("wall_p99_ms", w.p99).add("cpu_p50_ms", c.p50).add("cpu_p99_ms", c.p99);
+    return {{"wall_p50_ms", fig(w.p50)}, {"wall_p99_ms", fig(w.p99)}, {"cpu_p50_ms", fig(c.p50)}, {"cpu_p99_ms", fig(c.p99)}};
   }
 };
 
@@ -62,9 +68,9 @@ std::vector<double> sums(const std::vector<double>& a, const std::vector<double>
 }
 
 // PCL / Kestrel at the median and at p99 of CPU time.
-JsonObject ratio(const std::vector<double>& pcl_cpu, const std::vector<double>& ours_cpu) {
+Json ratio(const std::vector<double>& pcl_cpu, const std::vector<double>& ours_cpu) {
   const Percentiles p = summarize(pcl_cpu), o = summarize(ours_cpu);
-  return JsonObject().add("cpu_p50", p.p50 / std::max(1e-9, o.p50)).add("cpu_p99", p.p99 / std::max(1e-9, o.p99));
+  return {{"cpu_p50", fig(p.p50 / std::max(1e-9, o.p50))}, {"cpu_p99", fig(p.p99 / std::max(1e-9, o.p99))}};
 }
 
 }  // namespace
@@ -135,27 +141,33 @@ int main(int argc, char** argv) {
   const std::vector<double> ours_total = sums(ours_f.cpu_ms, ours_c.cpu_ms), pcl_total = sums(pcl_f.cpu_ms, pcl_c.cpu_ms);
   Timed ours_t{sums(ours_f.wall_ms, ours_c.wall_ms), ours_total}, pcl_t{sums(pcl_f.wall_ms, pcl_c.wall_ms), pcl_total};
   const double ari_min = ari.empty() ? 0.0 : *std::min_element(ari.begin(), ari.end());
-  JsonObject root;
-  root.add("benchmark", "perception_pcl_reference").add("scenario", scenario).add("seed", static_cast<std::uint64_t>(seed))
-      .add("frames", static_cast<std::uint64_t>(ari.size())).add("pinned_cpu", cpu)
-      .add("command", "build/bin/bench_perception_pcl --scenario " + scenario + " --seed " + std::to_string(seed) +
-                          " --frames " + std::to_string(frames) + " --cpu " + std::to_string(cpu))
-      .add("settings", JsonObject().add("voxel_size_m", config.filter.voxel_size_m)
-                           .add("min_points_per_voxel", config.filter.min_points_per_voxel)
-                           .add("eps_m", config.cluster.eps_m).add("min_points", config.cluster.min_points))
-      .add("load", JsonObject().add("raw_points_p50", summarize(raw_points).p50).add("voxels_p50", summarize(voxel_points).p50))
-      .add("kestrel", JsonObject().add("voxel_filter", ours_f.json()).add("dbscan", ours_c.json()).add("total", ours_t.json()))
-      .add("pcl", JsonObject().add("voxel_grid", pcl_f.json()).add("euclidean_clusters", pcl_c.json()).add("total", pcl_t.json()))
-      .add("pcl_over_kestrel", JsonObject().add("filter", ratio(pcl_f.cpu_ms, ours_f.cpu_ms))
-                                   .add("cluster", ratio(pcl_c.cpu_ms, ours_c.cpu_ms)).add("total", ratio(pcl_total, ours_total)))
-      .add("agreement", JsonObject().add("unmatched_voxels", static_cast<std::uint64_t>(unmatched_voxels))
-                            .add("max_centroid_diff_m", max_centroid_diff)
-                            .add("dbscan_clusters", static_cast<std::uint64_t>(ours_clusters))
-                            .add("euclidean_clusters", static_cast<std::uint64_t>(pcl_clusters))
-                            .add("identical_clusters", static_cast<std::uint64_t>(identical))
-                            .add("ari_mean", summarize(ari).mean).add("ari_min", ari_min));
+  Json root;
+  root["benchmark"] = "perception_pcl_reference";
+  root["scenario"] = scenario;
+  root["seed"] = seed;
+  root["frames"] = ari.size();
+  root["pinned_cpu"] = cpu;
+  root["command"] = "build/bin/bench_perception_pcl --scenario " + scenario + " --seed " + std::to_string(seed) +
+                    " --frames " + std::to_string(frames) + " --cpu " + std::to_string(cpu);
+  root["settings"] = {{"voxel_size_m", config.filter.voxel_size_m},
+                      {"min_points_per_voxel", config.filter.min_points_per_voxel},
+                      {"eps_m", config.cluster.eps_m},
+                      {"min_points", config.cluster.min_points}};
+  root["load"] = {{"raw_points_p50", summarize(raw_points).p50}, {"voxels_p50", summarize(voxel_points).p50}};
+  root["kestrel"] = {{"voxel_filter", ours_f.json()}, {"dbscan", ours_c.json()}, {"total", ours_t.json()}};
+  root["pcl"] = {{"voxel_grid", pcl_f.json()}, {"euclidean_clusters", pcl_c.json()}, {"total", pcl_t.json()}};
+  root["pcl_over_kestrel"] = {{"filter", ratio(pcl_f.cpu_ms, ours_f.cpu_ms)},
+                              {"cluster", ratio(pcl_c.cpu_ms, ours_c.cpu_ms)},
+                              {"total", ratio(pcl_total, ours_total)}};
+  root["agreement"] = {{"unmatched_voxels", unmatched_voxels},
+                       {"max_centroid_diff_m", max_centroid_diff},
+                       {"dbscan_clusters", ours_clusters},
+                       {"euclidean_clusters", pcl_clusters},
+                       {"identical_clusters", identical},
+                       {"ari_mean", summarize(ari).mean},
+                       {"ari_min", ari_min}};
   std::filesystem::create_directories(out);
-  std::ofstream(out + "/pcl_reference.json") << root.str() << "\n";
+  std::ofstream(out + "/pcl_reference.json") << root.dump(2) << "\n";
 
   std::printf("%zu frames of %s (seed %u), pinned to cpu %d; %.0f raw points, %.0f voxels (medians)\n", ari.size(),
               scenario.c_str(), seed, cpu, summarize(raw_points).p50, summarize(voxel_points).p50);
