@@ -7,12 +7,11 @@
 // The resolution and the occupancy threshold are the map server's (the same file kestrel-map
 // reads); a .bt of another resolution is refused with its name. Exit 0 written, 1 on a bad map
 // or an unwritable output, 2 on a configuration error.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "kestrel/common/config.hpp"
 #include "kestrel/mapping/map_server_config.hpp"

@@ -8,11 +8,11 @@
 //
 // --count N: exit 0 after N files (0: until SIGINT/SIGTERM). A scan that cannot be decoded or
 // written is counted (health `scans_refused`, `write_errors`), logged, and skipped.
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <memory>
 #include <string>
-
-#include <spdlog/spdlog.h>
 
 #include "kestrel/common/config.hpp"
 #include "kestrel/mapping_export/scan_pcd_writer.hpp"
@@ -27,7 +27,9 @@ using namespace kestrel;
 class ScanPcdTool {
  public:
   ScanPcdTool(runtime::Node& node, const std::string& dir, perception::pcl_bridge::PcdEncoding encoding, long count)
-      : node_(node), writer_(dir, encoding), count_(count),
+      : node_(node),
+        writer_(dir, encoding),
+        count_(count),
         scans_(node, topics::perception_scan, [this](const kestrel_msgs::msg::Scan& msg) { on_scan(msg); }) {}
 
  private:
@@ -56,29 +58,30 @@ class ScanPcdTool {
 
 int main(int argc, char** argv) {
   std::string out_dir = "scans", encoding = "binary", count = "0";
-  runtime::ComponentSpec spec{
-      "scan-pcd", "Writes every perception/scan as a PCD file (CloudCompare, pcl_viewer)",
-      [&](runtime::Node& node, const Config&) {
-        if (encoding != "binary" && encoding != "ascii") {
-          throw ConfigError("--encoding: '" + encoding + "' is neither binary nor ascii");
-        }
-        long n = 0;
-        try {
-          std::size_t used = 0;
-          n = std::stol(count, &used);
-          if (used != count.size() || n < 0) throw std::invalid_argument(count);
-        } catch (const std::exception&) {
-          throw ConfigError("--count: '" + count + "' is not a count (0: until stopped)");
-        }
-        return std::make_shared<ScanPcdTool>(
-            node, out_dir,
-            encoding == "ascii" ? perception::pcl_bridge::PcdEncoding::kAscii : perception::pcl_bridge::PcdEncoding::kBinary,
-            n);
-      },
-      false,
-      {{"--out-dir", "directory for the PCD files (created if needed)", &out_dir},
-       {"--encoding", "binary (default) or ascii", &encoding},
-       {"--count", "exit after this many files (0: until SIGINT/SIGTERM)", &count}},
-      "kestrel-scan-pcd"};
+  runtime::ComponentSpec spec{"scan-pcd",
+                              "Writes every perception/scan as a PCD file (CloudCompare, pcl_viewer)",
+                              [&](runtime::Node& node, const Config&) {
+                                if (encoding != "binary" && encoding != "ascii") {
+                                  throw ConfigError("--encoding: '" + encoding + "' is neither binary nor ascii");
+                                }
+                                long n = 0;
+                                try {
+                                  std::size_t used = 0;
+                                  n = std::stol(count, &used);
+                                  if (used != count.size() || n < 0) throw std::invalid_argument(count);
+                                } catch (const std::exception&) {
+                                  throw ConfigError("--count: '" + count + "' is not a count (0: until stopped)");
+                                }
+                                return std::make_shared<ScanPcdTool>(node, out_dir,
+                                                                     encoding == "ascii"
+                                                                         ? perception::pcl_bridge::PcdEncoding::kAscii
+                                                                         : perception::pcl_bridge::PcdEncoding::kBinary,
+                                                                     n);
+                              },
+                              false,
+                              {{"--out-dir", "directory for the PCD files (created if needed)", &out_dir},
+                               {"--encoding", "binary (default) or ascii", &encoding},
+                               {"--count", "exit after this many files (0: until SIGINT/SIGTERM)", &count}},
+                              "kestrel-scan-pcd"};
   return runtime::run_component(argc, argv, spec);
 }

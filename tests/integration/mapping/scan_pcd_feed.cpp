@@ -3,13 +3,13 @@
 // every file back with pcl::io::loadPCDFile and compares it with what was sent: the points,
 // the classes as labels, the sensor origin as viewpoint, the frame and stamp in the name.
 // Gives up after --timeout-s with one line saying which file never came. Exit 0 only if all pass.
+#include <pcl/io/pcd_io.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <pcl/io/pcd_io.h>
 
 #include "kestrel/mapping_export/scan_pcd_writer.hpp"
 #include "kestrel/runtime/component.hpp"
@@ -40,7 +40,8 @@ kestrel_msgs::msg::Scan scan(std::uint32_t k) {
 }
 
 std::string expected_path(const std::string& dir, const kestrel_msgs::msg::Scan& msg) {
-  const std::int64_t ns = static_cast<std::int64_t>(msg.header().stamp().sec()) * 1'000'000'000 + msg.header().stamp().nanosec();
+  const std::int64_t ns =
+      static_cast<std::int64_t>(msg.header().stamp().sec()) * 1'000'000'000 + msg.header().stamp().nanosec();
   return (std::filesystem::path(dir) / mapping::ScanPcdWriter::file_name(msg.frame_index(), ns)).string();
 }
 
@@ -64,7 +65,11 @@ std::string compare(const std::string& path, const kestrel_msgs::msg::Scan& msg)
 class Feed {
  public:
   Feed(runtime::Node& node, std::string dir, int count, double timeout_s)
-      : node_(node), dir_(std::move(dir)), timeout_s_(timeout_s), start_(Clock::now()), pub_(node, topics::perception_scan) {
+      : node_(node),
+        dir_(std::move(dir)),
+        timeout_s_(timeout_s),
+        start_(Clock::now()),
+        pub_(node, topics::perception_scan) {
     for (int k = 0; k < count; ++k) sent_.push_back(scan(static_cast<std::uint32_t>(k)));
     node.every(std::chrono::milliseconds(20), [this] { tick(); });
   }
@@ -112,15 +117,15 @@ class Feed {
 
 int main(int argc, char** argv) {
   std::string dir = "scans", count = "3", timeout = "30";
-  runtime::ComponentSpec spec{
-      "test-scan-pcd-feed", "Feeds kestrel-scan-pcd known scans and checks its PCD files (tests)",
-      [&](runtime::Node& node, const Config&) {
-        return std::make_shared<Feed>(node, dir, std::stoi(count), std::stod(timeout));
-      },
-      false,
-      {{"--dir", "kestrel-scan-pcd's --out-dir", &dir},
-       {"--count", "scans to send", &count},
-       {"--timeout-s", "give up after this long", &timeout}},
-      "kestrel-test-scan-pcd-feed"};
+  runtime::ComponentSpec spec{"test-scan-pcd-feed",
+                              "Feeds kestrel-scan-pcd known scans and checks its PCD files (tests)",
+                              [&](runtime::Node& node, const Config&) {
+                                return std::make_shared<Feed>(node, dir, std::stoi(count), std::stod(timeout));
+                              },
+                              false,
+                              {{"--dir", "kestrel-scan-pcd's --out-dir", &dir},
+                               {"--count", "scans to send", &count},
+                               {"--timeout-s", "give up after this long", &timeout}},
+                              "kestrel-test-scan-pcd-feed"};
   return runtime::run_component(argc, argv, spec);
 }

@@ -1,7 +1,5 @@
 // The global map's occupied voxels as points, and kestrel-map-export (.bt -> PCD): known maps
 // exported and read back with PCL's own reader, the same points.
-#include "kestrel/mapping_export/occupied_voxels.hpp"
-
 #include <gtest/gtest.h>
 #include <pcl/io/pcd_io.h>
 #include <unistd.h>
@@ -13,6 +11,8 @@
 #include <set>
 #include <stdexcept>
 #include <tuple>
+
+#include "kestrel/mapping_export/occupied_voxels.hpp"
 
 namespace kestrel::mapping {
 namespace {
@@ -83,7 +83,8 @@ TEST(MapExport, APrunedBlockGivesEveryCellItCovers) {
   GlobalMap loaded{GlobalMapConfig{}};
   ASSERT_TRUE(loaded.load_bt(bt).ok);
   int block_leaves = 0;
-  loaded.for_each_leaf(Vector3i(10, 4, 2), Vector3i(11, 5, 3), [&](const Vector3i&, int edge, float) { block_leaves += edge == 2; });
+  loaded.for_each_leaf(Vector3i(10, 4, 2), Vector3i(11, 5, 3),
+                       [&](const Vector3i&, int edge, float) { block_leaves += edge == 2; });
   EXPECT_EQ(block_leaves, 1) << "the block was not pruned: this test would not test the expansion";
   const std::vector<Vector3f> centres = occupied_voxel_centres(loaded);
   std::multiset<Cell> expected;
@@ -116,7 +117,8 @@ TEST(MapExport, TheToolWritesAPcdThatPclReadsAsTheOccupiedCells) {
   const std::string config = std::string(KESTREL_SOURCE_DIR) + "/config/map.yaml";
   for (const char* encoding : {"", " --ascii"}) {
     std::filesystem::remove(pcd);
-    ASSERT_EQ(std::system((tool + " --config " + config + encoding + " " + bt + " " + pcd + " > /dev/null").c_str()), 0);
+    ASSERT_EQ(std::system((tool + " --config " + config + encoding + " " + bt + " " + pcd + " > /dev/null").c_str()),
+              0);
     pcl::PointCloud<pcl::PointXYZ> cloud;
     ASSERT_EQ(pcl::io::loadPCDFile(pcd, cloud), 0);
     std::vector<Vector3f> points;
@@ -140,7 +142,8 @@ TEST(MapExport, TheToolNamesABadMapAndFailsWithoutWriting) {
   std::ifstream in(log);
   const std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(message.find(bad), std::string::npos) << message;
-  const int rc_config = std::system((tool + " --config " + config + " --set resolution_m=-1 " + bad + " " + pcd + " 2> " + log).c_str());
+  const int rc_config =
+      std::system((tool + " --config " + config + " --set resolution_m=-1 " + bad + " " + pcd + " 2> " + log).c_str());
   EXPECT_EQ(WEXITSTATUS(rc_config), 2);
 }
 

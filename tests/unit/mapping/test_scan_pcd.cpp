@@ -1,7 +1,5 @@
 // ScanPcdWriter (kestrel-scan-pcd): a perception/scan message -> a PCD file that PCL's own
 // reader gives back point for point, with the classes as labels and the origin as viewpoint.
-#include "kestrel/mapping_export/scan_pcd_writer.hpp"
-
 #include <gtest/gtest.h>
 #include <pcl/io/pcd_io.h>
 #include <unistd.h>
@@ -10,6 +8,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "kestrel/mapping_export/scan_pcd_writer.hpp"
 #include "map_messages.hpp"
 
 namespace kestrel::mapping {
@@ -18,7 +17,8 @@ namespace {
 using perception::pcl_bridge::PcdEncoding;
 
 std::string temp_dir(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("kestrel_scan_pcd_test_" + std::to_string(::getpid())) / name).string();
+  return (std::filesystem::temp_directory_path() / ("kestrel_scan_pcd_test_" + std::to_string(::getpid())) / name)
+      .string();
 }
 
 kestrel_msgs::msg::Scan message() {
@@ -45,8 +45,8 @@ TEST(ScanPcdWriter, WritesTheScanAsPclReadsIt) {
     const kestrel_msgs::msg::Scan msg = message();
     std::string path;
     ASSERT_EQ(writer.write(msg, &path), "");
-    const std::int64_t stamp_ns = static_cast<std::int64_t>(msg.header().stamp().sec()) * 1'000'000'000 +
-                                  msg.header().stamp().nanosec();
+    const std::int64_t stamp_ns =
+        static_cast<std::int64_t>(msg.header().stamp().sec()) * 1'000'000'000 + msg.header().stamp().nanosec();
     EXPECT_EQ(std::filesystem::path(path).filename().string(), "scan_000042_" + std::to_string(stamp_ns) + ".pcd");
     EXPECT_EQ(stamp_ns, 1700000000250000000LL);
 

@@ -75,12 +75,13 @@ inline double expect_voxels_agree(const std::vector<Eigen::Vector3f>& points, co
             if (d < best_d) best = &it->second, best_key = it->first, best_d = d;
           }
       ASSERT_NE(best, nullptr) << who << " centroid (" << c.transpose() << ") near no voxel of the input";
-      EXPECT_EQ(++used[best_key], 1) << who << " gives voxel " << std::get<0>(best_key) << " " << std::get<1>(best_key) << " "
-                                     << std::get<2>(best_key) << " twice";
+      EXPECT_EQ(++used[best_key], 1) << who << " gives voxel " << std::get<0>(best_key) << " " << std::get<1>(best_key)
+                                     << " " << std::get<2>(best_key) << " twice";
       const Exact& e = *best;
       const double bound = (float_sums ? e.n * ulp / 2 : 0.0) * e.max_abs + ulp * e.max_abs;
       EXPECT_LE((c.cast<double>() - e.sum / e.n).cwiseAbs().maxCoeff(), bound)
-          << who << " voxel of " << e.n << " points: centroid " << c.transpose() << ", exact mean " << (e.sum / e.n).transpose();
+          << who << " voxel of " << e.n << " points: centroid " << c.transpose() << ", exact mean "
+          << (e.sum / e.n).transpose();
     }
   };
   check(ours_out, false, "Kestrel");
@@ -149,8 +150,10 @@ inline ClusterComparison expect_clusters_agree(const std::vector<Eigen::Vector3f
       near_core_same = near_core_same || labels[j] == labels[i];
     }
     if (core[i]) continue;
-    if (labels[i] >= 0) EXPECT_TRUE(near_core_same) << "border point " << i << " is near no core point of its cluster";
-    else EXPECT_FALSE(near_core) << "noise point " << i << " is within eps of a core point";
+    if (labels[i] >= 0)
+      EXPECT_TRUE(near_core_same) << "border point " << i << " is near no core point of its cluster";
+    else
+      EXPECT_FALSE(near_core) << "noise point " << i << " is within eps of a core point";
   }
   EXPECT_EQ(ties, 0u) << "pairs exactly eps apart: PCL and Dbscan may disagree on them";
 

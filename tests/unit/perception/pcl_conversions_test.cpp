@@ -1,11 +1,11 @@
 // kestrel_perception_pcl: perception's point types <-> pcl::PointCloud, on hand-made clouds.
-#include "kestrel/perception_pcl/conversions.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "kestrel/perception_pcl/conversions.hpp"
 
 using namespace kestrel::perception;
 using namespace kestrel::perception::pcl_bridge;

@@ -1,10 +1,7 @@
 // kestrel_perception_pcd: scans and clouds written as PCD and read back with PCL's own reader
 // (pcl::io::loadPCDFile), as CloudCompare or pcl_viewer would open them.
-#include "kestrel/perception_pcl/pcd_file.hpp"
-
 #include <gtest/gtest.h>
 #include <pcl/io/pcd_io.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -13,6 +10,7 @@
 #include <stdexcept>
 
 #include "kestrel/perception_pcl/conversions.hpp"
+#include "kestrel/perception_pcl/pcd_file.hpp"
 
 using namespace kestrel::perception;
 using namespace kestrel::perception::pcl_bridge;
@@ -91,7 +89,8 @@ TEST(PcdFile, ErrorsNameTheFile) {
     load_scan_pcd(xyz_only, 5.0f);
     FAIL() << "a cloud without labels read as a scan";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(xyz_only + ": the PCD file has no field 'label'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(xyz_only + ": the PCD file has no field 'label'"), std::string::npos)
+        << e.what();
   }
 
   const std::string garbage = temp_path("garbage.pcd");

@@ -39,7 +39,8 @@ Eigen::Isometry3d body_at(const Eigen::Vector3d& position, double yaw) {
 TEST(PclReferenceSim, VoxelGridAndClustersAgreeOnSimulatedD455Frames) {
   const PerceptionConfig config = shipped_config();
   const sim::World world = sim::load_world("paper_table1", 1);
-  sim::DepthCameraConfig camera_config = sim::DepthCameraConfig::load(std::string(KESTREL_SOURCE_DIR) + "/config/sim.yaml");
+  sim::DepthCameraConfig camera_config =
+      sim::DepthCameraConfig::load(std::string(KESTREL_SOURCE_DIR) + "/config/sim.yaml");
   camera_config.noise.enabled = true;
   const sim::DepthCamera camera(world, camera_config);
 
@@ -70,7 +71,8 @@ TEST(PclReferenceSim, VoxelGridAndClustersAgreeOnSimulatedD455Frames) {
       view.data = frame.depth_mm.data();
       view.size_bytes = 2 * frame.depth_mm.size();
       std::vector<Eigen::Vector3f> raw, voxels;
-      project_depth(view, camera_config.intrinsics, T_world_body * camera_config.T_body_camera, config.projection, &raw);
+      project_depth(view, camera_config.intrinsics, T_world_body * camera_config.T_body_camera, config.projection,
+                    &raw);
       SCOPED_TRACE(::testing::Message() << "frame " << frames << " (" << raw.size() << " points)");
       max_centroid_diff = std::max(max_centroid_diff, test::expect_voxels_agree(raw, config.filter));
 
@@ -94,10 +96,11 @@ TEST(PclReferenceSim, VoxelGridAndClustersAgreeOnSimulatedD455Frames) {
   // is a few float ulps at the world's coordinates (up to 40 m: ulp 3.8e-6 m).
   // Reported, not asserted beyond the containment above: DBSCAN and Euclidean clustering with a
   // minimum size are different algorithms (README, "PCL").
-  std::printf("%d frames, %zu voxels: largest |Kestrel - PCL| centroid coordinate %.3g m; clusters DBSCAN %d, "
-              "Euclidean (min size %d) %d, identical %d; ARI mean %.6f, lowest %.6f\n",
-              frames, voxels_total, max_centroid_diff, dbscan_clusters, config.cluster.min_points, euclidean_clusters,
-              identical, ari_sum / frames, ari_min);
+  std::printf(
+      "%d frames, %zu voxels: largest |Kestrel - PCL| centroid coordinate %.3g m; clusters DBSCAN %d, "
+      "Euclidean (min size %d) %d, identical %d; ARI mean %.6f, lowest %.6f\n",
+      frames, voxels_total, max_centroid_diff, dbscan_clusters, config.cluster.min_points, euclidean_clusters,
+      identical, ari_sum / frames, ari_min);
   RecordProperty("max_centroid_diff_m", std::to_string(max_centroid_diff));
   RecordProperty("mean_ari", std::to_string(ari_sum / frames));
 }

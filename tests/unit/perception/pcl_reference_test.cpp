@@ -1,7 +1,5 @@
 // Kestrel's hashed voxel grid and DBSCAN against PCL's VoxelGrid and EuclideanClusterExtraction
 // on synthetic frames with a known answer (the simulated D455 frames: pcl_reference_sim_test.cpp).
-#include "kestrel/perception_pcl/reference.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
@@ -9,6 +7,7 @@
 
 #include "kestrel/perception/depth_projection.hpp"
 #include "kestrel/perception_pcl/agreement.hpp"
+#include "kestrel/perception_pcl/reference.hpp"
 #include "pcl_agreement_checks.hpp"
 #include "synthetic_scene.hpp"
 

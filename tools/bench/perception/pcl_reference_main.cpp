@@ -10,6 +10,7 @@
 #include <sched.h>
 #include <time.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,8 +18,6 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "kestrel/common/stats.hpp"
@@ -57,7 +56,10 @@ struct Timed {
   }
   Json json() const {
     const Percentiles w = summarize(wall_ms), c = summarize(cpu_ms);
-    return {{"wall_p50_ms", fig(w.p50)}, {"wall_p99_ms", fig(w.p99)}, {"cpu_p50_ms", fig(c.p50)}, {"cpu_p99_ms", fig(c.p99)}};
+    return {{"wall_p50_ms", fig(w.p50)},
+            {"wall_p99_ms", fig(w.p99)},
+            {"cpu_p50_ms", fig(c.p50)},
+            {"cpu_p99_ms", fig(c.p99)}};
   }
 };
 
@@ -73,14 +75,117 @@ Json ratio(const std::vector<double>& pcl_cpu, const std::vector<double>& ours_c
   return {{"cpu_p50", fig(p.p50 / std::max(1e-9, o.p50))}, {"cpu_p99", fig(p.p99 / std::max(1e-9, o.p99))}};
 }
 
+// Everything measured over the timed frames of one run.
+struct Results {
+  Timed ours_filter, ours_cluster, pcl_filter, pcl_cluster;
+  std::vector<double> raw_points, voxel_points, ari;
+  std::size_t unmatched_voxels = 0, ours_clusters = 0, pcl_clusters = 0, identical = 0;
+  double max_centroid_diff_m = 0.0;
+
+  Timed ours_total() const {
+    return {sums(ours_filter.wall_ms, ours_cluster.wall_ms), sums(ours_filter.cpu_ms, ours_cluster.cpu_ms)};
+  }
+  Timed pcl_total() const {
+    return {sums(pcl_filter.wall_ms, pcl_cluster.wall_ms), sums(pcl_filter.cpu_ms, pcl_cluster.cpu_ms)};
+  }
+  double ari_min() const { return ari.empty() ? 0.0 : *std::min_element(ari.begin(), ari.end()); }
+};
+
+// Renders, back-projects, filters and clusters every frame with both, timing the stages after
+// the warm-up, and measures the agreement on each timed frame.
+Results run_frames(SimFlightRun* run, const PerceptionConfig& config, int frames, int warmup) {
+  VoxelFilter ours_filter(config.filter);
+  Dbscan ours_cluster(config.cluster);
+  pcl_bridge::PclVoxelGrid pcl_filter(config.filter);
+  pcl_bridge::PclEuclideanClusters pcl_cluster(config.cluster.eps_m, config.cluster.min_points);
+  Results r;
+  std::vector<Eigen::Vector3f> raw, ours_voxels, pcl_voxels;
+  std::vector<std::uint32_t> counts;
+  std::vector<Eigen::Vector2f> z_ranges;
+  std::vector<int> ours_labels, pcl_labels;
+  const int n = frames > 0 ? std::min(frames + warmup, run->frame_count()) : run->frame_count();
+  for (int k = 0; k < n; ++k) {
+    const DepthImageView view = run->render(k);
+    const Eigen::Isometry3d T_world_camera = run->flight().pose(run->stamp(k)) * run->camera_config().T_body_camera;
+    project_depth(view, run->camera_config().intrinsics, T_world_camera, config.projection, &raw);
+    if (raw.empty()) continue;  // on the ground the camera sees nothing
+    const bool timed = k >= warmup;
+    Timed scratch;
+    int ours_n = 0, pcl_n = 0;
+    (timed ? r.ours_filter : scratch).run([&] { ours_filter.filter(raw, &ours_voxels, &counts, &z_ranges); });
+    (timed ? r.ours_cluster : scratch).run([&] { ours_n = ours_cluster.cluster(ours_voxels, &ours_labels); });
+    // PCL clusters the same filtered points Kestrel does, so the two cluster stages compare
+    // on identical input (the voxel outputs agree to float rounding anyway).
+    (timed ? r.pcl_filter : scratch).run([&] { pcl_filter.filter(raw, &pcl_voxels); });
+    (timed ? r.pcl_cluster : scratch).run([&] { pcl_n = pcl_cluster.cluster(ours_voxels, &pcl_labels); });
+    if (!timed) continue;
+    const pcl_bridge::VoxelAgreement va =
+        pcl_bridge::compare_voxels(ours_voxels, pcl_voxels, config.filter.voxel_size_m);
+    r.unmatched_voxels += va.unmatched;
+    r.max_centroid_diff_m = std::max(r.max_centroid_diff_m, va.max_centroid_diff_m);
+    r.ours_clusters += static_cast<std::size_t>(ours_n);
+    r.pcl_clusters += static_cast<std::size_t>(pcl_n);
+    r.identical += static_cast<std::size_t>(pcl_bridge::identical_clusters(pcl_labels, ours_labels));
+    r.ari.push_back(pcl_bridge::adjusted_rand_index(ours_labels, pcl_labels));
+    r.raw_points.push_back(static_cast<double>(raw.size()));
+    r.voxel_points.push_back(static_cast<double>(ours_voxels.size()));
+  }
+  return r;
+}
+
+Json to_json(const Results& r, const PerceptionConfig& config) {
+  const Timed ours_t = r.ours_total(), pcl_t = r.pcl_total();
+  Json j;
+  j["settings"] = {{"voxel_size_m", config.filter.voxel_size_m},
+                   {"min_points_per_voxel", config.filter.min_points_per_voxel},
+                   {"eps_m", config.cluster.eps_m},
+                   {"min_points", config.cluster.min_points}};
+  j["load"] = {{"raw_points_p50", summarize(r.raw_points).p50}, {"voxels_p50", summarize(r.voxel_points).p50}};
+  j["kestrel"] = {{"voxel_filter", r.ours_filter.json()}, {"dbscan", r.ours_cluster.json()}, {"total", ours_t.json()}};
+  j["pcl"] = {
+      {"voxel_grid", r.pcl_filter.json()}, {"euclidean_clusters", r.pcl_cluster.json()}, {"total", pcl_t.json()}};
+  j["pcl_over_kestrel"] = {{"filter", ratio(r.pcl_filter.cpu_ms, r.ours_filter.cpu_ms)},
+                           {"cluster", ratio(r.pcl_cluster.cpu_ms, r.ours_cluster.cpu_ms)},
+                           {"total", ratio(pcl_t.cpu_ms, ours_t.cpu_ms)}};
+  j["agreement"] = {{"unmatched_voxels", r.unmatched_voxels},
+                    {"max_centroid_diff_m", r.max_centroid_diff_m},
+                    {"dbscan_clusters", r.ours_clusters},
+                    {"euclidean_clusters", r.pcl_clusters},
+                    {"identical_clusters", r.identical},
+                    {"ari_mean", summarize(r.ari).mean},
+                    {"ari_min", r.ari_min()}};
+  return j;
+}
+
+void print_table(const Results& r) {
+  std::printf(
+      "| stage | Kestrel cpu p50 / p99 (ms) | PCL cpu p50 / p99 (ms) | PCL / Kestrel p50 / p99 |\n|---|---|---|---|\n");
+  const Timed ours_t = r.ours_total(), pcl_t = r.pcl_total();
+  const std::pair<const char*, std::pair<const Timed*, const Timed*>> rows[] = {
+      {"voxel filter", {&r.ours_filter, &r.pcl_filter}},
+      {"clustering", {&r.ours_cluster, &r.pcl_cluster}},
+      {"total", {&ours_t, &pcl_t}}};
+  for (const auto& [name, pair] : rows) {
+    const Percentiles o = summarize(pair.first->cpu_ms), p = summarize(pair.second->cpu_ms);
+    std::printf("| %s | %.3f / %.3f | %.3f / %.3f | x%.1f / x%.1f |\n", name, o.p50, o.p99, p.p50, p.p99, p.p50 / o.p50,
+                p.p99 / o.p99);
+  }
+  std::printf(
+      "agreement: %zu unmatched voxels, centroids within %.2g m; clusters %zu DBSCAN, %zu Euclidean, %zu identical; "
+      "ARI mean %.5f, lowest %.5f\n",
+      r.unmatched_voxels, r.max_centroid_diff_m, r.ours_clusters, r.pcl_clusters, r.identical, summarize(r.ari).mean,
+      r.ari_min());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string scenario = "paper_table1", out = std::string(KESTREL_SOURCE_DIR) + "/tools/bench/perception/results";
   std::string config_path = std::string(KESTREL_SOURCE_DIR) + "/config/perception.yaml";
   std::uint32_t seed = 1;
-  int frames = 0, cpu = 0, warmup = 30;
-  CLI::App app{"Kestrel's voxel filter + DBSCAN against PCL's VoxelGrid + Euclidean clustering on simulated D455 frames"};
+  int frames = 0, cpu = 0;
+  CLI::App app{
+      "Kestrel's voxel filter + DBSCAN against PCL's VoxelGrid + Euclidean clustering on simulated D455 frames"};
   app.add_option("--scenario", scenario);
   app.add_option("--seed", seed);
   app.add_option("--frames", frames, "frames to time (0: the whole flight)");
@@ -98,89 +203,21 @@ int main(int argc, char** argv) {
   const PerceptionConfig config = load_perception_config(file);
   file.finish();
   SimFlightRun run(scenario, seed, FlightOptions{}, std::string(KESTREL_SOURCE_DIR) + "/config/sim.yaml");
+  const Results r = run_frames(&run, config, frames, /*warmup=*/30);
 
-  VoxelFilter ours_filter(config.filter);
-  Dbscan ours_cluster(config.cluster);
-  pcl_bridge::PclVoxelGrid pcl_filter(config.filter);
-  pcl_bridge::PclEuclideanClusters pcl_cluster(config.cluster.eps_m, config.cluster.min_points);
-  Timed ours_f, ours_c, pcl_f, pcl_c;
-  std::vector<Eigen::Vector3f> raw, ours_voxels, pcl_voxels;
-  std::vector<std::uint32_t> counts;
-  std::vector<Eigen::Vector2f> z_ranges;
-  std::vector<int> ours_labels, pcl_labels;
-  std::vector<double> raw_points, voxel_points, ari;
-  std::size_t unmatched_voxels = 0, ours_clusters = 0, pcl_clusters = 0, identical = 0;
-  double max_centroid_diff = 0.0;
-  const int n = frames > 0 ? std::min(frames + warmup, run.frame_count()) : run.frame_count();
-  for (int k = 0; k < n; ++k) {
-    const DepthImageView view = run.render(k);
-    const Eigen::Isometry3d T_world_camera = run.flight().pose(run.stamp(k)) * run.camera_config().T_body_camera;
-    project_depth(view, run.camera_config().intrinsics, T_world_camera, config.projection, &raw);
-    if (raw.empty()) continue;  // on the ground the camera sees nothing
-    const bool timed = k >= warmup;
-    Timed scratch;
-    (timed ? ours_f : scratch).run([&] { ours_filter.filter(raw, &ours_voxels, &counts, &z_ranges); });
-    int ours_n = 0, pcl_n = 0;
-    (timed ? ours_c : scratch).run([&] { ours_n = ours_cluster.cluster(ours_voxels, &ours_labels); });
-    // PCL clusters the same filtered points Kestrel does, so the two cluster stages compare
-    // on identical input (the voxel outputs agree to float rounding anyway).
-    (timed ? pcl_f : scratch).run([&] { pcl_filter.filter(raw, &pcl_voxels); });
-    (timed ? pcl_c : scratch).run([&] { pcl_n = pcl_cluster.cluster(ours_voxels, &pcl_labels); });
-    if (!timed) continue;
-    const pcl_bridge::VoxelAgreement va = pcl_bridge::compare_voxels(ours_voxels, pcl_voxels, config.filter.voxel_size_m);
-    unmatched_voxels += va.unmatched;
-    max_centroid_diff = std::max(max_centroid_diff, va.max_centroid_diff_m);
-    ours_clusters += static_cast<std::size_t>(ours_n);
-    pcl_clusters += static_cast<std::size_t>(pcl_n);
-    identical += static_cast<std::size_t>(pcl_bridge::identical_clusters(pcl_labels, ours_labels));
-    ari.push_back(pcl_bridge::adjusted_rand_index(ours_labels, pcl_labels));
-    raw_points.push_back(static_cast<double>(raw.size()));
-    voxel_points.push_back(static_cast<double>(ours_voxels.size()));
-  }
-
-  const std::vector<double> ours_total = sums(ours_f.cpu_ms, ours_c.cpu_ms), pcl_total = sums(pcl_f.cpu_ms, pcl_c.cpu_ms);
-  Timed ours_t{sums(ours_f.wall_ms, ours_c.wall_ms), ours_total}, pcl_t{sums(pcl_f.wall_ms, pcl_c.wall_ms), pcl_total};
-  const double ari_min = ari.empty() ? 0.0 : *std::min_element(ari.begin(), ari.end());
   Json root;
   root["benchmark"] = "perception_pcl_reference";
   root["scenario"] = scenario;
   root["seed"] = seed;
-  root["frames"] = ari.size();
+  root["frames"] = r.ari.size();
   root["pinned_cpu"] = cpu;
   root["command"] = "build/bin/bench_perception_pcl --scenario " + scenario + " --seed " + std::to_string(seed) +
                     " --frames " + std::to_string(frames) + " --cpu " + std::to_string(cpu);
-  root["settings"] = {{"voxel_size_m", config.filter.voxel_size_m},
-                      {"min_points_per_voxel", config.filter.min_points_per_voxel},
-                      {"eps_m", config.cluster.eps_m},
-                      {"min_points", config.cluster.min_points}};
-  root["load"] = {{"raw_points_p50", summarize(raw_points).p50}, {"voxels_p50", summarize(voxel_points).p50}};
-  root["kestrel"] = {{"voxel_filter", ours_f.json()}, {"dbscan", ours_c.json()}, {"total", ours_t.json()}};
-  root["pcl"] = {{"voxel_grid", pcl_f.json()}, {"euclidean_clusters", pcl_c.json()}, {"total", pcl_t.json()}};
-  root["pcl_over_kestrel"] = {{"filter", ratio(pcl_f.cpu_ms, ours_f.cpu_ms)},
-                              {"cluster", ratio(pcl_c.cpu_ms, ours_c.cpu_ms)},
-                              {"total", ratio(pcl_total, ours_total)}};
-  root["agreement"] = {{"unmatched_voxels", unmatched_voxels},
-                       {"max_centroid_diff_m", max_centroid_diff},
-                       {"dbscan_clusters", ours_clusters},
-                       {"euclidean_clusters", pcl_clusters},
-                       {"identical_clusters", identical},
-                       {"ari_mean", summarize(ari).mean},
-                       {"ari_min", ari_min}};
+  root.update(to_json(r, config));
   std::filesystem::create_directories(out);
   std::ofstream(out + "/pcl_reference.json") << root.dump(2) << "\n";
-
-  std::printf("%zu frames of %s (seed %u), pinned to cpu %d; %.0f raw points, %.0f voxels (medians)\n", ari.size(),
-              scenario.c_str(), seed, cpu, summarize(raw_points).p50, summarize(voxel_points).p50);
-  std::printf("| stage | Kestrel cpu p50 / p99 (ms) | PCL cpu p50 / p99 (ms) | PCL / Kestrel p50 / p99 |\n|---|---|---|---|\n");
-  const std::pair<const char*, std::pair<const Timed*, const Timed*>> rows[] = {
-      {"voxel filter", {&ours_f, &pcl_f}}, {"clustering", {&ours_c, &pcl_c}}, {"total", {&ours_t, &pcl_t}}};
-  for (const auto& [name, pair] : rows) {
-    const Percentiles o = summarize(pair.first->cpu_ms), p = summarize(pair.second->cpu_ms);
-    std::printf("| %s | %.3f / %.3f | %.3f / %.3f | x%.1f / x%.1f |\n", name, o.p50, o.p99, p.p50, p.p99, p.p50 / o.p50,
-                p.p99 / o.p99);
-  }
-  std::printf("agreement: %zu unmatched voxels, centroids within %.2g m; clusters %zu DBSCAN, %zu Euclidean, %zu identical; "
-              "ARI mean %.5f, lowest %.5f\n",
-              unmatched_voxels, max_centroid_diff, ours_clusters, pcl_clusters, identical, summarize(ari).mean, ari_min);
+  std::printf("%zu frames of %s (seed %u), pinned to cpu %d; %.0f raw points, %.0f voxels (medians)\n", r.ari.size(),
+              scenario.c_str(), seed, cpu, summarize(r.raw_points).p50, summarize(r.voxel_points).p50);
+  print_table(r);
   return 0;
 }

@@ -87,8 +87,10 @@ int identical_clusters(const std::vector<int>& a, const std::vector<int>& b) {
     if (a[i] < 0) continue;
     ++a_size[a[i]];
     auto [it, added] = a_to_b.emplace(a[i], b[i]);
-    if (added) a_single[a[i]] = b[i] >= 0;
-    else if (it->second != b[i]) a_single[a[i]] = false;
+    if (added)
+      a_single[a[i]] = b[i] >= 0;
+    else if (it->second != b[i])
+      a_single[a[i]] = false;
   }
   int same = 0;
   for (const auto& [c, size] : a_size) {
@@ -122,7 +124,8 @@ VoxelAgreement compare_voxels(const std::vector<Eigen::Vector3f>& kestrel, const
         }
     if (best == ours.end()) continue;
     ++matched;
-    r.max_centroid_diff_m = std::max(r.max_centroid_diff_m, static_cast<double>((best->second - c).cwiseAbs().maxCoeff()));
+    r.max_centroid_diff_m =
+        std::max(r.max_centroid_diff_m, static_cast<double>((best->second - c).cwiseAbs().maxCoeff()));
     ours.erase(best);
   }
   r.unmatched = (kestrel.size() - matched) + (pcl.size() - matched);

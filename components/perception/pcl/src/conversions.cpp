@@ -12,7 +12,9 @@ namespace {
 bool finite(float x, float y, float z) { return std::isfinite(x) && std::isfinite(y) && std::isfinite(z); }
 
 // PCL stamps are microseconds (pcl_conversions: header.stamp.toNSec() / 1000).
-std::uint64_t to_pcl_stamp(double stamp_s) { return stamp_s > 0.0 ? static_cast<std::uint64_t>(std::llround(stamp_s * 1e6)) : 0; }
+std::uint64_t to_pcl_stamp(double stamp_s) {
+  return stamp_s > 0.0 ? static_cast<std::uint64_t>(std::llround(stamp_s * 1e6)) : 0;
+}
 
 template <class Cloud>
 void start_cloud(Cloud* cloud, std::size_t n) {
@@ -71,9 +73,9 @@ pcl::PointCloud<pcl::PointXYZL> to_pcl(const Scan& scan) {
   cloud.is_dense = dense;
   cloud.header.stamp = to_pcl_stamp(scan.stamp_s);
   cloud.header.seq = scan.frame_index;
-  cloud.sensor_origin_ = Eigen::Vector4f(static_cast<float>(scan.sensor_origin.x()),
-                                         static_cast<float>(scan.sensor_origin.y()),
-                                         static_cast<float>(scan.sensor_origin.z()), 0.0f);
+  cloud.sensor_origin_ =
+      Eigen::Vector4f(static_cast<float>(scan.sensor_origin.x()), static_cast<float>(scan.sensor_origin.y()),
+                      static_cast<float>(scan.sensor_origin.z()), 0.0f);
   cloud.sensor_orientation_ = Eigen::Quaternionf::Identity();  // points are in the world frame
   return cloud;
 }
@@ -88,10 +90,11 @@ Scan scan_from_pcl(const pcl::PointCloud<pcl::PointXYZL>& cloud, float max_range
   scan.classes.reserve(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const pcl::PointXYZL& q = cloud[i];
-    if (!finite(q.x, q.y, q.z)) throw std::invalid_argument("scan_from_pcl: point " + std::to_string(i) + " is not finite");
+    if (!finite(q.x, q.y, q.z))
+      throw std::invalid_argument("scan_from_pcl: point " + std::to_string(i) + " is not finite");
     if (q.label > static_cast<std::uint32_t>(PointClass::kDynamic)) {
-      throw std::invalid_argument("scan_from_pcl: point " + std::to_string(i) + " has label " + std::to_string(q.label) +
-                                  ", not a PointClass (0 unknown, 1 static, 2 dynamic)");
+      throw std::invalid_argument("scan_from_pcl: point " + std::to_string(i) + " has label " +
+                                  std::to_string(q.label) + ", not a PointClass (0 unknown, 1 static, 2 dynamic)");
     }
     scan.points.emplace_back(q.x, q.y, q.z);
     scan.classes.push_back(static_cast<PointClass>(q.label));
@@ -104,7 +107,8 @@ std::vector<pcl::PointIndices> to_pcl_clusters(const std::vector<int>& labels) {
   for (std::size_t i = 0; i < labels.size(); ++i) {
     const int c = labels[i];
     if (c == Dbscan::kNoise) continue;
-    if (c < 0) throw std::invalid_argument("to_pcl_clusters: point " + std::to_string(i) + " has label " + std::to_string(c));
+    if (c < 0)
+      throw std::invalid_argument("to_pcl_clusters: point " + std::to_string(i) + " has label " + std::to_string(c));
     if (static_cast<std::size_t>(c) >= clusters.size()) clusters.resize(static_cast<std::size_t>(c) + 1);
     clusters[static_cast<std::size_t>(c)].indices.push_back(static_cast<pcl::index_t>(i));
   }
@@ -124,8 +128,8 @@ std::vector<int> labels_from_pcl(const std::vector<pcl::PointIndices>& clusters,
   for (std::size_t c = 0; c < clusters.size(); ++c) {
     for (const pcl::index_t i : clusters[c].indices) {
       if (i < 0 || static_cast<std::size_t>(i) >= point_count) {
-        throw std::invalid_argument("labels_from_pcl: cluster " + std::to_string(c) + " holds index " + std::to_string(i) +
-                                    " of a cloud of " + std::to_string(point_count) + " points");
+        throw std::invalid_argument("labels_from_pcl: cluster " + std::to_string(c) + " holds index " +
+                                    std::to_string(i) + " of a cloud of " + std::to_string(point_count) + " points");
       }
       int& label = labels[static_cast<std::size_t>(i)];
       if (label != Dbscan::kNoise) {

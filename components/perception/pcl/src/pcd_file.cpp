@@ -1,17 +1,17 @@
 #include "kestrel/perception_pcl/pcd_file.hpp"
 
-#include <algorithm>
-#include <cerrno>
-#include <cstdio>
-#include <stdexcept>
-#include <system_error>
-#include <string>
-#include <vector>
-
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/conversions.h>
 #include <pcl/exceptions.h>
 #include <pcl/io/pcd_io.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
 
 #include "kestrel/perception_pcl/conversions.hpp"
 

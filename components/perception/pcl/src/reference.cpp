@@ -1,15 +1,15 @@
 #include "kestrel/perception_pcl/reference.hpp"
 
+#include <pcl/common/common.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/extract_clusters.h>
+
 #include <algorithm>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
-
-#include <pcl/common/common.h>
-#include <pcl/filters/voxel_grid.h>
-#include <pcl/search/kdtree.h>
-#include <pcl/segmentation/extract_clusters.h>
 
 namespace kestrel::perception::pcl_bridge {
 namespace {

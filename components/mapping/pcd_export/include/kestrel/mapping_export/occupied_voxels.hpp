@@ -2,10 +2,9 @@
 // (kestrel-map-export writes them as PCD for CloudCompare / pcl_viewer). No PCL here.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "kestrel/mapping/global_map.hpp"
 

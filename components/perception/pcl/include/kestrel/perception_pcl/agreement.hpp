@@ -3,10 +3,9 @@
 // kestrel_perception_pcl_reference.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace kestrel::perception::pcl_bridge {
 

@@ -16,13 +16,13 @@
 // silently.
 #pragma once
 
-#include <cstddef>
-#include <vector>
-
-#include <Eigen/Core>
 #include <pcl/PointIndices.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
 
 #include "kestrel/perception/perception.hpp"
 #include "kestrel/perception/types.hpp"

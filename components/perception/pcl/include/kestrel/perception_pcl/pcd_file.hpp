@@ -9,10 +9,10 @@
 // limit (kestrel-scan-pcd puts the first two in the file name).
 #pragma once
 
-#include <string>
-
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+
+#include <string>
 
 #include "kestrel/perception/types.hpp"
 

@@ -23,11 +23,10 @@
 // Not thread safe; buffers and PCL objects are reused between calls.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "kestrel/perception/dbscan.hpp"
 #include "kestrel/perception/voxel_filter.hpp"
