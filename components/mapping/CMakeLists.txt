@@ -28,3 +28,9 @@ if(TARGET kestrel_runtime)
     SOURCES main.cpp process/map_process.cpp
     LIBS kestrel_mapping_msgs kestrel_runtime spdlog::spdlog)
 endif()
+
+# PCD export (links PCL's I/O): kestrel-map-export (.bt -> PCD) and kestrel-scan-pcd
+# (perception/scan -> PCD). kestrel-map links neither.
+if(TARGET kestrel_perception_pcd)
+  add_subdirectory(pcd_export)
+endif()
