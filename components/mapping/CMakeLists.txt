@@ -12,11 +12,6 @@ kestrel_library(NAME kestrel_mapping
 target_include_directories(kestrel_mapping SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_include_directories(kestrel_mapping PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
-# Truth-fed inputs for tests and benchmarks (needs the simulator library).
-if(TARGET kestrel_sim_world)
-  add_subdirectory(sim_feed)
-endif()
-
 # The process kestrel-map: message conversions (a library: the integration test's programs and
 # the unit tests use them too) and the thin shell around MapServer.
 if(TARGET kestrel_runtime)

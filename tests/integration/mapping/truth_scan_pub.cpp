@@ -13,7 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "kestrel/common/config.hpp"
-#include "kestrel/mapping_sim/depth_scan.hpp"
+#include "kestrel/evaluation/depth_scan.hpp"
 #include "kestrel/common/paths.hpp"
 #include "kestrel/runtime/component.hpp"
 #include "kestrel/runtime/pubsub.hpp"
@@ -31,7 +31,7 @@ class TruthScanPublisher {
  public:
   TruthScanPublisher(runtime::Node& node, const sim::DepthCameraConfig& camera)
       : node_(node),
-        builder_(mapping_sim::DepthScanConfig{}),
+        builder_(evaluation::DepthScanConfig{}),
         scan_pub_(node, topics::perception_scan),
         feed_(node, camera.T_body_camera, [this](const test::TruthDepthFrame& f) { process(f); }) {}
 
@@ -46,7 +46,7 @@ class TruthScanPublisher {
   }
 
   runtime::Node& node_;
-  mapping_sim::DepthScanBuilder builder_;
+  evaluation::DepthScanBuilder builder_;
   runtime::Publisher<kestrel_msgs::msg::Scan> scan_pub_;
   std::uint32_t frame_index_ = 0;
   test::TruthDepthFeed feed_;  // last: delivers once everything above exists

@@ -18,7 +18,7 @@ kestrel_script_test(NAME integration_planner_flight DOMAIN 153 TIMEOUT 90
   COMMAND ${CMAKE_BINARY_DIR}/bin/kestrel launch ${here}/flight.yaml --arg tests_dir=${here}
           --arg fc_port=24880 --arg bridge_port=24840)
 kestrel_executable(NAME kestrel-test-truth-perception-pub SOURCES truth_perception_pub.cpp
-  LIBS kestrel_test_truth_depth_feed kestrel_mapping_msgs kestrel_mapping_sim_feed kestrel_runtime spdlog::spdlog)
+  LIBS kestrel_test_truth_depth_feed kestrel_mapping_msgs kestrel_evaluation kestrel_runtime spdlog::spdlog)
 kestrel_script_test(NAME integration_planner_walker DOMAIN 154 TIMEOUT 90
   COMMAND ${CMAKE_BINARY_DIR}/bin/kestrel launch ${here}/walker_flight.yaml --arg tests_dir=${here}
           --arg fc_port=24881 --arg bridge_port=24841 --arg stop_file=${CMAKE_BINARY_DIR}/planner-walker-obstacles-stop)

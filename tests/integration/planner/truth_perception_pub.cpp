@@ -23,8 +23,8 @@
 #include <spdlog/spdlog.h>
 
 #include "kestrel/common/config.hpp"
-#include "kestrel/mapping_sim/depth_scan.hpp"
-#include "kestrel/mapping_sim/truth_obstacles.hpp"
+#include "kestrel/evaluation/depth_scan.hpp"
+#include "kestrel/evaluation/truth_obstacles.hpp"
 #include "kestrel/common/paths.hpp"
 #include "kestrel/runtime/component.hpp"
 #include "kestrel/runtime/pubsub.hpp"
@@ -53,8 +53,8 @@ class TruthPerception {
       : node_(node),
         o_(std::move(o)),
         world_(sim::load_world(o_.scenario, o_.seed)),
-        builder_(mapping_sim::DepthScanConfig{}),
-        obstacles_(world_, mapping_sim::TruthObstacleConfig{}),
+        builder_(evaluation::DepthScanConfig{}),
+        obstacles_(world_, evaluation::TruthObstacleConfig{}),
         scan_pub_(node, topics::perception_scan),
         obstacles_pub_(node, topics::perception_obstacles),
         feed_(node, camera.T_body_camera, [this](const test::TruthDepthFrame& f) { process(f); }) {
@@ -85,8 +85,8 @@ class TruthPerception {
   runtime::Node& node_;
   Options o_;
   sim::World world_;
-  mapping_sim::DepthScanBuilder builder_;
-  mapping_sim::TruthObstacles obstacles_;
+  evaluation::DepthScanBuilder builder_;
+  evaluation::TruthObstacles obstacles_;
   runtime::Publisher<kestrel_msgs::msg::Scan> scan_pub_;
   runtime::Publisher<kestrel_msgs::msg::ObstacleArray> obstacles_pub_;
   std::uint32_t frame_index_ = 0;

@@ -16,8 +16,8 @@ namespace {
 // A quote, a backslash, a newline, a tab and a control character.
 const std::string kNasty = "say \"stop\" \\ now\nsecond line\tcol \x01 end";
 
-kestrel::perception::eval::MotSummary summary(double position_error, std::uint64_t tp) {
-  kestrel::perception::eval::MotSummary s;
+kestrel::evaluation::MotSummary summary(double position_error, std::uint64_t tp) {
+  kestrel::evaluation::MotSummary s;
   s.position_error_mean_m = position_error;
   s.mota = 0.9123456789;
   s.tp = tp;

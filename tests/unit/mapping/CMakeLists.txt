@@ -9,9 +9,6 @@ kestrel_gtest(NAME test_mapping_map_server SOURCES test_map_server.cpp LIBS kest
 if(TARGET kestrel_mapping_msgs)
   kestrel_gtest(NAME test_mapping_messages SOURCES test_messages.cpp LIBS kestrel_mapping_msgs)
 endif()
-if(TARGET kestrel_mapping_sim_feed)
-  kestrel_gtest(NAME test_mapping_sim_feed SOURCES test_sim_feed.cpp LIBS kestrel_mapping_sim_feed)
-endif()
 if(TARGET kestrel-map-export)
   # Reads the tool's output with PCL's own reader.
   kestrel_gtest(NAME test_mapping_export SOURCES test_map_export.cpp LIBS kestrel_mapping_export kestrel_pcl_io)

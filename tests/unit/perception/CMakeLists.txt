@@ -14,11 +14,6 @@ kestrel_gtest(NAME test_perception
     perception_test.cpp
   LIBS kestrel_perception kestrel_common)
 
-# The Table I scorer lives with its benchmark; its bookkeeping is tested here.
-kestrel_gtest(NAME test_perception_mot_eval
-  SOURCES mot_eval_test.cpp ${CMAKE_SOURCE_DIR}/tools/bench/perception/mot_eval.cpp
-  LIBS kestrel_common Eigen3::Eigen)
-target_include_directories(test_perception_mot_eval PRIVATE ${CMAKE_SOURCE_DIR}/tools/bench/perception)
 
 # Against PCL (components/perception/pcl): the conversions, PCD files, and PCL's VoxelGrid +
 # EuclideanClusterExtraction as the reference for the voxel grid and DBSCAN.

@@ -5,7 +5,7 @@
 // the scene's truth, and the cost of a map/octomap snapshot and a .bt save.
 // Scenes: "synthetic" (a closed room, synthetic_scene.hpp) or a simulator scenario such as
 // "paper_table1" (kestrel_sim_world rendered along a scripted path, every 848 x 480 pixel,
-// filtered as perception does: kestrel/mapping_sim/sim_feed.hpp).
+// filtered as perception does: kestrel/evaluation/sim_feed.hpp).
 //   bench_mapping [--scene synthetic|paper_table1|<scenario>] [--frames 150] [--pixel-step 2]
 //                 [--seed 1] [--json mapping_bench.json] [--frames-cache FILE]
 //                 [--local-size 10 10 4] [--threads 1] [--max-range 5]
@@ -27,7 +27,7 @@
 #include "kestrel/common/stats.hpp"
 #include "kestrel/mapping/global_map.hpp"
 #include "kestrel/mapping/local_map.hpp"
-#include "kestrel/mapping_sim/sim_feed.hpp"
+#include "kestrel/evaluation/sim_feed.hpp"
 #include "frame_cache.hpp"
 #include "synthetic_scene.hpp"
 
@@ -141,13 +141,13 @@ int main(int argc, char** argv) {
                   sc.voxel_filter_m);
       for (int i = 0; i < frames; ++i) input.push_back(scene.frame(i));
     } else {
-      mapping_sim::DepthScanConfig dc;  // perception's filtering
+      evaluation::DepthScanConfig dc;  // perception's filtering
       dc.pixel_stride = pixel_step;
-      mapping_sim::SimFeed feed(*world, sim::DepthCameraConfig::load(std::string(KESTREL_SOURCE_DIR) + "/config/sim.yaml"),
-                                mapping_sim::PathOptions{}, dc, mapping_sim::TruthObstacleConfig{});
+      evaluation::SimFeed feed(*world, sim::DepthCameraConfig::load(std::string(KESTREL_SOURCE_DIR) + "/config/sim.yaml"),
+                                evaluation::map_flight_options(), dc, evaluation::TruthObstacleConfig{});
       std::printf("rendering %d of %d frames of %s (848x480 every %d px, perception's filtering)...\n",
                   std::min(frames, feed.frame_count()), feed.frame_count(), scene_name.c_str(), pixel_step);
-      mapping_sim::SimFeedFrame f;
+      evaluation::SimFeedFrame f;
       for (int i = 0; i < frames && feed.next(&f); ++i) {
         input.push_back(bench::Frame{f.scan, f.obstacles, f.T_world_body.translation(), f.raw_points});
       }

@@ -5,7 +5,7 @@
 //   - ghost voxels left where agents walked, with Re-Free and without it.
 // Inputs are truth-fed (components/mapping/README.md, "Accuracy"): the rendered noisy depth
 // becomes perception's scan (kestrel_mapping_sim_feed), obstacle lists come from the agents'
-// true states, the vehicle pose is exact. Voxel truth: kestrel/mapping_sim/voxel_truth.hpp.
+// true states, the vehicle pose is exact. Voxel truth: kestrel/evaluation/voxel_truth.hpp.
 //   bench_mapping_accuracy [--scenario paper_table1] [--speed 2.0] [--json FILE] [--md FILE]
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -18,12 +18,12 @@
 #include "kestrel/common/json.hpp"
 #include "kestrel/mapping/map_server.hpp"
 #include "kestrel/mapping/map_server_config.hpp"
-#include "kestrel/mapping_sim/sim_feed.hpp"
-#include "kestrel/mapping_sim/voxel_truth.hpp"
+#include "kestrel/evaluation/sim_feed.hpp"
+#include "kestrel/evaluation/voxel_truth.hpp"
 
 using namespace kestrel;
 using namespace kestrel::mapping;
-using mapping_sim::VoxelTruth;
+using evaluation::VoxelTruth;
 
 namespace {
 
@@ -193,11 +193,11 @@ int main(int argc, char** argv) {
     without_cfg.refree.enabled = false;
     MapServer with_refree(with_cfg), without_refree(without_cfg);
 
-    mapping_sim::PathOptions path;
+    evaluation::FlightOptions path = evaluation::map_flight_options();
     path.speed_mps = speed;
-    const mapping_sim::DepthScanConfig scan_cfg;  // perception's defaults, every pixel
-    const mapping_sim::TruthObstacleConfig obstacle_cfg;
-    mapping_sim::SimFeed feed(world, camera, path, scan_cfg, obstacle_cfg);
+    const evaluation::DepthScanConfig scan_cfg;  // perception's defaults, every pixel
+    const evaluation::TruthObstacleConfig obstacle_cfg;
+    evaluation::SimFeed feed(world, camera, path, scan_cfg, obstacle_cfg);
 
     const double res = with_cfg.local.resolution_m;
     const sim::Aabb& b = world.bounds();
@@ -217,7 +217,7 @@ int main(int argc, char** argv) {
     std::size_t refused = 0, refree_applied = 0;
     int samples = 0;
     double next_sample = sample_s;
-    mapping_sim::SimFeedFrame f;
+    evaluation::SimFeedFrame f;
     double t_end = 0.0;
     for (int i = 0; i < frames && feed.next(&f, /*keep_true_depth=*/true); ++i) {
       t_end = f.t_s;

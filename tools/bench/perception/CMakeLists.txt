@@ -3,10 +3,10 @@ if(NOT TARGET kestrel_sim_world)
   message(STATUS "Kestrel: kestrel_sim_world not built; skipping the perception benchmarks")
   return()
 endif()
-add_library(kestrel_perception_bench_support STATIC scripted_flight.cpp mot_eval.cpp table1_report.cpp)
+add_library(kestrel_perception_bench_support STATIC table1_report.cpp)
 target_include_directories(kestrel_perception_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(kestrel_perception_bench_support PRIVATE ${KESTREL_WARNINGS})
-target_link_libraries(kestrel_perception_bench_support PUBLIC kestrel_sim_world kestrel_perception kestrel_common
+target_link_libraries(kestrel_perception_bench_support PUBLIC kestrel_evaluation kestrel_perception kestrel_common
   PRIVATE kestrel_json)
 
 kestrel_benchmark(NAME bench_perception_table1 SOURCES table1_main.cpp

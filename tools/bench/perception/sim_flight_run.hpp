@@ -13,9 +13,12 @@
 #include "kestrel/perception/types.hpp"
 #include "kestrel/sim/depth_camera.hpp"
 #include "kestrel/sim/world.hpp"
-#include "scripted_flight.hpp"
+#include "kestrel/evaluation/scripted_flight.hpp"
 
 namespace kestrel::perception::bench {
+
+using evaluation::FlightOptions;
+using evaluation::ScriptedFlight;
 
 class SimFlightRun {
  public:

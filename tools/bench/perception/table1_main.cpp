@@ -20,7 +20,7 @@
 
 #include "kestrel/common/stats.hpp"
 #include "kestrel/perception/perception.hpp"
-#include "mot_eval.hpp"
+#include "kestrel/evaluation/mot_eval.hpp"
 #include "sim_flight_run.hpp"
 #include "table1_report.hpp"
 
@@ -60,11 +60,11 @@ class Visibility {
   // The points the camera returned on each agent, against what its whole silhouette (nothing in
   // front, no image border) would give at this distance: an agent is visible when enough of it
   // is seen to say where its body is, not when a sliver shows at the border.
-  std::vector<eval::TruthAgent> update(double t, const std::vector<sim::AgentState>& agents,
+  std::vector<evaluation::TruthAgent> update(double t, const std::vector<sim::AgentState>& agents,
                                        const std::vector<Eigen::Vector3f>& raw_points,
                                        const Eigen::Isometry3d& T_world_camera, const PinholeCamera& camera,
                                        int pixel_stride, double ground_cut_z) {
-    std::vector<eval::TruthAgent> out(agents.size());
+    std::vector<evaluation::TruthAgent> out(agents.size());
     const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
     for (std::size_t i = 0; i < agents.size(); ++i) {
       const sim::AgentState& a = agents[i];
@@ -144,9 +144,9 @@ std::pair<std::uint64_t, std::uint64_t> static_clusters(const Perception& p, con
 
 // The published obstacles a cluster confirmed this frame; with_lost: also those coasting on
 // their filter (lost), which the planner gets too.
-std::vector<eval::Hypothesis> hypotheses(const Perception& p, bool with_lost = false,
+std::vector<evaluation::Hypothesis> hypotheses(const Perception& p, bool with_lost = false,
                                          std::vector<const Obstacle*>* sources = nullptr) {
-  std::vector<eval::Hypothesis> out;
+  std::vector<evaluation::Hypothesis> out;
   for (const Obstacle& o : p.obstacles().obstacles) {
     if (o.lost && !with_lost) continue;
     out.push_back({o.id, o.position, o.velocity});
@@ -188,7 +188,7 @@ int main(int argc, char** argv) {
   std::ifstream camera_probe(o.camera_config);
   if (!camera_probe) o.camera_config.clear();
 
-  eval::MotEvaluator ours_eval(o.gate_m), base_eval(o.gate_m), ours_with_lost(o.gate_m), paper_eval(o.gate_m);
+  evaluation::MotEvaluator ours_eval(o.gate_m), base_eval(o.gate_m), ours_with_lost(o.gate_m), paper_eval(o.gate_m);
   std::ofstream trace;
   if (!o.trace.empty()) {
     trace.open(o.trace);
@@ -211,7 +211,7 @@ int main(int argc, char** argv) {
     paper_config.classify.votes_abs = 100;
     paper_config.classify.votes_rel = 0.8;
     Perception paper(paper_config);
-    eval::MotEvaluator seed_ours(o.gate_m), seed_base(o.gate_m);
+    evaluation::MotEvaluator seed_ours(o.gate_m), seed_base(o.gate_m);
     Visibility visibility(o);
     const PinholeCamera& intrinsics = run.camera_config().intrinsics;
     const int n = o.max_frames > 0 ? std::min(o.max_frames, run.frame_count()) : run.frame_count();
@@ -254,7 +254,7 @@ int main(int argc, char** argv) {
       const auto truth = visibility.update(t, agents, ours.raw_points(), ours.T_world_camera(), intrinsics,
                                            config.projection.pixel_stride,
                                            config.projection.floor_z_m + config.projection.ground_cut_m);
-      eval::FrameMatch match;
+      evaluation::FrameMatch match;
       std::vector<const Obstacle*> sources;
       const auto hyps = hypotheses(ours, false, &sources);
       ours_eval.add_frame(truth, hyps);
@@ -314,18 +314,18 @@ int main(int argc, char** argv) {
           row(h < 0 ? (truth[a].eligible ? "FN" : "miss_grace") : (match.switched[a] ? "TP_switch" : "TP"), static_cast<int>(a), h);
         }
         for (std::size_t h = 0; h < hyps.size(); ++h) {
-          if (match.hypothesis_kind[h] == eval::FrameMatch::Kind::kFalsePositive) row("FP", -1, static_cast<int>(h));
+          if (match.hypothesis_kind[h] == evaluation::FrameMatch::Kind::kFalsePositive) row("FP", -1, static_cast<int>(h));
         }
       }
       if (!o.no_baseline) {
-        for (eval::MotEvaluator* e : {&base_eval, &seed_base}) e->add_frame(truth, hypotheses(base));
+        for (evaluation::MotEvaluator* e : {&base_eval, &seed_base}) e->add_frame(truth, hypotheses(base));
         paper_eval.add_frame(truth, hypotheses(paper));
       }
       const auto so = static_clusters(ours, agents, false, o);
-      for (eval::MotEvaluator* e : {&ours_eval, &seed_ours}) e->add_static_clusters(so.first, so.second);
+      for (evaluation::MotEvaluator* e : {&ours_eval, &seed_ours}) e->add_static_clusters(so.first, so.second);
       if (!o.no_baseline) {
         const auto sb = static_clusters(base, agents, true, o);
-        for (eval::MotEvaluator* e : {&base_eval, &seed_base}) e->add_static_clusters(sb.first, sb.second);
+        for (evaluation::MotEvaluator* e : {&base_eval, &seed_base}) e->add_static_clusters(sb.first, sb.second);
         const auto sp = static_clusters(paper, agents, false, o);
         paper_eval.add_static_clusters(sp.first, sp.second);
       }
@@ -338,8 +338,8 @@ int main(int argc, char** argv) {
               << ", false dynamic " << so.false_dynamic_share << ", IDSW " << so.id_switches << "\n";
   }
 
-  const eval::MotSummary ours = ours_eval.summary(), base = base_eval.summary();
-  const eval::MotSummary coasting = ours_with_lost.summary(), paper_thresholds = paper_eval.summary();
+  const evaluation::MotSummary ours = ours_eval.summary(), base = base_eval.summary();
+  const evaluation::MotSummary coasting = ours_with_lost.summary(), paper_thresholds = paper_eval.summary();
   results.ours = ours;
   results.baseline = base;
   results.ours_with_lost_tracks = coasting;

@@ -11,7 +11,7 @@ using json::Json;
 // Six significant digits, as table1.json has always had them.
 double fig(double v) { return json::significant(v, 6); }
 
-Json summary_json(const eval::MotSummary& s) {
+Json summary_json(const evaluation::MotSummary& s) {
   return {{"position_error_mean_m", fig(s.position_error_mean_m)},
           {"position_error_median_m", fig(s.position_error_median_m)},
           {"position_error_p90_m", fig(s.position_error_p90_m)},

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "kestrel/common/stats.hpp"
-#include "mot_eval.hpp"
+#include "kestrel/evaluation/mot_eval.hpp"
 
 namespace kestrel::perception::bench {
 
@@ -25,14 +25,14 @@ struct Table1Setup {
 struct Table1Seed {
   std::uint32_t seed = 0;
   double flight_length_m = 0.0;
-  eval::MotSummary ours, baseline;
+  evaluation::MotSummary ours, baseline;
 };
 
 struct Table1Results {
   Table1Setup setup;
-  eval::MotSummary ours, baseline;
-  eval::MotSummary ours_with_lost_tracks;            // the coasting obstacles counted as hypotheses too
-  eval::MotSummary ours_with_paper_vote_thresholds;  // l_abs 100, l_rel 0.8
+  evaluation::MotSummary ours, baseline;
+  evaluation::MotSummary ours_with_lost_tracks;            // the coasting obstacles counted as hypotheses too
+  evaluation::MotSummary ours_with_paper_vote_thresholds;  // l_abs 100, l_rel 0.8
   std::vector<Table1Seed> per_seed;
   Percentiles total_wall_ms, total_cpu_ms;  // perception per frame, in this run
   std::map<std::string, std::uint64_t> counters;  // perception's health counters, summed over the seeds

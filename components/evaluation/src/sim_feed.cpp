@@ -1,10 +1,10 @@
-#include "kestrel/mapping_sim/sim_feed.hpp"
+#include "kestrel/evaluation/sim_feed.hpp"
 
 #include <cmath>
 
-namespace kestrel::mapping_sim {
+namespace kestrel::evaluation {
 
-SimFeed::SimFeed(const sim::World& world, const sim::DepthCameraConfig& camera, const PathOptions& path,
+SimFeed::SimFeed(const sim::World& world, const sim::DepthCameraConfig& camera, const FlightOptions& path,
                  const DepthScanConfig& scan, const TruthObstacleConfig& obstacles)
     : world_(&world), camera_(world, camera), path_(world, path), builder_(scan), obstacles_(world, obstacles) {}
 
@@ -24,4 +24,4 @@ bool SimFeed::next(SimFeedFrame* f, bool keep_true_depth) {
   return true;
 }
 
-}  // namespace kestrel::mapping_sim
+}  // namespace kestrel::evaluation

@@ -1,11 +1,11 @@
-#include "kestrel/mapping_sim/depth_scan.hpp"
+#include "kestrel/evaluation/depth_scan.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace kestrel::mapping_sim {
+namespace kestrel::evaluation {
 namespace {
 
 constexpr int kKeyBits = 21;
@@ -127,4 +127,4 @@ void DepthScanBuilder::build(const std::uint16_t* depth_mm, const PinholeCamera&
   }
 }
 
-}  // namespace kestrel::mapping_sim
+}  // namespace kestrel::evaluation

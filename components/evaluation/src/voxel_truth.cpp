@@ -1,4 +1,4 @@
-#include "kestrel/mapping_sim/voxel_truth.hpp"
+#include "kestrel/evaluation/voxel_truth.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "kestrel/sim/occupancy.hpp"
 
-namespace kestrel::mapping_sim {
+namespace kestrel::evaluation {
 
 bool agent_overlaps_box(const sim::AgentState& agent, const sim::Aabb& box, double dilate_m) {
   if (agent.shape == sim::AgentShape::kCylinder) {
@@ -136,4 +136,4 @@ void VoxelTruth::add_view(const std::vector<float>& true_depth_m, const PinholeC
       }
 }
 
-}  // namespace kestrel::mapping_sim
+}  // namespace kestrel::evaluation

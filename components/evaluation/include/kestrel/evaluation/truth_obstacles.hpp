@@ -26,7 +26,7 @@
 #include "kestrel/mapping/inputs.hpp"
 #include "kestrel/sim/world.hpp"
 
-namespace kestrel::mapping_sim {
+namespace kestrel::evaluation {
 
 struct TruthObstacleConfig {
   double point_margin_m = 0.15;
@@ -65,4 +65,4 @@ class TruthObstacles {
   std::size_t agent_points_ = 0;
 };
 
-}  // namespace kestrel::mapping_sim
+}  // namespace kestrel::evaluation

@@ -1,10 +1,10 @@
-#include "kestrel/mapping_sim/truth_obstacles.hpp"
+#include "kestrel/evaluation/truth_obstacles.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace kestrel::mapping_sim {
+namespace kestrel::evaluation {
 
 using mapping::PointClass;
 
@@ -98,4 +98,4 @@ mapping::ObstacleList TruthObstacles::update(mapping::Scan* scan, double t_s) {
   return list;
 }
 
-}  // namespace kestrel::mapping_sim
+}  // namespace kestrel::evaluation

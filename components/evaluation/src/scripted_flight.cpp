@@ -1,4 +1,4 @@
-#include "scripted_flight.hpp"
+#include "kestrel/evaluation/scripted_flight.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,16 +6,18 @@
 #include <queue>
 #include <stdexcept>
 
-namespace kestrel::perception::bench {
+namespace kestrel::evaluation {
 namespace {
 
 // Time to cover a leg of length L at speed v with cosine speed ramps of duration r at both
-// ends (each ramp covers v r / 2), and the distance covered at time tau into the leg.
+// ends (each ramp covers v r / 2), and the distance covered at time tau into the leg; r = 0 is
+// constant speed.
 double leg_time(double L, double v, double r) { return L / v + r; }
 
 double leg_distance(double tau, double L, double v, double r) {
   const double T = leg_time(L, v, r);
   tau = std::clamp(tau, 0.0, T);
+  if (r <= 0.0) return v * tau;
   auto ramp = [&](double x) {  // distance in the first x seconds of an accelerating ramp
     return v * (x / 2.0 - r / (2.0 * M_PI) * std::sin(M_PI * x / r));
   };
@@ -27,6 +29,11 @@ double leg_distance(double tau, double L, double v, double r) {
 }  // namespace
 
 ScriptedFlight::ScriptedFlight(const sim::World& world, const FlightOptions& o) : options_(o) {
+  if (!(o.speed_mps > 0.0 && o.grid_m > 0.0 && o.lookahead_m > 0.0 && o.ramp_s >= 0.0 && o.turn_s >= 0.0 &&
+        o.min_clearance_m >= 0.0 && o.clearance_m >= o.min_clearance_m)) {
+    throw std::invalid_argument(
+        "ScriptedFlight: speed, grid and lookahead must be > 0, ramp and turn >= 0, 0 <= min_clearance <= clearance");
+  }
   for (double c = o.clearance_m; c >= o.min_clearance_m - 1e-9; c -= 0.1) {
     try {
       plan(world, c);
@@ -110,6 +117,10 @@ void ScriptedFlight::plan(const sim::World& world, double clearance_m) {
   std::vector<Eigen::Vector2d> cells;
   for (int k = goal; k != -1; k = parent[k]) cells.push_back(cell_xy(k % nx, k / nx));
   std::reverse(cells.begin(), cells.end());
+  if (o.exact_endpoints) {
+    cells.front() = world.start().head<2>();
+    cells.back() = world.goal().head<2>();
+  }
 
   // Shortcut: from each kept point, jump to the farthest point still in clear line of sight.
   auto segment_clear = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& c) {
@@ -170,6 +181,30 @@ void ScriptedFlight::plan(const sim::World& world, double clearance_m) {
     start_arc = end;
   }
   duration_s_ = t;
+
+  min_clearance_m_ = std::numeric_limits<double>::infinity();
+  for (double at_s = 0.0;; at_s = std::min(at_s + 0.05, total_length_m_)) {
+    const Eigen::Vector2d p = point_at_arc(at_s);
+    const double to_bounds = std::min({p.x() - b.min.x(), b.max.x() - p.x(), p.y() - b.min.y(), b.max.y() - p.y()});
+    min_clearance_m_ = std::min({min_clearance_m_, to_bounds,
+                                 world.static_signed_distance(Eigen::Vector3d(p.x(), p.y(), o.height_m))});
+    if (at_s >= total_length_m_) break;
+  }
+}
+
+FlightOptions map_flight_options() {
+  FlightOptions o;
+  o.speed_mps = 2.0;
+  o.height_m = 1.2;
+  o.height_wave_m = 0.0;
+  o.clearance_m = o.min_clearance_m = 0.7;
+  o.grid_m = 0.1;
+  o.yaw_sway_rad = 0.0;
+  o.ramp_s = 0.0;
+  o.return_leg = false;
+  o.lookahead_m = 1.0;
+  o.exact_endpoints = true;
+  return o;
 }
 
 Eigen::Vector2d ScriptedFlight::point_at_arc(double s) const {
@@ -182,9 +217,9 @@ Eigen::Vector2d ScriptedFlight::point_at_arc(double s) const {
 }
 
 double ScriptedFlight::heading_at_arc(double s, double leg_start, double leg_end) const {
-  // Toward the path 1 m ahead within the leg (from 0.5 m behind at its very end).
+  // Toward the path lookahead_m ahead within the leg (from 0.5 m behind at its very end).
   const Eigen::Vector2d p = point_at_arc(s);
-  const Eigen::Vector2d ahead = point_at_arc(std::min(s + 1.0, leg_end));
+  const Eigen::Vector2d ahead = point_at_arc(std::min(s + options_.lookahead_m, leg_end));
   const Eigen::Vector2d behind = point_at_arc(std::max(s - 0.5, leg_start));
   const Eigen::Vector2d dir = (ahead - p).norm() > 0.3 ? Eigen::Vector2d(ahead - p) : Eigen::Vector2d(p - behind);
   return std::atan2(dir.y(), dir.x());
@@ -222,4 +257,4 @@ Eigen::Isometry3d ScriptedFlight::pose(double t) const {
   return T;
 }
 
-}  // namespace kestrel::perception::bench
+}  // namespace kestrel::evaluation

@@ -1,10 +1,10 @@
-#include "mot_eval.hpp"
+#include "kestrel/evaluation/mot_eval.hpp"
 
 #include <algorithm>
 
 #include "kestrel/common/stats.hpp"
 
-namespace kestrel::perception::eval {
+namespace kestrel::evaluation {
 
 std::vector<std::uint32_t> MotEvaluator::add_frame(const std::vector<TruthAgent>& agents,
                                                    const std::vector<Hypothesis>& hyps, FrameMatch* match) {
@@ -128,4 +128,4 @@ MotSummary MotEvaluator::summary() const {
   return s;
 }
 
-}  // namespace kestrel::perception::eval
+}  // namespace kestrel::evaluation

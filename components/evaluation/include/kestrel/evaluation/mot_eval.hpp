@@ -21,7 +21,7 @@
 
 #include <Eigen/Core>
 
-namespace kestrel::perception::eval {
+namespace kestrel::evaluation {
 
 struct TruthAgent {
   std::uint32_t id = 0;
@@ -76,4 +76,4 @@ class MotEvaluator {
   std::vector<double> position_errors_, velocity_errors_;
 };
 
-}  // namespace kestrel::perception::eval
+}  // namespace kestrel::evaluation

@@ -1,5 +1,5 @@
 // The map server's inputs from a simulated flight, in-process (map server issue, items 1-2):
-// frame by frame, the vehicle on a ScriptedPath, the D455 view rendered with noise by
+// frame by frame, the vehicle on a ScriptedFlight, the D455 view rendered with noise by
 // kestrel::sim::DepthCamera, turned into perception's Scan by DepthScanBuilder and paired with
 // the obstacle list TruthObstacles makes from the agents' truth. What is truth-fed: the
 // vehicle pose (exact, no odometry error), the point classes and the obstacle list; the scan's
@@ -12,12 +12,12 @@
 #include <Eigen/Geometry>
 
 #include "kestrel/mapping/inputs.hpp"
-#include "kestrel/mapping_sim/depth_scan.hpp"
-#include "kestrel/mapping_sim/scripted_path.hpp"
-#include "kestrel/mapping_sim/truth_obstacles.hpp"
+#include "kestrel/evaluation/depth_scan.hpp"
+#include "kestrel/evaluation/scripted_flight.hpp"
+#include "kestrel/evaluation/truth_obstacles.hpp"
 #include "kestrel/sim/depth_camera.hpp"
 
-namespace kestrel::mapping_sim {
+namespace kestrel::evaluation {
 
 struct SimFeedFrame {
   double t_s = 0.0;
@@ -31,7 +31,7 @@ struct SimFeedFrame {
 
 class SimFeed {
  public:
-  SimFeed(const sim::World& world, const sim::DepthCameraConfig& camera, const PathOptions& path,
+  SimFeed(const sim::World& world, const sim::DepthCameraConfig& camera, const FlightOptions& path,
           const DepthScanConfig& scan, const TruthObstacleConfig& obstacles);
 
   int frame_count() const;  // frames over the path at the camera's rate
@@ -40,16 +40,16 @@ class SimFeed {
   // the noise-free depth into frame->depth.true_depth_m.
   bool next(SimFeedFrame* frame, bool keep_true_depth = false);
 
-  const ScriptedPath& path() const { return path_; }
+  const ScriptedFlight& path() const { return path_; }
   const sim::DepthCamera& camera() const { return camera_; }
 
  private:
   const sim::World* world_;
   sim::DepthCamera camera_;
-  ScriptedPath path_;
+  ScriptedFlight path_;
   DepthScanBuilder builder_;
   TruthObstacles obstacles_;
   int next_index_ = 0;
 };
 
-}  // namespace kestrel::mapping_sim
+}  // namespace kestrel::evaluation

@@ -24,7 +24,7 @@
 #include "kestrel/common/camera.hpp"
 #include "kestrel/mapping/inputs.hpp"
 
-namespace kestrel::mapping_sim {
+namespace kestrel::evaluation {
 
 struct DepthScanConfig {
   int pixel_stride = 1;         // 1 = all 848 x 480 pixels
@@ -64,4 +64,4 @@ class DepthScanBuilder {
   std::size_t raw_points_ = 0;
 };
 
-}  // namespace kestrel::mapping_sim
+}  // namespace kestrel::evaluation

@@ -25,11 +25,11 @@
 #include <Eigen/Geometry>
 
 #include "kestrel/common/camera.hpp"
-#include "kestrel/mapping_sim/depth_scan.hpp"
+#include "kestrel/evaluation/depth_scan.hpp"
 #include "kestrel/sim/depth_camera.hpp"
 #include "kestrel/sim/world.hpp"
 
-namespace kestrel::mapping_sim {
+namespace kestrel::evaluation {
 
 // Whether the agent's true shape, grown by dilate_m (ellipsoid semi-axes + d; cylinder radius
 // + d and height + d at both ends), shares a point with the closed box. Exact.
@@ -87,4 +87,4 @@ class VoxelTruth {
   std::vector<std::uint8_t> flags_;
 };
 
-}  // namespace kestrel::mapping_sim
+}  // namespace kestrel::evaluation

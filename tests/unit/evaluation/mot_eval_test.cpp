@@ -1,9 +1,9 @@
 // The Table I scorer (tools/bench/perception/mot_eval) on hand-made frames.
-#include "mot_eval.hpp"
+#include "kestrel/evaluation/mot_eval.hpp"
 
 #include <gtest/gtest.h>
 
-using namespace kestrel::perception::eval;
+using namespace kestrel::evaluation;
 
 namespace {
 

@@ -12,14 +12,14 @@
 #include <tuple>
 
 #include "kestrel/common/config.hpp"
-#include "kestrel/mapping_sim/depth_scan.hpp"
-#include "kestrel/mapping_sim/scripted_path.hpp"
-#include "kestrel/mapping_sim/sim_feed.hpp"
-#include "kestrel/mapping_sim/truth_obstacles.hpp"
-#include "kestrel/mapping_sim/voxel_truth.hpp"
+#include "kestrel/evaluation/depth_scan.hpp"
+#include "kestrel/evaluation/scripted_flight.hpp"
+#include "kestrel/evaluation/sim_feed.hpp"
+#include "kestrel/evaluation/truth_obstacles.hpp"
+#include "kestrel/evaluation/voxel_truth.hpp"
 #include "kestrel/sim/scenario.hpp"
 
-namespace kestrel::mapping_sim {
+namespace kestrel::evaluation {
 namespace {
 
 using Eigen::Vector3d;
@@ -297,10 +297,10 @@ TEST(VoxelTruth, FlagsOfAViewOfABox) {
   EXPECT_FALSE(truth.agent_here(w.agent_states(2.0), {30, 30, 9}));  // it has walked 2 m on
 }
 
-TEST(ScriptedPath, KeepsItsClearanceFromStartToGoalAtConstantSpeed) {
+TEST(ScriptedFlight, TheMapsPathKeepsItsClearanceFromStartToGoalAtConstantSpeed) {
   const sim::World w = sim::load_world("paper_table1");
-  PathOptions o;
-  const ScriptedPath path(w, o);
+  const FlightOptions o = map_flight_options();
+  const ScriptedFlight path(w, o);
   EXPECT_NEAR((path.position(0.0) - Vector3d(w.start().x(), w.start().y(), o.height_m)).norm(), 0.0, 1e-9);
   EXPECT_NEAR((path.position(path.duration_s()) - Vector3d(w.goal().x(), w.goal().y(), o.height_m)).norm(), 0.0, 1e-9);
   EXPECT_GE(path.length_m(), (w.goal() - w.start()).norm());
@@ -317,7 +317,7 @@ TEST(ScriptedPath, KeepsItsClearanceFromStartToGoalAtConstantSpeed) {
 
 TEST(SimFeed, FramesOfPaperTable1) {
   const sim::World w = sim::load_world("paper_table1");
-  SimFeed feed(w, sim::DepthCameraConfig{}, PathOptions{}, DepthScanConfig{}, TruthObstacleConfig{});
+  SimFeed feed(w, sim::DepthCameraConfig{}, map_flight_options(), DepthScanConfig{}, TruthObstacleConfig{});
   EXPECT_EQ(feed.frame_count(), static_cast<int>(std::floor(feed.path().duration_s() * 30.0)) + 1);
   SimFeedFrame f;
   for (int i = 0; i < 3; ++i) {
@@ -332,4 +332,4 @@ TEST(SimFeed, FramesOfPaperTable1) {
 }
 
 }  // namespace
-}  // namespace kestrel::mapping_sim
+}  // namespace kestrel::evaluation
