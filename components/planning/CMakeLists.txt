@@ -18,7 +18,11 @@ kestrel_library(NAME kestrel_planning
     src/input_checks.cpp
     src/brake.cpp
     src/yaw_planner.cpp
+    src/replan_config.cpp
+    src/fsm_inputs.cpp
     src/replan_fsm.cpp
+    src/replan_fsm_replan.cpp
+    src/replan_fsm_geometry.cpp
     src/planner_parameters.cpp
     src/flight_area.cpp
   PUBLIC_LIBS kestrel_common kestrel_trajectory kestrel_mapping Eigen3::Eigen)

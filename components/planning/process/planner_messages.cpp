@@ -149,6 +149,7 @@ void to_msg(const PlannerStatusReport& s, double now_s, kestrel_msgs::msg::Plann
   msg->header().stamp(runtime::to_time_msg(now_s));
   msg->header().frame_id(kWorldFrame);
   msg->state(static_cast<uint8_t>(s.state));
+  msg->state_reason(s.state_reason);
   msg->goal(runtime::to_point(s.goal));
   msg->local_target(runtime::to_point(s.local_target));
   msg->trajectory_id(s.trajectory_id);

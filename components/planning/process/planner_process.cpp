@@ -25,6 +25,20 @@ const char* failure_counter(const PlanResult& r) {
   return "plan_failures_limits";
 }
 
+// What degrades health, from the state machine's judgement of the last step's inputs: a stale
+// stream whether or not a goal is being flown.
+std::string input_problem(const InputAssessment& a) {
+  const auto old = [](double age_s) { return " (" + std::to_string(age_s) + " s old)"; };
+  if (!a.odometry_ok()) {
+    if (!a.odometry_present) return "no vehicle/odometry yet";
+    return a.odometry_finite ? "vehicle/odometry stale" + old(a.odometry_age_s) : "vehicle/odometry not finite";
+  }
+  if (!a.map_fresh) return a.map_present ? "map/local stale" + old(a.map_age_s) : "no map/local yet";
+  if (!a.obstacles_ok())
+    return a.obstacles_stamped ? "perception/obstacles stale" + old(a.obstacles_age_s) : "no perception/obstacles yet";
+  return "";
+}
+
 }  // namespace
 
 PlannerProcess::PlannerProcess(runtime::Node& node, const Config& config)
@@ -140,11 +154,9 @@ void PlannerProcess::step(const char* trigger) {
   in.odometry = odometry_;
   in.grid = grid_.get();
   in.grid_stamp_s = grid_stamp_s_;
-  // A stale list is not used (its constant-velocity predictions would be far off); when obstacles
-  // are required the state machine stops planning on it, else it plans without them.
-  const bool obstacles_fresh =
-      obstacles_stamp_s_ && now - *obstacles_stamp_s_ <= replan_.obstacles_timeout_s;
-  in.obstacles = obstacles_fresh ? &obstacles_ : nullptr;
+  // The state machine judges the list's age: a stale one is not used (when obstacles are required
+  // it stops planning, else it plans without them).
+  in.obstacles = &obstacles_;
   in.obstacles_stamp_s = obstacles_stamp_s_;
   if (setpoint_) {
     CommandedState c = setpoint_->state;
@@ -153,11 +165,12 @@ void PlannerProcess::step(const char* trigger) {
   }
 
   const StepOutput out = fsm_.step(in);
+  inputs_ = out.inputs;
   runtime::Health& h = node_.health();
   h.record_ms("step", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
 
   if (out.trajectory) {
-    msgs::to_msg(*out.trajectory, obstacles_fresh ? *obstacles_stamp_s_ : 0.0, &trajectory_msg_);
+    msgs::to_msg(*out.trajectory, out.inputs.obstacles_fresh ? *obstacles_stamp_s_ : 0.0, &trajectory_msg_);
     trajectory_pub_.publish(trajectory_msg_);
     published_.add(out.trajectory->trajectory_id, out.trajectory->start_time_s);
     spdlog::debug("trajectory {} ({}; {}; joins {})", out.trajectory->trajectory_id, out.reason.empty() ? "brake" : out.reason,
@@ -180,19 +193,18 @@ void PlannerProcess::step(const char* trigger) {
 
   const PlannerStatusReport& s = out.status;
   if (s.state == PlannerState::kFailed || s.state == PlannerState::kGoalReached) goal_received_ns_.reset();
-  if (s.state != last_state_) {
-    if (s.state == PlannerState::kEmergencyStop || s.state == PlannerState::kFailed) {
-      spdlog::warn("{} -> {} ({}): {}", to_string(last_state_), to_string(s.state), trigger, s.last_failure);
+  for (const StateTransition& t : out.transitions) {
+    if (t.to == PlannerState::kEmergencyStop || t.to == PlannerState::kFailed) {
+      spdlog::warn("{} -> {} ({}): {}", to_string(t.from), to_string(t.to), trigger, t.why);
     } else {
-      spdlog::info("{} -> {} ({})", to_string(last_state_), to_string(s.state), trigger);
+      spdlog::info("{} -> {} ({}): {}", to_string(t.from), to_string(t.to), trigger, t.why);
     }
-    last_state_ = s.state;
   }
   if (!s.last_failure.empty() && s.last_failure != last_logged_failure_) {
     spdlog::debug("{}", s.last_failure);
     last_logged_failure_ = s.last_failure;
   }
-  if (out.replanned || out.trajectory) publish_status(now);
+  if (out.replanned || out.trajectory || !out.transitions.empty()) publish_status(now);
 }
 
 void PlannerProcess::after_replan(const StepOutput& out) {
@@ -230,23 +242,10 @@ void PlannerProcess::update_health() {
   h.set_counter("rejected_goals", s.rejected_goals);
   h.set_counter("emergency_stops", s.emergency_stops);
   h.set_counter("escapes", s.escapes);
+  h.set_counter("state_transitions", s.transitions);
 
-  // Inputs: a stale stream degrades health whether or not a goal is being flown.
-  const double now = runtime::now_s();
-  const ReplanConfig& r = replan_;
-  std::string problem;
-  if (!odometry_ || now - odometry_->stamp_s > r.odometry_timeout_s) {
-    problem = odometry_ ? "vehicle/odometry stale (" + std::to_string(now - odometry_->stamp_s) + " s old)"
-                        : "no vehicle/odometry yet";
-  } else if (!grid_ || now - grid_stamp_s_ > r.map_timeout_s) {
-    problem = grid_ ? "map/local stale (" + std::to_string(now - grid_stamp_s_) + " s old)" : "no map/local yet";
-  } else if (r.obstacles_required && (!obstacles_stamp_s_ || now - *obstacles_stamp_s_ > r.obstacles_timeout_s)) {
-    problem = obstacles_stamp_s_
-                  ? "perception/obstacles stale (" + std::to_string(now - *obstacles_stamp_s_) + " s old)"
-                  : "no perception/obstacles yet";
-  } else if (s.state == PlannerState::kEmergencyStop) {
-    problem = "emergency stop: " + s.last_failure;
-  }
+  std::string problem = input_problem(inputs_);
+  if (problem.empty() && s.state == PlannerState::kEmergencyStop) problem = "emergency stop: " + s.last_failure;
   if (!problem.empty()) {
     h.report_error(problem);
   } else {

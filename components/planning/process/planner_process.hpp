@@ -59,10 +59,10 @@ class PlannerProcess {
   std::vector<MovingEllipsoid> obstacles_;
   std::optional<double> obstacles_stamp_s_;
   std::optional<msgs::Setpoint> setpoint_;
+  InputAssessment inputs_;  // the state machine's judgement of the last step's inputs (health reads it)
   PublishedTrajectories published_;
 
   std::optional<int64_t> goal_received_ns_;  // until the goal's first trajectory is out
-  PlannerState last_state_ = PlannerState::kWaitingForGoal;
   std::string last_logged_failure_;
   double last_status_s_ = -1e300;
   uint64_t trajectories_published_ = 0;

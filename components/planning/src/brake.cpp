@@ -134,7 +134,8 @@ double max_control_acceleration(const Trajectory& t) {
   return worst;
 }
 
-Trajectory brake_trajectory(const BoundaryState& s, double start_time_s, double decel, double max_control_accel) {
+Trajectory brake_trajectory(const BoundaryState& s, double start_time_s, const BrakeLimits& limits) {
+  const double decel = limits.deceleration_mps2;
   if (!(decel > 0.0)) throw std::invalid_argument("brake_trajectory: deceleration must be positive");
   const double speed = s.velocity.norm();
   if (speed < 0.05 && s.acceleration.norm() < 0.05) return hold_trajectory(s.position, start_time_s);
@@ -142,14 +143,16 @@ Trajectory brake_trajectory(const BoundaryState& s, double start_time_s, double 
   // from the current acceleration.
   const double t_stop = speed / decel;
   const double total = std::max(0.6, 1.5 * t_stop + 0.3);
-  return fit_reference(s, Manoeuvre{Eigen::Vector3d::Zero(), 0.0}, decel, start_time_s, total, 12, max_control_accel);
+  return fit_reference(s, Manoeuvre{Eigen::Vector3d::Zero(), 0.0}, decel, start_time_s, total, 12,
+                       limits.max_control_acceleration_mps2);
 }
 
-Trajectory evasive_brake_trajectory(const BoundaryState& s, double start_time_s, double decel,
-                                    const mapping::LocalGrid* grid, const PredictedObstacles& obstacles,
-                                    const TrajectoryCheckConfig& band, double max_speed_mps, double push_s,
-                                    double max_control_accel) {
+Trajectory evasive_brake_trajectory(const BoundaryState& s, double start_time_s, const BrakeOptions& o) {
+  const double decel = o.limits.deceleration_mps2;
   if (!(decel > 0.0)) throw std::invalid_argument("evasive_brake_trajectory: deceleration must be positive");
+  static const PredictedObstacles kNone;
+  const PredictedObstacles& obstacles = o.obstacles ? *o.obstacles : kNone;
+  const double push_s = o.push_s;
   std::vector<Manoeuvre> candidates;
   candidates.push_back({Eigen::Vector3d::Zero(), 0.0});  // the straight brake
   for (double push : {0.5 * push_s, push_s, 2.0 * push_s}) {
@@ -167,15 +170,15 @@ Trajectory evasive_brake_trajectory(const BoundaryState& s, double start_time_s,
     // A push may not speed the vehicle up beyond what it has or max_speed_mps.
     Eigen::Vector3d p_end, v_end;
     simulate(s, m, decel, m.push_s, &p_end, &v_end);
-    if (m.push_s > 0.0 && v_end.norm() > std::max(max_speed_mps, s.velocity.norm()) + 1e-9) continue;
+    if (m.push_s > 0.0 && v_end.norm() > std::max(o.max_speed_mps, s.velocity.norm()) + 1e-9) continue;
     // (A push that reaches the speed limit sooner is covered by the shorter pushes.)
-    const Trajectory t = fit_manoeuvre(s, m, decel, start_time_s, max_control_accel);
+    const Trajectory t = fit_manoeuvre(s, m, decel, start_time_s, o.limits.max_control_acceleration_mps2);
     const UniformBspline b = t.position_spline();
     double score = std::numeric_limits<double>::infinity();
     for (double dt = 0.0; dt <= 2.5 + 1e-9 && score > -std::numeric_limits<double>::infinity(); dt += 0.02) {
       const double ts = start_time_s + dt;
       const Eigen::Vector3d p = b.position(ts);
-      if (!band.inside_box(p) || (grid && grid->inflated(p))) {
+      if (!o.band.inside_box(p) || (o.grid && o.grid->inflated(p))) {
         score = -std::numeric_limits<double>::infinity();
         break;
       }

@@ -113,8 +113,8 @@ PlannerParameters load_planner_parameters(const Config& root) {
   r.local_target_distance_m = root.get_double("local_target.distance_m", 0.5, 100.0);
   if (r.local_target_distance_m > s.horizon_m) root.fail("local_target.distance_m", "must not exceed search.horizon_m");
   r.emergency_timeout_s = root.get_double("emergency.timeout_s", 0.0, 10.0);
-  r.brake_deceleration_mps2 = root.get_double("emergency.brake_deceleration_mps2", 0.1, 50.0);
-  r.brake_max_control_acceleration_mps2 = root.get_double("emergency.max_control_acceleration_mps2", 0.5, 100.0);
+  r.brake.deceleration_mps2 = root.get_double("emergency.brake_deceleration_mps2", 0.1, 50.0);
+  r.brake.max_control_acceleration_mps2 = root.get_double("emergency.max_control_acceleration_mps2", 0.5, 100.0);
   r.escape_horizon_m = root.get_double("emergency.escape_horizon_m", 0.0, 100.0);
   r.escape_shrink_m = root.get_double("emergency.escape_shrink_m", 0.0, 2.0);
   r.escape_max_expansions = root.get_int("emergency.escape_max_expansions", 1, 10000000);

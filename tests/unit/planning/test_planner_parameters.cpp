@@ -84,7 +84,8 @@ TEST(PlannerParameters, TheShippedValuesAreTheLibraryDefaults) {
   EXPECT_EQ(p.replan.no_replan_distance_m, r.no_replan_distance_m);
   EXPECT_EQ(p.replan.local_target_distance_m, r.local_target_distance_m);
   EXPECT_EQ(p.replan.emergency_timeout_s, r.emergency_timeout_s);
-  EXPECT_EQ(p.replan.brake_deceleration_mps2, r.brake_deceleration_mps2);
+  EXPECT_EQ(p.replan.brake.deceleration_mps2, r.brake.deceleration_mps2);
+  EXPECT_EQ(p.replan.brake.max_control_acceleration_mps2, r.brake.max_control_acceleration_mps2);
   EXPECT_EQ(p.replan.escape_horizon_m, r.escape_horizon_m);
   EXPECT_EQ(p.replan.escape_shrink_m, r.escape_shrink_m);
   EXPECT_EQ(p.replan.escape_max_expansions, r.escape_max_expansions);

@@ -246,6 +246,16 @@ TEST(PredictedObstacles, CandidateFilterNeverMissesACollision) {
   }
 }
 
+// A 4 m/s^2 brake within 5.5 m/s^2 of control-point acceleration, pushes up to 2.5 m/s, no map.
+BrakeOptions evasive_options(const PredictedObstacles* obstacles, const TrajectoryCheckConfig& box) {
+  BrakeOptions o;
+  o.limits = {4.0, 5.5};
+  o.obstacles = obstacles;
+  o.band = box;
+  o.max_speed_mps = 2.5;
+  return o;
+}
+
 TEST(EvasiveBrake, StepsAsideFromAWalkerInsteadOfStoppingInItsWay) {
   // Hovering vehicle; a walker 2.5 m away on the -y side comes straight at it at 1.5 m/s.
   BoundaryState s;
@@ -255,7 +265,7 @@ TEST(EvasiveBrake, StepsAsideFromAWalkerInsteadOfStoppingInItsWay) {
   TrajectoryCheckConfig box;
   box.min_altitude_m = 0.5;
   box.max_altitude_m = 2.0;
-  const Trajectory t = evasive_brake_trajectory(s, 0.0, 4.0, nullptr, obs, box, 2.5);
+  const Trajectory t = evasive_brake_trajectory(s, 0.0, evasive_options(&obs, box));
   const UniformBspline b = t.position_spline();
   double worst = 1e9;
   for (double ts = 0.0; ts <= 2.5; ts += 0.02) worst = std::min(worst, obs.mahalanobis_sq(0, b.position(ts), ts));
@@ -263,7 +273,7 @@ TEST(EvasiveBrake, StepsAsideFromAWalkerInsteadOfStoppingInItsWay) {
   EXPECT_LT(b.velocity(b.end_time()).norm(), 1e-9);  // and ends at rest
   EXPECT_LT((b.position(0.0) - s.position).norm(), 1e-12);
   // A plain brake would have stayed in the walker's path.
-  const UniformBspline stay = brake_trajectory(s, 0.0, 4.0).position_spline();
+  const UniformBspline stay = brake_trajectory(s, 0.0, evasive_options(&obs, box).limits).position_spline();
   double stay_worst = 1e9;
   for (double ts = 0.0; ts <= 2.5; ts += 0.02)
     stay_worst = std::min(stay_worst, obs.mahalanobis_sq(0, stay.position(ts), ts));
@@ -277,7 +287,7 @@ TEST(EvasiveBrake, KeepsTheStartStateAndComesToRest) {
   s.acceleration = Vector3d(-1.0, 0.5, 0.0);
   const PredictedObstacles none;
   TrajectoryCheckConfig box;
-  const Trajectory t = evasive_brake_trajectory(s, 5.0, 4.0, nullptr, none, box, 2.5);
+  const Trajectory t = evasive_brake_trajectory(s, 5.0, evasive_options(&none, box));
   const UniformBspline b = t.position_spline();
   EXPECT_LT((b.position(5.0) - s.position).norm(), 1e-12);
   EXPECT_LT((b.velocity(5.0) - s.velocity).norm(), 1e-9);

@@ -265,6 +265,7 @@ TEST(PlannerMessages, TrajectoryAndStatusOut) {
   s.failures = 2;
   s.total_ms = 1.5;
   s.last_failure = "no safe plan in time";
+  s.state_reason = "no safe plan in time (search: no path)";
   kestrel_msgs::msg::PlannerStatus st;
   msgs::to_msg(s, 10.0, &st);
   EXPECT_EQ(st.state(), kestrel_msgs::msg::PlannerStatus_Constants::EMERGENCY_STOP);
@@ -273,6 +274,7 @@ TEST(PlannerMessages, TrajectoryAndStatusOut) {
   EXPECT_EQ(st.failures(), 2u);
   EXPECT_EQ(st.total_ms(), 1.5);
   EXPECT_EQ(st.last_failure(), "no safe plan in time");
+  EXPECT_EQ(st.state_reason(), "no safe plan in time (search: no path)");
   EXPECT_EQ(st.header().stamp().sec(), 10);
 }
 

@@ -27,19 +27,35 @@
 
 namespace kestrel::planning {
 
-Trajectory brake_trajectory(const BoundaryState& state, double start_time_s, double deceleration_mps2,
-                            double max_control_acceleration_mps2 = 5.5);
+// The planner's braking limits: every brake, hold and turn in place it publishes, and the
+// stopping time its replan rules assume (ReplanConfig::brake; emergency.* in planner.yaml).
+struct BrakeLimits {
+  double deceleration_mps2 = 4.0;  // of the constant-deceleration reference
+  // The B-spline's acceleration control points stay within this, below kestrel-fc-bridge's
+  // trajectory.max_acceleration_mps2 (6), which refuses anything above.
+  double max_control_acceleration_mps2 = 5.5;
+};
+
+// What the evasive brake chooses among: its limits, where it may not go (the map's inflated
+// voxels, the flight box of `band`), whom it keeps away from, and how fast a push may make it.
+struct BrakeOptions {
+  BrakeLimits limits;
+  const mapping::LocalGrid* grid = nullptr;          // none: no static obstacles
+  const PredictedObstacles* obstacles = nullptr;     // none: the straight brake
+  TrajectoryCheckConfig band;                        // its inside_box() is the flight box
+  double max_speed_mps = 0.0;                        // a push ends no faster than this or the current speed
+  double push_s = 0.5;                               // pushes of push_s / 2, push_s and 2 push_s
+};
+
+Trajectory brake_trajectory(const BoundaryState& state, double start_time_s, const BrakeLimits& limits);
 Trajectory hold_trajectory(const Eigen::Vector3d& position, double start_time_s);
 
 // Candidates: the straight brake, and for each of 16 horizontal and 2 vertical directions a push
-// of push_s / 2, push_s or 2 push_s then a brake (pushes that would end faster than
-// max(max_speed_mps, current speed) are skipped). Score: the smallest
+// of push_s / 2, push_s or 2 push_s at the brake deceleration, then a brake (pushes that would
+// end faster than max(max_speed_mps, current speed) are skipped). Score: the smallest
 // (p - c_j(t))^T Θ_j (p - c_j(t)) over the samples (every 0.02 s for 2.5 s), -inf when a sample
 // is in an inflated voxel or outside the flight box.
-Trajectory evasive_brake_trajectory(const BoundaryState& state, double start_time_s, double deceleration_mps2,
-                                    const mapping::LocalGrid* grid, const PredictedObstacles& obstacles,
-                                    const TrajectoryCheckConfig& band, double max_speed_mps, double push_s = 0.5,
-                                    double max_control_acceleration_mps2 = 5.5);
+Trajectory evasive_brake_trajectory(const BoundaryState& state, double start_time_s, const BrakeOptions& options);
 
 // The largest acceleration control point (Q_i - 2 Q_{i+1} + Q_{i+2}) / dt^2, m/s^2.
 double max_control_acceleration(const Trajectory& t);

@@ -31,8 +31,15 @@
 // Bad input never produces a trajectory through an obstacle and never throws: a goal that is not
 // finite, outside the map bounds or (when the map covers it) inside an inflated voxel is refused
 // (FAILED, the vehicle holds or brakes); non-finite or stale odometry, a missing or stale map
-// (and, when required, a missing or stale obstacle list) stop planning (brake if moving); degenerate ellipsoids are repaired (input_checks.hpp). Every
-// case is counted and named in the status. Not thread safe.
+// (and, when required, a missing or stale obstacle list) stop planning (brake if moving);
+// degenerate ellipsoids are repaired (input_checks.hpp). Every case is counted and named in the
+// status. Not thread safe.
+//
+// A step judges its inputs once (assess_inputs, fsm_inputs.hpp) and runs its phases in order:
+// goal commands, bad inputs, the goal against the map, the current trajectory's check, the held
+// goal, the replan's reason, the replan (replan_fsm.cpp, replan_fsm_replan.cpp). Every state
+// change goes through transition(), which records it (StepOutput::transitions), counts it and
+// keeps its reason (PlannerStatusReport::state_reason, planner/status's state_reason).
 #pragma once
 
 #include <Eigen/Core>
@@ -43,11 +50,12 @@
 
 #include "kestrel/common/ellipsoid.hpp"
 #include "kestrel/mapping/local_grid.hpp"
-#include "kestrel/planning/input_checks.hpp"
+#include "kestrel/planning/fsm_inputs.hpp"
 #include "kestrel/planning/planner.hpp"
 #include "kestrel/planning/predicted_obstacles.hpp"
+#include "kestrel/planning/replan_config.hpp"
+#include "kestrel/planning/trajectory_checker.hpp"
 #include "kestrel/planning/trajectory_types.hpp"
-#include "kestrel/planning/yaw_planner.hpp"
 
 namespace kestrel::planning {
 
@@ -62,89 +70,10 @@ enum class PlannerState : uint8_t {
 };
 const char* to_string(PlannerState s);
 
-struct ReplanConfig {
-  double period_s = 0.1;                 // periodic replanning (10 Hz)
-  double latency_s = 0.05;               // a plan starts this far ahead of now
-  double max_tracking_error_m = 0.5;     // farther from the trajectory: replan from odometry
-  double goal_tolerance_m = 0.3;         // goal reached within this distance ...
-  double goal_speed_tolerance_mps = 0.3;  // ... and below this speed
-  double no_replan_distance_m = 1.0;     // no periodic replans this close to the goal while safe
-  double local_target_distance_m = 4.0;  // farther goals are approached through a local target
-  double emergency_timeout_s = 0.3;      // unsafe and no safe plan for this long: brake
-  double brake_deceleration_mps2 = 4.0;
-  // Brake B-splines keep their acceleration control points within this (brake.hpp), below
-  // kestrel-fc-bridge's trajectory.max_acceleration_mps2 (6), which refuses anything above.
-  double brake_max_control_acceleration_mps2 = 5.5;
-  // Escape: while the trajectory is unsafe and no plan reaches the (local) goal, a plan that only
-  // gets escape_horizon_m away is tried, then one that also gives up escape_shrink_m of the
-  // obstacles' inflation, before braking in place — a walker keeps walking into a vehicle that
-  // stopped. 0 disables either.
-  double escape_horizon_m = 1.5;
-  double escape_shrink_m = 0.15;
-  int escape_max_expansions = 100;  // search budget of each escape attempt (keeps a bad step's time bounded)
-  double odometry_timeout_s = 0.2;
-  double map_timeout_s = 0.5;
-  // Moving obstacles: when required, a missing or stale obstacle list (FsmInputs::obstacles_stamp_s
-  // older than obstacles_timeout_s) stops planning like a stale map does. Off by default for
-  // in-process callers that hand over known obstacles (benchmarks, tests); kestrel-planner
-  // turns it on (process.obstacles_required).
-  bool obstacles_required = false;
-  double obstacles_timeout_s = 0.3;
-  // A periodic replan is due this much before period_s has passed: absorbs the jitter of a
-  // caller that steps on a timer (kestrel-planner: half its step interval). 0: exact.
-  double period_slack_s = 0.0;
-  // When obstacles are required, a periodic replan (and an emergency-stop recovery) that falls due
-  // between two obstacle lists waits for the next one, up to this long past due: plans then use a
-  // list that is one perception latency old, not up to one camera frame older (the depth ->
-  // trajectory latency). A replan for a predicted collision never waits. 0: replan when due.
-  double fresh_obstacles_wait_s = 0.0;
-  Eigen::Vector3d bounds_min_m = Eigen::Vector3d(-1e3, -1e3, 0.0);  // the map: goals must lie inside
-  Eigen::Vector3d bounds_max_m = Eigen::Vector3d(1e3, 1e3, 10.0);
-  // Predict moving obstacles as stopping at the map bounds (the room's walls) instead of walking
-  // through them.
-  bool bound_predictions = true;
-  ObstacleSanitizeConfig obstacles;
-  YawConfig yaw;
-  void validate() const;
-};
-
-struct Odometry {
-  double stamp_s = 0.0;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-  double yaw_rad = 0.0;
-};
-
-// What the flight controller is being commanded right now (kestrel-fc-bridge's vehicle/setpoint).
-// While the bridge flies its own rule (hold, take-off, brake) rather than one of this planner's
-// trajectories, plans start from this state, so the bridge can switch to them without a jump.
-struct CommandedState {
-  double stamp_s = 0.0;  // when the setpoint was commanded
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
-  double yaw_rad = 0.0;
-  double yaw_rate_radps = 0.0;
-  bool from_planner = false;  // a sample of one of this planner's trajectories
-};
-
-struct FsmInputs {
-  double now_s = 0.0;
-  std::optional<Odometry> odometry;                         // latest received, if any
-  const mapping::LocalGrid* grid = nullptr;                 // latest local map, if any
-  double grid_stamp_s = 0.0;
-  const std::vector<MovingEllipsoid>* obstacles = nullptr;  // latest moving obstacles (stamps inside)
-  // When the latest obstacle list was measured (its depth stamp); nullopt: none received yet.
-  // Only read when ReplanConfig::obstacles_required.
-  std::optional<double> obstacles_stamp_s;
-  // Ignored when older than odometry_timeout_s, or when it samples one of this planner's
-  // trajectories (from_planner: the planner's own trajectory is the exact continuation then).
-  std::optional<CommandedState> commanded;
-};
-
 // Mirrors kestrel_msgs/PlannerStatus (plus input counters the health report carries).
 struct PlannerStatusReport {
   PlannerState state = PlannerState::kWaitingForGoal;
+  std::string state_reason;  // why the machine is in `state` (its last transition's reason)
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();
   Eigen::Vector3d local_target = Eigen::Vector3d::Zero();
   uint32_t trajectory_id = 0;
@@ -155,11 +84,19 @@ struct PlannerStatusReport {
   uint32_t bad_odometry = 0, stale_map = 0, repaired_obstacles = 0, rejected_goals = 0, emergency_stops = 0;
   uint32_t escapes = 0;  // escape plans flown
   uint32_t stale_obstacles = 0;  // steps with a goal but a missing or stale obstacle list (when required)
+  uint32_t transitions = 0;      // state changes
+};
+
+struct StateTransition {
+  PlannerState from, to;
+  std::string why;
 };
 
 struct StepOutput {
   std::optional<Trajectory> trajectory;  // publish when set
   PlannerStatusReport status;
+  InputAssessment inputs;                 // how this step judged its inputs
+  std::vector<StateTransition> transitions;  // this step's state changes, in order
   bool replanned = false;                 // a plan was attempted this step
   std::optional<PlanResult> plan;         // its result (timings, failure)
   std::string reason;                     // why it replanned: "goal", "period", "collision", ...
@@ -184,17 +121,54 @@ class ReplanFsm {
     BoundaryState state;
     double yaw, yaw_rate;
   };
+  // One step's inputs, their assessment and what the phases found and decided so far.
+  struct Step {
+    Step(const FsmInputs& inputs_in, const InputAssessment& assessment) : in(inputs_in), inputs(assessment) {}
+    const FsmInputs& in;
+    InputAssessment inputs;
+    const mapping::LocalGrid* grid = nullptr;  // the map when fresh
+    ObstacleSanitizeReport repaired;
+    bool new_obstacles = false;  // an obstacle list arrived since the previous step
+    std::string reason;          // why it replans, once known
+    CheckResult current_check;   // the current trajectory's check
+    bool tracking_lost = false;
+    StepOutput out;
+  };
+
+  // The phases of a step, in the order step() runs them; each returns true when the step ends there.
+  void take_obstacles(Step& s);
+  void take_goal_commands(Step& s);
+  bool stop_for_bad_inputs(Step& s);
+  bool refuse_goal_on_the_map(Step& s);
+  void check_current_trajectory(Step& s);
+  bool hold_at_the_goal(Step& s);
+  bool choose_replan_reason(Step& s);
+  void replan(Step& s);
+  // Parts of replan().
+  PlanRequest plan_request(const Step& s, const Start& start);
+  bool turn_toward_the_goal_first(Step& s, const Start& start, const PlanRequest& req);
+  PlanResult plan_with_escapes(Step& s, const PlanRequest& req);
+  void take_plan_result(Step& s, const Start& start, PlanResult res);
+
+  // Every state change: records it in the step's output, counts it and keeps its reason. A call
+  // with the state unchanged only updates the reason.
+  void transition(PlannerState to, std::string why);
+  // Brakes from plan_start() with an evasive brake, or, while the bridge flies a rule of its own,
+  // leaves the stop to it; counts an emergency stop unless already in one. The caller moves to the
+  // state it lands in. false: no trajectory and no usable odometry, nothing to brake from (the
+  // flight controller keeps holding).
+  bool brake(Step& s, const std::string& why);
+  void emergency_stop(Step& s, const std::string& why);  // brake(), then EMERGENCY_STOP
+  void publish(Trajectory t, StepOutput* out);
+
   // from_odometry: ignore the current trajectory (none, or the vehicle drifted off it). A fresh
   // commanded state not sampled from this planner's trajectories takes precedence over both.
-  Start plan_start(const FsmInputs& in, bool from_odometry) const;
-  bool follows_commanded(const FsmInputs& in) const;
-  bool commanded_fresh(const FsmInputs& in) const;
+  Start plan_start(const Step& s, bool from_odometry) const;
   bool goal_refused(const Eigen::Vector3d& goal, const mapping::LocalGrid* grid, std::string* why) const;
   // The goal, or a point local_target_distance_m toward it; *is_goal tells which.
   Eigen::Vector3d local_target(const Eigen::Vector3d& from, const mapping::LocalGrid* grid, bool* is_goal) const;
-  void publish(Trajectory t, StepOutput* out);
-  void brake(const FsmInputs& in, const std::string& why, StepOutput* out);
   bool trajectory_moving(double t) const;
+  bool brake_needed(double now) const { return trajectory_moving(now) && !current_is_brake_; }
   Eigen::Vector3d prediction_min() const;
   Eigen::Vector3d prediction_max() const;
   // The current obstacles predicted from `now` with the final check's clearance (safety checks, brakes).
@@ -204,6 +178,7 @@ class ReplanFsm {
   ReplanConfig config_;
   Planner planner_;
   PlannerStatusReport status_;
+  std::vector<StateTransition> transitions_;  // the running step's
   std::optional<Eigen::Vector3d> pending_goal_;
   bool pending_cancel_ = false;
   std::optional<Eigen::Vector3d> goal_;
