@@ -139,6 +139,21 @@ std::string from_msg(const kestrel_msgs::msg::PositionSetpoint& msg, Setpoint* o
   return "";
 }
 
+std::string from_msg(const kestrel_msgs::msg::VehicleStatus& msg, VehicleState* out) {
+  namespace C = kestrel_msgs::msg::VehicleStatus_Constants;
+  static_assert(static_cast<uint8_t>(FlightPhase::kGround) == C::PHASE_GROUND &&
+                    static_cast<uint8_t>(FlightPhase::kTakingOff) == C::PHASE_TAKING_OFF &&
+                    static_cast<uint8_t>(FlightPhase::kAirborne) == C::PHASE_AIRBORNE &&
+                    static_cast<uint8_t>(FlightPhase::kLanding) == C::PHASE_LANDING,
+                "FlightPhase must match VehicleStatus PHASE_*");
+  if (msg.flight_phase() > C::PHASE_LANDING)
+    return "vehicle/status: unknown flight phase " + std::to_string(msg.flight_phase());
+  out->stamp_s = runtime::to_seconds(msg.header().stamp());
+  out->armed = msg.armed();
+  out->phase = static_cast<FlightPhase>(msg.flight_phase());
+  return "";
+}
+
 void to_msg(const Trajectory& t, double obstacles_stamp_s, kestrel_msgs::msg::BsplineTrajectory* msg) {
   msg->header().stamp(obstacles_stamp_s > 0.0 ? runtime::to_time_msg(obstacles_stamp_s) : builtin_interfaces::msg::Time{});
   msg->header().frame_id(kWorldFrame);

@@ -20,6 +20,7 @@
 #include "kestrel_msgs/msg/ObstacleArray.h"
 #include "kestrel_msgs/msg/PlannerStatus.h"
 #include "kestrel_msgs/msg/PositionSetpoint.h"
+#include "kestrel_msgs/msg/VehicleStatus.h"
 #include "nav_msgs/msg/Odometry.h"
 
 namespace kestrel::planning::msgs {
@@ -62,6 +63,10 @@ struct Setpoint {
 // vehicle/setpoint (kestrel-fc-bridge). Refused: non-finite values, a frame other than "world"
 // (or empty), an unknown source.
 std::string from_msg(const kestrel_msgs::msg::PositionSetpoint& msg, Setpoint* out);
+
+// vehicle/status (kestrel-fc-bridge): armed, the flight phase and the header stamp. Refused: an
+// unknown flight phase.
+std::string from_msg(const kestrel_msgs::msg::VehicleStatus& msg, VehicleState* out);
 
 // planner/trajectory: header.stamp = obstacles_stamp_s (the depth stamp of the newest obstacle
 // list the plan used; 0 when none), frame "world"; start_time on the system clock.

@@ -26,8 +26,10 @@ const char* failure_counter(const PlanResult& r) {
 }
 
 // What degrades health, from the state machine's judgement of the last step's inputs: a stale
-// stream whether or not a goal is being flown.
+// stream whether or not a goal is being flown, except while the vehicle is on the ground or
+// landing (the camera sees the floor; the state machine rests).
 std::string input_problem(const InputAssessment& a) {
+  if (a.vehicle_rests()) return "";
   const auto old = [](double age_s) { return " (" + std::to_string(age_s) + " s old)"; };
   if (!a.odometry_ok()) {
     if (!a.odometry_present) return "no vehicle/odometry yet";
@@ -71,6 +73,8 @@ PlannerProcess::PlannerProcess(runtime::Node& node, const Config& config)
       node, topics::planner_goal,
       runtime::Subscriber<geometry_msgs::msg::PoseStamped>::Callback(
           [this](const geometry_msgs::msg::PoseStamped& m, const runtime::SampleMeta& meta) { on_goal(m, meta); }));
+  vehicle_status_sub_ = std::make_unique<runtime::Subscriber<kestrel_msgs::msg::VehicleStatus>>(
+      node, topics::vehicle_status, [this](const kestrel_msgs::msg::VehicleStatus& m) { on_vehicle_status(m); });
   if (p.plan_from_setpoints) {
     setpoint_sub_ = std::make_unique<runtime::Subscriber<kestrel_msgs::msg::PositionSetpoint>>(
         node, topics::vehicle_setpoint, [this](const kestrel_msgs::msg::PositionSetpoint& m) { on_setpoint(m); });
@@ -95,6 +99,7 @@ PlannerProcess::~PlannerProcess() {
   obstacles_sub_.reset();
   goal_sub_.reset();
   setpoint_sub_.reset();
+  vehicle_status_sub_.reset();
 }
 
 void PlannerProcess::bad_input(const std::string& counter, const std::string& why) {
@@ -146,6 +151,13 @@ void PlannerProcess::on_setpoint(const kestrel_msgs::msg::PositionSetpoint& msg)
   setpoint_ = s;
 }
 
+void PlannerProcess::on_vehicle_status(const kestrel_msgs::msg::VehicleStatus& msg) {
+  VehicleState v;
+  const std::string why = msgs::from_msg(msg, &v);
+  if (!why.empty()) return bad_input("vehicle_status_malformed", why);
+  vehicle_ = v;
+}
+
 void PlannerProcess::step(const char* trigger) {
   const double now = runtime::now_s();
   const auto t0 = std::chrono::steady_clock::now();
@@ -158,6 +170,7 @@ void PlannerProcess::step(const char* trigger) {
   // it stops planning, else it plans without them).
   in.obstacles = &obstacles_;
   in.obstacles_stamp_s = obstacles_stamp_s_;
+  in.vehicle = vehicle_;
   if (setpoint_) {
     CommandedState c = setpoint_->state;
     c.from_planner = published_.flies_ours(setpoint_->from_trajectory, setpoint_->trajectory_id, c.stamp_s);

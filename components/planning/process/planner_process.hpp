@@ -1,5 +1,6 @@
 // kestrel-planner: the DDS shell around kestrel::planning::ReplanFsm (planner issue, item 4).
-//   in:  vehicle/odometry, map/local, perception/obstacles, planner/goal, vehicle/setpoint
+//   in:  vehicle/odometry, map/local, perception/obstacles, planner/goal, vehicle/setpoint,
+//        vehicle/status (disarmed on the ground, the state machine rests)
 //   out: planner/trajectory (each new plan or brake), planner/status (every replan and at
 //        process.status_rate_hz), system/health "planner" (timings, counters per failure reason)
 //
@@ -42,6 +43,7 @@ class PlannerProcess {
   void on_obstacles(const kestrel_msgs::msg::ObstacleArray& msg);
   void on_goal(const geometry_msgs::msg::PoseStamped& msg, const runtime::SampleMeta& meta);
   void on_setpoint(const kestrel_msgs::msg::PositionSetpoint& msg);
+  void on_vehicle_status(const kestrel_msgs::msg::VehicleStatus& msg);
   void step(const char* trigger);
   void after_replan(const StepOutput& out);
   void publish_status(double now_s);
@@ -59,6 +61,7 @@ class PlannerProcess {
   std::vector<MovingEllipsoid> obstacles_;
   std::optional<double> obstacles_stamp_s_;
   std::optional<msgs::Setpoint> setpoint_;
+  std::optional<VehicleState> vehicle_;
   InputAssessment inputs_;  // the state machine's judgement of the last step's inputs (health reads it)
   PublishedTrajectories published_;
 
@@ -77,6 +80,7 @@ class PlannerProcess {
   std::unique_ptr<runtime::Subscriber<kestrel_msgs::msg::ObstacleArray>> obstacles_sub_;
   std::unique_ptr<runtime::Subscriber<geometry_msgs::msg::PoseStamped>> goal_sub_;
   std::unique_ptr<runtime::Subscriber<kestrel_msgs::msg::PositionSetpoint>> setpoint_sub_;
+  std::unique_ptr<runtime::Subscriber<kestrel_msgs::msg::VehicleStatus>> vehicle_status_sub_;
 };
 
 }  // namespace kestrel::planning

@@ -51,6 +51,13 @@ InputAssessment assess_inputs(const FsmInputs& in, const ReplanConfig& config) {
                         fresh(c.stamp_s, now, config.odometry_timeout_s);
     a.commanded_from_planner = c.from_planner;
   }
+  if (in.vehicle) {
+    a.vehicle_known = fresh(in.vehicle->stamp_s, now, config.vehicle_status_timeout_s);
+    const FlightPhase phase = in.vehicle->phase;
+    a.vehicle_on_ground = a.vehicle_known && (phase == FlightPhase::kGround || !in.vehicle->armed);
+    a.vehicle_landing = a.vehicle_known && !a.vehicle_on_ground && phase == FlightPhase::kLanding;
+    a.vehicle_airborne = a.vehicle_known && !a.vehicle_on_ground && phase == FlightPhase::kAirborne;
+  }
   return a;
 }
 

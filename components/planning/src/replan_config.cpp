@@ -29,6 +29,7 @@ void ReplanConfig::validate() const {
   require(odometry_timeout_s > 0.0, "odometry_timeout_s", "must be positive");
   require(map_timeout_s > 0.0, "map_timeout_s", "must be positive");
   require(obstacles_timeout_s > 0.0, "obstacles_timeout_s", "must be positive");
+  require(vehicle_status_timeout_s > 0.0, "vehicle_status_timeout_s", "must be positive");
   require(period_slack_s >= 0.0 && period_slack_s < period_s, "period_slack_s", "must be in [0, period_s)");
   require(fresh_obstacles_wait_s >= 0.0 && fresh_obstacles_wait_s <= period_s, "fresh_obstacles_wait_s",
           "must be in [0, period_s]");

@@ -34,6 +34,7 @@ ReplanFsm::ReplanFsm(const PlannerConfig& planner, const ReplanConfig& replan)
 void ReplanFsm::set_goal(const Eigen::Vector3d& goal) {
   pending_goal_ = goal;
   pending_cancel_ = false;
+  goal_waits_for_airborne_ = false;
 }
 
 void ReplanFsm::cancel_goal() {
@@ -53,6 +54,7 @@ StepOutput ReplanFsm::step(const FsmInputs& in) {
   transitions_.clear();
   take_obstacles(s);
   [&] {
+    if (rest_while_not_flying(s)) return;
     take_goal_commands(s);
     if (!goal_) return;
     if (stop_for_bad_inputs(s)) return;
@@ -89,6 +91,47 @@ void ReplanFsm::take_obstacles(Step& s) {
   last_obstacles_stamp_s_ = s.in.obstacles_stamp_s;
 }
 
+// On the ground or landing the bridge follows no trajectory: the trajectory and the goal are
+// dropped once, and the machine waits without judging its inputs (the map and the obstacles stop
+// when the camera sees the floor). A goal given meanwhile is checked for what needs no map and
+// kept, then planned as a new goal once the vehicle is airborne (or its state unknown): a mission
+// may send the goal before the take-off, and a plan from the ground, below the band, would fail.
+bool ReplanFsm::rest_while_not_flying(Step& s) {
+  if (!s.inputs.vehicle_rests()) {
+    resting_ = false;
+    return false;
+  }
+  const std::string where = s.inputs.vehicle_landing ? "vehicle landing" : "vehicle on the ground";
+  if (!resting_) {
+    resting_ = true;
+    goal_.reset();
+    current_.reset();
+    current_is_brake_ = unsafe_ = turning_ = false;
+    transition(PlannerState::kWaitingForGoal, where);
+  }
+  if (pending_cancel_) {
+    pending_cancel_ = false;
+    transition(PlannerState::kWaitingForGoal, where);
+  }
+  if (pending_goal_ && !goal_waits_for_airborne_) {
+    std::string why;
+    if (goal_refused(*pending_goal_, nullptr, &why)) {
+      pending_goal_.reset();
+      ++status_.rejected_goals;
+      status_.last_failure = why;
+      transition(PlannerState::kFailed, why);  // the answer stays until the next goal
+    } else {
+      status_.goal = *pending_goal_;  // kept pending: planned once airborne
+      goal_waits_for_airborne_ = true;
+      transition(PlannerState::kWaitingForGoal, where + ": goal kept until it is airborne");
+    }
+  }
+  // The reason follows the phase (landing, then on the ground); a refusal stays until a new goal.
+  if (status_.state != PlannerState::kFailed)
+    transition(PlannerState::kWaitingForGoal, pending_goal_ ? where + ": goal kept until it is airborne" : where);
+  return true;
+}
+
 void ReplanFsm::take_goal_commands(Step& s) {
   const double now = s.in.now_s;
   if (pending_cancel_) {
@@ -96,6 +139,10 @@ void ReplanFsm::take_goal_commands(Step& s) {
     goal_.reset();
     transition(PlannerState::kWaitingForGoal, "goal cancelled");
     if (brake_needed(now)) brake(s, "goal cancelled");
+  }
+  if (pending_goal_ && goal_waits_for_airborne_) {
+    if (s.inputs.vehicle_known && !s.inputs.vehicle_airborne) return;  // taking off
+    goal_waits_for_airborne_ = false;
   }
   if (pending_goal_) {
     const Eigen::Vector3d g = *pending_goal_;

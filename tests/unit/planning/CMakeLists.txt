@@ -10,6 +10,7 @@ kestrel_gtest(NAME test_planning
     test_predicted_obstacles.cpp
     test_static_start.cpp
     test_replan_fsm_process_inputs.cpp
+    test_replan_fsm_rest.cpp
     test_brakes.cpp
     test_yaw_planner.cpp
   LIBS kestrel_planning)

@@ -278,6 +278,30 @@ TEST(PlannerMessages, TrajectoryAndStatusOut) {
   EXPECT_EQ(st.header().stamp().sec(), 10);
 }
 
+TEST(PlannerMessages, VehicleStatus) {
+  namespace C = kestrel_msgs::msg::VehicleStatus_Constants;
+  kestrel_msgs::msg::VehicleStatus m;
+  m.header().stamp(runtime::to_time_msg(12.25));
+  m.armed(false);
+  m.flight_phase(C::PHASE_GROUND);
+  VehicleState v;
+  v.armed = true;
+  ASSERT_EQ(msgs::from_msg(m, &v), "");
+  EXPECT_DOUBLE_EQ(v.stamp_s, 12.25);
+  EXPECT_FALSE(v.armed);
+  EXPECT_EQ(v.phase, FlightPhase::kGround);
+  m.armed(true);
+  m.flight_phase(C::PHASE_LANDING);
+  ASSERT_EQ(msgs::from_msg(m, &v), "");
+  EXPECT_TRUE(v.armed);
+  EXPECT_EQ(v.phase, FlightPhase::kLanding);
+  m.flight_phase(C::PHASE_AIRBORNE);
+  ASSERT_EQ(msgs::from_msg(m, &v), "");
+  EXPECT_EQ(v.phase, FlightPhase::kAirborne);
+  m.flight_phase(4);
+  EXPECT_EQ(msgs::from_msg(m, &v), "vehicle/status: unknown flight phase 4");
+}
+
 // ------------------------------------------------------------------------------------------
 // Which setpoints fly our trajectories
 

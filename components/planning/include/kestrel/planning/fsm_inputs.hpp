@@ -36,6 +36,16 @@ struct CommandedState {
   bool from_planner = false;  // a sample of one of this planner's trajectories
 };
 
+// kestrel-fc-bridge's flight phase; values are kestrel_msgs/VehicleStatus's PHASE_* constants.
+enum class FlightPhase : uint8_t { kGround = 0, kTakingOff = 1, kAirborne = 2, kLanding = 3 };
+
+// The vehicle as the bridge reports it (vehicle/status).
+struct VehicleState {
+  double stamp_s = 0.0;
+  bool armed = false;
+  FlightPhase phase = FlightPhase::kGround;
+};
+
 struct FsmInputs {
   double now_s = 0.0;
   std::optional<Odometry> odometry;                         // latest received, if any
@@ -49,6 +59,9 @@ struct FsmInputs {
   // Ignored when older than odometry_timeout_s, or when it samples one of this planner's
   // trajectories (from_planner: the planner's own trajectory is the exact continuation then).
   std::optional<CommandedState> commanded;
+  // nullopt (never received, or in-process callers): the machine flies as it always did. Known
+  // on the ground or landing: it rests (ReplanFsm).
+  std::optional<VehicleState> vehicle;
 };
 
 // The step's inputs, judged once. A stamp is fresh when finite, at most its timeout old and (for
@@ -69,6 +82,13 @@ struct InputAssessment {
   bool commanded_present = false;
   bool commanded_fresh = false;  // every value finite and its stamp fresh (odometry_timeout_s)
   bool commanded_from_planner = false;
+  // The vehicle's state, when known (younger than vehicle_status_timeout_s). On the ground: the
+  // ground phase or disarmed; landing: the flight controller lands it. In either the bridge
+  // follows no trajectory, and the machine rests.
+  bool vehicle_known = false;
+  bool vehicle_on_ground = false;
+  bool vehicle_landing = false;
+  bool vehicle_airborne = false;
 
   bool odometry_ok() const { return odometry_finite && odometry_fresh; }
   bool obstacles_ok() const { return !obstacles_required || obstacles_fresh; }
@@ -78,6 +98,7 @@ struct InputAssessment {
   bool obstacles_usable() const { return !obstacles_stamped || obstacles_fresh; }
   // The bridge flies a rule of its own (hold, take-off, brake): plans and brakes start from it.
   bool follows_commanded() const { return commanded_fresh && !commanded_from_planner; }
+  bool vehicle_rests() const { return vehicle_on_ground || vehicle_landing; }
   // The first reason plannable() is false, as planner/status names it; "" when plannable.
   const char* problem() const;
 };

@@ -37,6 +37,10 @@ struct ReplanConfig {
   // turns it on (process.obstacles_required). A stamped list that is stale is never used.
   bool obstacles_required = false;
   double obstacles_timeout_s = 0.3;
+  // The vehicle's state (FsmInputs::vehicle, kestrel-fc-bridge's vehicle/status, published at
+  // least every 0.5 s) older than this is unknown: the machine then behaves as without it. Not a
+  // planner.yaml key (yet): configurations written before it load unchanged.
+  double vehicle_status_timeout_s = 2.0;
   // A periodic replan is due this much before period_s has passed: absorbs the jitter of a
   // caller that steps on a timer (kestrel-planner: half its step interval). 0: exact.
   double period_slack_s = 0.0;

@@ -9,6 +9,13 @@
 //                              |                found within emergency_timeout_s of the trajectory
 //                              +-- plan ------------+ becoming unsafe, or when the inputs go bad
 //
+// On the ground or landing (FsmInputs::vehicle, kestrel-fc-bridge's vehicle/status: phases in
+// which the bridge follows no trajectory) the machine rests: it drops its trajectory and goal,
+// waits in WAITING_FOR_GOAL ("vehicle on the ground", "vehicle landing") without judging its
+// inputs, and keeps a goal given meanwhile (refusing at once one that is not finite or outside
+// the bounds, box or band) until the vehicle is airborne, when it is planned as a new goal.
+// Without a vehicle state it flies as it always did.
+//
 // While the current trajectory is unsafe and no plan reaches the (local) goal, escape plans are
 // tried before braking: one that only needs to get escape_horizon_m away, then one that also gives
 // up escape_shrink_m of the obstacles' inflation. A walker keeps walking into a vehicle that
@@ -36,7 +43,7 @@
 // status. Not thread safe.
 //
 // A step judges its inputs once (assess_inputs, fsm_inputs.hpp) and runs its phases in order:
-// goal commands, bad inputs, the goal against the map, the current trajectory's check, the held
+// the rest on the ground, goal commands, bad inputs, the goal against the map, the current trajectory's check, the held
 // goal, the replan's reason, the replan (replan_fsm.cpp, replan_fsm_replan.cpp). Every state
 // change goes through transition(), which records it (StepOutput::transitions), counts it and
 // keeps its reason (PlannerStatusReport::state_reason, planner/status's state_reason).
@@ -137,6 +144,7 @@ class ReplanFsm {
 
   // The phases of a step, in the order step() runs them; each returns true when the step ends there.
   void take_obstacles(Step& s);
+  bool rest_while_not_flying(Step& s);
   void take_goal_commands(Step& s);
   bool stop_for_bad_inputs(Step& s);
   bool refuse_goal_on_the_map(Step& s);
@@ -184,6 +192,8 @@ class ReplanFsm {
   std::optional<Eigen::Vector3d> goal_;
   std::optional<Trajectory> current_;
   bool current_is_brake_ = false;
+  bool resting_ = false;  // dropped everything: the vehicle is on the ground or landing
+  bool goal_waits_for_airborne_ = false;  // pending_goal_ was given on the ground and checked there
   double last_plan_attempt_s_ = -1e300;
   std::optional<double> last_obstacles_stamp_s_;  // the list the previous step saw
   double last_brake_s_ = -1e300;
