@@ -14,6 +14,9 @@ kestrel_gtest(NAME test_planning
     test_brakes.cpp
     test_yaw_planner.cpp
   LIBS kestrel_planning)
+# Every combination of the replan state machine's inputs (8064 steps, a few seconds): its own
+# binary, so ctest runs it beside test_planning.
+kestrel_gtest(NAME test_replan_fsm_all_inputs SOURCES test_replan_fsm_all_inputs.cpp LIBS kestrel_planning)
 # kestrel-planner's message conversions (needs the DDS types: only with the runtime).
 if(TARGET kestrel_planning_msgs)
   kestrel_gtest(NAME test_planner_messages SOURCES process/test_planner_messages.cpp LIBS kestrel_planning_msgs)

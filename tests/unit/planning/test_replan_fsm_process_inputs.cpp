@@ -95,6 +95,36 @@ TEST(PlannerFsmInputs, ObstaclesNotRequiredByDefault) {
   EXPECT_EQ(out.status.stale_obstacles, 0u);
 }
 
+// Not required, a list that is stamped and stale is not used (kestrel-planner hands every list
+// over with its stamp; the state machine judges its age): a walker standing on the straight line
+// is avoided while his list is fresh and planned through once it is 0.31 s old (timeout 0.3 s).
+TEST(PlannerFsmInputs, AStaleObstacleListThatIsNotRequiredIsNotUsed) {
+  for (double age_s : {0.05, 0.31}) {
+    ReplanFsm fsm(planner_config(), replan_config());
+    World w;
+    MovingEllipsoid walker;
+    walker.position = Vector3d(2, 0, 1);
+    walker.semi_axes = Vector3d(0.6, 0.6, 1.5);
+    walker.stamp = w.t - age_s;
+    w.obstacles = {walker};
+    fsm.set_goal(Vector3d(4, 0, 1));
+    FsmInputs in = w.inputs();
+    in.obstacles_stamp_s = w.t - age_s;
+    const StepOutput out = fsm.step(in);
+    ASSERT_TRUE(out.trajectory) << out.status.last_failure;
+    EXPECT_EQ(out.inputs.obstacles_usable(), age_s < 0.3);
+    const UniformBspline s = out.trajectory->position_spline();
+    double closest = 1e9;
+    for (double t = s.start_time(); t <= s.end_time(); t += 0.01)
+      closest = std::min(closest, (s.position(t) - walker.position).head<2>().norm());
+    if (age_s < 0.3) {
+      EXPECT_GT(closest, 0.6) << "around him";
+    } else {
+      EXPECT_LT(closest, 0.1) << "straight through where he stood";
+    }
+  }
+}
+
 // Position and velocity at the trajectory's start.
 std::pair<Vector3d, Vector3d> start_state(const Trajectory& t) {
   const UniformBspline s = t.position_spline();
