@@ -265,6 +265,7 @@ TEST(PlannerMessages, TrajectoryAndStatusOut) {
   s.failures = 2;
   s.total_ms = 1.5;
   s.last_failure = "no safe plan in time";
+  s.state_reason = "no safe plan in time (search: no path)";
   kestrel_msgs::msg::PlannerStatus st;
   msgs::to_msg(s, 10.0, &st);
   EXPECT_EQ(st.state(), kestrel_msgs::msg::PlannerStatus_Constants::EMERGENCY_STOP);
@@ -273,7 +274,32 @@ TEST(PlannerMessages, TrajectoryAndStatusOut) {
   EXPECT_EQ(st.failures(), 2u);
   EXPECT_EQ(st.total_ms(), 1.5);
   EXPECT_EQ(st.last_failure(), "no safe plan in time");
+  EXPECT_EQ(st.state_reason(), "no safe plan in time (search: no path)");
   EXPECT_EQ(st.header().stamp().sec(), 10);
+}
+
+TEST(PlannerMessages, VehicleStatus) {
+  namespace C = kestrel_msgs::msg::VehicleStatus_Constants;
+  kestrel_msgs::msg::VehicleStatus m;
+  m.header().stamp(runtime::to_time_msg(12.25));
+  m.armed(false);
+  m.flight_phase(C::PHASE_GROUND);
+  VehicleState v;
+  v.armed = true;
+  ASSERT_EQ(msgs::from_msg(m, &v), "");
+  EXPECT_DOUBLE_EQ(v.stamp_s, 12.25);
+  EXPECT_FALSE(v.armed);
+  EXPECT_EQ(v.phase, FlightPhase::kGround);
+  m.armed(true);
+  m.flight_phase(C::PHASE_LANDING);
+  ASSERT_EQ(msgs::from_msg(m, &v), "");
+  EXPECT_TRUE(v.armed);
+  EXPECT_EQ(v.phase, FlightPhase::kLanding);
+  m.flight_phase(C::PHASE_AIRBORNE);
+  ASSERT_EQ(msgs::from_msg(m, &v), "");
+  EXPECT_EQ(v.phase, FlightPhase::kAirborne);
+  m.flight_phase(4);
+  EXPECT_EQ(msgs::from_msg(m, &v), "vehicle/status: unknown flight phase 4");
 }
 
 // ------------------------------------------------------------------------------------------
