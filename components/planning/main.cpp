@@ -5,6 +5,7 @@
 // when its inputs go stale. The work is in the kestrel_planning library.
 #include "kestrel/common/paths.hpp"
 #include "kestrel/planning/flight_area.hpp"
+#include "kestrel/planning/planner_parameters.hpp"
 #include "kestrel/runtime/component.hpp"
 #include "process/planner_process.hpp"
 
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   spec.name = "planner";
   spec.binary = "kestrel-planner";
   spec.summary = "Planner: kinodynamic search + B-spline optimisation among moving obstacles, replanning at 10 Hz";
+  spec.parameters = kestrel::planning::planner_parameter_docs;
   spec.extra_flags = {{"--flight-area",
                        "site file (bounds, vehicle limits) or scenario name: sets map.bounds_*_m and lowers limits.*",
                        &flight_area}};

@@ -14,8 +14,12 @@ std::string number_text(double v) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest text that reads back as v
   std::string s(buf, r.ptr);
-  // A whole number keeps a decimal point, so the file shows it is a real number.
-  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  // A real number keeps a decimal point (YAML reads "1e-05" as text), so the file shows it is one.
+  if (s.find('.') == std::string::npos) {
+    const std::size_t e = s.find('e');
+    if (e == std::string::npos) s += ".0";
+    else s.insert(e, ".0");
+  }
   return s;
 }
 
@@ -206,6 +210,13 @@ void ParameterDeclarations::numbers(const std::string& key, std::vector<double>*
   const std::string type = count > 0 ? "list of " + std::to_string(count) + " numbers" : "list of numbers";
   const std::string range = each.text().empty() ? "" : "each in " + each.text();
   describe(key, type, std::move(unit), yaml_value(*field), range, std::move(meaning));
+}
+
+void ParameterDeclarations::numbers(const std::string& key, Eigen::Vector3d* field, Range each, std::string unit,
+                                    std::string meaning) {
+  std::vector<double> v = {field->x(), field->y(), field->z()};
+  numbers(key, &v, 3, each, std::move(unit), std::move(meaning));
+  *field = Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
 void ParameterDeclarations::words(const std::string& key, std::vector<std::string>* field, std::string meaning) {

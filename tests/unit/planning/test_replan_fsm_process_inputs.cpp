@@ -410,8 +410,10 @@ TEST(PlannerFsmTurnFirst, ASlowVehicleStopsExactlyFromItsStateWhileTurning) {
   EXPECT_NEAR(out.trajectory->yaw_spline()->evaluate(s.end_time()), std::atan2(0.5, -5.0 - 0.00875), 1e-9);
 }
 
-TEST(PlannerFsmTurnFirst, OffByDefaultAndNotWhileMoving) {
-  ReplanFsm fsm(planner_config(), replan_config());  // turn_first_rad 0
+TEST(PlannerFsmTurnFirst, OffAtZeroAndNotWhileMoving) {
+  ReplanConfig r = replan_config();
+  r.yaw.turn_first_rad = 0.0;  // off (the shipped default is 40 degrees)
+  ReplanFsm fsm(planner_config(), r);
   World w;
   fsm.set_goal(Vector3d(-5, 1, 1));
   const StepOutput out = fsm.step(w.inputs());

@@ -19,6 +19,7 @@
 // start-up.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -96,6 +97,8 @@ class ParameterDeclarations {
   // count 0: any length (at least min_count); otherwise exactly count numbers, each within range.
   void numbers(const std::string& key, std::vector<double>* field, std::size_t count, Range each, std::string unit,
                std::string meaning, std::size_t min_count = 0);
+  // Exactly three numbers, each within range (a point or a vector).
+  void numbers(const std::string& key, Eigen::Vector3d* field, Range each, std::string unit, std::string meaning);
   void words(const std::string& key, std::vector<std::string>* field, std::string meaning);
 
   // A condition across keys, checked by finish() once every key is read and every derived value

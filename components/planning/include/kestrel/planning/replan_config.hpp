@@ -48,7 +48,7 @@ struct ReplanConfig {
   // between two obstacle lists waits for the next one, up to this long past due: plans then use a
   // list that is one perception latency old, not up to one camera frame older (the depth ->
   // trajectory latency). A replan for a predicted collision never waits. 0: replan when due.
-  double fresh_obstacles_wait_s = 0.0;
+  double fresh_obstacles_wait_s = 0.05;
   Eigen::Vector3d bounds_min_m = Eigen::Vector3d(-1e3, -1e3, 0.0);  // the map: goals must lie inside
   Eigen::Vector3d bounds_max_m = Eigen::Vector3d(1e3, 1e3, 10.0);
   // Predict moving obstacles as stopping at the map bounds (the room's walls) instead of walking

@@ -18,8 +18,8 @@ struct YawConfig {
   double min_speed_mps = 0.3;
   // > 0: a vehicle at rest whose (local) goal lies farther than this off its heading turns in
   // place to face it before flying (ReplanFsm): the forward camera must see where it goes.
-  // 0: off (the library's default; kestrel-planner's file sets 40 degrees).
-  double turn_first_rad = 0.0;
+  // 0: off. 40 degrees: the D455 sees +-43 degrees.
+  double turn_first_rad = 40.0 * M_PI / 180.0;
   void validate() const;
 };
 
