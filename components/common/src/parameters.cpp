@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace kestrel {
@@ -17,6 +18,14 @@ std::string number_text(double v) {
   // A whole number keeps a decimal point, so the file shows it is a real number.
   if (s.find_first_of(".e") == std::string::npos) s += ".0";
   return s;
+}
+
+// v to 15 significant digits: what a conversion leaves in the last bits of a double goes.
+double to_15_digits(double v) {
+  if (!std::isfinite(v)) return v;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  return std::strtod(buf, nullptr);
 }
 
 // Six significant digits: a bound is read by a person (pi shows as 3.14159).
@@ -152,7 +161,8 @@ void ParameterDeclarations::scaled_number(const std::string& key, double* field,
     *field = config_->get_double(key, range.min, range.max) * scale;
     return;
   }
-  describe(key, "number", std::move(unit), number_text(*field / scale), range.text(), std::move(meaning));
+  describe(key, "number", std::move(unit), number_text(to_15_digits(*field / scale)), range.text(),
+           std::move(meaning));
 }
 
 void ParameterDeclarations::integer(const std::string& key, int* field, Range range, std::string unit,

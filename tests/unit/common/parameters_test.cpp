@@ -3,6 +3,7 @@
 // back, and fed bad files whose errors name the key.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "kestrel/common/parameter_docs.hpp"
@@ -44,19 +45,10 @@ void declare(ParameterDeclarations& d, Example& e) {
   d.text("link.name", &e.name, "vehicle name");
 }
 
-ParameterDocs docs() {
-  Example e;
-  ParameterDeclarations d = ParameterDeclarations::describing("example");
-  declare(d, e);
-  return d.finish();
-}
+ParameterDocs docs() { return declared_docs<Example>("example", declare); }
 
 Example load(const std::string& yaml) {
-  Example e;
-  ParameterDeclarations d = ParameterDeclarations::loading(Config::from_string(yaml, "example.yaml"));
-  declare(d, e);
-  d.finish();
-  return e;
+  return load_declared<Example>(Config::from_string(yaml, "example.yaml"), declare);
 }
 
 // The file as a person would write it from the declarations above.
@@ -95,6 +87,12 @@ TEST(Parameters, TheRenderedFileLoadsBackToTheDefaults) {
   EXPECT_TRUE(e.enabled);
   EXPECT_EQ(e.name, "uav1");
   EXPECT_DOUBLE_EQ(e.band_m, 1.5);  // derived after loading
+}
+
+TEST(Parameters, TheDefaultsComeWithTheirDerivedValues) {
+  const Example e = declared_defaults<Example>("example", declare);
+  EXPECT_DOUBLE_EQ(e.speed_mps, 2.5);
+  EXPECT_DOUBLE_EQ(e.band_m, 1.5);  // 2.0 - 0.5, derived; the field's initializer is 0
 }
 
 TEST(Parameters, LoadsOtherValuesWithTheirConversions) {
@@ -140,6 +138,45 @@ TEST(Parameters, TheReadmeTableListsEveryKeyAndRule) {
   EXPECT_NE(md.find("| **`motion`** | | | | how it moves |"), std::string::npos) << md;
   EXPECT_NE(md.find("- `motion.band.min_z_m` must be below motion.band.max_z_m"), std::string::npos) << md;
   EXPECT_NE(md.find(kParametersEndMarker), std::string::npos);
+}
+
+// A conversion leaves its error in the last bits: 60 degrees in radians and back is
+// 59.999999999999993; the file says 60.0, and loading it gives the field's value again.
+TEST(Parameters, AScaledDefaultIsWrittenAsItWasMeant) {
+  double rate_rad = 60.0 * (M_PI / 180.0);
+  const double initial = rate_rad;
+  ParameterDeclarations d = ParameterDeclarations::describing("scaled");
+  d.scaled_number("rate_deg", &rate_rad, M_PI / 180.0, {1, 1000}, "deg/s", "");
+  EXPECT_EQ(d.finish().entries.at(0).default_yaml, "60.0");
+
+  ParameterDeclarations l = ParameterDeclarations::loading(Config::from_string("rate_deg: 60.0", "scaled.yaml"));
+  double loaded = 0.0;
+  l.scaled_number("rate_deg", &loaded, M_PI / 180.0, {1, 1000}, "deg/s", "");
+  EXPECT_EQ(loaded, initial);
+}
+
+// A fixed-size field that is not a std::vector: described from its elements, loaded into them,
+// its length and each element checked.
+TEST(Parameters, FixedSizeListsInOtherContainers) {
+  std::array<double, 3> corner = {1.0, -2.5, 0.0};
+  ParameterDeclarations d = ParameterDeclarations::describing("fixed");
+  d.numbers_as("corner_m", &corner, {-10, 10}, "m", "a corner");
+  const ParameterDoc& e = d.finish().entries.at(0);
+  EXPECT_EQ(e.default_yaml, "[1.0, -2.5, 0.0]");
+  EXPECT_EQ(e.type, "list of 3 numbers");
+  EXPECT_EQ(e.range, "each in [-10, 10]");
+  EXPECT_EQ(corner, (std::array<double, 3>{1.0, -2.5, 0.0}));
+
+  auto load_corner = [](const std::string& yaml) {
+    std::array<double, 3> c = {0.0, 0.0, 0.0};
+    ParameterDeclarations l = ParameterDeclarations::loading(Config::from_string(yaml, "fixed.yaml"));
+    l.numbers_as("corner_m", &c, {-10, 10}, "m", "a corner");
+    l.finish();
+    return c;
+  };
+  EXPECT_EQ(load_corner("corner_m: [3, 4, -5]"), (std::array<double, 3>{3.0, 4.0, -5.0}));
+  EXPECT_THROW(load_corner("corner_m: [3, 4]"), ConfigError);
+  EXPECT_THROW(load_corner("corner_m: [3, 4, 11]"), ConfigError);
 }
 
 TEST(Parameters, DeclarationMistakesAreProgrammingErrors) {

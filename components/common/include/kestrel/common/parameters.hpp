@@ -78,7 +78,9 @@ class ParameterDeclarations {
 
   void number(const std::string& key, double* field, Range range, std::string unit, std::string meaning);
   void number(const std::string& key, float* field, Range range, std::string unit, std::string meaning);
-  // The file holds field / scale (e.g. degrees for a field in radians: scale = π / 180).
+  // The file holds field / scale (e.g. degrees for a field in radians: scale = π / 180). The
+  // default is written to 15 significant digits, so 60 degrees stays 60.0 although
+  // (60 * π / 180) / (π / 180) is 59.999999999999993 in doubles.
   void scaled_number(const std::string& key, double* field, double scale, Range range, std::string unit,
                      std::string meaning);
   void integer(const std::string& key, int* field, Range range, std::string unit, std::string meaning);
@@ -96,6 +98,10 @@ class ParameterDeclarations {
   // count 0: any length (at least min_count); otherwise exactly count numbers, each within range.
   void numbers(const std::string& key, std::vector<double>* field, std::size_t count, Range each, std::string unit,
                std::string meaning, std::size_t min_count = 0);
+  // Exactly field->size() numbers in a fixed-size field that is not a std::vector
+  // (std::array<double, N>, Eigen::Vector3d: anything with size() and operator[]).
+  template <class Fixed>
+  void numbers_as(const std::string& key, Fixed* field, Range each, std::string unit, std::string meaning);
   void words(const std::string& key, std::vector<std::string>* field, std::string meaning);
 
   // A condition across keys, checked by finish() once every key is read and every derived value
@@ -124,6 +130,36 @@ class ParameterDeclarations {
   std::vector<std::pair<RuleDoc, std::function<bool()>>> rules_;
 };
 
+// A component's declaration function, void declare(ParameterDeclarations&, Struct&), used the
+// three ways a component needs it: to load a file (every key read and checked, rules, derived
+// values; Config::finish() is the caller's), for the declared defaults (with their derived
+// values), and for the docs (`--print-params`).
+template <class Struct, class Declare>
+Struct load_declared(const Config& config, Declare declare) {
+  Struct s;
+  ParameterDeclarations d = ParameterDeclarations::loading(config);
+  declare(d, s);
+  d.finish();
+  return s;
+}
+
+template <class Struct, class Declare>
+Struct declared_defaults(std::string component, Declare declare) {
+  Struct s;
+  ParameterDeclarations d = ParameterDeclarations::describing(std::move(component));
+  declare(d, s);
+  d.finish();
+  return s;
+}
+
+template <class Struct, class Declare>
+ParameterDocs declared_docs(std::string component, Declare declare) {
+  Struct s;
+  ParameterDeclarations d = ParameterDeclarations::describing(std::move(component));
+  declare(d, s);
+  return d.finish();
+}
+
 // YAML text of a default value, as the shipped file writes it.
 std::string yaml_value(double v);
 std::string yaml_value(const std::string& s);
@@ -139,6 +175,16 @@ void ParameterDeclarations::integer_as(const std::string& key, Int* field, Range
   }
   describe(key, "integer", std::move(unit), std::to_string(static_cast<long long>(*field)), range.text(),
            std::move(meaning));
+}
+
+template <class Fixed>
+void ParameterDeclarations::numbers_as(const std::string& key, Fixed* field, Range each, std::string unit,
+                                       std::string meaning) {
+  const auto n = static_cast<std::size_t>(field->size());
+  std::vector<double> v(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = (*field)[i];
+  numbers(key, &v, n, each, std::move(unit), std::move(meaning));
+  for (std::size_t i = 0; i < n; ++i) (*field)[i] = v[i];  // loading: the numbers read; describing: unchanged
 }
 
 template <class Enum>
