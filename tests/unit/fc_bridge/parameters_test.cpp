@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "kestrel/common/parameter_docs.hpp"
 #include "kestrel/fc/parameters.hpp"
 
 namespace kestrel::fc {
@@ -50,6 +51,30 @@ TEST(Parameters, ShippedFileLoadsCompletely) {
   EXPECT_EQ(p.bridge.ground_link.action, GroundLinkAction::Hold);
 }
 
+// The shipped file is the declared defaults: loaded, it describes itself exactly as the defaults
+// do (every key), and the values computed from several keys agree.
+TEST(Parameters, ShippedFileHoldsTheDeclaredDefaults) {
+  auto rendered = [](FcBridgeParameters p) {
+    ParameterDeclarations d = ParameterDeclarations::describing("fc_bridge");
+    declare_parameters(d, p);
+    return render_parameters_yaml(d.finish());
+  };
+  const FcBridgeParameters loaded = load_with({});
+  const FcBridgeParameters defaults = default_parameters();
+  EXPECT_EQ(rendered(loaded), rendered(defaults));
+  ASSERT_TRUE(defaults.link.udp.remote);
+  EXPECT_EQ(defaults.link.udp.remote->host, "127.0.0.1");
+  EXPECT_EQ(defaults.link.udp.remote->port, 14580);
+  EXPECT_EQ(loaded.link.udp.remote->host, defaults.link.udp.remote->host);
+  EXPECT_EQ(defaults.bridge.byte_time_s, 0.0);
+  EXPECT_EQ(loaded.bridge.setpoints.yaw.max_rate_radps, defaults.bridge.setpoints.yaw.max_rate_radps);
+  EXPECT_NEAR(defaults.bridge.setpoints.yaw.max_rate_radps, 60.0 * M_PI / 180.0, 1e-12);
+  EXPECT_TRUE(defaults.bridge.geofence.enabled);
+  EXPECT_EQ(defaults.bridge.geofence.min_m, Eigen::Vector3d(-50.0, -50.0, -1.0));
+  EXPECT_EQ(defaults.bridge.geofence.max_m, Eigen::Vector3d(50.0, 50.0, 10.0));
+  EXPECT_EQ(loaded.bridge.geofence.max_m, defaults.bridge.geofence.max_m);
+}
+
 TEST(Parameters, SerialArduPilot) {
   const FcBridgeParameters p =
       load_with({"autopilot=ardupilot", "link.type=serial", "link.serial.device=/dev/ttyUSB0", "link.serial.baud=57600",
@@ -75,6 +100,12 @@ TEST(Parameters, BadValuesNameTheKey) {
   EXPECT_NE(error_of({"failsafe.ground_link.action=panic"}).find("failsafe.ground_link.action"), std::string::npos);
   EXPECT_NE(error_of({"geofence.max_m=[1, 1, -5]"}).find("geofence.max_m"), std::string::npos);
   EXPECT_NE(error_of({"mavlink.heartbeat_timeout_s=0.1"}).find("mavlink.heartbeat_timeout_s"), std::string::npos);
+  EXPECT_NE(error_of({"link.udp.remote_port=0"})
+                .find("key 'link.udp.remote_port': must be 1..65535 when remote_host is set"),
+            std::string::npos);
+  EXPECT_NE(error_of({"failsafe.ground_link.instance=\"\""})
+                .find("key 'failsafe.ground_link.instance': must not be empty when source is health"),
+            std::string::npos);
   EXPECT_NE(error_of({"mavlink.component_id=1"}).find("must differ"), std::string::npos);
   EXPECT_NE(error_of({"setpoints.realtime_priority=120"}).find("realtime_priority"), std::string::npos);
 }

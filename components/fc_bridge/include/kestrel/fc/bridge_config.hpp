@@ -1,5 +1,5 @@
-// Everything the bridge library needs to know, with checked defaults. config/fc_bridge.yaml
-// documents each value (meaning, unit, range); bridge_parameters.hpp loads it from there.
+// Everything the bridge library needs to know, with checked defaults: the defaults of
+// config/fc_bridge.yaml, whose keys parameters.cpp declares (meaning, unit, range) and loads.
 #pragma once
 
 #include <cstdint>
@@ -59,7 +59,8 @@ struct BridgeConfig {
   double px4_prestream_s = 1.2;        // PX4: setpoints stream this long before OFFBOARD is requested
 
   TrajectoryLimits trajectory;
-  Geofence geofence;
+  // A 100 m x 100 m box from 1 m below the world origin to 10 m up (a bare Geofence is no fence).
+  Geofence geofence{true, Eigen::Vector3d(-50.0, -50.0, -1.0), Eigen::Vector3d(50.0, 50.0, 10.0)};
   TakeoffConfig takeoff;
   CommandRunnerConfig commands;
   HealthWatchConfig planner;

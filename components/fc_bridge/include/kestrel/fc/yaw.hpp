@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <optional>
 
 namespace kestrel::fc {
@@ -19,7 +20,7 @@ enum class YawMode { Trajectory, Travel, Fixed };
 struct YawConfig {
   YawMode mode = YawMode::Trajectory;
   double fixed_yaw_rad = 0.0;
-  double max_rate_radps = 1.0;
+  double max_rate_radps = 60.0 * (M_PI / 180.0);  // 60 deg/s
   double min_speed_mps = 0.3;
   void validate() const;  // throws std::invalid_argument naming the field
 };
