@@ -3,6 +3,7 @@
 //   kestrel-capture [--config config/capture.yaml] [--set key=value] [--record-dir DIR] ...
 // README.md has the topics, parameters and failure behaviour; the work is in kestrel_capture.
 #include "capture_process.hpp"
+#include "kestrel/capture/capture_config.hpp"
 #include "kestrel/runtime/component.hpp"
 
 int main(int argc, char** argv) {
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   spec.name = "capture";
   spec.binary = "kestrel-capture";
   spec.summary = "Depth capture: RealSense D455 or replay of recorded depth; publishes image + intrinsics";
+  spec.parameters = kestrel::capture::capture_parameter_docs;
   spec.start = [&record_dir](kestrel::runtime::Node& node, const kestrel::Config& config) {
     return std::make_shared<kestrel::capture::process::CaptureProcess>(node, config, record_dir);
   };

@@ -2,12 +2,25 @@
 
 #include <Eigen/Geometry>
 
+#include "kestrel/common/camera.hpp"
+
 namespace kestrel::capture {
 namespace {
 
 double seconds_between(int64_t a_ns, int64_t b_ns) { return 1e-9 * static_cast<double>(b_ns - a_ns); }
 
 }  // namespace
+
+Eigen::Isometry3d camera_mount_transform(const std::vector<double>& t, const std::vector<double>& rpy) {
+  return camera_extrinsic(Eigen::Vector3d(t[0], t[1], t[2]), rpy[0], rpy[1], rpy[2]);
+}
+
+Eigen::Isometry3d rigid_transform(const std::vector<double>& t, const std::vector<double>& q_xyzw) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(q_xyzw[3], q_xyzw[0], q_xyzw[1], q_xyzw[2]).normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
+  return T;
+}
 
 std::vector<PoseSample> groundtruth_to_odometry(const std::vector<TumPose>& poses, const GroundtruthConfig& c) {
   std::vector<PoseSample> out;

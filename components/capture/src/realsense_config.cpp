@@ -11,9 +11,11 @@ void check(bool ok, const std::string& what) {
 
 }  // namespace
 
+bool is_depth_stream_fps(int fps) { return fps == 5 || fps == 15 || fps == 30 || fps == 60 || fps == 90; }
+
 void RealSenseConfig::validate() const {
   check(width > 0 && height > 0, "width/height: must be positive");
-  check(fps == 5 || fps == 15 || fps == 30 || fps == 60 || fps == 90, "fps: one of 5, 15, 30, 60, 90");
+  check(is_depth_stream_fps(fps), "fps: one of 5, 15, 30, 60, 90");
   check(frame_timeout_s >= 0.05 && frame_timeout_s <= 60.0, "frame_timeout_s: in [0.05, 60]");
   check(reconnect_initial_s > 0.0 && reconnect_max_s >= reconnect_initial_s && reconnect_max_s <= 600.0,
         "reconnect: need 0 < initial_backoff_s <= max_backoff_s <= 600");

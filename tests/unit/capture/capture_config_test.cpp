@@ -5,6 +5,7 @@
 
 #include "kestrel/capture/capture_config.hpp"
 #include "kestrel/capture/realsense_backend.hpp"
+#include "kestrel/common/parameter_docs.hpp"
 #include "test_support.hpp"
 
 namespace kestrel::capture {
@@ -59,6 +60,35 @@ TEST(CaptureConfig, ShippedFileReadsCompletely) {
   EXPECT_EQ(cc.record.png_compression, 1);
 }
 
+// The shipped file is the declared defaults: loaded, it describes itself exactly as the defaults
+// do (every key), and the transforms computed from its lists agree with the defaults' and with
+// the mounting worked out by hand (0.1 m forward, optical z along body x, x along body -y).
+TEST(CaptureConfig, ShippedFileHoldsTheDeclaredDefaults) {
+  auto rendered = [](CaptureConfig cc) {
+    ParameterDeclarations d = ParameterDeclarations::describing("capture");
+    declare_parameters(d, cc);
+    return render_parameters_yaml(d.finish());
+  };
+  // The one key a replay must be given (the shipped file leaves it empty, and a replay refuses that).
+  Config c = load({"replay.path=/data/tum/fr3_walking_xyz"});
+  CaptureConfig loaded = CaptureConfig::from_config(c);
+  c.finish();
+  const CaptureConfig defaults = default_capture_config();
+  EXPECT_EQ(defaults.replay.path, "");
+  loaded.replay.path = defaults.replay.path;
+  EXPECT_EQ(rendered(loaded), rendered(defaults));
+  EXPECT_TRUE(loaded.replay.groundtruth.T_body_camera.isApprox(defaults.replay.groundtruth.T_body_camera, 1e-15));
+  Eigen::Matrix3d R_body_optical;
+  R_body_optical << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  EXPECT_NEAR((defaults.replay.groundtruth.T_body_camera.linear() - R_body_optical).norm(), 0.0, 1e-15);
+  const Eigen::Vector3d t = defaults.replay.groundtruth.T_body_camera.translation();
+  EXPECT_NEAR((t - Eigen::Vector3d(0.1, 0, 0)).norm(), 0.0, 1e-15);
+  EXPECT_TRUE(defaults.replay.groundtruth.T_tracked_camera.isApprox(Eigen::Isometry3d::Identity(), 1e-15));
+  EXPECT_EQ(defaults.replay.tum_camera.pinhole.width, 640);
+  EXPECT_EQ(defaults.replay.tum_camera.pinhole.fy, 525.0);
+  EXPECT_EQ(defaults.replay.tum_camera.pinhole.cy, 239.5);
+}
+
 TEST(CaptureConfig, MistakesNameTheirKey) {
   const std::string f = kFile + ": key '";
   EXPECT_EQ(error_of({}), f + "replay.path': empty: give the folder to replay (--set replay.path=DIR)");
@@ -70,6 +100,9 @@ TEST(CaptureConfig, MistakesNameTheirKey) {
   EXPECT_NE(error_of({"replay.path=/x", "replay.odometry.tracked_to_camera.quaternion_xyzw=[0, 0, 0, 2]"})
                 .find(f + "replay.odometry.tracked_to_camera.quaternion_xyzw': must be a unit quaternion"),
             std::string::npos);
+  EXPECT_EQ(error_of({"replay.path=/x", "frame_id=\"\""}), f + "frame_id': must not be empty");
+  EXPECT_EQ(error_of({"replay.path=/x", "replay.odometry.camera_mount.rpy_rad=[0, 3.2, 0]"}),
+            f + "replay.odometry.camera_mount.rpy_rad': each number must lie in [-3.14159, 3.14159]");
   EXPECT_EQ(error_of({"replay.path=/no/such/folder"}), f + "replay.path': replay folder '/no/such/folder' does not exist");
 }
 

@@ -81,6 +81,9 @@ TEST(Groundtruth, TrackedToCameraIsApplied) {
 // Central differences in the middle: constant velocity along x comes out exactly.
 TEST(Groundtruth, CentralDifferenceInTheMiddle) {
   GroundtruthConfig c;
+  // The body is the tracked camera here (the default mount is config/capture.yaml's, 0.1 m ahead,
+  // looking forward), so the velocity along the camera's x is the body's.
+  c.T_body_camera = Eigen::Isometry3d::Identity();
   std::vector<TumPose> p;
   for (int i = 0; i < 3; ++i) p.push_back(pose_at(i * 10'000'000LL, Eigen::Vector3d(0.03 * i, 0, 0)));
   const auto out = groundtruth_to_odometry(p, c);

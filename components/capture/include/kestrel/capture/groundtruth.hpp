@@ -27,9 +27,27 @@ namespace kestrel::capture {
 
 enum class GroundtruthWorld { kDataset, kFirstBody };
 
+// T_body_camera for a camera at translation_m (3 numbers) with roll, pitch, yaw rpy_rad (3
+// numbers) of its forward axis from the body's: common/camera.hpp's camera_extrinsic, as
+// config/perception.yaml's camera.translation_m / rpy_rad give it.
+Eigen::Isometry3d camera_mount_transform(const std::vector<double>& translation_m,
+                                         const std::vector<double>& rpy_rad);
+// A rigid transform from a translation (3 numbers) and a quaternion (x, y, z, w; normalised here).
+Eigen::Isometry3d rigid_transform(const std::vector<double>& translation_m,
+                                  const std::vector<double>& quaternion_xyzw);
+
 struct GroundtruthConfig {
-  Eigen::Isometry3d T_body_camera = Eigen::Isometry3d::Identity();
-  Eigen::Isometry3d T_tracked_camera = Eigen::Isometry3d::Identity();
+  // The mounting of config/perception.yaml's default camera: 0.1 m ahead of the body origin,
+  // looking forward. T_body_camera is computed from the two lists (here and when loading); a
+  // caller that knows the transform may set it directly.
+  std::vector<double> camera_mount_translation_m = {0.1, 0.0, 0.0};
+  std::vector<double> camera_mount_rpy_rad = {0.0, 0.0, 0.0};
+  Eigen::Isometry3d T_body_camera = camera_mount_transform(camera_mount_translation_m, camera_mount_rpy_rad);
+  // TUM tracks the camera itself: identity. Computed from the two lists in the same way.
+  std::vector<double> tracked_to_camera_translation_m = {0.0, 0.0, 0.0};
+  std::vector<double> tracked_to_camera_quaternion_xyzw = {0.0, 0.0, 0.0, 1.0};
+  Eigen::Isometry3d T_tracked_camera =
+      rigid_transform(tracked_to_camera_translation_m, tracked_to_camera_quaternion_xyzw);
   GroundtruthWorld world = GroundtruthWorld::kDataset;
   double first_body_height_m = 0.0;  // first_body only
 };

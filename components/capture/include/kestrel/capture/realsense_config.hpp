@@ -14,6 +14,9 @@ namespace kestrel::capture {
 
 enum class EmitterMode { kOff, kLaser, kLaserAuto };
 
+// The rates the D455 streams depth at: 5, 15, 30, 60 or 90 frames per second.
+bool is_depth_stream_fps(int fps);
+
 struct RealSenseConfig {
   std::string serial;          // empty: the first D400-series device found
   int width = 848;             // px, Z16

@@ -38,7 +38,9 @@ struct ReplayConfig {
   bool loop = false;
   StampMode stamps = StampMode::kRecorded;
   double tum_depth_units_per_metre = 5000.0;  // TUM, Bonn
-  CameraModel tum_camera;                 // TUM folders carry no intrinsics; width/height must match the PNGs
+  // TUM folders carry no intrinsics (width/height must match the PNGs): TUM's "ROS default" set
+  // for its pre-registered depth, 640 x 480 px, fx = fy = 525, cx = 319.5, cy = 239.5 px.
+  CameraModel tum_camera{PinholeCamera{640, 480, 525.0, 525.0, 319.5, 239.5}};
   bool publish_odometry = false;          // groundtruth.txt (tum) / odometry.csv (kestrel)
   double odometry_lead_s = 0.1;           // [0, 1] s
   GroundtruthConfig groundtruth;          // tum only
