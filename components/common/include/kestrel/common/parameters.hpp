@@ -143,21 +143,25 @@ Struct load_declared(const Config& config, Declare declare) {
   return s;
 }
 
+// Describes a default-constructed *s (left holding the defaults with their derived values).
+template <class Struct, class Declare>
+ParameterDocs describe_declared(std::string component, Declare declare, Struct* s) {
+  ParameterDeclarations d = ParameterDeclarations::describing(std::move(component));
+  declare(d, *s);
+  return d.finish();
+}
+
 template <class Struct, class Declare>
 Struct declared_defaults(std::string component, Declare declare) {
   Struct s;
-  ParameterDeclarations d = ParameterDeclarations::describing(std::move(component));
-  declare(d, s);
-  d.finish();
+  describe_declared(std::move(component), declare, &s);
   return s;
 }
 
 template <class Struct, class Declare>
 ParameterDocs declared_docs(std::string component, Declare declare) {
   Struct s;
-  ParameterDeclarations d = ParameterDeclarations::describing(std::move(component));
-  declare(d, s);
-  return d.finish();
+  return describe_declared(std::move(component), declare, &s);
 }
 
 // YAML text of a default value, as the shipped file writes it.
