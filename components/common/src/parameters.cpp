@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace kestrel {
@@ -21,6 +22,14 @@ std::string number_text(double v) {
     else s.insert(e, ".0");
   }
   return s;
+}
+
+// v to 15 significant digits: what a conversion leaves in the last bits of a double goes.
+double to_15_digits(double v) {
+  if (!std::isfinite(v)) return v;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  return std::strtod(buf, nullptr);
 }
 
 // Six significant digits: a bound is read by a person (pi shows as 3.14159).
@@ -156,7 +165,8 @@ void ParameterDeclarations::scaled_number(const std::string& key, double* field,
     *field = config_->get_double(key, range.min, range.max) * scale;
     return;
   }
-  describe(key, "number", std::move(unit), number_text(*field / scale), range.text(), std::move(meaning));
+  describe(key, "number", std::move(unit), number_text(to_15_digits(*field / scale)), range.text(),
+           std::move(meaning));
 }
 
 void ParameterDeclarations::integer(const std::string& key, int* field, Range range, std::string unit,
@@ -210,13 +220,6 @@ void ParameterDeclarations::numbers(const std::string& key, std::vector<double>*
   const std::string type = count > 0 ? "list of " + std::to_string(count) + " numbers" : "list of numbers";
   const std::string range = each.text().empty() ? "" : "each in " + each.text();
   describe(key, type, std::move(unit), yaml_value(*field), range, std::move(meaning));
-}
-
-void ParameterDeclarations::numbers(const std::string& key, Eigen::Vector3d* field, Range each, std::string unit,
-                                    std::string meaning) {
-  std::vector<double> v = {field->x(), field->y(), field->z()};
-  numbers(key, &v, 3, each, std::move(unit), std::move(meaning));
-  *field = Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
 void ParameterDeclarations::words(const std::string& key, std::vector<std::string>* field, std::string meaning) {

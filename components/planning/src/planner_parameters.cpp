@@ -57,10 +57,10 @@ void declare_map(ParameterDeclarations& d, SharedLimits& l, PlannerConfig& p, Re
   d.flag("map.unknown_is_occupied", &l.unknown_is_occupied, "treat never-observed voxels as obstacles (search, anchors, checks)");
   d.number("map.timeout_s", &r.map_timeout_s, {0.01, 60.0}, "s",
            "a local map older than this stops planning (brake if moving)");
-  d.numbers("map.bounds_min_m", &r.bounds_min_m, {}, "m",
+  d.numbers_as("map.bounds_min_m", &r.bounds_min_m, {}, "m",
             "the map (room) in world coordinates: goals outside are refused, the flight box lies inside, predictions "
             "stop at it");
-  d.numbers("map.bounds_max_m", &r.bounds_max_m, {}, "m", "see map.bounds_min_m");
+  d.numbers_as("map.bounds_max_m", &r.bounds_max_m, {}, "m", "see map.bounds_min_m");
   d.rule("map.bounds_min_m", [&r] { return (r.bounds_min_m.array() < r.bounds_max_m.array()).all(); },
          "must be below map.bounds_max_m on every axis");
   d.number("map.bounds_margin_m", &l.bounds_margin_m, {0.0, 100.0}, "m",
