@@ -77,6 +77,43 @@ TEST(MapConfig, ShippedFileLoadsWithTheDocumentedValues) {
   EXPECT_DOUBLE_EQ(c.odometry_timeout_s, 0.5);
 }
 
+// The defaults are the structs' initializers (declare_parameters binds them); the shipped file,
+// rendered from those declarations, must load back to exactly them.
+TEST(MapConfig, ShippedFileHoldsTheDeclaredDefaults) {
+  Config cfg = Config::from_file(kConfigPath);
+  const MapServerConfig f = read_map_server_config(cfg);
+  const MapServerConfig d = default_map_server_config();
+  EXPECT_EQ(f.local.resolution_m, d.local.resolution_m);
+  EXPECT_EQ(f.local.size_m, d.local.size_m);
+  EXPECT_EQ(f.local.size_m, Vector3d(10.0, 10.0, 4.0));
+  EXPECT_EQ(f.local.inflation_m, d.local.inflation_m);
+  EXPECT_EQ(f.local.recenter_margin_m, d.local.recenter_margin_m);
+  EXPECT_EQ(f.local.max_voxels, d.local.max_voxels);
+  EXPECT_EQ(f.local.max_voxels, 16000000u);
+  EXPECT_EQ(f.local.threads, d.local.threads);
+  EXPECT_EQ(f.local.occupancy.prob_hit, d.local.occupancy.prob_hit);
+  EXPECT_EQ(f.local.occupancy.prob_miss, d.local.occupancy.prob_miss);
+  EXPECT_EQ(f.local.occupancy.clamp_min, d.local.occupancy.clamp_min);
+  EXPECT_EQ(f.local.occupancy.clamp_max, d.local.occupancy.clamp_max);
+  EXPECT_EQ(f.local.occupancy.occupied_threshold, d.local.occupancy.occupied_threshold);
+  EXPECT_EQ(f.global.resolution_m, d.global.resolution_m);
+  EXPECT_EQ(f.global.occupancy.prob_miss, d.global.occupancy.prob_miss);
+  EXPECT_EQ(f.global.occupancy.clamp_min, 0.12);  // the same rule as the local grid's
+  EXPECT_EQ(f.refree.enabled, d.refree.enabled);
+  EXPECT_EQ(f.refree.require_final_class, d.refree.require_final_class);
+  EXPECT_EQ(f.refree.max_half_extent_m, d.refree.max_half_extent_m);
+  EXPECT_EQ(f.vehicle_radius_m, d.vehicle_radius_m);
+  EXPECT_EQ(f.inflation_margin_m, d.inflation_margin_m);
+  EXPECT_EQ(f.max_queued_scans, d.max_queued_scans);
+  EXPECT_EQ(f.prior_map_path, d.prior_map_path);
+  EXPECT_EQ(f.save_path, d.save_path);
+  EXPECT_EQ(f.save_path, "map.bt");
+  EXPECT_EQ(f.save_on_exit, d.save_on_exit);
+  EXPECT_EQ(f.local_rate_hz, d.local_rate_hz);
+  EXPECT_EQ(f.octomap_rate_hz, d.octomap_rate_hz);
+  EXPECT_EQ(f.odometry_timeout_s, d.odometry_timeout_s);
+}
+
 TEST(MapConfig, BadValuesNameFileAndKey) {
   const auto error = [](const std::string& override_kv) {
     try {
@@ -92,6 +129,9 @@ TEST(MapConfig, BadValuesNameFileAndKey) {
   EXPECT_THAT(error("resolution_m=0"), HasSubstr("resolution_m"));
   EXPECT_THAT(error("occupancy.prob_miss=0.6"), HasSubstr("occupancy.prob_miss"));
   EXPECT_THAT(error("occupancy.clamp_max=0.4"), HasSubstr("occupied_threshold"));
+  // Bounds the closed range admits but the log-odds cannot take.
+  EXPECT_THAT(error("occupancy.prob_hit=0.5"), HasSubstr("key 'occupancy.prob_hit': must be in (0.5, 1)"));
+  EXPECT_THAT(error("occupancy.clamp_min=0"), HasSubstr("key 'occupancy.clamp_min': must be in (0, 1)"));
   EXPECT_THAT(error("local.size_m=[10, 10]"), HasSubstr("local.size_m"));
   EXPECT_THAT(error("local.recenter_margin_m=3.0"), HasSubstr("recenter_margin_m"));
   // A local map that does not fit: 100 x 100 x 100 m at 0.02 m.
