@@ -120,10 +120,18 @@ void ParameterDeclarations::throw_no_word_for_default(const std::string& key) {
   throw std::logic_error("parameter '" + key + "': the field's default is none of its words");
 }
 
-int ParameterDeclarations::read_integer(const std::string& key, Range range) const {
-  const int lo = std::isfinite(range.min) ? static_cast<int>(range.min) : std::numeric_limits<int>::min();
-  const int hi = std::isfinite(range.max) ? static_cast<int>(range.max) : std::numeric_limits<int>::max();
-  return config_->get_int(key, lo, hi);
+long long ParameterDeclarations::read_integer(const std::string& key, Range range, long long type_min,
+                                               long long type_max) const {
+  // Bounds beyond what the type holds are the type's (and keep the double -> integer casts defined).
+  const double tmin = static_cast<double>(type_min), tmax = static_cast<double>(type_max);
+  const long long lo = range.min > tmin ? static_cast<long long>(std::ceil(range.min)) : type_min;
+  const long long hi = range.max < tmax ? static_cast<long long>(std::floor(range.max)) : type_max;
+  const std::int64_t v = config_->get<std::int64_t>(key);
+  if (v < lo || v > hi) {
+    config_->fail(key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                           std::to_string(v));
+  }
+  return v;
 }
 
 std::string ParameterDeclarations::read_choice(const std::string& key, const std::vector<std::string>& allowed) const {

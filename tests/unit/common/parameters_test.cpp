@@ -132,6 +132,48 @@ TEST(Parameters, BadValuesStopLoadingNamingTheKey) {
                "example.yaml: key 'motion.band.min_z_m': must be below motion.band.max_z_m");
 }
 
+// Integers are read as 64-bit values and bounded by the range and by the field's type: a 32-bit
+// seed takes its whole range, and nothing wraps around in a narrower field.
+TEST(Parameters, IntegersHoldTheirFieldsWholeRangeAndNothingBeyond) {
+  struct Ints {
+    uint32_t seed = 0;
+    uint16_t port = 1;
+    int count = 0;
+  };
+  const auto load_ints = [](const std::string& yaml) {
+    Ints i;
+    ParameterDeclarations d = ParameterDeclarations::loading(Config::from_string(yaml, "ints.yaml"));
+    d.integer_as("seed", &i.seed, {0, 4294967295.0}, "", "");
+    d.integer_as("port", &i.port, {}, "", "");
+    d.integer("count", &i.count, {-5}, "", "");
+    d.finish();
+    return i;
+  };
+  const auto error = [&](const std::string& yaml) {
+    try {
+      load_ints(yaml);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const Ints top = load_ints("seed: 4294967295\nport: 65535\ncount: 2147483647\n");
+  EXPECT_EQ(top.seed, 4294967295u);
+  EXPECT_EQ(top.port, 65535);
+  EXPECT_EQ(top.count, 2147483647);
+  EXPECT_EQ(load_ints("seed: 0\nport: 0\ncount: -5\n").count, -5);
+  EXPECT_EQ(error("seed: 4294967296\nport: 1\ncount: 0\n"),
+            "ints.yaml: key 'seed': expected an integer in [0, 4294967295], got 4294967296");
+  EXPECT_EQ(error("seed: -1\nport: 1\ncount: 0\n"),
+            "ints.yaml: key 'seed': expected an integer in [0, 4294967295], got -1");
+  // No range given: the type's own (65536 would wrap to 0 in a uint16_t).
+  EXPECT_EQ(error("seed: 1\nport: 65536\ncount: 0\n"),
+            "ints.yaml: key 'port': expected an integer in [0, 65535], got 65536");
+  EXPECT_EQ(error("seed: 1\nport: 1\ncount: 2147483648\n"),
+            "ints.yaml: key 'count': expected an integer in [-5, 2147483647], got 2147483648");
+  EXPECT_EQ(error("seed: 1\nport: 1\ncount: 2.5\n"), "ints.yaml: key 'count': expected integer, got '2.5'");
+}
+
 TEST(Parameters, TheReadmeTableListsEveryKeyAndRule) {
   const std::string md = render_parameters_markdown(docs());
   EXPECT_EQ(md.rfind(kParametersBeginMarker, 0), 0u);

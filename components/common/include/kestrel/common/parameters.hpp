@@ -24,6 +24,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -82,7 +83,8 @@ class ParameterDeclarations {
   void scaled_number(const std::string& key, double* field, double scale, Range range, std::string unit,
                      std::string meaning);
   void integer(const std::string& key, int* field, Range range, std::string unit, std::string meaning);
-  // Integers stored in narrower or unsigned fields (ports, MAVLink ids, counts).
+  // Integers stored in narrower, wider or unsigned fields (ports, MAVLink ids, counts, 32-bit
+  // seeds); a value the field's type cannot hold is refused like one outside the range.
   template <class Int>
   void integer_as(const std::string& key, Int* field, Range range, std::string unit, std::string meaning);
   void flag(const std::string& key, bool* field, std::string meaning);
@@ -114,7 +116,8 @@ class ParameterDeclarations {
   ParameterDeclarations() = default;
   void describe(const std::string& key, std::string type, std::string unit, std::string default_yaml,
                 std::string range, std::string meaning);
-  int read_integer(const std::string& key, Range range) const;
+  // The value within range and within [type_min, type_max] (the field's type).
+  long long read_integer(const std::string& key, Range range, long long type_min, long long type_max) const;
   std::string read_choice(const std::string& key, const std::vector<std::string>& allowed) const;
   [[noreturn]] static void throw_no_word_for_default(const std::string& key);
 
@@ -134,7 +137,13 @@ template <class Int>
 void ParameterDeclarations::integer_as(const std::string& key, Int* field, Range range, std::string unit,
                                        std::string meaning) {
   if (is_loading()) {
-    *field = static_cast<Int>(read_integer(key, range));
+    using Limits = std::numeric_limits<Int>;
+    constexpr long long kLongMax = std::numeric_limits<long long>::max();
+    constexpr long long type_min = std::is_signed_v<Int> ? static_cast<long long>(Limits::min()) : 0;
+    constexpr bool wider_than_long =
+        static_cast<unsigned long long>(Limits::max()) > static_cast<unsigned long long>(kLongMax);
+    constexpr long long type_max = wider_than_long ? kLongMax : static_cast<long long>(Limits::max());
+    *field = static_cast<Int>(read_integer(key, range, type_min, type_max));
     return;
   }
   describe(key, "integer", std::move(unit), std::to_string(static_cast<long long>(*field)), range.text(),
