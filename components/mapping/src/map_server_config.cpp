@@ -105,26 +105,11 @@ void declare_parameters(ParameterDeclarations& d, MapServerConfig& c) {
 }
 
 MapServerConfig read_map_server_config(const Config& cfg) {
-  MapServerConfig c;
-  ParameterDeclarations d = ParameterDeclarations::loading(cfg);
-  declare_parameters(d, c);
-  d.finish();
-  return c;
+  return load_declared<MapServerConfig>(cfg, declare_parameters);
 }
 
-MapServerConfig default_map_server_config() {
-  MapServerConfig c;
-  ParameterDeclarations d = ParameterDeclarations::describing("map");
-  declare_parameters(d, c);
-  d.finish();
-  return c;
-}
+MapServerConfig default_map_server_config() { return declared_defaults<MapServerConfig>(declare_parameters); }
 
-ParameterDocs map_server_parameter_docs() {
-  MapServerConfig c;
-  ParameterDeclarations d = ParameterDeclarations::describing("map");
-  declare_parameters(d, c);
-  return d.finish();
-}
+ParameterDocs map_server_parameter_docs() { return declared_docs<MapServerConfig>("map", declare_parameters); }
 
 }  // namespace kestrel::mapping

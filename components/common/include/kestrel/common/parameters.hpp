@@ -127,6 +127,37 @@ class ParameterDeclarations {
   std::vector<std::pair<RuleDoc, std::function<bool()>>> rules_;
 };
 
+// The three uses of a config struct's declaration function, declare(ParameterDeclarations&, S&),
+// so that a component writes only that function:
+//   S load_declared<S>(config, declare)        every key read and checked, derived values, rules;
+//   S declared_defaults<S>(declare)            the initializers with the values derived from them;
+//   ParameterDocs declared_docs<S>(name, declare)   for --print-params (the file, the README table).
+template <class S, class Declare>
+S load_declared(const Config& config, Declare&& declare) {
+  S s;
+  ParameterDeclarations d = ParameterDeclarations::loading(config);
+  declare(d, s);
+  d.finish();
+  return s;
+}
+
+template <class S, class Declare>
+S declared_defaults(Declare&& declare) {
+  S s;
+  ParameterDeclarations d = ParameterDeclarations::describing("");
+  declare(d, s);
+  d.finish();
+  return s;
+}
+
+template <class S, class Declare>
+ParameterDocs declared_docs(std::string component, Declare&& declare) {
+  S s;
+  ParameterDeclarations d = ParameterDeclarations::describing(std::move(component));
+  declare(d, s);
+  return d.finish();
+}
+
 // YAML text of a default value, as the shipped file writes it.
 std::string yaml_value(double v);
 std::string yaml_value(const std::string& s);
