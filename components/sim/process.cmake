@@ -3,5 +3,6 @@
 # camera on DDS, ground truth on sim/truth.
 kestrel_executable(NAME kestrel-sim
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/process/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/process/sim_process.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/process/sim_parameters.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/process/sim_messages.cpp
   LIBS kestrel_sim_world kestrel_sim_vehicle kestrel_runtime kestrel_mavlink spdlog::spdlog)

@@ -30,6 +30,7 @@ kestrel_library(NAME kestrel_sim_world
     ${_sim_src}/truth.cpp
     ${_sim_src}/gaussian_table.cpp
     ${_sim_src}/depth_camera.cpp
+    ${_sim_src}/depth_camera_config.cpp
     ${_sim_src}/top_down_plot.cpp
   PUBLIC_LIBS kestrel_common Eigen3::Eigen
   PRIVATE_LIBS kestrel_opencv_draw)

@@ -43,41 +43,11 @@ double spawn_yaw(const World& w) {
 
 }  // namespace
 
-SimProcessParams SimProcessParams::from_config(const Config& c, const std::string& scenario_flag,
-                                               const std::string& seed_flag) {
-  SimProcessParams p;
-  p.scenario = c.get<std::string>("scenario");
-  if (!scenario_flag.empty()) p.scenario = scenario_flag;
-  int64_t seed = c.get<int64_t>("seed");
-  if (!seed_flag.empty()) {
-    try {
-      std::size_t used = 0;
-      seed = std::stoll(seed_flag, &used);
-      if (used != seed_flag.size()) throw std::invalid_argument("");
-    } catch (const std::exception&) {
-      throw ConfigError("--seed " + seed_flag + ": expected a non-negative integer");
-    }
-  }
-  if (seed < 0 || seed > 0xffffffffLL) c.fail("seed", "expected an integer in [0, 4294967295]");
-  if (seed > 0) p.seed = static_cast<uint32_t>(seed);
-  p.physics_rate_hz = c.get_double("physics_rate_hz", 200.0, 2000.0);
-  p.truth_rate_hz = c.get_double("truth_rate_hz", 1.0, 200.0);
-  p.vehicle_radius_m = c.get_double("vehicle_radius_m", 0.01, 2.0);
-  p.goal_tolerance_m = c.get_double("goal_tolerance_m", 0.05, 10.0);
-  p.agents_start = c.get_choice("agents_start", {"at_start", "offboard"}) == "at_start"
-                       ? SimProcessParams::AgentsStart::kAtStart
-                       : SimProcessParams::AgentsStart::kOffboard;
-  Config link = c.child("link");
-  p.link.bind_address = link.get<std::string>("bind_address");
-  p.link.bind_port = static_cast<uint16_t>(link.get_int("bind_port", 1, 65535));
-  p.link.remote = mavlink::UdpEndpoint{link.get<std::string>("remote_host"),
-                                       static_cast<uint16_t>(link.get_int("remote_port", 1, 65535))};
-  return p;
-}
-
 namespace {
 // World construction reports a bad scenario as a ConfigError naming the scenario file.
-World make_world(const SimProcessParams& p) { return load_world(p.scenario, p.seed); }
+World make_world(const SimProcessParams& p) {
+  return load_world(p.scenario, p.seed > 0 ? std::optional<uint32_t>(p.seed) : std::nullopt);
+}
 }  // namespace
 
 SimProcess::SimProcess(runtime::Node& node, const Config& config, const std::string& scenario_flag,

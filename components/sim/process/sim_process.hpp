@@ -26,26 +26,9 @@
 #include "kestrel/sim/vehicle_autopilot.hpp"
 #include "kestrel/sim/world.hpp"
 #include "sim_messages.hpp"
+#include "sim_parameters.hpp"
 
 namespace kestrel::sim {
-
-struct SimProcessParams {
-  std::string scenario;
-  std::optional<uint32_t> seed;
-  double physics_rate_hz = 500.0;
-  double truth_rate_hz = 30.0;
-  double vehicle_radius_m = 0.2;
-  double goal_tolerance_m = 0.5;
-  // When the agents start walking: at start-up, or when the vehicle first enters OFFBOARD (the
-  // stack takes control), so a scenario's encounters happen at the same point of every flight
-  // however long start-up and take-off took.
-  enum class AgentsStart { kAtStart, kOffboard };
-  AgentsStart agents_start = AgentsStart::kOffboard;
-  mavlink::UdpLinkConfig link;
-
-  // scenario_flag / seed_flag (command line) win over the file when not empty.
-  static SimProcessParams from_config(const Config& c, const std::string& scenario_flag, const std::string& seed_flag);
-};
 
 class SimProcess {
  public:

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <stdexcept>
 
 #include "frame_kernels.hpp"
 #include "gaussian_table.hpp"
@@ -15,7 +14,6 @@ namespace kestrel::sim {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 constexpr double kNearClipM = 1e-6;  // projection clips primitives at this optical depth
 constexpr double kCutoffSigmas = 5.0;
 
@@ -126,48 +124,6 @@ bool aabb_outside(const Aabb& b, const std::vector<Eigen::Vector4d>& planes) {
 }
 
 }  // namespace
-
-DepthCameraConfig DepthCameraConfig::from_config(const Config& c) {
-  DepthCameraConfig k;
-  k.intrinsics.width = c.get_int("width", 1, 10000);
-  k.intrinsics.height = c.get_int("height", 1, 10000);
-  k.intrinsics.fx = c.get_double("fx_px", 1e-3);
-  k.intrinsics.fy = c.get_double("fy_px", 1e-3);
-  k.intrinsics.cx = c.get<double>("cx_px");
-  k.intrinsics.cy = c.get<double>("cy_px");
-  k.min_range_m = c.get_double("min_range_m", 0.0, 65.0);
-  k.max_range_m = c.get_double("max_range_m", 0.0, 65.0);
-  if (!(k.max_range_m > k.min_range_m)) c.fail("max_range_m", "must be greater than min_range_m");
-  k.rate_hz = c.get_double("rate_hz", 1e-3, 1000.0);
-  k.noise.enabled = c.get<bool>("noise.enabled");
-  k.noise.subpixel_disparity_px = c.get_double("noise.subpixel_disparity_px", 0.0, 10.0);
-  k.noise.baseline_m = c.get_double("noise.baseline_m", 1e-3, 10.0);
-  k.noise.dropout_rate = c.get_double("noise.dropout_rate", 0.0, 0.999);
-  k.noise.seed = c.get<uint32_t>("noise.seed");
-  const auto t = c.get_doubles("extrinsic.translation_m", 3);
-  k.T_body_camera = camera_extrinsic(Eigen::Vector3d(t[0], t[1], t[2]), c.get<double>("extrinsic.roll_deg") * kDeg,
-                                     c.get<double>("extrinsic.pitch_deg") * kDeg, c.get<double>("extrinsic.yaw_deg") * kDeg);
-  return k;
-}
-
-DepthCameraConfig DepthCameraConfig::load(const std::string& path) {
-  const Config c = Config::from_file(path);
-  DepthCameraConfig k = from_config(c.child("camera"));
-  // The rest of the file is kestrel-sim's, read by the process; here only the camera matters,
-  // but a misspelt camera key must still stop us.
-  c.child("camera").finish();
-  return k;
-}
-
-void DepthCameraConfig::validate() const {
-  auto bad = [](const std::string& what) { throw std::invalid_argument("DepthCameraConfig: " + what); };
-  if (intrinsics.width <= 0 || intrinsics.height <= 0) bad("intrinsics width and height must be > 0");
-  if (!(intrinsics.fx > 0.0) || !(intrinsics.fy > 0.0)) bad("intrinsics fx and fy must be > 0");
-  if (!(min_range_m >= 0.0) || !(max_range_m > min_range_m)) bad("need 0 <= min_range_m < max_range_m");
-  if (max_range_m > 65.0) bad("max_range_m must fit 16-bit millimetres (<= 65 m)");
-  if (!(noise.subpixel_disparity_px >= 0.0) || !(noise.baseline_m > 0.0)) bad("noise needs disparity >= 0, baseline > 0");
-  if (!(noise.dropout_rate >= 0.0 && noise.dropout_rate < 1.0)) bad("noise.dropout_rate must be in [0, 1)");
-}
 
 DepthCamera::DepthCamera(const World& world, DepthCameraConfig config) : world_(&world), config_(std::move(config)) {
   config_.validate();

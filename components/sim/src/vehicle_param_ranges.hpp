@@ -1,6 +1,8 @@
 // The one place the vehicle parameters' ranges are written (inclusive): each struct's
-// validate() and load_vehicle_params() both check against these, so the YAML loader and code
-// that fills a struct by hand accept exactly the same values. Private to kestrel_sim_vehicle.
+// validate() and the parameter declarations (declare_vehicle_parameters, which loads the file
+// and renders its documentation) both take them from here, so the YAML loader and code that
+// fills a struct by hand accept exactly the same values. Each range carries its YAML key (the
+// struct field's name; max_tilt: degrees in YAML). Private to kestrel_sim_vehicle.
 #pragma once
 
 #include <cmath>
@@ -10,7 +12,7 @@
 namespace kestrel::sim::param_ranges {
 
 struct Range {
-  const char* key;  // the YAML key, also the struct field name (max_tilt: degrees in YAML)
+  const char* key;  // the YAML key within its sub-section, also the struct field's name
   double min;
   double max;
 };

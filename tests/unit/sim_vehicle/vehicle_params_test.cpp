@@ -72,7 +72,7 @@ TEST(VehicleParams, SampleFileEqualsTheDefaults) {
   EXPECT_EQ(p.controller.max_accel_xy_mps2, d.controller.max_accel_xy_mps2);
   EXPECT_EQ(p.controller.max_accel_up_mps2, d.controller.max_accel_up_mps2);
   EXPECT_EQ(p.controller.max_accel_down_mps2, d.controller.max_accel_down_mps2);
-  EXPECT_NEAR(p.controller.max_tilt_rad, d.controller.max_tilt_rad, 1e-7);  // 40° written in degrees
+  EXPECT_EQ(p.controller.max_tilt_rad, d.controller.max_tilt_rad);  // 40°, the same conversion both ways
   EXPECT_EQ(p.controller.thrust_min, d.controller.thrust_min);
   EXPECT_EQ(p.controller.thrust_max, d.controller.thrust_max);
   EXPECT_EQ(p.controller.thrust_xy_margin, d.controller.thrust_xy_margin);

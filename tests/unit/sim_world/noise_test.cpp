@@ -65,7 +65,8 @@ TEST(StereoNoise, SigmaGrowsWithTheSquareOfDepth) {
 TEST(StereoNoise, MeanIsTheTruthAndSpreadIsTheFormulaAtSeveralDepths) {
   for (double z : {1.0, 3.0, 5.0}) {
     const World world = wall_at(z);
-    DepthCameraConfig c;  // noise on, no dropout
+    DepthCameraConfig c;  // noise on
+    c.noise.dropout_rate = 0.0;  // no holes: every pixel is a sample (the default is the D455's 1 %)
     const DepthCamera cam(world, c);
     const Stats s = stats_of(cam.render(looking_along_x(Vector3d(0, 0, 15.0)), 0.25));
     const double sigma = c.noise.sigma_m(z, 426.0);
@@ -92,9 +93,11 @@ TEST(StereoNoise, DeviatesAreNormal) {
   // Within one sigma of the wall: whole millimetres within floor(sigma) of it, i.e. continuous
   // depths within floor(sigma) + 0.5 mm: erf(k / sqrt 2) with k = (floor(sigma) + 0.5) / sigma.
   const World world = wall_at(4.0);
-  const DepthCamera cam(world, DepthCameraConfig{});
+  DepthCameraConfig c;
+  c.noise.dropout_rate = 0.0;  // the fraction below is of all pixels, so none may drop out (the default drops 1 %)
+  const DepthCamera cam(world, c);
   const auto mm = cam.render(looking_along_x(Vector3d(0, 0, 15.0)), 0.5);
-  const double sigma_mm = 1000.0 * DepthCameraConfig{}.noise.sigma_m(4.0, 426.0);
+  const double sigma_mm = 1000.0 * c.noise.sigma_m(4.0, 426.0);
   long inside = 0;
   for (uint16_t v : mm) inside += std::abs(v - 4000.0) <= sigma_mm;
   const double k = (std::floor(sigma_mm) + 0.5) / sigma_mm;

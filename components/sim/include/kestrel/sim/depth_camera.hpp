@@ -31,15 +31,18 @@
 
 #include "kestrel/common/camera.hpp"
 #include "kestrel/common/config.hpp"
+#include "kestrel/common/parameters.hpp"
 #include "kestrel/sim/world.hpp"
 
 namespace kestrel::sim {
 
+// The defaults (here and in DepthCameraConfig) are what config/sim.yaml ships; its `camera`
+// section is declared once, with units, ranges and meanings, in DepthCameraConfig::declare.
 struct StereoNoise {
   bool enabled = true;
   double subpixel_disparity_px = 0.08;
   double baseline_m = 0.095;
-  double dropout_rate = 0.0;  // probability that an in-range pixel reads 0
+  double dropout_rate = 0.01;  // probability that an in-range pixel reads 0
   uint64_t seed = 1;
 
   double sigma_m(double depth_m, double fx_px) const {
@@ -53,10 +56,24 @@ struct DepthCameraConfig {
   double max_range_m = 6.0;
   double rate_hz = 30.0;  // for the process that drives the camera; render() ignores it
   StereoNoise noise;
-  Eigen::Isometry3d T_body_camera = camera_extrinsic(Eigen::Vector3d(0.1, 0.0, 0.0), 0.0, 0.0, 0.0);
+  // The mounting on the body (FLU) as the file writes it: the optical centre, m, and the roll,
+  // pitch and yaw of the camera's forward axis from the body's, rad (degrees in the file).
+  std::vector<double> extrinsic_translation_m = {0.1, 0.0, 0.0};
+  double extrinsic_roll_rad = 0.0;
+  double extrinsic_pitch_rad = 0.0;
+  double extrinsic_yaw_rad = 0.0;
+  // Body FLU <- camera optical frame: computed from the four above (here and when loading); a
+  // caller that knows the mounting as a transform may set it directly.
+  Eigen::Isometry3d T_body_camera =
+      mounting(extrinsic_translation_m, extrinsic_roll_rad, extrinsic_pitch_rad, extrinsic_yaw_rad);
 
-  // Reads and checks the keys of the `camera` section of config/sim.yaml from c (see that file);
-  // the caller calls finish(). Throws ConfigError naming the key.
+  static Eigen::Isometry3d mounting(const std::vector<double>& translation_m, double roll_rad, double pitch_rad,
+                                    double yaw_rad);
+  // Every key of the `camera` section, bound to the fields of k (parameters.hpp); `at` is the
+  // section's key ("camera" in the whole file, "" when reading a Config view of the section).
+  static void declare(ParameterDeclarations& d, DepthCameraConfig& k, const std::string& at);
+  // Reads and checks the keys of the `camera` section of config/sim.yaml from c, a view of that
+  // section; the caller calls finish(). Throws ConfigError naming the key.
   static DepthCameraConfig from_config(const Config& c);
   // The `camera` section of a kestrel-sim parameter file (config/sim.yaml), checked strictly.
   static DepthCameraConfig load(const std::string& path);

@@ -31,7 +31,7 @@ struct PositionControllerParams {
   double max_accel_xy_mps2 = 5.0;    // MPC_ACC_HOR_MAX (PX4 applies it in its trajectory smoothing)
   double max_accel_up_mps2 = 4.0;    // MPC_ACC_UP_MAX
   double max_accel_down_mps2 = 3.0;  // MPC_ACC_DOWN_MAX
-  double max_tilt_rad = 0.6981317;   // 40°, MPC_TILTMAX_AIR
+  double max_tilt_rad = 40.0 * 3.14159265358979323846 / 180.0;  // 40° (MPC_TILTMAX_AIR)
   double thrust_min = 0.12;          // MPC_THR_MIN
   double thrust_max = 1.0;           // MPC_THR_MAX
   double thrust_xy_margin = 0.3;     // MPC_THR_XY_MARG: horizontal thrust kept when vertical saturates

@@ -1,10 +1,15 @@
 // Every parameter of the simulated vehicle, and the loader from a `vehicle:` section of the
 // simulator's YAML (DESIGN.md §5: every key present, in range, none unknown). The defaults
-// are a ~1.2 kg, 250–330 mm quadrotor carrying a D455 (paper §V-A) flown by PX4 defaults;
-// VEHICLE.md lists every key with its meaning, unit and range.
+// are the structs' initializers: a ~1.2 kg, 250–330 mm quadrotor carrying a D455 (paper §V-A)
+// flown by PX4 defaults. Each key is declared once (declare_vehicle_parameters) with its unit,
+// range (src/vehicle_param_ranges.hpp, shared with validate()) and meaning; the sim README's
+// parameter table is rendered from those declarations.
 #pragma once
 
+#include <string>
+
 #include "kestrel/common/config.hpp"
+#include "kestrel/common/parameters.hpp"
 #include "kestrel/sim/position_controller.hpp"
 #include "kestrel/sim/quadrotor.hpp"
 #include "kestrel/sim/vehicle_battery.hpp"
@@ -48,6 +53,10 @@ struct VehicleParams {
   FcEndpointParams endpoint;
   void validate() const;  // all of the above, and hover thrust consistent with the quadrotor
 };
+
+// Every key of the `vehicle` section, bound to the fields of p (parameters.hpp); `at` is the
+// section's key ("vehicle" in the whole file, "" when reading a Config view of the section).
+void declare_vehicle_parameters(ParameterDeclarations& d, VehicleParams& p, const std::string& at);
 
 // Reads sub-sections quadrotor, controller, autopilot, battery and mavlink of `section`
 // (e.g. config.child("vehicle")). Every key must be present and in range; errors are
