@@ -83,20 +83,12 @@ void declare_parameters(ParameterDeclarations& d, MissionParams& p) {
   d.text("report_dir", &p.report_dir, "report/<scenario>_seed<N>/{report.md, report.json, flight.png}; --report-dir overrides");
 }
 
-ParameterDocs mission_parameter_docs() {
-  MissionParams p;
-  ParameterDeclarations d = ParameterDeclarations::describing("mission");
-  declare_parameters(d, p);
-  return d.finish();
-}
+ParameterDocs mission_parameter_docs() { return declared_docs<MissionParams>("mission", declare_parameters); }
 
 namespace {
 
 MissionParams load_params(const Config& c, const std::string& report_dir_flag) {
-  MissionParams p;
-  ParameterDeclarations d = ParameterDeclarations::loading(c);
-  declare_parameters(d, p);
-  d.finish();
+  MissionParams p = load_declared<MissionParams>(c, declare_parameters);
   if (!report_dir_flag.empty()) p.report_dir = report_dir_flag;
   return p;
 }

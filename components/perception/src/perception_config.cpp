@@ -218,27 +218,12 @@ void declare_parameters(ParameterDeclarations& d, PerceptionConfig& c) {
 }
 
 PerceptionConfig load_perception_config(const kestrel::Config& cfg) {
-  PerceptionConfig c;
-  ParameterDeclarations d = ParameterDeclarations::loading(cfg);
-  declare_parameters(d, c);
-  d.finish();
-  return c;
+  return load_declared<PerceptionConfig>(cfg, declare_parameters);
 }
 
-PerceptionConfig default_perception_config() {
-  PerceptionConfig c;
-  ParameterDeclarations d = ParameterDeclarations::describing("perception");
-  declare_parameters(d, c);
-  d.finish();
-  return c;
-}
+PerceptionConfig default_perception_config() { return declared_defaults<PerceptionConfig>("perception", declare_parameters); }
 
-ParameterDocs perception_parameter_docs() {
-  PerceptionConfig c;
-  ParameterDeclarations d = ParameterDeclarations::describing("perception");
-  declare_parameters(d, c);
-  return d.finish();
-}
+ParameterDocs perception_parameter_docs() { return declared_docs<PerceptionConfig>("perception", declare_parameters); }
 
 PerceptionConfig baseline_of(const PerceptionConfig& config) {
   PerceptionConfig b = config;

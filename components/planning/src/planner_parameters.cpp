@@ -273,10 +273,7 @@ void declare_parameters(ParameterDeclarations& d, PlannerParameters& out) {
 }
 
 PlannerParameters load_planner_parameters(const Config& root) {
-  PlannerParameters out;
-  ParameterDeclarations d = ParameterDeclarations::loading(root);
-  declare_parameters(d, out);
-  d.finish();
+  PlannerParameters out = load_declared<PlannerParameters>(root, declare_parameters);
   try {
     out.planner.validate();
     out.replan.validate();
@@ -287,19 +284,10 @@ PlannerParameters load_planner_parameters(const Config& root) {
 }
 
 PlannerParameters default_planner_parameters() {
-  PlannerParameters out;
-  ParameterDeclarations d = ParameterDeclarations::describing("planner");
-  declare_parameters(d, out);
-  d.finish();
-  return out;
+  return declared_defaults<PlannerParameters>("planner", declare_parameters);
 }
 
-ParameterDocs planner_parameter_docs() {
-  PlannerParameters out;
-  ParameterDeclarations d = ParameterDeclarations::describing("planner");
-  declare_parameters(d, out);
-  return d.finish();
-}
+ParameterDocs planner_parameter_docs() { return declared_docs<PlannerParameters>("planner", declare_parameters); }
 
 ReplanConfig process_replan_config(const PlannerParameters& p) {
   ReplanConfig r = p.replan;
