@@ -194,7 +194,9 @@ void log_measurements(const FlightStreams& s_in) {
   }
 }
 
-// The planner's own goal-reception-to-trajectory time, from its health.
+// Each goal answered by a first trajectory the planner timed (its health timing
+// goal_to_trajectory: one sample per goal). The time itself is printed, not judged (a shared
+// machine); kestrel-bench-goal-latency measures it.
 void judge_goal_latency(const FlightStreams& s_in, const StreamLimits& limits, const CheckSink& check) {
   double worst_goal_ms = -1.0;
   int goal_samples = 0;
@@ -207,10 +209,9 @@ void judge_goal_latency(const FlightStreams& s_in, const StreamLimits& limits, c
       spdlog::info("planner health: {} replans, total p50 {:.2f} p99 {:.2f} max {:.2f} ms", t->samples(), t->p50_ms(),
                    t->p99_ms(), t->max_ms());
   }
-  check(goal_samples == static_cast<int>(limits.goals) && worst_goal_ms >= 0.0 &&
-            worst_goal_ms <= limits.latency_limit_ms,
-        "the planner published each goal's first trajectory within " + three_digits(limits.latency_limit_ms) +
-            " ms of receiving it (worst " + three_digits(worst_goal_ms) + " ms over " + std::to_string(goal_samples) + " goals)");
+  check(goal_samples == static_cast<int>(limits.goals) && worst_goal_ms >= 0.0,
+        "the planner timed a first trajectory for each of the " + std::to_string(limits.goals) + " goals (" +
+            std::to_string(goal_samples) + " goal_to_trajectory samples; worst " + three_digits(worst_goal_ms) + " ms)");
 }
 
 }  // namespace

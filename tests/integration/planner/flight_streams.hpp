@@ -56,7 +56,6 @@ struct StreamLimits {
   bool obstacles = false;  // perception/obstacles was published: trajectories carry its stamps
   double min_altitude_m = 0.5, max_altitude_m = 2.0;
   std::size_t goals = 1;
-  double latency_limit_ms = 100.0;
 };
 
 // Receives each check's outcome and its description.

@@ -2,9 +2,10 @@
 // kestrel-fc-bridge, the truth-fed scans, kestrel-map and kestrel-planner running, it flies the
 // vehicle through the stack's own topics — ARM, TAKEOFF, START_FOLLOWING on vehicle/command,
 // then each goal of --goals on planner/goal — and judges from real topics only:
-//   - the first planner/trajectory of each goal within --latency-limit-ms of the goal's
-//     reception by the planner (its health timing goal_to_trajectory; the end-to-end time from
-//     publication to this program's reception is printed beside it);
+//   - each goal is answered by a first planner/trajectory, which the planner timed (one
+//     goal_to_trajectory sample in its health per goal; that time, and the end-to-end time from
+//     publication to this program's reception, are printed, not judged: kestrel-bench-goal-latency
+//     measures them);
 //   - that trajectory starts where the bridge's setpoint is (vehicle/setpoint) and the vehicle is
 //     (sim/truth); it is the first plan, ending toward the goal, or — for a goal off the camera's
 //     heading — a turn in place that ends facing it, followed by that plan;
@@ -16,10 +17,13 @@
 //     trajectory's header.stamp is the stamp of a published obstacle list (0 only for a brake
 //     made without fresh obstacles), and the obstacles it reported dynamic were the true agents
 //     (at least 10 such reports, each within 0.2 m of an agent's true centre);
-//   - with --stale-leg N --stop-file F: 1 s into leg N the judge creates F, which stops the
-//     obstacle publisher; the planner must brake (EMERGENCY_STOP, "moving obstacles missing or
-//     stale", health degraded, only brakes published) and the vehicle stop short of the goal;
-//     then F is removed and the planner must recover and reach the goal.
+//   - with --stale-leg N --stop-file F: once the vehicle flies leg N's plan at >= 1 m/s the
+//     judge creates F, which stops the obstacle publisher; the planner must brake (EMERGENCY_STOP,
+//     "moving obstacles missing or stale", health degraded, only brakes published, and
+//     planner/status reporting that reason with no new trajectory id until the vehicle has
+//     stopped) and the vehicle stop short of the goal; then F is removed and the planner must
+//     recover and reach the goal.
+// Every step waits for a condition (with a timeout that bounds a broken run), never a fixed time.
 // It prints the replan times of planner/status (search/optimise/check/total p50/p99) and the
 // latencies. Exit 0 when every check passed, 1 otherwise. The checks on the recorded streams,
 // once the flight is over, are in flight_streams.cpp; this file flies and records.
@@ -56,11 +60,14 @@
 #include "kestrel_msgs/msg/VehicleCommand.h"
 #include "kestrel_msgs/msg/VehicleCommandAck.h"
 #include "kestrel_msgs/msg/VehicleStatus.h"
+#include "stale_window.hpp"
+#include "wait_until.hpp"
 
 using namespace kestrel::runtime;
 namespace VC = kestrel_msgs::msg::VehicleCommand_Constants;
 namespace PS = kestrel_msgs::msg::PlannerStatus_Constants;
 namespace SP = kestrel_msgs::msg::PositionSetpoint_Constants;
+namespace VS = kestrel_msgs::msg::VehicleStatus_Constants;
 using Eigen::Vector3d;
 using kestrel::test::three_digits;
 using kestrel::test::FlightStreams;
@@ -74,7 +81,6 @@ namespace {
 struct Options {
   std::vector<Vector3d> goals;
   double takeoff_m = 1.2;
-  double latency_limit_ms = 100.0;
   double goal_timeout_s = 25.0;
   double goal_tolerance_m = 0.5;
   double min_altitude_m = 0.5, max_altitude_m = 2.0;
@@ -97,6 +103,8 @@ bool is_brake(const kestrel::trajectory::Trajectory& t) {
   const auto s = t.position_spline();
   return s.velocity(s.end_time()).norm() < 1e-6 && (s.position(s.end_time()) - s.position(s.start_time())).norm() < 1.0;
 }
+
+const std::string kStaleReason = "moving obstacles missing or stale";
 
 class Judge {
  public:
@@ -181,14 +189,7 @@ class Judge {
 
  private:
   bool wait(const std::function<bool()>& pred, double timeout_s, const std::string& what) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (!node_.stop_requested() && std::chrono::steady_clock::now() < end) {
-      if (pred()) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    const bool ok = pred();
-    if (!ok) spdlog::error("timed out after {} s waiting for {}", timeout_s, what);
-    return ok;
+    return kestrel::test::wait_until(node_, pred, timeout_s, what);
   }
   bool check(bool ok, const std::string& what) {
     if (ok) {
@@ -258,8 +259,18 @@ class Judge {
     if (!wait([&] { auto t = truth(); return t && t->position.z() > o_.takeoff_m - 0.1 && t->speed < 0.2; }, 20.0,
               "the take-off altitude"))
       return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(800));  // settle: the bridge holds
-    return command(VC::START_FOLLOWING);
+    // START_FOLLOWING is accepted only in the bridge's airborne phase (it holds), which vehicle/status reports.
+    if (!wait([&] { return vehicle_.get()->flight_phase() == VS::PHASE_AIRBORNE; }, 10.0, "the bridge's airborne phase"))
+      return false;
+    if (!command(VC::START_FOLLOWING)) return false;
+    // Following, with the bridge's setpoints (what the first trajectory must start on) arriving.
+    const std::size_t setpoints = setpoint_count();
+    return wait([&] { return vehicle_.get()->following() && setpoint_count() > setpoints; }, 10.0,
+                "vehicle/status following and a vehicle/setpoint after it");
+  }
+  std::size_t setpoint_count() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return setpoints_.size();
   }
 
   // The bridge's last setpoint before t: what it flies when a new trajectory takes over.
@@ -282,7 +293,7 @@ class Judge {
     g.pose().orientation().w(1.0);
     goal_pub_.publish(g);
     spdlog::info("leg {}: goal ({:.2f}, {:.2f}, {:.2f}) sent", leg, goal.x(), goal.y(), goal.z());
-    if (!wait([&] { return trajectory_count() > before; }, 5.0, "the goal's first planner/trajectory")) return false;
+    if (!wait([&] { return trajectory_count() > before; }, 10.0, "the goal's first planner/trajectory")) return false;
     Received first;
     {
       std::lock_guard<std::mutex> l(mutex_);
@@ -369,18 +380,19 @@ class Judge {
     return reached;
   }
 
-  // Obstacles stop 1 s into the leg: brake, stop, report; then they come back: recover.
+  // Obstacles stop while the vehicle flies the leg's plan: brake, stop, report; then they come
+  // back: recover.
   bool stale_phase(const Vector3d& goal, int leg) {
     const std::string l = "leg " + std::to_string(leg) + ": ";
-    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
-    const std::size_t before = trajectory_count();
+    if (!wait([&] { return truth()->speed >= 1.0; }, 10.0, "the vehicle flying the leg at >= 1 m/s")) return false;
+    const std::size_t before = trajectory_count(), status_before = status_count();
     const auto moving = truth();
     std::ofstream(o_.stop_file) << "stop\n";
     const int64_t stop_ns = now_ns();
     spdlog::info("{}obstacles stopped at {:.1f} m/s", l, moving ? moving->speed : -1.0);
     const bool braked = wait([&] {
       const auto s = status();
-      return s && s->state() == PS::EMERGENCY_STOP && s->last_failure() == "moving obstacles missing or stale";
+      return s && s->state() == PS::EMERGENCY_STOP && s->last_failure() == kStaleReason;
     }, 3.0, "EMERGENCY_STOP for stale obstacles");
     check(braked, l + "EMERGENCY_STOP with 'moving obstacles missing or stale' after the obstacles stopped");
     const int64_t braked_ns = now_ns();
@@ -393,6 +405,11 @@ class Judge {
              h->last_error().find("perception/obstacles stale") != std::string::npos;
     }, 3.0, "planner health degraded");
     check(degraded, l + "planner health degraded: '" + (health("planner") ? health("planner")->last_error() : "") + "'");
+    constexpr std::size_t kStaleReports = 5;  // at 5 Hz about a second
+    wait([&] {
+      std::lock_guard<std::mutex> lock(mutex_);
+      return kestrel::test::stale_window(statuses_, status_before, kStaleReason).reports >= kStaleReports;
+    }, 5.0, "planner/status reports while the obstacles are stale");
     // What was published meanwhile: plans made before the list went stale (stamped), then brakes only.
     int brakes = 0, plans_after = 0;
     {
@@ -409,6 +426,16 @@ class Judge {
     }
     check(brakes >= 1 && plans_after == 0, l + std::to_string(brakes) + " brake(s) and " + std::to_string(plans_after) +
                                                " plans published while the obstacles were stale");
+    // ... and the planner said so throughout, from its first stale report until the vehicle had
+    // stopped and health had degraded (so the count above is not of a silent planner).
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const auto w = kestrel::test::stale_window(statuses_, status_before, kStaleReason);
+      int newer = 0;
+      for (std::size_t i = before; i < trajectories_.size(); ++i) newer += trajectories_[i].trajectory.trajectory_id > w.trajectory_id;
+      check(w.observed(kStaleReports) && newer == 0, l + "the stale state reported throughout: " + w.describe() + "; " +
+                                             std::to_string(newer) + " trajectories newer than it");
+    }
     spdlog::info("{}EMERGENCY_STOP reported {:.0f} ms after the obstacles stopped", l, 1e-6 * (braked_ns - stop_ns));
     std::filesystem::remove(o_.stop_file);
     const bool recovered = wait([&] { return status()->state() == PS::EXECUTING; }, 3.0, "the planner to recover");
@@ -416,15 +443,35 @@ class Judge {
     return braked && stopped && recovered;
   }
 
+  std::size_t status_count() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return statuses_.size();
+  }
+  // A health report of `component` published after `ns` (health comes once a second).
+  bool health_after(const std::string& component, int64_t ns) {
+    const auto h = health(component);
+    return h && to_ns(h->header().stamp()) > ns;
+  }
+
   bool run() {
     if (!start_up()) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
     int leg = 0;
     for (const Vector3d& g : o_.goals) {
-      if (!fly_to(g, ++leg)) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      if (!fly_to(g, ++leg)) {
+        failed_ = true;
+        break;
+      }
+      // The next leg starts from a hover, as the first did.
+      if (leg < static_cast<int>(o_.goals.size()) && !wait([&] { return truth()->speed < 0.2; }, 10.0, "a hover at the goal")) {
+        failed_ = true;
+        break;
+      }
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the planner's next health report
+    // The counters and timings of the whole flight: a planner and a bridge report made after it.
+    const int64_t flown_ns = now_ns();
+    if (!wait([&] { return health_after("planner", flown_ns) && health_after("fc_bridge", flown_ns); }, 5.0,
+              "planner and fc_bridge health reports after the flight"))
+      failed_ = true;
     FlightStreams recorded;
     {
       std::lock_guard<std::mutex> l(mutex_);
@@ -437,7 +484,6 @@ class Judge {
     limits.min_altitude_m = o_.min_altitude_m;
     limits.max_altitude_m = o_.max_altitude_m;
     limits.goals = o_.goals.size();
-    limits.latency_limit_ms = o_.latency_limit_ms;
     kestrel::test::judge_streams(recorded, limits, [this](bool ok, const std::string& what) { return check(ok, what); });
     return !failed_;
   }
@@ -489,7 +535,7 @@ std::vector<Vector3d> parse_points(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string goals = "7,0,1.2", takeoff = "1.2", latency = "100", timeout = "25", band = "0.5,2.0", obstacles = "no",
+  std::string goals = "7,0,1.2", takeoff = "1.2", timeout = "25", band = "0.5,2.0", obstacles = "no",
               stale_leg = "0", stop_file;
   ComponentSpec spec;
   spec.name = "test-planner-flight";
@@ -497,7 +543,6 @@ int main(int argc, char** argv) {
   spec.has_config = false;
   spec.extra_flags = {{"--goals", "goals flown in turn, \"x,y,z;x,y,z\" (world, m)", &goals},
                       {"--takeoff-m", "take-off altitude, m", &takeoff},
-                      {"--latency-limit-ms", "goal reception -> first trajectory limit, ms", &latency},
                       {"--goal-timeout-s", "time to reach each goal, s", &timeout},
                       {"--altitude-band", "the planner's altitude band \"min,max\", m", &band},
                       {"--obstacles", "yes: perception/obstacles is published (trajectory stamps are checked)", &obstacles},
@@ -507,7 +552,6 @@ int main(int argc, char** argv) {
     Options o;
     o.goals = parse_points(goals);
     o.takeoff_m = std::stod(takeoff);
-    o.latency_limit_ms = std::stod(latency);
     o.goal_timeout_s = std::stod(timeout);
     const auto comma = band.find(',');
     if (comma == std::string::npos) throw kestrel::ConfigError("--altitude-band: not min,max");

@@ -9,9 +9,12 @@
 //      degenerate axes, a goal in the wrong frame — counted in health, the process unharmed;
 //   3. goals refused by name: not finite, outside the map bounds, inside the wall;
 //   4. odometry and then obstacles stopping: planning stops with the reason in planner/status
-//      (only brakes published) and health degraded; both back: a new goal is planned again;
+//      and health degraded; while the obstacles are stale, planner/status keeps reporting the
+//      reason with no new trajectory id (only brakes published); both back: planning resumes
+//      (a new trajectory, EXECUTING) and a new goal is planned again;
 //   5. no trajectory ever passes through the wall.
-// Exit 0 when every check passed.
+// Every step waits for what it checks (a condition with a timeout that bounds a broken run),
+// never for a fixed time. Exit 0 when every check passed.
 #include <spdlog/spdlog.h>
 
 #include <atomic>
@@ -25,7 +28,6 @@
 #include <vector>
 
 #include "geometry_msgs/msg/PoseStamped.h"
-#include "kestrel/mapping/local_grid.hpp"
 #include "kestrel/runtime/component.hpp"
 #include "kestrel/runtime/convert.hpp"
 #include "kestrel/runtime/pubsub.hpp"
@@ -36,6 +38,10 @@
 #include "kestrel_msgs/msg/ObstacleArray.h"
 #include "kestrel_msgs/msg/PlannerStatus.h"
 #include "nav_msgs/msg/Odometry.h"
+#include "health_topics.hpp"
+#include "stale_window.hpp"
+#include "wall_grid.hpp"
+#include "wait_until.hpp"
 
 using namespace kestrel::runtime;
 namespace PS = kestrel_msgs::msg::PlannerStatus_Constants;
@@ -45,30 +51,16 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-kestrel::mapping::LocalGrid wall_grid() {
-  kestrel::mapping::LocalGrid g(Vector3d(-5, -5, 0), 0.1, Eigen::Vector3i(100, 100, 30), 0.3);
-  for (int ix = 0; ix < 100; ++ix)
-    for (int iy = 0; iy < 100; ++iy)
-      for (int iz = 0; iz < 30; ++iz) {
-        const Vector3d c = g.center_of(Eigen::Vector3i(ix, iy, iz));
-        g.set_unknown(Eigen::Vector3i(ix, iy, iz), false);
-        if (c.x() > 2.0 && c.x() < 2.3 && std::abs(c.y()) < 2.0) g.set_occupied(Eigen::Vector3i(ix, iy, iz), true);
-      }
-  g.update_inflation();
-  return g;
-}
-
 class Poke {
  public:
   explicit Poke(Node& node)
-      : node_(node), grid_(wall_grid()), odom_pub_(node, kestrel::topics::odometry), map_pub_(node, kestrel::topics::local_map),
+      : node_(node), grid_(kestrel::test::wall_grid()), odom_pub_(node, kestrel::topics::odometry), map_pub_(node, kestrel::topics::local_map),
         obstacles_pub_(node, kestrel::topics::perception_obstacles), goal_pub_(node, kestrel::topics::planner_goal),
         status_sub_(node, kestrel::topics::planner_status,
                     Subscriber<kestrel_msgs::msg::PlannerStatus>::Callback(
                         [this](const kestrel_msgs::msg::PlannerStatus& m, const SampleMeta&) {
                           std::lock_guard<std::mutex> l(mutex_);
-                          status_ = m;
-                          ++statuses_;
+                          statuses_.push_back(m);
                         }),
                     SubscriberOptions{Delivery::Immediate, 0}),
         trajectory_sub_(node, kestrel::topics::planner_trajectory,
@@ -166,14 +158,7 @@ class Poke {
   }
 
   bool wait(const std::function<bool()>& pred, double timeout_s, const std::string& what) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (!node_.stop_requested() && std::chrono::steady_clock::now() < end) {
-      if (pred()) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    const bool ok = pred();
-    if (!ok) spdlog::error("timed out after {} s waiting for {}", timeout_s, what);
-    return ok;
+    return kestrel::test::wait_until(node_, pred, timeout_s, what);
   }
   bool check(bool ok, const std::string& what) {
     if (ok) {
@@ -186,7 +171,8 @@ class Poke {
   }
   std::optional<kestrel_msgs::msg::PlannerStatus> status() {
     std::lock_guard<std::mutex> l(mutex_);
-    return status_;
+    if (statuses_.empty()) return std::nullopt;
+    return statuses_.back();
   }
   uint64_t counter(const std::string& name) {
     std::lock_guard<std::mutex> l(mutex_);
@@ -222,17 +208,27 @@ class Poke {
     return check(ok, "health counter " + name + " = " + std::to_string(counter(name)) + " (>= " + std::to_string(n) + ")");
   }
 
+  // The planner's health counts samples on each topic it reads: its inputs reach it.
+  bool receives_inputs() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return health_ && kestrel::test::receives_all(*health_, {kestrel::topics::odometry.info.name, kestrel::topics::local_map.info.name,
+                                                            kestrel::topics::perception_obstacles.info.name});
+  }
+
   bool run() {
     if (!wait([&] { return status().has_value() && counter("goals") == 0 && health_seen(); }, 20.0, "kestrel-planner"))
       return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // inputs flowing
+    if (!wait([&] { return receives_inputs(); }, 10.0,
+              "kestrel-planner's health to count vehicle/odometry, map/local and perception/obstacles"))
+      return false;
 
     // 1. A good goal behind the wall.
     goal(Vector3d(4, 2.5, 1));
-    if (!wait([&] { return trajectories() > 0; }, 3.0, "a trajectory")) return false;
-    check(status()->state() == PS::EXECUTING, "EXECUTING toward the goal past the wall");
+    if (!wait([&] { return trajectories() > 0; }, 10.0, "a trajectory")) return false;
+    check(wait([&] { return status()->state() == PS::EXECUTING; }, 3.0, "EXECUTING"),
+          "EXECUTING toward the goal past the wall");
 
-    // 2. Malformed messages.
+    // 2. Malformed messages (paced like the streams they imitate, so the sensor QoS keeps most).
     for (int i = 0; i < 20; ++i) {
       nav_msgs::msg::Odometry o;
       o.header().frame_id("world");
@@ -276,8 +272,8 @@ class Poke {
     counter_at_least("repaired_obstacles", 2);
     check(status()->state() == PS::EXECUTING, "still EXECUTING after the bad messages");
     const std::size_t before = statuses();
-    std::this_thread::sleep_for(std::chrono::milliseconds(600));
-    check(statuses() >= before + 2, "planner/status still flowing (" + std::to_string(statuses() - before) + " in 0.6 s)");
+    const bool flowing = wait([&] { return statuses() >= before + 2; }, 3.0, "two more planner/status reports");
+    check(flowing, "planner/status still flowing (" + std::to_string(statuses() - before) + " more reports)");
 
     // 3. Goals refused by name.
     goal_refused(Vector3d(kNaN, 0, 1), "not finite");
@@ -294,41 +290,16 @@ class Poke {
         wait([&] { return status()->last_failure() == "odometry invalid or stale"; }, 3.0, "stale odometry");
     check(odometry_stale, "no odometry: '" + status()->last_failure() + "'");
     counter_at_least("bad_odometry", 1);
+    const uint32_t id_while_odometry_stale = status()->trajectory_id();
     odometry_on_ = true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    const bool executing = wait([&] { return status()->state() == PS::EXECUTING; }, 3.0, "EXECUTING again");
-    check(executing, "EXECUTING again with odometry back");
-    const std::size_t n_before_stale = trajectories();
-    obstacles_on_ = false;
-    const bool obstacles_stale =
-        wait([&] { return status()->last_failure() == "moving obstacles missing or stale"; }, 3.0, "stale obstacles");
-    const int64_t stale_seen_ns = now_ns();
-    check(obstacles_stale, "no obstacles: '" + status()->last_failure() + "'");
-    counter_at_least("stale_obstacles", 1);
-    const bool degraded = wait([&] {
-      std::lock_guard<std::mutex> l(mutex_);
-      return health_ && health_->state() == kestrel_msgs::msg::Health_Constants::STATE_DEGRADED &&
-             health_->last_error().find("perception/obstacles stale") != std::string::npos;
-    }, 3.0, "health degraded");
-    check(degraded, "health degraded, naming perception/obstacles");
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    {
-      // What came once the planner saw the obstacles stale: brakes only (made without an obstacle
-      // list: header.stamp 0, ending at rest); a plan would carry its obstacles' stamp.
-      std::lock_guard<std::mutex> l(mutex_);
-      int plans = 0, brakes = 0;
-      for (std::size_t i = n_before_stale; i < trajectories_.size(); ++i) {
-        if (received_ns_[i] <= stale_seen_ns) continue;
-        const auto sp = trajectories_[i].position_spline();
-        if (stamps_[i] == 0 && sp.velocity(sp.end_time()).norm() < 1e-6) {
-          ++brakes;
-        } else {
-          ++plans;
-        }
-      }
-      check(plans == 0, "no plan while the obstacles are stale (" + std::to_string(brakes) + " brakes, " +
-                            std::to_string(plans) + " plans)");
-    }
+    // Planning resumes: a trajectory made after the stale one (a new id), and EXECUTING.
+    const bool executing = wait([&] {
+      const auto s = status();
+      return s->state() == PS::EXECUTING && s->trajectory_id() > id_while_odometry_stale;
+    }, 5.0, "EXECUTING with a new trajectory");
+    check(executing, "EXECUTING again with odometry back (trajectory " + std::to_string(id_while_odometry_stale) + " -> " +
+                         std::to_string(status()->trajectory_id()) + ")");
+    if (!no_plan_while_obstacles_stale()) return false;
     obstacles_on_ = true;
     const std::size_t n_back = trajectories();
     goal(Vector3d(4, -2.5, 1));
@@ -350,13 +321,60 @@ class Poke {
     return !failed_;
   }
 
+  // The obstacle lists stop: the planner names them stale, health degrades, and for as long as
+  // it is watched (kStaleReports planner/status reports, at 5 Hz about a second) it reports that
+  // reason with no new trajectory id, and what it published meanwhile are brakes. False if the
+  // planner never reported the stale state (the rest cannot be judged).
+  bool no_plan_while_obstacles_stale() {
+    constexpr std::size_t kStaleReports = 5;
+    const std::string reason = "moving obstacles missing or stale";
+    const std::size_t n_before_stale = trajectories(), status_before_stale = statuses();
+    obstacles_on_ = false;
+    const bool obstacles_stale = wait([&] { return status()->last_failure() == reason; }, 3.0, "stale obstacles");
+    const int64_t stale_seen_ns = now_ns();
+    check(obstacles_stale, "no obstacles: '" + status()->last_failure() + "'");
+    if (!obstacles_stale) return false;
+    counter_at_least("stale_obstacles", 1);
+    const bool degraded = wait([&] {
+      std::lock_guard<std::mutex> l(mutex_);
+      return health_ && health_->state() == kestrel_msgs::msg::Health_Constants::STATE_DEGRADED &&
+             health_->last_error().find("perception/obstacles stale") != std::string::npos;
+    }, 3.0, "health degraded");
+    check(degraded, "health degraded, naming perception/obstacles");
+    wait([&] {
+      std::lock_guard<std::mutex> l(mutex_);
+      return kestrel::test::stale_window(statuses_, status_before_stale, reason).reports >= kStaleReports;
+    }, 5.0, std::to_string(kStaleReports) + " planner/status reports while the obstacles are stale");
+    std::lock_guard<std::mutex> l(mutex_);
+    const kestrel::test::StaleWindow w = kestrel::test::stale_window(statuses_, status_before_stale, reason);
+    check(w.observed(kStaleReports), "the stale state reported throughout: " + w.describe());
+    // What came once the planner saw the obstacles stale: brakes only (made without an obstacle
+    // list: header.stamp 0, ending at rest); a plan would carry its obstacles' stamp. And no
+    // trajectory newer than the one the window's reports name.
+    int plans = 0, brakes = 0, newer = 0;
+    for (std::size_t i = n_before_stale; i < trajectories_.size(); ++i) {
+      newer += trajectories_[i].trajectory_id > w.trajectory_id;
+      if (received_ns_[i] <= stale_seen_ns) continue;
+      const auto sp = trajectories_[i].position_spline();
+      if (stamps_[i] == 0 && sp.velocity(sp.end_time()).norm() < 1e-6) {
+        ++brakes;
+      } else {
+        ++plans;
+      }
+    }
+    check(plans == 0 && newer == 0, "no plan while the obstacles are stale (" + std::to_string(brakes) + " brakes, " +
+                                        std::to_string(plans) + " plans; " + std::to_string(newer) +
+                                        " trajectories newer than " + std::to_string(w.trajectory_id) + ")");
+    return true;
+  }
+
   bool health_seen() {
     std::lock_guard<std::mutex> l(mutex_);
     return health_.has_value();
   }
   std::size_t statuses() {
     std::lock_guard<std::mutex> l(mutex_);
-    return statuses_;
+    return statuses_.size();
   }
 
   Node& node_;
@@ -367,8 +385,7 @@ class Poke {
   Publisher<kestrel_msgs::msg::ObstacleArray> obstacles_pub_;
   Publisher<geometry_msgs::msg::PoseStamped> goal_pub_;
   std::mutex mutex_;
-  std::optional<kestrel_msgs::msg::PlannerStatus> status_;
-  std::size_t statuses_ = 0;
+  std::vector<kestrel_msgs::msg::PlannerStatus> statuses_;  // in arrival order
   std::vector<kestrel::trajectory::Trajectory> trajectories_;
   std::vector<int64_t> stamps_, received_ns_;  // header stamps and arrival of trajectories_
   std::optional<kestrel_msgs::msg::Health> health_;
