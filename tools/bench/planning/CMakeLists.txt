@@ -3,3 +3,8 @@
 kestrel_benchmark(NAME kestrel-bench-planner
   SOURCES bench_planner_scenarios.cpp closed_loop.cpp report.cpp
   LIBS kestrel_planning kestrel_sim_world kestrel_sim_vehicle kestrel_mapping kestrel_common CLI11::CLI11)
+# kestrel-bench-goal-latency: a running kestrel-planner's goal -> first trajectory, p50/p99 against
+# its own replan time in the same run (launch: goal_latency.yaml). Never run by ctest.
+kestrel_benchmark(NAME kestrel-bench-goal-latency SOURCES goal_latency_main.cpp
+  LIBS kestrel_mapping_msgs kestrel_test_wait kestrel_runtime kestrel_common spdlog::spdlog)
+target_include_directories(kestrel-bench-goal-latency PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration/planner)
