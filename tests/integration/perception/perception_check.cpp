@@ -2,7 +2,9 @@
 // kestrel-sim's sim/truth (perception issue: the process's integration test).
 //
 // It arms the vehicle and takes it off to --takeoff-m through kestrel-fc-bridge
-// (vehicle/command), waits until it hovers, then watches for --duration seconds:
+// (vehicle/command), waits until it hovers, then watches a window of --duration seconds of depth
+// stamps (it ends when a depth frame stamped past it arrives; then it waits for perception's
+// outputs stamped past it and a health report made after those, so the window is complete):
 //   camera/depth/image_rect_raw   stamps (the reference for rate and stamp checks)
 //   perception/obstacles          stamps, reception times, the obstacles
 //   perception/scan               decoded with kestrel-map's own conversion; geometry
@@ -57,6 +59,7 @@
 #include "map_messages.hpp"
 #include "sensor_msgs/msg/CameraInfo.h"
 #include "sensor_msgs/msg/Image.h"
+#include "wait_until.hpp"
 
 using namespace kestrel::runtime;
 namespace VC = kestrel_msgs::msg::VehicleCommand_Constants;
@@ -208,6 +211,7 @@ class Checker {
     if (h.component_name() != "perception") return;
     std::lock_guard<std::mutex> l(mutex_);
     health_ = h;
+    health_received_ns_ = now_ns();
     if (watching_) {
       for (const auto& t : h.timings()) {
         if (t.name() == "total" && t.samples() > 0) {
@@ -222,13 +226,17 @@ class Checker {
   // ---- the flight ----
 
   bool wait(const std::function<bool()>& pred, double timeout_s, const char* what) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (!node_.stop_requested() && std::chrono::steady_clock::now() < end) {
-      if (pred()) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    if (!pred()) std::printf("FAIL timed out after %.0f s waiting for %s\n", timeout_s, what);
-    return pred();
+    if (kestrel::test::wait_until(node_, pred, timeout_s, what)) return true;
+    std::printf("FAIL timed out after %.0f s waiting for %s\n", timeout_s, what);
+    return false;
+  }
+  // Seen since the window started: a depth frame, an obstacle list and a scan stamped at or after t.
+  bool stamped_from(std::int64_t t, bool outputs) {
+    std::lock_guard<std::mutex> l(mutex_);
+    const auto at_or_after = [t](std::int64_t s) { return s >= t; };
+    if (!outputs) return std::any_of(depth_stamps_.begin(), depth_stamps_.end(), at_or_after);
+    return std::any_of(obstacles_.begin(), obstacles_.end(), [&](const ObstacleFrame& f) { return f.stamp_ns >= t; }) &&
+           std::any_of(scans_.begin(), scans_.end(), [&](const ScanRecord& r) { return r.stamp_ns >= t; });
   }
 
   bool command(std::uint8_t code, float altitude = 0.0F) {
@@ -288,12 +296,20 @@ class Checker {
       std::lock_guard<std::mutex> l(mutex_);
       watching_ = true;
     }
-    spdlog::info("hovering; watching for {:.0f} s", o_.duration_s);
-    std::this_thread::sleep_for(std::chrono::duration<double>(o_.duration_s));
-    // Frames stamped up to the end of the window may still be on their way.
-    const std::int64_t t1 = now_ns();
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    std::this_thread::sleep_for(std::chrono::milliseconds(1200));  // one more health report
+    spdlog::info("hovering; watching {:.0f} s of depth stamps", o_.duration_s);
+    // The window [t0, t1) of depth stamps (the stack's clock) ends with the first frame past it;
+    // perception's answers to the frames in it come after, and its counters in the next report.
+    const std::int64_t t1 = t0 + static_cast<std::int64_t>(o_.duration_s * 1e9);
+    if (!wait([&] { return stamped_from(t1, false); }, o_.duration_s + 30.0, "a depth frame stamped past the window"))
+      return 1;
+    if (!wait([&] { return stamped_from(t1, true); }, 10.0, "perception/obstacles and perception/scan stamped past the window"))
+      return 1;
+    const std::int64_t answered_ns = now_ns();
+    if (!wait([&] {
+          std::lock_guard<std::mutex> l(mutex_);
+          return health_received_ns_ > answered_ns;
+        }, 5.0, "perception's next health report"))
+      return 1;
     const auto c1 = counters();
     std::lock_guard<std::mutex> l(mutex_);
     watching_ = false;
@@ -604,6 +620,7 @@ class Checker {
   std::vector<ScanRecord> scans_;
   std::vector<TruthSample> truth_;
   std::optional<kestrel_msgs::msg::Health> health_;
+  std::int64_t health_received_ns_ = 0;
   bool watching_ = false;
   std::vector<double> total_p50_, total_p99_, cpu_p50_;
   int wrong_frame_id_ = 0;
@@ -637,7 +654,7 @@ int main(int argc, char** argv) {
   spec.summary = "Judges kestrel-perception's topics against sim/truth (integration test)";
   spec.has_config = false;
   spec.extra_flags = {{"--takeoff-m", "hover height; 0: stay on the ground (default 1.2)", &takeoff},
-                      {"--duration", "seconds watched while hovering (default 12)", &duration},
+                      {"--duration", "seconds of depth stamps watched while hovering (default 12)", &duration},
                       {"--min-recall", "share of in-view agent-frames reported as dynamic (default 0.95)", &recall},
                       {"--max-mean-error-m", "mean position error bound (default 0.10)", &mean_err},
                       {"--max-p95-error-m", "95th percentile position error bound (default 0.3)", &p95_err},

@@ -17,6 +17,10 @@
 //   8. 20 good images                                    -> processed (the process survived it all)
 // Then checks every counter (best-effort topics: at least 75 % of what was sent), last_error,
 // the Degraded state, the stage timings, and that every output stamp is a sent image's stamp.
+// Phases follow each other on conditions, not time: perception's health counting our streams
+// before the first image, the camera taken before the good frames, a health report with no new
+// image after a phase (it is drained) before the next; the odometry pause of phase 6 is the one
+// stimulus timed on purpose (a gap longer than perception's pose gap).
 // Prints one ok/FAIL line per check; exits 0 only if all pass.
 #include <spdlog/spdlog.h>
 
@@ -42,6 +46,8 @@
 #include "nav_msgs/msg/Odometry.h"
 #include "sensor_msgs/msg/CameraInfo.h"
 #include "sensor_msgs/msg/Image.h"
+#include "health_topics.hpp"
+#include "wait_until.hpp"
 
 using namespace kestrel::runtime;
 
@@ -119,6 +125,7 @@ class Poke {
                     Subscriber<kestrel_msgs::msg::Health>::Callback([this](const kestrel_msgs::msg::Health& h, const SampleMeta&) {
                       if (h.component_name() != "perception") return;
                       std::lock_guard<std::mutex> l(mutex_);
+                      if (health_) previous_health_ = health_;
                       health_ = h;
                       ++health_reports_;
                       for (const auto& t : h.timings())
@@ -146,8 +153,12 @@ class Poke {
  private:
   void odometry_loop() {
     while (!stop_) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      if (pause_odometry_) continue;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));  // 100 Hz, like the bridge
+      if (pause_odometry_) {
+        odometry_paused_ = true;
+        continue;
+      }
+      odometry_paused_ = false;
       nav_msgs::msg::Odometry o;
       o.header().stamp(to_time_msg(now_ns()));
       o.header().frame_id("world");
@@ -166,6 +177,7 @@ class Poke {
       o.pose().pose().position(p);
       o.pose().pose().orientation(q);
       odom_pub_.publish(o);
+      ++odometry_sent_;
     }
   }
 
@@ -176,13 +188,21 @@ class Poke {
     if (send_info_) info_pub_.publish(camera_info(stamp_ns, info_fx_));
     if (kind == Kind::kGood) sent_good_.insert(stamp_ns);
     sent_.insert(stamp_ns);
+    last_sent_ns_ = now_ns();
     return stamp_ns;
   }
+  // A camera's stream: one image every period_ms (the pace of the input, not a synchronisation).
   void send_series(Kind kind, int n, int period_ms = 50) {
     for (int i = 0; i < n; ++i) {
       send(kind);
       std::this_thread::sleep_for(std::chrono::milliseconds(period_ms));
     }
+  }
+  std::uint64_t counter_in(const std::optional<kestrel_msgs::msg::Health>& h, const std::string& name) {
+    if (h)
+      for (const auto& k : h->counters())
+        if (k.name() == name) return k.value();
+    return 0;
   }
   std::map<std::string, std::uint64_t> counters() {
     std::map<std::string, std::uint64_t> c;
@@ -191,16 +211,25 @@ class Poke {
       for (const auto& k : health_->counters()) c[k.name()] = k.value();
     return c;
   }
-  bool wait(const std::function<bool()>& pred, double timeout_s) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (std::chrono::steady_clock::now() < end && !node_.stop_requested()) {
-      if (pred()) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return pred();
+  bool wait(const std::function<bool()>& pred, double timeout_s, const std::string& what) {
+    return kestrel::test::wait_until(node_, pred, timeout_s, what);
   }
-  void settle() { std::this_thread::sleep_for(std::chrono::milliseconds(300)); }
-
+  // The phase is drained: a health report made after our last image that counts no image more
+  // than the report before it (everything sent has arrived and been handed on; the worker had a
+  // whole report period to finish it).
+  bool drained() {
+    const std::int64_t after = last_sent_ns_;
+    return wait([&] {
+      std::lock_guard<std::mutex> l(mutex_);
+      return health_ && previous_health_ && to_ns(previous_health_->header().stamp()) > after &&
+             counter_in(health_, "images_received") == counter_in(previous_health_, "images_received");
+    }, 10.0, "perception to receive no more images (a quiet health report after the phase)");
+  }
+  // Perception's health counts samples on `topic` (its reader has matched ours and data came).
+  bool receives(const std::string& topic) {
+    std::lock_guard<std::mutex> l(mutex_);
+    return health_ && kestrel::test::receives_all(*health_, {topic});
+  }
   int run() {
     int fail = 0;
     const auto line = [&](bool ok, const std::string& what) {
@@ -210,22 +239,34 @@ class Poke {
     };
     if (!wait([&] { return image_pub_.matched_subscribers() > 0 && info_pub_.matched_subscribers() > 0 &&
                            odom_pub_.matched_subscribers() > 0 && counters().count("frames_processed") > 0; },
-              20.0)) {
+              20.0, "kestrel-perception's subscriptions and health")) {
       line(false, "kestrel-perception's subscriptions and health did not appear within 20 s");
       return 1;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // discovery settles both ways
+    // Discovery both ways: perception's health counts our odometry, and a first image (no
+    // camera_info yet: one more for phase 1's count) once its reader has matched ours.
+    send_info_ = false;
+    if (!wait([&] { return receives(kestrel::topics::odometry.info.name); }, 20.0, "perception to count vehicle/odometry") ||
+        !wait([&] {
+          if (now_ns() - last_sent_ns_ > 100'000'000) send(Kind::kGood);  // a probe every 0.1 s
+          return receives(kestrel::topics::depth_image.info.name);
+        }, 20.0, "perception to count a depth image")) {
+      line(false, "kestrel-perception does not receive our odometry and images");
+      return 1;
+    }
 
     // 1. Images before any camera_info.
-    send_info_ = false;
     send_series(Kind::kGood, 10);
     sent_good_.clear();  // not processable: no intrinsics yet
-    // 2. Good frames.
+    // 2. Good frames, once perception has taken the camera.
     send_info_ = true;
     info_pub_.publish(camera_info(now_ns(), 426.0));
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (!wait([&] { return counters()["camera_info_changes"] > 0; }, 10.0, "perception to take the camera_info")) {
+      line(false, "camera_info not taken");
+      return 1;
+    }
     send_series(Kind::kGood, 30);
-    settle();
+    if (!drained()) return 1;
     // 3. Corrupt images, each kind four times.
     for (Kind k : {Kind::kWrongSize, Kind::kShortBuffer, Kind::kShortStep, Kind::kFloat, Kind::kBigEndian, Kind::kOddStep,
                    Kind::kRandom, Kind::kZero}) {
@@ -235,21 +276,22 @@ class Poke {
     // 4. NaN odometry.
     nan_positions_ = 4;
     zero_quaternions_ = 4;
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    if (!wait([&] { return nan_positions_ == 0 && zero_quaternions_ == 0; }, 5.0, "the bad odometry to be sent")) return 1;
     send_series(Kind::kGood, 5);
-    settle();
-    // 5. Stamps going backwards (0.5 s: less than frame.time_reset_s, so not a clock reset).
-    const std::int64_t back = now_ns() - 500'000'000;
+    if (!drained()) return 1;
+    // 5. Stamps going backwards: 0.5 s before the newest image sent (less than frame.time_reset_s,
+    // so not a clock reset; from the last stamp, not the clock: the phase waited for a drain).
+    const std::int64_t back = *sent_.rbegin() - 500'000'000;
     for (int i = 0; i < 3; ++i) {
       send(Kind::kGood, back + i * 10'000'000);
       sent_good_.erase(back + i * 10'000'000);
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
-    settle();
+    if (!drained()) return 1;
     // 6. An odometry pause: frames ahead of the odometry overwrite each other, then frames in the gap.
     // The burst is made first so it goes out well within the worker's 50 ms wait.
     pause_odometry_ = true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!wait([&] { return odometry_paused_.load(); }, 5.0, "the odometry to pause")) return 1;
     const std::int64_t pause_ns = now_ns();
     std::vector<sensor_msgs::msg::Image> burst;
     for (int i = 0; i < 6; ++i) burst.push_back(make_image(Kind::kGood, pause_ns + i * 5'000'000, &rng_));
@@ -258,21 +300,25 @@ class Poke {
       info_pub_.publish(camera_info(to_ns(image.header().stamp()), info_fx_));
       sent_.insert(to_ns(image.header().stamp()));
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the stimulus: a 0.3 s gap in the odometry
+    const std::uint64_t sent_before_resume = odometry_sent_;
     pause_odometry_ = false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    // Odometry flows again (it closes the gap) before the images stamped inside it are sent.
+    if (!wait([&] { return odometry_sent_ >= sent_before_resume + 3; }, 5.0, "the odometry to resume")) return 1;
     for (int i = 0; i < 3; ++i) {
       const std::int64_t s = send(Kind::kGood, pause_ns + 100'000'000 + i * 50'000'000);
       sent_good_.erase(s);
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
-    settle();
-    // 7. Unusable intrinsics: ignored, the last good ones stay in use.
+    if (!drained()) return 1;
+    // 7. Unusable intrinsics: ignored, the last good ones stay in use. The good frames follow once
+    // perception has refused one (its report then also counts every frame processed before).
     send_info_ = false;
     for (int i = 0; i < 3; ++i) {
       info_pub_.publish(camera_info(now_ns(), kNaN));
-      std::this_thread::sleep_for(std::chrono::milliseconds(30));
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));  // the pace of a camera_info stream
     }
+    if (!wait([&] { return counters()["camera_info_invalid"] > 0; }, 10.0, "perception to refuse the camera_info")) return 1;
     const std::uint64_t processed_before_7 = counters()["frames_processed"];
     send_series(Kind::kGood, 10);
     send_info_ = true;
@@ -284,10 +330,13 @@ class Poke {
       std::lock_guard<std::mutex> l(mutex_);
       reports = health_reports_;
     }
-    wait([&] {
-      std::lock_guard<std::mutex> l(mutex_);
-      return health_reports_ >= reports + 2;
-    }, 5.0);
+    if (!wait([&] {
+          std::lock_guard<std::mutex> l(mutex_);
+          return health_reports_ >= reports + 2;
+        }, 5.0, "two health reports after the last frame")) {
+      line(false, "perception's health reports stopped");
+      return 1;
+    }
 
     auto c = counters();
     const auto at_least = [&](const char* name, double want) {
@@ -351,12 +400,14 @@ class Poke {
   bool send_info_ = true;
   double info_fx_ = 426.0;
   std::set<std::int64_t> sent_, sent_good_;
-  std::atomic<bool> stop_{false}, pause_odometry_{false};
+  std::atomic<bool> stop_{false}, pause_odometry_{false}, odometry_paused_{false};
+  std::atomic<std::uint64_t> odometry_sent_{0};
+  std::atomic<std::int64_t> last_sent_ns_{0};
   std::atomic<int> nan_positions_{0}, zero_quaternions_{0};
   std::mutex mutex_;
   std::vector<std::int64_t> obstacle_stamps_, scan_stamps_;
   std::uint64_t scan_points_ = 0;
-  std::optional<kestrel_msgs::msg::Health> health_;
+  std::optional<kestrel_msgs::msg::Health> health_, previous_health_;  // the newest report, the one before
   std::uint64_t health_reports_ = 0;
   std::set<std::string> timings_seen_;  // timings with samples in any report
   Subscriber<kestrel_msgs::msg::ObstacleArray> obstacles_sub_;
