@@ -4,8 +4,9 @@
 set -uo pipefail
 bin=${KESTREL_BIN_DIR:?}
 here=$(cd "$(dirname "$0")" && pwd)
+. "$here/wait.sh"
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"; [ -n "${bg:-}" ] && kill "$bg" 2>/dev/null' EXIT
+trap 'rm -rf "$tmp"; [ -n "${bg:-}" ] && kill "$bg" 2>/dev/null; [ -n "${second:-}" ] && kill "$second" 2>/dev/null' EXIT
 fail=0
 
 check() {  # check NAME EXPECTED_CODE REGEX COMMAND...
@@ -50,13 +51,35 @@ check "bad domain id" 2 "domain id 'x' is not an integer" "$bin/kestrel-test-par
 check "unknown DDS profile" 3 "DDS profile 'pigeon': .*pigeon.xml does not exist" \
   "$bin/kestrel-test-params" --config "$cfg" --dds-profile pigeon
 
-"$bin/kestrel-test-params" --config "$cfg" >/dev/null 2>&1 &
+"$bin/kestrel-test-params" --config "$cfg" >"$tmp/first.log" 2>&1 &
 bg=$!
-sleep 1
+# It holds the instance lock once it says it started.
+wait_for 30 "the first instance to start" has_line "$tmp/first.log" "\] info: started" || fail=1
 check "second instance on this host" 3 "another 'test-params' is already running on this host .*pid $bg" \
   "$bin/kestrel-test-params" --config "$cfg"
-ONE_LINE=0 check "second instance under another name is fine (until stopped)" 124 "started" \
-  timeout 3 "$bin/kestrel-test-params" --config "$cfg" --name test-params-2
+# Under another name it runs beside the first: both report running on system/health (so each
+# has seen the other's health and neither yielded), and it stops cleanly when told.
+"$bin/kestrel-test-params" --config "$cfg" --name test-params-2 >"$tmp/second.log" 2>&1 &
+second=$!
+both_running() {
+  local t
+  t=$("$bin/kestrel" top --once --wait 1 2>&1)
+  grep -Eq "^test-params +.* running" <<<"$t" && grep -Eq "^test-params-2 +.* running" <<<"$t"
+}
+if wait_for 30 "kestrel top to list test-params and test-params-2 running" both_running; then
+  kill -INT "$second"
+  wait "$second"
+  code=$?
+  second=
+  if [ "$code" = 0 ]; then
+    echo "ok   second instance under another name runs beside the first, stops cleanly on SIGINT"
+  else
+    echo "FAIL second instance under another name: exit $code on SIGINT:"; sed 's/^/     /' "$tmp/second.log"; fail=1
+  fi
+else
+  kill "$second" 2>/dev/null
+  echo "FAIL second instance under another name:"; sed 's/^/     /' "$tmp/second.log"; fail=1
+fi
 kill -INT "$bg"
 wait "$bg"
 bg_code=$?

@@ -8,6 +8,7 @@ processes:
     command: [kestrel-test-image-sub, --dds-profile, "${profile}", --frames, "${frames}", --idle-timeout, "15"]
     exit_with: true
   - name: pub
-    command: [kestrel-test-image-pub, --dds-profile, "${profile}", --frames, "${frames}", --rate-hz, "${rate_hz}"]
+    command: [kestrel-test-image-pub, --dds-profile, "${profile}", --frames, "${frames}", --rate-hz, "${rate_hz}",
+              --wait-reader, test-image-sub]
     required: false
     delay_s: 0.2

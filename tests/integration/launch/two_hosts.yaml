@@ -13,5 +13,5 @@ processes:
   - name: pub
     command: [ip, netns, exec, "${ns_pub}", env, "ROS_DISCOVERY_SERVER=${discovery_server}",
               "${bin_dir}/kestrel-test-image-pub", --dds-profile, udp, --frames, "${frames}", --rate-hz, "30",
-              --width, "160", --height, "120", --match-timeout, "${timeout_s}"]
+              --width, "160", --height, "120", --match-timeout, "${timeout_s}", --wait-reader, test-image-sub]
     required: false

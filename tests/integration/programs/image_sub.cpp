@@ -4,6 +4,8 @@
 // Verification (rebuilding 814 KB per frame) runs on the loop thread, not on Fast DDS's
 // listener thread, with a queue deep enough for every frame: what is measured is the
 // transport, not this program's own slowness on a loaded machine.
+// Its health counts image_publishers_matched: kestrel-test-image-pub --wait-reader waits for it
+// (the publisher's own match count cannot show that this side has matched too).
 // Optionally writes a JSON summary (the transport benchmark reads it).
 #include <fstream>
 #include <mutex>
@@ -33,6 +35,7 @@ struct ImageSubscriber {
     last_activity = now_s();
     start = last_activity;
     node.every(std::chrono::milliseconds(200), [this, idle_timeout_s] {
+      this->node.health().set_counter("image_publishers_matched", static_cast<uint64_t>(sub.matched_publishers()));
       std::lock_guard<std::mutex> lock(mutex);
       if (static_cast<int>(received.size()) >= this->expected) return finish();
       if (now_s() - last_activity > idle_timeout_s) {

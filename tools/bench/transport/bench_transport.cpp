@@ -38,7 +38,7 @@ Result run_profile(const std::string& bin, const std::string& profile, int frame
   sub.exit_with = true;
   pub.name = "pub-" + profile;
   pub.command = {bin + "/kestrel-test-image-pub", "--dds-profile", profile, "--frames", std::to_string(frames),
-                 "--rate-hz", "30", "--log-level", "warning"};
+                 "--rate-hz", "30", "--wait-reader", "test-image-sub", "--log-level", "warning"};
   pub.required = false;
   pub.delay_s = 0.2;
   for (auto* p : {&sub, &pub}) p->env["ROS_DOMAIN_ID"] = std::to_string(domain);
