@@ -22,6 +22,7 @@ kestrel_script_test(NAME integration_two_hosts DOMAIN 113 TIMEOUT 240 COMMAND ${
 set_tests_properties(integration_two_hosts PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 kestrel_script_test(NAME integration_bad_input DOMAIN 114 TIMEOUT 180 COMMAND ${here}/bad_input.sh)
 
-# The simulator: a MAVLink client flies it over UDP; depth frames arrive on DDS at 30 +/- 1 Hz.
+# The simulator: a MAVLink client flies it over UDP; its depth frames arrive on DDS in order,
+# 848x480 16UC1, stamped on its physics clock (the rate: kestrel-bench-stream-rate).
 kestrel_script_test(NAME integration_sim_mavlink DOMAIN 115 TIMEOUT 180
   COMMAND ${kestrel} launch ${here}/launch/sim_mavlink.yaml --arg tests_dir=${here} --arg fc_port=24580 --arg gcs_port=24540)

@@ -1,4 +1,4 @@
-description: kestrel-sim alone; a MAVLink client flies it over UDP, and the depth stream's rate is measured on DDS.
+description: kestrel-sim alone; a MAVLink client flies it over UDP, and its depth stream, camera_info and truth are checked on DDS.
 args:
   tests_dir: tests/integration
   fc_port: "14580"

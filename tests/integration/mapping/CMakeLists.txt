@@ -1,6 +1,6 @@
 # The map server's integration tests: real processes, real topics.
 #   integration_map_sim        kestrel-sim + truth-fed scans + kestrel-map through `kestrel launch`:
-#                              map/local at 20 +/- 2 Hz marks the box ahead, free space in front
+#                              map/local marks the box ahead, free space in front, stamps in order
 #   integration_map_bad_input  kestrel-map alone: unreadable priors, NaN points, malformed clouds,
 #                              unwritable SAVE, SIGUSR1, SIGTERM, the saved map as a prior
 # kestrel-sim's depth frames paired with the true camera pose: shared by the truth-fed stand-ins

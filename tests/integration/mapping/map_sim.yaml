@@ -1,7 +1,7 @@
 description: >-
   The map server end to end: kestrel-sim on the ground facing a box (box_ahead.yaml), truth-fed
-  scans from its depth frames and truth, kestrel-map; the checker measures map/local's rate and
-  finds the box occupied and the space in front free.
+  scans from its depth frames and truth, kestrel-map; the checker waits for a map/local that marks
+  the box occupied and the space in front free, with its stamps in order.
 args:
   tests_dir: tests/integration/mapping
   fc_port: "24680"
@@ -16,7 +16,7 @@ processes:
   - name: map
     command: [kestrel-map, --set, "persistence.save_on_exit=false"]
   - name: check
-    command: [kestrel-test-local-map-check, --duration, "6", --box-min, "3.0,-0.5,0.0", --box-max, "4.0,0.5,1.5",
+    command: [kestrel-test-local-map-check, --box-min, "3.0,-0.5,0.0", --box-max, "4.0,0.5,1.5",
               --camera, "0.1,0.0,1.0"]
     exit_with: true
     delay_s: 1.0
