@@ -7,6 +7,7 @@
 #  4. the saved file is a valid prior: a restart with it shows the wall without any scan.
 set -uo pipefail
 bin=${KESTREL_BIN_DIR:?}
+. "$(cd "$(dirname "$0")/.." && pwd)/wait.sh"
 tmp=$(mktemp -d)
 trap 'kill $(jobs -p) 2>/dev/null; rm -rf "$tmp"' EXIT
 fail=0
@@ -34,7 +35,8 @@ kill -0 $map_pid 2>/dev/null && ok "kestrel-map still running" || bad "kestrel-m
 
 echo "== SIGUSR1 saves to persistence.save_path"
 kill -USR1 $map_pid
-for _ in $(seq 50); do [ -s "$tmp/exit.bt" ] && break; sleep 0.1; done
+# The save is done when kestrel-map says so (the file may exist, half written, before).
+wait_for 30 "kestrel-map to log the SIGUSR1 save" has_line "$tmp/map.log" "SIGUSR1: saved map to" || fail=1
 [ -s "$tmp/exit.bt" ] && ok "SIGUSR1 wrote exit.bt ($(stat -c %s "$tmp/exit.bt") bytes)" || bad "SIGUSR1: no exit.bt"
 rm -f "$tmp/exit.bt"
 

@@ -7,6 +7,8 @@
 //     (points_invalid, scans_malformed, save_errors, saves), last_error naming the unwritable
 //     path, the saved file, and map/local still arriving with the wall occupied (nothing lost).
 //   --mode prior: map/local shows the wall occupied with no scan sent (the prior .bt was loaded).
+// Each phase starts on a condition seen on kestrel-map's topics (its health reports and counters,
+// a new map/local), never after a fixed time; 60 s in all bound a broken run.
 // Prints one ok/FAIL line per check; exits 0 only if all pass.
 #include <chrono>
 #include <cmath>
@@ -57,18 +59,19 @@ class Poke {
         scan_pub_(node, topics::perception_scan), command_pub_(node, topics::map_command),
         map_sub_(node, topics::local_map, [this](const kestrel_msgs::msg::LocalMap& m) { on_map(m); }),
         health_sub_(node, topics::health, [this](const kestrel_msgs::msg::Health& h) {
-          if (h.component_name() == "map") health_ = h;
+          if (h.component_name() != "map") return;
+          health_ = h;
+          ++reports_;
         }) {
     node.every(std::chrono::milliseconds(33), [this] { tick(); });
   }
 
  private:
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
-  double in_phase() const { return std::chrono::duration<double>(Clock::now() - phase_start_).count(); }
   void next_phase() {
     ++phase_;
-    phase_start_ = Clock::now();
     sent_ = 0;
+    phase_maps_ = maps_;
   }
   void check(bool ok, const std::string& what) {
     std::printf("%s %s\n", ok ? "ok  " : "FAIL", what.c_str());
@@ -86,10 +89,11 @@ class Poke {
     ++maps_;
     last_map_ = m;
   }
-  bool wall_occupied() const {
+  bool wall_occupied(bool explain = true) const {
     if (!last_map_) return false;
     const mapping::LocalGrid g = mapping::msgs::from_msg(*last_map_);
     if (g.occupied(kWallPoint)) return true;
+    if (!explain) return false;
     std::size_t occupied = 0;
     for (std::uint8_t b : g.occupied_bits()) occupied += static_cast<std::size_t>(__builtin_popcount(b));
     std::printf("     map/local: origin (%.2f, %.2f, %.2f), %zu voxels occupied, (%.2f, %.2f, %.2f): %s\n",
@@ -112,7 +116,8 @@ class Poke {
 
   void tick() {
     if (elapsed() > 60.0) {
-      check(false, "timed out in phase " + std::to_string(phase_));
+      check(false, "timed out after 60 s in phase " + std::to_string(phase_));
+      if (phase_ == 6) judge();  // say what did not come
       node_.request_stop(1);
       return;
     }
@@ -121,9 +126,9 @@ class Poke {
         if (maps_ > 0 && scan_pub_.matched_subscribers() > 0 && command_pub_.matched_subscribers() > 0) next_phase();
         break;
       case 1:
-        if (prior_mode_) {
-          if (in_phase() > 0.5) {
-            check(wall_occupied(), "the prior map's wall is occupied in map/local with no scan sent");
+        if (prior_mode_) {  // until a map/local shows the prior's wall (or the timeout says it never did)
+          if (wall_occupied(false)) {
+            check(true, "the prior map's wall is occupied in map/local with no scan sent");
             node_.request_stop(fail_);
           }
           break;
@@ -144,21 +149,25 @@ class Poke {
         if (++sent_ == 3) next_phase();
         break;
       }
-      case 4:  // after the once-a-second error report has passed: SAVE where nothing can be written
-        if (in_phase() > 1.5) {
+      case 4:
+        // Data errors become last_error at most once a second: SAVE where nothing can be written
+        // once a report has counted the 3 malformed clouds and the next report has come (>= 1 s
+        // after that error was reported), so the SAVE's error is the one reported.
+        if (counter("scans_malformed") >= 3 && malformed_report_ == 0) malformed_report_ = reports_;
+        if (malformed_report_ > 0 && reports_ > malformed_report_) {
           send_command(kestrel_msgs::msg::MapCommand_Constants::SAVE, kUnwritable);
           next_phase();
         }
         break;
-      case 5:
-        if (in_phase() > 1.0) {
+      case 5:  // the unwritable SAVE has failed: the good one
+        if (counter("save_errors") >= 1) {
           std::filesystem::remove(save_path_);
           send_command(kestrel_msgs::msg::MapCommand_Constants::SAVE, save_path_);
           next_phase();
         }
         break;
-      case 6:  // health comes at 1 Hz: wait for two fresh reports
-        if (in_phase() > 2.5) {
+      case 6:  // the good SAVE counted, and a map/local made since
+        if (counter("saves") >= 1 && maps_ > phase_maps_) {
           judge();
           node_.request_stop(fail_);
         }
@@ -181,13 +190,13 @@ class Poke {
     check(err.find(kUnwritable) != std::string::npos, "last_error names the unwritable path: \"" + err + "\"");
     check(std::filesystem::exists(save_path_) && std::filesystem::file_size(save_path_) > 0,
           "SAVE wrote " + save_path_);
-    check(maps_ > 0 && wall_occupied(), "map/local still arrives and the wall is occupied (nothing lost)");
+    check(maps_ > phase_maps_ && wall_occupied(), "map/local still arrives and the wall is occupied (nothing lost)");
   }
 
   runtime::Node& node_;
   bool prior_mode_;
   std::string save_path_;
-  Clock::time_point start_, phase_start_{Clock::now()};
+  Clock::time_point start_;
   runtime::Publisher<kestrel_msgs::msg::Scan> scan_pub_;
   runtime::Publisher<kestrel_msgs::msg::MapCommand> command_pub_;
   runtime::Subscriber<kestrel_msgs::msg::LocalMap> map_sub_;
@@ -195,6 +204,8 @@ class Poke {
   std::optional<kestrel_msgs::msg::Health> health_;
   std::optional<kestrel_msgs::msg::LocalMap> last_map_;
   int phase_ = 0, sent_ = 0, maps_ = 0, fail_ = 0;
+  int reports_ = 0, phase_maps_ = 0;  // map health reports received; maps received when the phase began
+  int malformed_report_ = 0;                              // the report that first counted the malformed clouds
   std::uint32_t frame_ = 0;
 };
 
