@@ -10,10 +10,13 @@
 //   --scenario kill-source  the same start, then dies abruptly (_Exit) after --kill-after-s
 //   --scenario kill-check   (another process) waits for the source's death to show as the
 //                           planner-lost failsafe, then checks the vehicle stops and holds within
-//                           --hold-limit-m of where it stopped for --hold-s, then lands
-//   --scenario linkdrop     figure-eight; after 5 s creates --drop-trigger (kestrel-test-udp-relay
+//                           --hold-limit-m of where it stopped for --hold-s (every sample of them,
+//                           none more than 1 s apart), then lands
+//   --scenario linkdrop     figure-eight; 5 s into it creates --drop-trigger (kestrel-test-udp-relay
 //                           cuts the link for 2 s); expects the loss and the recovery on vehicle/status,
 //                           then flies a new figure-eight from where it holds and lands
+// Times in the scenarios are the flight's own (the stamps of the odometry and truth received):
+// a flight is judged once samples stamped past its end have arrived, never after a sleep.
 #include <spdlog/spdlog.h>
 
 #include <unistd.h>
@@ -38,6 +41,7 @@
 #include "kestrel_msgs/msg/VehicleCommandAck.h"
 #include "kestrel_msgs/msg/VehicleStatus.h"
 #include "nav_msgs/msg/Odometry.h"
+#include "wait_until.hpp"
 
 using namespace kestrel::runtime;
 namespace VC = kestrel_msgs::msg::VehicleCommand_Constants;
@@ -105,14 +109,17 @@ class Pilot {
   }
 
  private:
-  bool wait(const std::function<bool()>& pred, double timeout_s, const char* what) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (!node_.stop_requested() && std::chrono::steady_clock::now() < end) {
-      if (pred()) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    if (!pred()) spdlog::error("timed out after {} s waiting for {}", timeout_s, what);
-    return pred();
+  bool wait(const std::function<bool()>& pred, double timeout_s, const std::string& what) {
+    return kestrel::test::wait_until(node_, pred, timeout_s, what);
+  }
+  // The odometry, and the truth if there is any, has samples stamped at or after t: the flight
+  // up to t is recorded (both are judged).
+  bool recorded_until(double t) {
+    std::lock_guard<std::mutex> l(mutex_);
+    return !odom_.empty() && odom_.back().stamp_s >= t && (truth_.empty() || truth_.back().stamp_s >= t);
+  }
+  bool flown_until(double t, const std::string& what) {
+    return wait([&] { return recorded_until(t); }, std::max(0.0, t - now_s()) + 30.0, what);
   }
   std::shared_ptr<const kestrel_msgs::msg::VehicleStatus> status() const { return status_.get(); }
   std::optional<OdomSample> odom() {
@@ -208,20 +215,43 @@ class Pilot {
     return wait([&] { return status() && !status()->armed(); }, 40.0, "landed and disarmed");
   }
 
+  struct HoldWindow {
+    std::size_t samples = 0;
+    double largest_gap_s = 0.0, worst_m = 0.0;
+  };
+  // The judge's samples (truth, else odometry) over [from.stamp_s, from.stamp_s + seconds]: how
+  // far from `from` they strayed, and the largest gap between them (the window was watched).
+  HoldWindow hold_window(const OdomSample& from, double seconds) {
+    std::lock_guard<std::mutex> l(mutex_);
+    const std::vector<OdomSample>& samples = truth_.empty() ? odom_ : truth_;
+    HoldWindow h;
+    double last = from.stamp_s;
+    for (const auto& s : samples) {
+      if (s.stamp_s < from.stamp_s || s.stamp_s > from.stamp_s + seconds) continue;
+      ++h.samples;
+      h.largest_gap_s = std::max(h.largest_gap_s, s.stamp_s - last);
+      h.worst_m = std::max(h.worst_m, (s.position - from.position).norm());
+      last = s.stamp_s;
+    }
+    h.largest_gap_s = std::max(h.largest_gap_s, from.stamp_s + seconds - last);
+    return h;
+  }
+
   bool run() {
     if (o_.scenario == "figure8") {
       if (!take_off_and_follow()) return false;
       const auto t = figure_eight(1, 2.0);
       publish(t);
-      std::this_thread::sleep_for(std::chrono::duration<double>(t.end_time_s() - now_s() + 1.0));
+      if (!flown_until(t.end_time_s(), "odometry and truth stamped past the figure-eight's end")) return false;
       const auto [rms, max] = rms_and_max(t);
       spdlog::info("RMS tracking error {:.3f} m (max {:.3f} m), limit {:.3f} m", rms, max, o_.rms_limit_m);
       return land() && rms <= o_.rms_limit_m;
     }
     if (o_.scenario == "kill-source") {
       if (!take_off_and_follow()) return false;
-      publish(figure_eight(1, 4.0));
-      std::this_thread::sleep_for(std::chrono::duration<double>(o_.kill_after_s));
+      const auto t = figure_eight(1, 4.0);
+      publish(t);
+      if (!flown_until(t.start_time_s + o_.kill_after_s, "the figure-eight flown for --kill-after-s")) return false;
       spdlog::warn("trajectory source dying now");
       std::_Exit(9);  // no clean shutdown: its health just stops
     }
@@ -231,31 +261,31 @@ class Pilot {
         return false;
       spdlog::info("failsafe: {}", status()->failsafe_reason());
       if (!wait([&] { return truth()->speed < 0.05; }, 10.0, "the vehicle to stop")) return false;
-      const Eigen::Vector3d stopped = truth()->position;
-      double worst = 0;
-      const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o_.hold_s);
-      while (std::chrono::steady_clock::now() < end) {
-        worst = std::max(worst, (truth()->position - stopped).norm());
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      }
-      spdlog::info("stopped at ({:.2f}, {:.2f}, {:.2f}); held within {:.3f} m for {:.0f} s (limit {:.2f} m)", stopped.x(),
-                   stopped.y(), stopped.z(), worst, o_.hold_s, o_.hold_limit_m);
-      return land() && worst <= o_.hold_limit_m;
+      const OdomSample stopped = *truth();
+      // The hold is judged on the samples of the --hold-s that follow, which must all be there.
+      if (!flown_until(stopped.stamp_s + o_.hold_s, "samples covering the hold")) return false;
+      const HoldWindow h = hold_window(stopped, o_.hold_s);
+      spdlog::info("stopped at ({:.2f}, {:.2f}, {:.2f}); held within {:.3f} m for {:.0f} s (limit {:.2f} m; {} samples, "
+                   "largest gap {:.3f} s)", stopped.position.x(), stopped.position.y(), stopped.position.z(), h.worst_m,
+                   o_.hold_s, o_.hold_limit_m, h.samples, h.largest_gap_s);
+      return land() && h.samples > 0 && h.largest_gap_s <= 1.0 && h.worst_m <= o_.hold_limit_m;
     }
     if (o_.scenario == "linkdrop") {
       if (!take_off_and_follow()) return false;
-      publish(figure_eight(1, 4.0));
-      std::this_thread::sleep_for(std::chrono::seconds(5));
+      const auto first = figure_eight(1, 4.0);
+      publish(first);
+      if (!flown_until(first.start_time_s + 5.0, "5 s of the figure-eight")) return false;
       std::ofstream(o_.drop_trigger) << "drop\n";
       if (!wait([&] { return !status()->link_up(); }, 5.0, "the link loss on vehicle/status")) return false;
       spdlog::info("link loss reported: failsafe {} ({})", status()->failsafe(), status()->failsafe_reason());
       if (!wait([&] { return status()->link_up() && status()->offboard(); }, 10.0, "the link and OFFBOARD back"))
         return false;
       spdlog::info("link back after {} drop(s)", status()->link_drops());
-      std::this_thread::sleep_for(std::chrono::seconds(2));
-      const auto t = figure_eight(2, 1.0);  // the flight goes on from where it holds
+      // The bridge holds where the failsafe left it: the flight goes on from there once it is still.
+      if (!wait([&] { return odom() && odom()->speed < 0.1; }, 10.0, "the vehicle holding after the drop")) return false;
+      const auto t = figure_eight(2, 1.0);
       publish(t);
-      std::this_thread::sleep_for(std::chrono::duration<double>(t.end_time_s() - now_s() + 1.0));
+      if (!flown_until(t.end_time_s(), "odometry and truth stamped past the second figure-eight's end")) return false;
       const auto [rms, max] = rms_and_max(t);
       spdlog::info("after the drop: RMS tracking error {:.3f} m (max {:.3f} m)", rms, max);
       return land() && rms <= o_.rms_limit_m && status()->link_drops() == 1;

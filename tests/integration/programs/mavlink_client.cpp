@@ -31,6 +31,7 @@ struct Client {
   std::optional<CommandAck> ack;
   Clock::time_point last_setpoint{};
   std::optional<SetPositionTargetLocalNed> setpoint;
+  int setpoints_sent = 0;
 
   explicit Client(const UdpLinkConfig& c) : link(c) {}
 
@@ -48,6 +49,7 @@ struct Client {
       if (setpoint && Clock::now() - last_setpoint > std::chrono::milliseconds(50)) {
         send(*setpoint);
         last_setpoint = Clock::now();
+        ++setpoints_sent;
       }
       std::size_t n = link.receive(buf, sizeof(buf), 0.01);
       if (n == 0) continue;
@@ -133,7 +135,13 @@ int main(int argc, char** argv) {
   sp.z = static_cast<float>(-altitude);
   sp.yaw = static_cast<float>(M_PI / 2);  // facing east
   client.setpoint = sp;
-  client.spin(0.5);  // the stream must be running before the switch
+  // The stream must run before the switch: twice the setpoints the simulator wants first
+  // (autopilot.offboard_min_setpoints, 5 in config/sim.yaml); a refusal fails the command below.
+  const int streamed = client.setpoints_sent + 10;
+  if (!client.wait_for([&] { return client.setpoints_sent >= streamed; }, timeout)) {
+    std::printf("could not stream 10 setpoints\n");
+    return 1;
+  }
   if (!client.command(mav_cmd::kDoSetMode, mav_mode_flag::kCustomModeEnabled, px4_main_mode::kOffboard, 0,
                       "OFFBOARD")) {
     return 1;
@@ -142,18 +150,19 @@ int main(int argc, char** argv) {
     return std::sqrt(std::pow(client.odom->x - sp.x, 2) + std::pow(client.odom->y - sp.y, 2) +
                      std::pow(client.odom->z - sp.z, 2));
   };
-  // Converged: within tolerance and staying there for a whole second (an overshoot passing
-  // through the tolerance does not count).
+  // Converged: within tolerance and staying there for a whole second of the simulator's ODOMETRY
+  // (its time_usec: an overshoot passing through the tolerance does not count, and odometry that
+  // stopped coming cannot make it).
   auto t0 = Clock::now();
-  std::optional<Clock::time_point> inside_since;
+  std::optional<uint64_t> inside_since_us;
   bool converged = client.wait_for(
       [&] {
         if (error() >= tolerance) {
-          inside_since.reset();
+          inside_since_us.reset();
           return false;
         }
-        if (!inside_since) inside_since = Clock::now();
-        return Clock::now() - *inside_since >= std::chrono::seconds(1);
+        if (!inside_since_us) inside_since_us = client.odom->time_usec;
+        return client.odom->time_usec >= *inside_since_us + 1000000;
       },
       timeout);
   double secs = std::chrono::duration<double>(Clock::now() - t0).count();
