@@ -15,6 +15,16 @@
 namespace kestrel::fc {
 namespace {
 
+// Until the loop has ticked n times (polled; 10 s only bound a broken loop).
+bool ticked(const PeriodicLoop& loop, std::uint64_t n) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (loop.ticks() < n) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
 TEST(PeriodicLoop, DeadlinesLieOnAnExactGrid) {
   std::mutex m;
   std::vector<LoopTiming> ticks;
@@ -23,8 +33,9 @@ TEST(PeriodicLoop, DeadlinesLieOnAnExactGrid) {
     ticks.push_back(t);
   });
   loop.start();
-  while (loop.ticks() < 20) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const bool ran = ticked(loop, 20);
   loop.stop();
+  ASSERT_TRUE(ran);
   ASSERT_GE(ticks.size(), 20u);
   for (std::size_t i = 1; i < ticks.size(); ++i) {
     const std::int64_t step = ticks[i].deadline_ns - ticks[i - 1].deadline_ns;
@@ -42,8 +53,9 @@ TEST(PeriodicLoop, OverrunSkipsWholePeriods) {
     if (n++ == 2) std::this_thread::sleep_for(std::chrono::milliseconds(35));  // 3.5 periods
   });
   loop.start();
-  while (loop.ticks() < 6) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const bool ran = ticked(loop, 6);
   loop.stop();
+  ASSERT_TRUE(ran);
   EXPECT_GE(loop.skipped_deadlines(), 3u);
   // After the overrun the next deadline is still on the 10 ms grid, at least 4 periods later.
   ASSERT_GE(deadlines.size(), 4u);

@@ -1,4 +1,6 @@
 // Publishers and subscribers between two nodes in one process, over real DDS (shared memory).
+// Samples are sent one after the other has arrived (seen in the subscriber's callback or its
+// node's topic counters), never after a sleep.
 #include "kestrel/runtime/pubsub.hpp"
 
 #include <gtest/gtest.h>
@@ -35,16 +37,26 @@ bool wait_for(Pred p, double seconds = 10.0) {
   return false;
 }
 
+// Samples that have reached the node's subscription of `topic`, queued or dropped from its full
+// queue (its health counters, cumulative).
+uint64_t received(Node& node, const std::string& topic) {
+  for (const auto& t : node.health().take_report(1.0).topics)
+    if (t.topic == topic && !t.publish) return t.count + t.dropped;
+  return 0;
+}
+
 }  // namespace
 
 TEST(PubSub, LoopDeliveryRunsCallbacksOnTheSpinningThread) {
   Node a(options("pub_a")), b(options("sub_b"));
   Publisher<nav_msgs::msg::Odometry> pub(a, kestrel::topics::odometry);
   std::vector<double> xs;
+  std::atomic<int> delivered{0};
   std::thread::id callback_thread;
   Subscriber<nav_msgs::msg::Odometry> sub(b, kestrel::topics::odometry, [&](const nav_msgs::msg::Odometry& m) {
     xs.push_back(m.pose().pose().position().x());
     callback_thread = std::this_thread::get_id();
+    ++delivered;
     if (xs.size() == 3) b.request_stop(0);
   });
   ASSERT_TRUE(wait_for([&] { return pub.matched_subscribers() == 1 && sub.matched_publishers() == 1; }));
@@ -53,7 +65,7 @@ TEST(PubSub, LoopDeliveryRunsCallbacksOnTheSpinningThread) {
       nav_msgs::msg::Odometry m;
       m.pose().pose().position().x(i);
       pub.publish(m);
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (!wait_for([&] { return delivered >= i; })) return;  // the next once this one is delivered
     }
   });
   b.every(std::chrono::seconds(10), [&] { b.request_stop(1); });  // guard against a hang
@@ -66,6 +78,7 @@ TEST(PubSub, LoopDeliveryRunsCallbacksOnTheSpinningThread) {
 TEST(PubSub, LatchedTopicReachesALateSubscriberAndLatestKeepsTheNewest) {
   Node a(options("goal_pub"));
   Publisher<geometry_msgs::msg::PoseStamped> pub(a, kestrel::topics::planner_goal);
+  const int64_t before_ns = now_ns();
   geometry_msgs::msg::PoseStamped g;
   g.pose().position().x(5.0);
   pub.publish(g);
@@ -75,7 +88,10 @@ TEST(PubSub, LatchedTopicReachesALateSubscriberAndLatestKeepsTheNewest) {
   Latest<geometry_msgs::msg::PoseStamped> latest(b, kestrel::topics::planner_goal);
   ASSERT_TRUE(wait_for([&] { return latest.get() != nullptr; }));
   EXPECT_DOUBLE_EQ(latest.get()->pose().position().x(), 7.0);
-  EXPECT_LT(latest.age_s(), 10.0);
+  // Its age is the time since it arrived: not negative, and not more than since it was sent.
+  const double age = latest.age_s(), since_sent = 1e-9 * static_cast<double>(now_ns() - before_ns);
+  EXPECT_GE(age, 0.0);
+  EXPECT_LE(age, since_sent);
 }
 
 TEST(PubSub, OverflowingTheLoopQueueDropsTheOldestAndCountsIt) {
@@ -92,7 +108,8 @@ TEST(PubSub, OverflowingTheLoopQueueDropsTheOldestAndCountsIt) {
     nav_msgs::msg::Odometry m;
     m.pose().pose().position().x(i);
     pub.publish(m);
-    std::this_thread::sleep_for(std::chrono::milliseconds(30));  // all arrive before anyone spins
+    // Each arrives (in the loop queue: nobody spins yet) before the next is sent.
+    ASSERT_TRUE(wait_for([&] { return received(b, "vehicle/odometry") == static_cast<uint64_t>(i); })) << i;
   }
   b.post([&] { b.request_stop(0); });
   b.spin();
@@ -116,7 +133,9 @@ TEST(PubSub, AKeyedTopicsLoopQueueKeepsEveryInstancesSample) {
   wo.publish_health = false;
   wo.exclusive = false;
   Node w(wo);
-  Node pub_node(options("writer"));
+  NodeOptions po = options("writer");
+  po.publish_health = false;  // only the three samples below are on the topic
+  Node pub_node(po);
   Publisher<kestrel_msgs::msg::Health> pub(pub_node, kestrel::topics::health);
   std::set<std::string> got;
   Subscriber<kestrel_msgs::msg::Health> sub(w, kestrel::topics::health,
@@ -127,7 +146,8 @@ TEST(PubSub, AKeyedTopicsLoopQueueKeepsEveryInstancesSample) {
     h.component_name(name);
     pub.publish(h);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // all arrive before anyone spins
+  // All three arrive (in the loop queue: nobody spins yet).
+  ASSERT_TRUE(wait_for([&] { return received(w, "system/health") == 3; }));
   w.post([&] { w.request_stop(0); });
   w.spin();
   EXPECT_EQ(got.count("sim"), 1u);
