@@ -30,6 +30,7 @@
 #include <thread>
 #include <vector>
 
+#include "check_thread.hpp"
 #include "figure_eight.hpp"
 #include "kestrel/runtime/component.hpp"
 #include "kestrel/runtime/convert.hpp"
@@ -93,16 +94,7 @@ class Pilot {
                        acks_.push_back(m);
                      }),
                  SubscriberOptions{Delivery::Immediate, 0}) {
-    thread_ = std::thread([this] {
-      bool ok = false;
-      try {
-        ok = run();
-      } catch (const std::exception& e) {
-        spdlog::error("{}", e.what());
-      }
-      spdlog::info("scenario {}: {}", o_.scenario, ok ? "PASSED" : "FAILED");
-      node_.request_stop(ok ? 0 : 1);
-    });
+    thread_ = kestrel::test::check_thread(node_, "scenario " + o_.scenario, [this] { return run(); });
   }
   ~Pilot() {
     if (thread_.joinable()) thread_.join();

@@ -23,5 +23,5 @@ kestrel_script_test(NAME integration_planner_walker DOMAIN 154 TIMEOUT 90
   COMMAND ${CMAKE_BINARY_DIR}/bin/kestrel launch ${here}/walker_flight.yaml --arg tests_dir=${here}
           --arg fc_port=24881 --arg bridge_port=24841 --arg stop_file=${CMAKE_BINARY_DIR}/planner-walker-obstacles-stop)
 kestrel_executable(NAME kestrel-test-planner-poke SOURCES planner_poke.cpp
-  LIBS kestrel_planning kestrel_trajectory_msgs kestrel_test_wait kestrel_runtime spdlog::spdlog)
+  LIBS kestrel_planning kestrel_trajectory_msgs kestrel_mapping_msgs kestrel_test_wait kestrel_runtime spdlog::spdlog)
 kestrel_script_test(NAME integration_planner_bad_input DOMAIN 155 TIMEOUT 90 COMMAND ${here}/planner_bad_input.sh)

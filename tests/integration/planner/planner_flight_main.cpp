@@ -45,7 +45,9 @@
 #include <thread>
 #include <vector>
 
+#include "check_thread.hpp"
 #include "flight_streams.hpp"
+#include "goal_message.hpp"
 #include "geometry_msgs/msg/PoseStamped.h"
 #include "kestrel/runtime/component.hpp"
 #include "kestrel/runtime/convert.hpp"
@@ -172,16 +174,7 @@ class Judge {
                              obstacle_lists_.push_back(std::move(seen));
                            }),
                        SubscriberOptions{Delivery::Immediate, 0}) {
-    thread_ = std::thread([this] {
-      bool ok = false;
-      try {
-        ok = run();
-      } catch (const std::exception& e) {
-        spdlog::error("{}", e.what());
-      }
-      spdlog::info("planner flight: {}", ok ? "PASSED" : "FAILED");
-      node_.request_stop(ok ? 0 : 1);
-    });
+    thread_ = kestrel::test::check_thread(node_, "planner flight", [this] { return run(); });
   }
   ~Judge() {
     if (thread_.joinable()) thread_.join();
@@ -285,13 +278,8 @@ class Judge {
   bool fly_to(const Vector3d& goal, int leg) {
     const std::size_t before = trajectory_count();
     const uint32_t replans_before = status()->replans();
-    geometry_msgs::msg::PoseStamped g;
     const int64_t sent_ns = now_ns();
-    g.header().stamp(to_time_msg(sent_ns));
-    g.header().frame_id("world");
-    g.pose().position(to_point(goal));
-    g.pose().orientation().w(1.0);
-    goal_pub_.publish(g);
+    goal_pub_.publish(kestrel::test::goal_message(goal, sent_ns));
     spdlog::info("leg {}: goal ({:.2f}, {:.2f}, {:.2f}) sent", leg, goal.x(), goal.y(), goal.z());
     if (!wait([&] { return trajectory_count() > before; }, 10.0, "the goal's first planner/trajectory")) return false;
     Received first;

@@ -38,9 +38,11 @@
 #include "kestrel_msgs/msg/ObstacleArray.h"
 #include "kestrel_msgs/msg/PlannerStatus.h"
 #include "nav_msgs/msg/Odometry.h"
+#include "check_thread.hpp"
+#include "goal_message.hpp"
 #include "health_topics.hpp"
 #include "stale_window.hpp"
-#include "wall_grid.hpp"
+#include "wall_world.hpp"
 #include "wait_until.hpp"
 
 using namespace kestrel::runtime;
@@ -54,8 +56,11 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 class Poke {
  public:
   explicit Poke(Node& node)
-      : node_(node), grid_(kestrel::test::wall_grid()), odom_pub_(node, kestrel::topics::odometry), map_pub_(node, kestrel::topics::local_map),
-        obstacles_pub_(node, kestrel::topics::perception_obstacles), goal_pub_(node, kestrel::topics::planner_goal),
+      : node_(node), obstacles_pub_(node, kestrel::topics::perception_obstacles), goal_pub_(node, kestrel::topics::planner_goal),
+        // Perception too: obstacle lists at 25 Hz while obstacles_on_.
+        feed_(node, [this](int tick, double now) {
+          if (tick % 2 == 0 && obstacles_on_) obstacles_pub_.publish(obstacles(now, false));
+        }),
         status_sub_(node, kestrel::topics::planner_status,
                     Subscriber<kestrel_msgs::msg::PlannerStatus>::Callback(
                         [this](const kestrel_msgs::msg::PlannerStatus& m, const SampleMeta&) {
@@ -81,60 +86,14 @@ class Poke {
                           health_ = m;
                         }),
                     SubscriberOptions{Delivery::Immediate, 0}) {
-    grid_msg_.header().frame_id("world");
-    grid_msg_.origin(to_point(grid_.origin()));
-    grid_msg_.resolution_m(static_cast<float>(grid_.resolution()));
-    grid_msg_.size_x(grid_.size().x());
-    grid_msg_.size_y(grid_.size().y());
-    grid_msg_.size_z(grid_.size().z());
-    grid_msg_.inflation_m(static_cast<float>(grid_.inflation()));
-    grid_msg_.occupied(grid_.occupied_bits());
-    grid_msg_.inflated(grid_.inflated_bits());
-    grid_msg_.unknown(grid_.unknown_bits());
-    feeder_ = std::thread([this] { feed(); });
-    thread_ = std::thread([this] {
-      bool ok = false;
-      try {
-        ok = run();
-      } catch (const std::exception& e) {
-        spdlog::error("{}", e.what());
-      }
-      spdlog::info("planner bad input: {}", ok ? "PASSED" : "FAILED");
-      stop_ = true;
-      node_.request_stop(ok ? 0 : 1);
-    });
+    thread_ = kestrel::test::check_thread(node_, "planner bad input", [this] { return run(); });
   }
   ~Poke() {
-    stop_ = true;
     if (thread_.joinable()) thread_.join();
-    if (feeder_.joinable()) feeder_.join();
+    feed_.stop();
   }
 
  private:
-  // The vehicle, the map server and perception: odometry at 50 Hz, map/local at 10 Hz, obstacle
-  // lists at 25 Hz, each while its flag is on.
-  void feed() {
-    int k = 0;
-    while (!stop_) {
-      const double now = now_s();
-      if (odometry_on_) {
-        nav_msgs::msg::Odometry o;
-        o.header().frame_id("world");
-        o.header().stamp(to_time_msg(now));
-        o.pose().pose().position(to_point(Vector3d(0, 0, 1)));
-        o.pose().pose().orientation().w(1.0);
-        odom_pub_.publish(o);
-      }
-      if (k % 5 == 0) {
-        grid_msg_.header().stamp(to_time_msg(now));
-        map_pub_.publish(grid_msg_);
-      }
-      if (k % 2 == 0 && obstacles_on_) obstacles_pub_.publish(obstacles(now, false));
-      ++k;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-  }
-
   static kestrel_msgs::msg::ObstacleArray obstacles(double stamp, bool degenerate) {
     kestrel_msgs::msg::ObstacleArray a;
     a.header().frame_id("world");
@@ -186,12 +145,7 @@ class Poke {
     return trajectories_.size();
   }
   void goal(const Vector3d& g, const std::string& frame = "world") {
-    geometry_msgs::msg::PoseStamped m;
-    m.header().stamp(to_time_msg(now_ns()));
-    m.header().frame_id(frame);
-    m.pose().position(to_point(g));
-    m.pose().orientation().w(1.0);
-    goal_pub_.publish(m);
+    goal_pub_.publish(kestrel::test::goal_message(g, now_ns(), frame));
   }
   bool goal_refused(const Vector3d& g, const std::string& why) {
     goal(g);
@@ -235,25 +189,25 @@ class Poke {
       o.header().stamp(to_time_msg(now_s()));
       o.pose().pose().position(to_point(Vector3d(kNaN, 0, 1)));
       o.pose().pose().orientation().w(1.0);
-      odom_pub_.publish(o);
+      feed_.odometry().publish(o);
       o.pose().pose().position(to_point(Vector3d(0, 0, 1)));
       o.pose().pose().orientation().w(2.0);  // not a unit quaternion
-      odom_pub_.publish(o);
+      feed_.odometry().publish(o);
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     for (int i = 0; i < 3; ++i) {
-      kestrel_msgs::msg::LocalMap m = grid_msg_;
+      kestrel_msgs::msg::LocalMap m = feed_.map_msg();
       m.header().stamp(to_time_msg(now_s()));
       m.inflated(std::vector<uint8_t>(17, 0));  // wrong size
-      map_pub_.publish(m);
+      feed_.map().publish(m);
       std::this_thread::sleep_for(std::chrono::milliseconds(30));
-      m = grid_msg_;
+      m = feed_.map_msg();
       m.size_x(1u << 30);  // 2^30 x 100 x 30 voxels: refused before any allocation
-      map_pub_.publish(m);
+      feed_.map().publish(m);
       std::this_thread::sleep_for(std::chrono::milliseconds(30));
-      m = grid_msg_;
+      m = feed_.map_msg();
       m.origin().z(kNaN);
-      map_pub_.publish(m);
+      feed_.map().publish(m);
       std::this_thread::sleep_for(std::chrono::milliseconds(30));
     }
     for (int i = 0; i < 3; ++i) {
@@ -285,13 +239,13 @@ class Poke {
     // 4. Stale inputs.
     goal(Vector3d(4, 2.5, 1));
     if (!wait([&] { return status()->state() == PS::EXECUTING; }, 5.0, "EXECUTING")) return false;
-    odometry_on_ = false;
+    feed_.odometry_on = false;
     const bool odometry_stale =
         wait([&] { return status()->last_failure() == "odometry invalid or stale"; }, 3.0, "stale odometry");
     check(odometry_stale, "no odometry: '" + status()->last_failure() + "'");
     counter_at_least("bad_odometry", 1);
     const uint32_t id_while_odometry_stale = status()->trajectory_id();
-    odometry_on_ = true;
+    feed_.odometry_on = true;
     // Planning resumes: a trajectory made after the stale one (a new id), and EXECUTING.
     const bool executing = wait([&] {
       const auto s = status();
@@ -314,7 +268,7 @@ class Poke {
     int inside = 0;
     for (const auto& t : all) {
       const auto s = t.position_spline();
-      for (double x = s.start_time(); x <= s.end_time(); x += 0.01) inside += grid_.inflated(s.position(x)) ? 1 : 0;
+      for (double x = s.start_time(); x <= s.end_time(); x += 0.01) inside += feed_.grid().inflated(s.position(x)) ? 1 : 0;
     }
     check(inside == 0 && all.size() >= 3, std::to_string(all.size()) + " trajectories, none through the wall (" +
                                               std::to_string(inside) + " samples inside)");
@@ -378,23 +332,21 @@ class Poke {
   }
 
   Node& node_;
-  kestrel::mapping::LocalGrid grid_;
-  kestrel_msgs::msg::LocalMap grid_msg_;
-  Publisher<nav_msgs::msg::Odometry> odom_pub_;
-  Publisher<kestrel_msgs::msg::LocalMap> map_pub_;
   Publisher<kestrel_msgs::msg::ObstacleArray> obstacles_pub_;
   Publisher<geometry_msgs::msg::PoseStamped> goal_pub_;
+  std::atomic<bool> obstacles_on_{true};
+  kestrel::test::WallWorldFeed feed_;  // after what its ticks use
   std::mutex mutex_;
   std::vector<kestrel_msgs::msg::PlannerStatus> statuses_;  // in arrival order
   std::vector<kestrel::trajectory::Trajectory> trajectories_;
   std::vector<int64_t> stamps_, received_ns_;  // header stamps and arrival of trajectories_
   std::optional<kestrel_msgs::msg::Health> health_;
-  std::atomic<bool> stop_{false}, odometry_on_{true}, obstacles_on_{true};
+
   bool failed_ = false;
   Subscriber<kestrel_msgs::msg::PlannerStatus> status_sub_;
   Subscriber<kestrel_msgs::msg::BsplineTrajectory> trajectory_sub_;
   Subscriber<kestrel_msgs::msg::Health> health_sub_;
-  std::thread feeder_, thread_;
+  std::thread thread_;
 };
 
 }  // namespace

@@ -33,13 +33,13 @@
 #include "kestrel/runtime/pubsub.hpp"
 #include "kestrel_msgs/msg/BsplineTrajectory.h"
 #include "kestrel_msgs/msg/Health.h"
-#include "kestrel_msgs/msg/LocalMap.h"
-#include "kestrel_msgs/msg/PlannerStatus.h"
-#include "map_messages.hpp"
-#include "nav_msgs/msg/Odometry.h"
+#include "check_thread.hpp"
+#include "goal_message.hpp"
 #include "health_topics.hpp"
+#include "kestrel_msgs/msg/PlannerStatus.h"
+#include "recording.hpp"
 #include "wait_until.hpp"
-#include "wall_grid.hpp"
+#include "wall_world.hpp"
 
 using namespace kestrel::runtime;
 using Eigen::Vector3d;
@@ -53,103 +53,39 @@ struct GoalSample {
 class GoalLatency {
  public:
   GoalLatency(Node& node, int goals, std::string out)
-      : node_(node), goals_(goals), out_(std::move(out)), odom_pub_(node, kestrel::topics::odometry),
-        map_pub_(node, kestrel::topics::local_map), goal_pub_(node, kestrel::topics::planner_goal),
-        status_sub_(node, kestrel::topics::planner_status,
-                    Subscriber<kestrel_msgs::msg::PlannerStatus>::Callback(
-                        [this](const kestrel_msgs::msg::PlannerStatus& m, const SampleMeta&) {
-                          std::lock_guard<std::mutex> l(mutex_);
-                          statuses_.push_back(m);
-                        }),
-                    SubscriberOptions{Delivery::Immediate, 0}),
-        trajectory_sub_(node, kestrel::topics::planner_trajectory,
-                        Subscriber<kestrel_msgs::msg::BsplineTrajectory>::Callback(
-                            [this](const kestrel_msgs::msg::BsplineTrajectory& m, const SampleMeta& meta) {
-                              std::lock_guard<std::mutex> l(mutex_);
-                              received_ns_.push_back({m.trajectory_id(), meta.reception_stamp_ns});
-                            }),
-                        SubscriberOptions{Delivery::Immediate, 0}),
-        health_sub_(node, kestrel::topics::health,
-                    Subscriber<kestrel_msgs::msg::Health>::Callback(
-                        [this](const kestrel_msgs::msg::Health& m, const SampleMeta&) {
-                          if (m.component_name() != "planner") return;
-                          std::lock_guard<std::mutex> l(mutex_);
-                          health_ = m;
-                        }),
-                    SubscriberOptions{Delivery::Immediate, 0}) {
-    kestrel::mapping::msgs::to_msg(kestrel::test::wall_grid(), now_s(), &map_msg_);
-    map_msg_.header().frame_id("world");
-    feeder_ = std::thread([this] { feed(); });
-    thread_ = std::thread([this] {
-      bool ok = false;
-      try {
-        ok = run();
-      } catch (const std::exception& e) {
-        spdlog::error("{}", e.what());
-      }
-      stop_ = true;
-      node_.request_stop(ok ? 0 : 1);
-    });
+      : node_(node), goals_(goals), out_(std::move(out)), feed_(node), goal_pub_(node, kestrel::topics::planner_goal),
+        statuses_(node, kestrel::topics::planner_status), trajectories_(node, kestrel::topics::planner_trajectory),
+        health_(node, kestrel::topics::health, [](const kestrel_msgs::msg::Health& h) { return h.component_name() == "planner"; }) {
+    thread_ = kestrel::test::check_thread(node_, "goal latency", [this] { return run(); });
   }
   ~GoalLatency() {
-    stop_ = true;
     if (thread_.joinable()) thread_.join();
-    if (feeder_.joinable()) feeder_.join();
+    feed_.stop();
   }
 
  private:
-  void feed() {
-    for (int k = 0; !stop_; ++k) {
-      nav_msgs::msg::Odometry o;
-      o.header().frame_id("world");
-      o.header().stamp(to_time_msg(now_s()));
-      o.pose().pose().position(to_point(Vector3d(0, 0, 1)));
-      o.pose().pose().orientation().w(1.0);
-      odom_pub_.publish(o);
-      if (k % 5 == 0) {
-        map_msg_.header().stamp(to_time_msg(now_s()));
-        map_pub_.publish(map_msg_);
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the streams' own rate
-    }
-  }
   bool wait(const std::function<bool()>& pred, double timeout_s, const std::string& what) {
     return kestrel::test::wait_until(node_, pred, timeout_s, what);
   }
-  std::optional<kestrel_msgs::msg::Health> health() {
-    std::lock_guard<std::mutex> l(mutex_);
-    return health_;
-  }
-  bool has_status() {
-    std::lock_guard<std::mutex> l(mutex_);
-    return !statuses_.empty();
-  }
+  std::optional<kestrel_msgs::msg::Health> health() { return health_.latest(); }
+  bool has_status() { return statuses_.size() > 0; }
 
   // One goal: its first trajectory is the lowest id above `after` whose status carries this goal.
   std::optional<GoalSample> one_goal(const Vector3d& g) {
-    uint32_t after = 0;
-    {
-      std::lock_guard<std::mutex> l(mutex_);
-      if (!statuses_.empty()) after = statuses_.back().trajectory_id();
-    }
-    geometry_msgs::msg::PoseStamped m;
+    const auto last = statuses_.latest();
+    const uint32_t after = last ? last->trajectory_id() : 0;
     const int64_t sent_ns = now_ns();
-    m.header().stamp(to_time_msg(sent_ns));
-    m.header().frame_id("world");
-    m.pose().position(to_point(g));
-    m.pose().orientation().w(1.0);
-    goal_pub_.publish(m);
+    goal_pub_.publish(kestrel::test::goal_message(g, sent_ns));
     std::optional<kestrel_msgs::msg::PlannerStatus> first;
     std::optional<int64_t> received_ns;
     const bool answered = wait([&] {
-      std::lock_guard<std::mutex> l(mutex_);
-      for (const auto& s : statuses_) {
+      for (const auto& [s, ns] : statuses_.samples()) {
         if (s.trajectory_id() <= after || (from_msg(s.goal()) - g).norm() > 1e-6) continue;
         if (!first || s.trajectory_id() < first->trajectory_id()) first = s;
       }
       if (!first) return false;
-      for (const auto& [id, ns] : received_ns_)
-        if (id == first->trajectory_id()) received_ns = ns;
+      for (const auto& [t, ns] : trajectories_.samples())
+        if (t.trajectory_id() == first->trajectory_id()) received_ns = ns;
       return received_ns.has_value();
     }, 10.0, "the goal's first planner/trajectory");
     if (!answered) return std::nullopt;
@@ -224,19 +160,12 @@ class GoalLatency {
   Node& node_;
   int goals_;
   std::string out_;
-  kestrel_msgs::msg::LocalMap map_msg_;
-  Publisher<nav_msgs::msg::Odometry> odom_pub_;
-  Publisher<kestrel_msgs::msg::LocalMap> map_pub_;
+  kestrel::test::WallWorldFeed feed_;
   Publisher<geometry_msgs::msg::PoseStamped> goal_pub_;
-  std::mutex mutex_;
-  std::vector<kestrel_msgs::msg::PlannerStatus> statuses_;
-  std::vector<std::pair<uint32_t, int64_t>> received_ns_;  // trajectory id, reception here
-  std::optional<kestrel_msgs::msg::Health> health_;
-  std::atomic<bool> stop_{false};
-  Subscriber<kestrel_msgs::msg::PlannerStatus> status_sub_;
-  Subscriber<kestrel_msgs::msg::BsplineTrajectory> trajectory_sub_;
-  Subscriber<kestrel_msgs::msg::Health> health_sub_;
-  std::thread feeder_, thread_;
+  kestrel::test::Recording<kestrel_msgs::msg::PlannerStatus> statuses_;
+  kestrel::test::Recording<kestrel_msgs::msg::BsplineTrajectory> trajectories_;
+  kestrel::test::Recording<kestrel_msgs::msg::Health> health_;  // the planner's
+  std::thread thread_;
 };
 
 }  // namespace
