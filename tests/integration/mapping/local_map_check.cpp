@@ -8,7 +8,7 @@
 //   - inflated: every one of those, and the points 0.25 m in front of the face;
 //   - free: sample points on the segments from the camera to that face, from 30 % to 80 % of
 //     the way: none occupied or inflated, >= 90 % known (observed);
-// and the stream: at least 2 grids, header stamps (the newest scan's) never going back and
+// and the stream from that first grid on: header stamps (the newest scan's) never going back and
 // rising. Its rate is printed, not judged (a shared machine): kestrel-bench-stream-rate measures it.
 // Prints one ok/FAIL line per check; exits 0 only if all pass.
 #include <chrono>
@@ -87,8 +87,11 @@ class Checker {
       lapses_ += !view.all();
     }
     const int64_t stamp = runtime::to_ns(m.header().stamp());
-    if (count_ == 0) first_rx_ns_ = meta.reception_stamp_ns, first_stamp_ns_ = stamp;
-    if (count_ > 0 && stamp < last_stamp_ns_) ++stamps_back_;
+    if (count_ == 0) first_rx_ns_ = meta.reception_stamp_ns;
+    // From the first grid that shows the box (made from scans: before any, kestrel-map stamps a
+    // grid with its clock, later than the first scan's depth stamp) the stamps are the newest scan's.
+    if (marked_since_ == count_) first_stamp_ns_ = stamp;
+    if (marked_since_ >= 0 && count_ > marked_since_ && stamp < last_stamp_ns_) ++stamps_back_;
     last_stamp_ns_ = stamp;
     last_rx_ns_ = meta.reception_stamp_ns;
     ++count_;
@@ -156,9 +159,10 @@ class Checker {
                     "them: %d of %d do not", marked_since_ + 1, lapses_, marked_since_ < 0 ? 0 : count_ - marked_since_);
       line(marked_since_ >= 0 && count_ - marked_since_ > o_.settle && lapses_ == 0, buf);
       const double span = 1e-9 * static_cast<double>(last_rx_ns_ - first_rx_ns_);
-      std::snprintf(buf, sizeof buf, "map/local: %d grids, header stamps %d times back, rising %.2f s over them", count_,
-                    stamps_back_, 1e-9 * static_cast<double>(last_stamp_ns_ - first_stamp_ns_));
-      line(count_ >= 2 && stamps_back_ == 0 && last_stamp_ns_ > first_stamp_ns_, buf);
+      const int judged = marked_since_ < 0 ? 0 : count_ - marked_since_;
+      std::snprintf(buf, sizeof buf, "map/local from that grid on: %d grids, header stamps %d times back, rising %.2f s over them",
+                    judged, stamps_back_, judged > 0 ? 1e-9 * static_cast<double>(last_stamp_ns_ - first_stamp_ns_) : 0.0);
+      line(judged >= 2 && stamps_back_ == 0 && last_stamp_ns_ > first_stamp_ns_, buf);
       std::printf("info map/local arrived at %.2f Hz over %.1f s (printed, not judged)\n", span > 0.0 ? (count_ - 1) / span : 0.0,
                   span);
     }
