@@ -7,9 +7,17 @@ kestrel_library(NAME kestrel_evaluation
   SOURCES
     src/flight_record.cpp src/perception_score.cpp src/report.cpp
     src/mot_eval.cpp src/scripted_flight.cpp
-    src/depth_scan.cpp src/truth_obstacles.cpp src/sim_feed.cpp src/voxel_truth.cpp
+    src/depth_scan.cpp src/truth_obstacles.cpp src/sim_feed.cpp src/voxel_truth.cpp src/truth_track.cpp
   PUBLIC_LIBS kestrel_common kestrel_mapping kestrel_sim_world Eigen3::Eigen
   PRIVATE_LIBS kestrel_json)
+
+# kestrel_evaluation_msgs: sim/truth as TruthSample (truth_msg.hpp), for judges that read DDS.
+if(TARGET kestrel_runtime)
+  add_library(kestrel_evaluation_msgs STATIC msgs/truth_msg.cpp)
+  target_include_directories(kestrel_evaluation_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/msgs/include)
+  target_compile_options(kestrel_evaluation_msgs PRIVATE ${KESTREL_WARNINGS})
+  target_link_libraries(kestrel_evaluation_msgs PUBLIC kestrel_evaluation kestrel_runtime)
+endif()
 
 # kestrel-mission: flies the simulator's scenario with the mission sequencer (components/mission)
 # through the stack's topics, and judges it by ground truth.

@@ -14,7 +14,7 @@ std::vector<std::uint32_t> MotEvaluator::add_frame(const std::vector<TruthAgent>
   auto distance = [&](std::size_t a, std::size_t h) { return (agents[a].position - hyps[h].position).norm(); };
 
   // 1. Continuity: last frame's correspondences that still hold.
-  for (std::size_t a = 0; a < na; ++a) {
+  for (std::size_t a = 0; a < na && continuity_; ++a) {
     if (!agents[a].visible) continue;
     const auto last = last_track_of_agent_.find(agents[a].id);
     if (last == last_track_of_agent_.end()) continue;

@@ -1,43 +1,35 @@
 #include "kestrel/evaluation/perception_score.hpp"
 
-#include <algorithm>
-#include <tuple>
-
 namespace kestrel::evaluation {
 
 void PerceptionScore::add_frame(const std::vector<ObservedObstacle>& obstacles, const std::vector<TrueAgent>& agents) {
-  ++frames_;
-  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;  // distance, obstacle, agent
-  std::vector<std::size_t> dynamic;
-  for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    if (!obstacles[i].dynamic) continue;
-    dynamic.push_back(i);
-    for (std::size_t j = 0; j < agents.size(); ++j) {
-      double d = (obstacles[i].position_m - agents[j].position_m).norm();
-      if (d <= gate_m_) pairs.emplace_back(d, i, j);
-    }
+  std::vector<TruthAgent> truth;
+  truth.reserve(agents.size());
+  for (std::size_t j = 0; j < agents.size(); ++j) {
+    TruthAgent a;
+    a.id = static_cast<std::uint32_t>(j);
+    a.position = agents[j].position_m;
+    a.velocity = agents[j].velocity_mps;
+    a.visible = a.eligible = true;  // every agent counts: a report near none of them is false
+    truth.push_back(a);
   }
-  reports_ += dynamic.size();
-  std::sort(pairs.begin(), pairs.end());
-  std::vector<bool> obstacle_used(obstacles.size(), false), agent_used(agents.size(), false);
-  for (const auto& [d, i, j] : pairs) {
-    if (obstacle_used[i] || agent_used[j]) continue;
-    obstacle_used[i] = agent_used[j] = true;
-    pos_err_.push_back(d);
-    vel_err_.push_back((obstacles[i].velocity_mps - agents[j].velocity_mps).norm());
+  std::vector<Hypothesis> reports;
+  for (const ObservedObstacle& o : obstacles) {
+    if (o.dynamic) reports.push_back(Hypothesis{0, o.position_m, o.velocity_mps});
   }
-  for (std::size_t i : dynamic)
-    if (!obstacle_used[i]) ++false_;
+  reports_ += reports.size();
+  mot_.add_frame(truth, reports);
 }
 
 PerceptionScoreSummary PerceptionScore::summary() const {
+  const MotSummary m = mot_.summary();
   PerceptionScoreSummary s;
-  s.frames = frames_;
+  s.frames = m.frames;
   s.dynamic_reports = reports_;
-  s.matched = pos_err_.size();
-  s.false_dynamic = false_;
-  s.position_error_m = summarize(pos_err_);
-  s.velocity_error_mps = summarize(vel_err_);
+  s.matched = m.tp;
+  s.false_dynamic = m.fp;
+  s.position_error_m = summarize(mot_.position_errors());
+  s.velocity_error_mps = summarize(mot_.velocity_errors());
   return s;
 }
 

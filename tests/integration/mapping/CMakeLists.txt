@@ -8,7 +8,7 @@
 add_library(kestrel_test_truth_depth_feed STATIC truth_depth_feed.cpp)
 target_include_directories(kestrel_test_truth_depth_feed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(kestrel_test_truth_depth_feed PRIVATE ${KESTREL_WARNINGS})
-target_link_libraries(kestrel_test_truth_depth_feed PUBLIC kestrel_runtime)
+target_link_libraries(kestrel_test_truth_depth_feed PUBLIC kestrel_evaluation_msgs kestrel_runtime)
 kestrel_executable(NAME kestrel-test-truth-scan-pub SOURCES truth_scan_pub.cpp
   LIBS kestrel_test_truth_depth_feed kestrel_mapping_msgs kestrel_evaluation kestrel_runtime spdlog::spdlog)
 kestrel_executable(NAME kestrel-test-local-map-check SOURCES local_map_check.cpp LIBS kestrel_mapping_msgs kestrel_runtime)

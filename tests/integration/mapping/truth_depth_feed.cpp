@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "kestrel/evaluation/truth_msg.hpp"
 #include "kestrel/runtime/convert.hpp"
 #include "kestrel/runtime/topics.hpp"
 
@@ -10,7 +11,7 @@ namespace kestrel::test {
 namespace {
 constexpr double kMaxBracket_s = 0.1;  // widest truth gap an image's pose may be interpolated across
 constexpr std::size_t kMaxWaiting = 5;
-constexpr std::size_t kTruthKept = 300;  // 10 s at 30 Hz
+constexpr double kTruthKept_s = 10.0;
 }  // namespace
 
 TruthDepthFeed::TruthDepthFeed(runtime::Node& node, const Eigen::Isometry3d& T_body_camera,
@@ -18,24 +19,24 @@ TruthDepthFeed::TruthDepthFeed(runtime::Node& node, const Eigen::Isometry3d& T_b
     : node_(node),
       T_body_camera_(T_body_camera),
       on_frame_(std::move(on_frame)),
+      truth_(kMaxBracket_s),
       info_(node, topics::depth_camera_info),
       truth_sub_(node, topics::sim_truth, [this](const kestrel_msgs::msg::SimTruth& m) { on_truth(m); }),
       image_sub_(node, topics::depth_image, [this](const sensor_msgs::msg::Image& m) { on_image(m); }) {}
 
 void TruthDepthFeed::on_truth(const kestrel_msgs::msg::SimTruth& m) {
-  const Eigen::Isometry3d T = runtime::from_msg(m.vehicle_pose());
-  const double stamp = runtime::to_seconds(m.header().stamp());
-  truth_.push_back({stamp, T.translation(), Eigen::Quaterniond(T.linear())});
-  if (m.agents_moving()) agents_offset_s_ = stamp - m.agents_time_s();
-  while (truth_.size() > kTruthKept) truth_.pop_front();
-  while (!waiting_.empty() && runtime::to_seconds(waiting_.front()->header().stamp()) <= truth_.back().stamp_s) {
+  evaluation::TruthSample s = evaluation::from_msg(m);
+  if (s.agents_moving) agents_offset_s_ = s.stamp_s - s.agents_time_s;
+  if (!truth_.add(std::move(s))) return;
+  truth_.drop_before(truth_.newest().stamp_s - kTruthKept_s);
+  while (!waiting_.empty() && runtime::to_seconds(waiting_.front()->header().stamp()) <= truth_.newest().stamp_s) {
     process(*waiting_.front());
     waiting_.pop_front();
   }
 }
 
 void TruthDepthFeed::on_image(const sensor_msgs::msg::Image& m) {
-  if (!truth_.empty() && runtime::to_seconds(m.header().stamp()) <= truth_.back().stamp_s) {
+  if (!truth_.empty() && runtime::to_seconds(m.header().stamp()) <= truth_.newest().stamp_s) {
     process(m);
     return;
   }
@@ -44,21 +45,6 @@ void TruthDepthFeed::on_image(const sensor_msgs::msg::Image& m) {
     waiting_.pop_front();
     node_.health().count("frames_no_pose");
   }
-}
-
-bool TruthDepthFeed::pose_at(double t, Eigen::Isometry3d* T_world_body) const {
-  for (std::size_t i = 1; i < truth_.size(); ++i) {
-    const PoseSample& a = truth_[i - 1];
-    const PoseSample& b = truth_[i];
-    if (!(a.stamp_s <= t && t <= b.stamp_s)) continue;
-    if (b.stamp_s - a.stamp_s > kMaxBracket_s) return false;
-    const double w = b.stamp_s > a.stamp_s ? (t - a.stamp_s) / (b.stamp_s - a.stamp_s) : 0.0;
-    T_world_body->setIdentity();
-    T_world_body->linear() = a.attitude.slerp(w, b.attitude).toRotationMatrix();
-    T_world_body->translation() = a.position + w * (b.position - a.position);
-    return true;
-  }
-  return false;
 }
 
 void TruthDepthFeed::process(const sensor_msgs::msg::Image& m) {
@@ -82,10 +68,12 @@ void TruthDepthFeed::process(const sensor_msgs::msg::Image& m) {
   }
   f.stamp_s = runtime::to_seconds(m.header().stamp());
   Eigen::Isometry3d T_world_body;
-  if (!pose_at(f.stamp_s, &T_world_body)) {
+  const std::optional<evaluation::TruthSample> truth = truth_.at(f.stamp_s);
+  if (!truth) {
     node_.health().count("frames_no_pose");
     return;
   }
+  T_world_body = truth->T_world_body();
   depth_.resize(static_cast<std::size_t>(f.camera.width) * f.camera.height);
   std::memcpy(depth_.data(), m.data().data(), depth_.size() * 2);  // little endian, as the message says
   f.depth = depth_.data();

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "kestrel/common/camera.hpp"
+#include "kestrel/evaluation/truth_track.hpp"
 #include "kestrel/runtime/pubsub.hpp"
 #include "kestrel_msgs/msg/SimTruth.h"
 #include "sensor_msgs/msg/CameraInfo.h"
@@ -37,21 +38,15 @@ class TruthDepthFeed {
                  std::function<void(const TruthDepthFrame&)> on_frame);
 
  private:
-  struct PoseSample {
-    double stamp_s;
-    Eigen::Vector3d position;
-    Eigen::Quaterniond attitude;
-  };
   void on_truth(const kestrel_msgs::msg::SimTruth& m);
   void on_image(const sensor_msgs::msg::Image& m);
-  bool pose_at(double t, Eigen::Isometry3d* T_world_body) const;
   void process(const sensor_msgs::msg::Image& m);
 
   runtime::Node& node_;
   Eigen::Isometry3d T_body_camera_;
   std::function<void(const TruthDepthFrame&)> on_frame_;
   runtime::Latest<sensor_msgs::msg::CameraInfo> info_;
-  std::deque<PoseSample> truth_;
+  evaluation::TruthTrack truth_;
   // System-clock stamp minus the agents' clock, from the latest truth once they walk. The agents'
   // clock is not the sim clock: it starts when the vehicle enters OFFBOARD (sim agents_start), so
   // the world's agent_states() must be asked at agents_time_s, else every agent is placed

@@ -9,7 +9,7 @@
 #                                     NaN odometry, stamps backwards, odometry gaps, bad intrinsics
 #                                     (kestrel-test-perception-poke): counted, reported, survived
 kestrel_executable(NAME kestrel-test-perception-check SOURCES perception_check.cpp
-  LIBS kestrel_mapping_msgs kestrel_test_wait kestrel_runtime spdlog::spdlog)
+  LIBS kestrel_mapping_msgs kestrel_evaluation_msgs kestrel_test_wait kestrel_runtime spdlog::spdlog)
 kestrel_executable(NAME kestrel-test-perception-poke SOURCES perception_poke.cpp
   LIBS kestrel_test_wait kestrel_runtime spdlog::spdlog)
 

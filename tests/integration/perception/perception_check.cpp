@@ -46,6 +46,9 @@
 
 #include "kestrel/common/camera.hpp"
 #include "kestrel/common/stats.hpp"
+#include "kestrel/evaluation/mot_eval.hpp"
+#include "kestrel/evaluation/truth_msg.hpp"
+#include "kestrel/evaluation/truth_track.hpp"
 #include "kestrel/runtime/component.hpp"
 #include "kestrel/runtime/convert.hpp"
 #include "kestrel/runtime/pubsub.hpp"
@@ -73,17 +76,8 @@ struct Options {
   Eigen::Vector3d camera_translation_m{0.1, 0.0, 0.0};
 };
 
-struct AgentSample {
-  std::uint32_t id;
-  Eigen::Vector3d position, velocity, semi_axes;
-};
-struct TruthSample {
-  std::int64_t stamp_ns;
-  Eigen::Vector3d position;
-  Eigen::Quaterniond orientation;
-  double speed;
-  std::vector<AgentSample> agents;
-};
+using kestrel::evaluation::AgentTruth;
+using kestrel::evaluation::TruthSample;
 struct SeenObstacle {
   std::uint32_t id;
   bool confirmed_dynamic;  // dynamic, final, not lost: what the planner and the map act on
@@ -197,14 +191,9 @@ class Checker {
   }
 
   void on_truth(const kestrel_msgs::msg::SimTruth& m) {
-    TruthSample s;
-    s.stamp_ns = to_ns(m.header().stamp());
-    s.position = from_msg(m.vehicle_pose().position());
-    s.orientation = from_msg(m.vehicle_pose().orientation());
-    s.speed = from_msg(m.vehicle_velocity()).norm();
-    for (const auto& a : m.agents()) s.agents.push_back({a.id(), from_msg(a.position()), from_msg(a.velocity()), from_msg(a.semi_axes())});
+    TruthSample s = kestrel::evaluation::from_msg(m);
     std::lock_guard<std::mutex> l(mutex_);
-    if (truth_.empty() || s.stamp_ns > truth_.back().stamp_ns) truth_.push_back(std::move(s));
+    truth_.add(std::move(s));
   }
 
   void on_health(const kestrel_msgs::msg::Health& h) {
@@ -264,7 +253,7 @@ class Checker {
   std::optional<TruthSample> latest_truth() {
     std::lock_guard<std::mutex> l(mutex_);
     if (truth_.empty()) return std::nullopt;
-    return truth_.back();
+    return truth_.newest();
   }
 
   std::map<std::string, std::uint64_t> counters() {
@@ -284,7 +273,7 @@ class Checker {
       if (!command(VC::ARM) || !command(VC::TAKEOFF, static_cast<float>(o_.takeoff_m))) return 1;
       if (!wait([&] {
             auto t = latest_truth();
-            return t && t->position.z() > o_.takeoff_m - 0.1 && t->speed < 0.2;
+            return t && t->position_m.z() > o_.takeoff_m - 0.1 && t->velocity_mps.norm() < 0.2;
           }, 30.0, "the vehicle to hover")) {
         return 1;
       }
@@ -318,48 +307,33 @@ class Checker {
 
   // ---- judging ----
 
-  std::optional<TruthSample> truth_at(std::int64_t stamp_ns) const {
-    auto it = std::lower_bound(truth_.begin(), truth_.end(), stamp_ns,
-                               [](const TruthSample& s, std::int64_t t) { return s.stamp_ns < t; });
-    if (it == truth_.end() || it == truth_.begin()) return std::nullopt;
-    const TruthSample& b = *it;
-    const TruthSample& a = *(it - 1);
-    if (b.stamp_ns - a.stamp_ns > 100'000'000 || a.agents.size() != b.agents.size()) return std::nullopt;
-    const double s = static_cast<double>(stamp_ns - a.stamp_ns) / static_cast<double>(b.stamp_ns - a.stamp_ns);
-    TruthSample r = a;
-    r.stamp_ns = stamp_ns;
-    r.position = a.position + s * (b.position - a.position);
-    r.orientation = a.orientation.slerp(s, b.orientation);
-    for (std::size_t i = 0; i < a.agents.size(); ++i) {
-      r.agents[i].position = a.agents[i].position + s * (b.agents[i].position - a.agents[i].position);
-      // The velocity of the nearer sample: at a turn interpolating would invent a slow walker.
-      r.agents[i].velocity = s < 0.5 ? a.agents[i].velocity : b.agents[i].velocity;
-    }
-    return r;
-  }
+  // Truth interpolated to a depth stamp (evaluation/truth_track.hpp: across gaps of at most 0.1 s).
+  std::optional<TruthSample> truth_at(std::int64_t stamp_ns) const { return truth_.at(seconds(stamp_ns)); }
 
   Eigen::Isometry3d T_world_camera(const TruthSample& t) const {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = t.orientation.normalized().toRotationMatrix();
-    T.translation() = t.position;
+    T.linear() = t.attitude.normalized().toRotationMatrix();
+    T.translation() = t.position_m;
     return T * T_body_camera_;
   }
 
   // Wholly in view: every corner of the agent's box from 0.3 m up (the ground cut is 0.15 m)
   // inside the image, its front between 0.5 and 4.7 m deep (perception's range is 0.3..5 m).
-  bool in_view(const AgentSample& a, const Eigen::Isometry3d& T_world_camera) const {
+  bool in_view(const AgentTruth& a, const Eigen::Isometry3d& T_world_camera) const {
     const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
-    const double z_lo = std::max(0.3, a.position.z() - a.semi_axes.z()), z_hi = a.position.z() + a.semi_axes.z();
+    const Eigen::Vector3d& p = a.position_m;
+    const Eigen::Vector3d& r = a.semi_axes_m;
+    const double z_lo = std::max(0.3, p.z() - r.z()), z_hi = p.z() + r.z();
     for (int k = 0; k < 8; ++k) {
-      const Eigen::Vector3d corner(a.position.x() + ((k & 1) ? a.semi_axes.x() : -a.semi_axes.x()),
-                                   a.position.y() + ((k & 2) ? a.semi_axes.y() : -a.semi_axes.y()), (k & 4) ? z_hi : z_lo);
+      const Eigen::Vector3d corner(p.x() + ((k & 1) ? r.x() : -r.x()), p.y() + ((k & 2) ? r.y() : -r.y()),
+                                   (k & 4) ? z_hi : z_lo);
       double u = 0, v = 0;
       if (!camera_.project(T_camera_world * corner, &u, &v) || u < 0 || v < 0 || u > camera_.width - 1 ||
           v > camera_.height - 1) {
         return false;
       }
     }
-    const double front = (T_camera_world * a.position).z() - a.semi_axes.x();
+    const double front = (T_camera_world * p).z() - r.x();
     return front >= 0.5 && front <= 4.7;
   }
 
@@ -418,13 +392,21 @@ class Checker {
 
     // Detection against the truth.
     std::map<std::uint32_t, std::optional<std::int64_t>> in_view_since;
-    std::map<std::uint32_t, std::vector<std::int64_t>> turns;  // truth stamps where an agent's velocity reversed
-    for (std::size_t i = 1; i < truth_.size(); ++i) {
-      for (std::size_t k = 0; k < truth_[i].agents.size() && k < truth_[i - 1].agents.size(); ++k) {
-        if (truth_[i].agents[k].velocity.dot(truth_[i - 1].agents[k].velocity) < 0.5 * truth_[i].agents[k].velocity.squaredNorm())
-          turns[truth_[i].agents[k].id].push_back(truth_[i].stamp_ns);
+    std::map<std::uint32_t, std::vector<double>> turns;  // truth stamps where an agent's velocity reversed
+    const auto& truth = truth_.samples();
+    for (std::size_t i = 1; i < truth.size(); ++i) {
+      for (std::size_t k = 0; k < truth[i].agents.size() && k < truth[i - 1].agents.size(); ++k) {
+        const Eigen::Vector3d& v = truth[i].agents[k].velocity_mps;
+        if (v.dot(truth[i - 1].agents[k].velocity_mps) < 0.5 * v.squaredNorm())
+          turns[truth[i].agents[k].id].push_back(truth[i].stamp_s);
       }
     }
+    // CLEAR-MOT matching (evaluation/mot_eval.hpp, as Table I scores): an agent keeps last frame's
+    // track while it is within the gate, the rest are paired nearest first, one track per agent.
+    // Visible: wholly in view; eligible: in view for >= 1 s (0.6 s is delta + t_h, the rest for the
+    // track to settle), scored in the window.
+    constexpr double kGate_m = 0.6;
+    kestrel::evaluation::MotEvaluator mot(kGate_m);
     long eligible = 0, matched = 0, no_truth = 0, frames_scored = 0, false_frames = 0, false_reports = 0;
     std::vector<double> pos_err, vel_err, vel_err_all;
     std::map<std::uint32_t, std::uint32_t> last_track;
@@ -437,6 +419,13 @@ class Checker {
       double nearest_agent_m = 1e9;
     };
     std::map<std::uint32_t, FalseTrack> false_tracks;
+    const auto print_obstacles = [](const ObstacleFrame& f) {
+      for (const SeenObstacle& o : f.obstacles) {
+        std::printf(" [%u%s (%.2f, %.2f, %.2f) v (%.2f, %.2f)]", o.id, o.confirmed_dynamic ? "" : " unconfirmed",
+                    o.position.x(), o.position.y(), o.position.z(), o.velocity.x(), o.velocity.y());
+      }
+      std::printf("\n");
+    };
     for (const ObstacleFrame& f : obstacles_) {
       const std::optional<TruthSample> t = truth_at(f.stamp_ns);
       if (!t) {
@@ -446,70 +435,70 @@ class Checker {
       const Eigen::Isometry3d T = T_world_camera(*t);
       const bool scored = in_window(f.stamp_ns);
       frames_scored += scored;
-      for (const AgentSample& a : t->agents) {
+      std::vector<kestrel::evaluation::TruthAgent> agents;
+      for (const AgentTruth& a : t->agents) {
         auto& since = in_view_since[a.id];
-        if (!in_view(a, T)) {
-          since.reset();
-          continue;
-        }
-        if (!since) since = f.stamp_ns;
-        if (!scored || seconds(f.stamp_ns - *since) < 1.0) continue;
-        ++eligible;
-        // CLEAR-MOT: an agent keeps last frame's track while it is within the gate, else the nearest.
-        const SeenObstacle* best = nullptr;
-        double best_d = 0.6;
-        int within_gate = 0;
-        for (const SeenObstacle& o : f.obstacles) {
-          if (!o.confirmed_dynamic) continue;
-          const double d = (o.position - a.position).norm();
-          if (d >= 0.6) continue;
-          ++within_gate;
-          const bool kept = last_track.count(a.id) && last_track[a.id] == o.id;
-          if (kept || (d < best_d && !(best && last_track.count(a.id) && last_track[a.id] == best->id))) best = &o, best_d = d;
-        }
-        if (best == nullptr) continue;
-        ++matched;
-        if (within_gate > 1 && duplicates++ < 6) {
-          std::printf("info   duplicate at +%.2f s: agent %u at (%.2f, %.2f) v (%.2f, %.2f), track %u;", seconds(f.stamp_ns - t0),
-                      a.id, a.position.x(), a.position.y(), a.velocity.x(), a.velocity.y(), best->id);
-          for (const SeenObstacle& o : f.obstacles) {
-            std::printf(" [%u%s (%.2f, %.2f, %.2f) v (%.2f, %.2f)]", o.id, o.confirmed_dynamic ? "" : " unconfirmed",
-                        o.position.x(), o.position.y(), o.position.z(), o.velocity.x(), o.velocity.y());
+        const bool visible = in_view(a, T);
+        if (!visible) since.reset();
+        else if (!since) since = f.stamp_ns;
+        const bool counted = visible && scored && seconds(f.stamp_ns - *since) >= 1.0;
+        agents.push_back({a.id, a.position_m, a.velocity_mps, visible, counted});
+      }
+      std::vector<kestrel::evaluation::Hypothesis> reports;
+      std::vector<const SeenObstacle*> reported;
+      for (const SeenObstacle& o : f.obstacles) {
+        if (!o.confirmed_dynamic) continue;
+        reports.push_back({o.id, o.position, o.velocity});
+        reported.push_back(&o);
+      }
+      if (scored) {
+        kestrel::evaluation::FrameMatch match;
+        mot.add_frame(agents, reports, &match);
+        for (std::size_t k = 0; k < agents.size(); ++k) {
+          const kestrel::evaluation::TruthAgent& a = agents[k];
+          if (!a.eligible) continue;
+          ++eligible;
+          const int h = match.hypothesis_of_agent[k];
+          if (h < 0) continue;
+          ++matched;
+          const SeenObstacle& best = *reported[h];
+          const int within_gate = static_cast<int>(std::count_if(reports.begin(), reports.end(), [&](const auto& r) {
+            return (r.position - a.position).norm() < kGate_m;
+          }));
+          if (within_gate > 1 && duplicates++ < 6) {
+            std::printf("info   duplicate at +%.2f s: agent %u at (%.2f, %.2f) v (%.2f, %.2f), track %u;", seconds(f.stamp_ns - t0),
+                        a.id, a.position.x(), a.position.y(), a.velocity.x(), a.velocity.y(), best.id);
+            print_obstacles(f);
           }
-          std::printf("\n");
-        }
-        pos_err.push_back(best_d);
-        if (last_track.count(a.id) && last_track[a.id] != best->id) {
-          ++switches[a.id];
-          if (switch_lines++ < 12) {
-            std::printf("info   switch at +%.2f s: agent %u at (%.2f, %.2f) v (%.2f, %.2f): track %u -> %u;", seconds(f.stamp_ns - t0),
-                        a.id, a.position.x(), a.position.y(), a.velocity.x(), a.velocity.y(), last_track[a.id], best->id);
-            for (const SeenObstacle& o : f.obstacles) {
-              std::printf(" [%u%s (%.2f, %.2f) v (%.2f, %.2f)]", o.id, o.confirmed_dynamic ? "" : " unconfirmed",
-                          o.position.x(), o.position.y(), o.velocity.x(), o.velocity.y());
+          pos_err.push_back((best.position - a.position).norm());
+          if (match.switched[k]) {
+            ++switches[a.id];
+            if (switch_lines++ < 12) {
+              std::printf("info   switch at +%.2f s: agent %u at (%.2f, %.2f) v (%.2f, %.2f): track %u -> %u;",
+                          seconds(f.stamp_ns - t0), a.id, a.position.x(), a.position.y(), a.velocity.x(), a.velocity.y(),
+                          last_track[a.id], best.id);
+              print_obstacles(f);
             }
-            std::printf("\n");
           }
+          last_track[a.id] = best.id;
+          const auto& tr = turns[a.id];
+          auto it = std::upper_bound(tr.begin(), tr.end(), seconds(f.stamp_ns));
+          const bool steady = it == tr.begin() || seconds(f.stamp_ns) - *(it - 1) >= 0.6;
+          vel_err_all.push_back((best.velocity - a.velocity).norm());
+          if (steady) vel_err.push_back((best.velocity - a.velocity).norm());
         }
-        last_track[a.id] = best->id;
-        const auto& tr = turns[a.id];
-        auto it = std::upper_bound(tr.begin(), tr.end(), f.stamp_ns);
-        const bool steady = it == tr.begin() || seconds(f.stamp_ns - *(it - 1)) >= 0.6;
-        vel_err_all.push_back((best->velocity - a.velocity).norm());
-        if (steady) vel_err.push_back((best->velocity - a.velocity).norm());
       }
       if (!scored) continue;
       bool any_false = false;
-      for (const SeenObstacle& o : f.obstacles) {
-        if (!o.confirmed_dynamic) continue;
+      for (const SeenObstacle* o : reported) {
         double nearest = 1e9;
-        for (const AgentSample& a : t->agents) nearest = std::min(nearest, (o.position - a.position).head<2>().norm());
+        for (const AgentTruth& a : t->agents) nearest = std::min(nearest, (o->position - a.position_m).head<2>().norm());
         if (nearest > 1.0) {
           any_false = true;
           ++false_reports;
-          FalseTrack& ft = false_tracks[o.id];
-          if (ft.frames++ == 0) ft.first = o.position;
-          ft.last = o.position;
+          FalseTrack& ft = false_tracks[o->id];
+          if (ft.frames++ == 0) ft.first = o->position;
+          ft.last = o->position;
           ft.nearest_agent_m = std::min(ft.nearest_agent_m, nearest);
         }
       }
@@ -618,7 +607,7 @@ class Checker {
   std::vector<std::int64_t> depth_stamps_;
   std::vector<ObstacleFrame> obstacles_;
   std::vector<ScanRecord> scans_;
-  std::vector<TruthSample> truth_;
+  kestrel::evaluation::TruthTrack truth_;
   std::optional<kestrel_msgs::msg::Health> health_;
   std::int64_t health_received_ns_ = 0;
   bool watching_ = false;

@@ -11,7 +11,7 @@
 #                                  back, the obstacle stream cut for 1 s on the way back: brake,
 #                                  report, recover
 kestrel_executable(NAME kestrel-test-planner-flight SOURCES planner_flight_main.cpp flight_streams.cpp
-  LIBS kestrel_planning kestrel_trajectory_msgs kestrel_test_wait kestrel_runtime spdlog::spdlog)
+  LIBS kestrel_evaluation_msgs kestrel_planning kestrel_trajectory_msgs kestrel_test_wait kestrel_runtime spdlog::spdlog)
 
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
 kestrel_script_test(NAME integration_planner_flight DOMAIN 153 TIMEOUT 90

@@ -36,13 +36,6 @@ std::string three_digits(double v) {
   return os.str();
 }
 
-std::optional<TruthSample> nearest_truth(const std::vector<TruthSample>& truth, double t) {
-  std::optional<TruthSample> best;
-  for (const auto& s : truth)
-    if (!best || std::abs(s.stamp_s - t) < std::abs(best->stamp_s - t)) best = s;
-  return best;
-}
-
 void judge_obstacles_against_truth(const FlightStreams& s, const CheckSink& check) {
   constexpr std::size_t kMinDynamicReports = 10;
   constexpr double kMaxReportError_m = 0.2;
@@ -50,11 +43,11 @@ void judge_obstacles_against_truth(const FlightStreams& s, const CheckSink& chec
   double worst = 0.0;
   for (const ObstacleListSeen& list : s.obstacle_lists) {
     if (list.dynamic_in_view.empty()) continue;
-    const std::optional<TruthSample> at = nearest_truth(s.truth, 1e-9 * static_cast<double>(list.stamp_ns));
+    const std::optional<TruthSample> at = s.truth.nearest(1e-9 * static_cast<double>(list.stamp_ns));
     if (!at) continue;
     for (const Vector3d& p : list.dynamic_in_view) {
       double nearest = 1e9;
-      for (const Vector3d& a : at->agents) nearest = std::min(nearest, (p - a).norm());
+      for (const auto& a : at->agents) nearest = std::min(nearest, (p - a.position_m).norm());
       worst = std::max(worst, nearest);
       ++reports;
     }
@@ -140,7 +133,7 @@ void judge_bridge_and_status(const FlightStreams& s_in, const CheckSink& check) 
 
 // No collision in sim/truth; where the clearance was smallest, what perception had reported.
 void judge_truth(const FlightStreams& s_in, const CheckSink& check) {
-  const std::vector<TruthSample>& truth = s_in.truth;
+  const auto& truth = s_in.truth.samples();
   uint32_t collisions = truth.empty() ? 1 : truth.back().collisions;
   double clearance = truth.empty() ? -1 : truth.back().min_clearance_m;
   check(collisions == 0, "no collision in sim/truth (" + std::to_string(collisions) + ")");
@@ -157,12 +150,12 @@ void judge_truth(const FlightStreams& s_in, const CheckSink& check) {
     std::string seen = "no obstacle list";
     if (last) {
       double nearest = 1e9;
-      for (const auto& p : last->positions) nearest = std::min(nearest, (p - c.position).norm());
+      for (const auto& p : last->positions) nearest = std::min(nearest, (p - c.position_m).norm());
       seen = std::to_string(last->positions.size()) + " obstacles in the list " +
              three_digits(c.stamp_s - 1e-9 * static_cast<double>(last->stamp_ns)) + " s before, nearest centre " + three_digits(nearest) + " m";
     }
-    spdlog::info("closest approach {:.2f} m at ({:.2f}, {:.2f}, {:.2f}), {:.1f} m/s; {}", c.clearance_m, c.position.x(),
-                 c.position.y(), c.position.z(), c.speed, seen);
+    spdlog::info("closest approach {:.2f} m at ({:.2f}, {:.2f}, {:.2f}), {:.1f} m/s; {}", c.clearance_m, c.position_m.x(),
+                 c.position_m.y(), c.position_m.z(), c.velocity_mps.norm(), seen);
   }
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "kestrel/evaluation/truth_track.hpp"
 #include "kestrel/trajectory/trajectory.hpp"
 #include "kestrel_msgs/msg/Health.h"
 #include "kestrel_msgs/msg/PlannerStatus.h"
@@ -24,15 +25,7 @@ struct Received {
   int64_t header_stamp_ns;
 };
 
-struct TruthSample {
-  double stamp_s;
-  Eigen::Vector3d position;
-  double speed;
-  uint32_t collisions;
-  double min_clearance_m;
-  double clearance_m;
-  std::vector<Eigen::Vector3d> agents;  // every agent's true centre
-};
+using evaluation::TruthSample;
 
 struct ObstacleListSeen {
   int64_t stamp_ns;
@@ -44,7 +37,7 @@ struct ObstacleListSeen {
 struct FlightStreams {
   std::vector<Received> trajectories;
   std::vector<kestrel_msgs::msg::PlannerStatus> statuses;
-  std::vector<TruthSample> truth;
+  evaluation::TruthTrack truth;
   std::vector<ObstacleListSeen> obstacle_lists;
   std::set<int64_t> obstacle_stamps;
   std::vector<kestrel_msgs::msg::Health> planner_health;
@@ -63,8 +56,6 @@ using CheckSink = std::function<bool(bool ok, const std::string& what)>;
 
 // v to three significant digits, for the check messages.
 std::string three_digits(double v);
-// The sample nearest in time to t (none when nothing was recorded).
-std::optional<TruthSample> nearest_truth(const std::vector<TruthSample>& truth, double t);
 
 // The moving obstacles the planner was told of were the true ones: the walker was reported
 // dynamic (in view) in at least 10 lists, each such report within 0.2 m of a true agent at the

@@ -51,6 +51,7 @@
 #include "geometry_msgs/msg/PoseStamped.h"
 #include "kestrel/runtime/component.hpp"
 #include "kestrel/runtime/convert.hpp"
+#include "kestrel/evaluation/truth_msg.hpp"
 #include "kestrel/runtime/pubsub.hpp"
 #include "kestrel/trajectory/trajectory_msg.hpp"
 #include "kestrel_msgs/msg/BsplineTrajectory.h"
@@ -117,11 +118,7 @@ class Judge {
                    Subscriber<kestrel_msgs::msg::SimTruth>::Callback(
                        [this](const kestrel_msgs::msg::SimTruth& m, const SampleMeta&) {
                          std::lock_guard<std::mutex> l(mutex_);
-                         TruthSample s{to_seconds(m.header().stamp()), from_msg(m.vehicle_pose().position()),
-                                       from_msg(m.vehicle_velocity()).norm(), m.collisions(), m.min_clearance_m(),
-                                       m.clearance_m(), {}};
-                         for (const auto& a : m.agents()) s.agents.push_back(from_msg(a.position()));
-                         truth_.push_back(std::move(s));
+                         truth_.add(kestrel::evaluation::from_msg(m));
                        }),
                    SubscriberOptions{Delivery::Immediate, 0}),
         ack_sub_(node, kestrel::topics::vehicle_command_ack,
@@ -196,11 +193,11 @@ class Judge {
   std::optional<TruthSample> truth() {
     std::lock_guard<std::mutex> l(mutex_);
     if (truth_.empty()) return std::nullopt;
-    return truth_.back();
+    return truth_.newest();
   }
   std::optional<TruthSample> truth_at(double t) {
     std::lock_guard<std::mutex> l(mutex_);
-    return kestrel::test::nearest_truth(truth_, t);
+    return truth_.nearest(t);
   }
   std::optional<kestrel_msgs::msg::Health> health(const std::string& component) {
     std::lock_guard<std::mutex> l(mutex_);
@@ -249,7 +246,7 @@ class Judge {
     check(state == PS::WAITING_FOR_GOAL, "planner/status WAITING_FOR_GOAL before any goal (" + std::to_string(state) + ")");
     check(trajectory_count() == 0, "no planner/trajectory before any goal");
     if (!command(VC::ARM) || !command(VC::TAKEOFF, static_cast<float>(o_.takeoff_m))) return false;
-    if (!wait([&] { auto t = truth(); return t && t->position.z() > o_.takeoff_m - 0.1 && t->speed < 0.2; }, 20.0,
+    if (!wait([&] { auto t = truth(); return t && t->position_m.z() > o_.takeoff_m - 0.1 && t->velocity_mps.norm() < 0.2; }, 20.0,
               "the take-off altitude"))
       return false;
     // START_FOLLOWING is accepted only in the bridge's airborne phase (it holds), which vehicle/status reports.
@@ -307,7 +304,7 @@ class Judge {
       check(false, "leg " + std::to_string(leg) + ": a setpoint before the first trajectory");
     }
     if (const auto tr = truth_at(t0)) {
-      const double d = (p0 - tr->position).norm();
+      const double d = (p0 - tr->position_m).norm();
       check(d < 0.2, "leg " + std::to_string(leg) + ": first trajectory starts at the vehicle (" + three_digits(d) + " m from sim/truth)");
     }
     // A goal off the camera's heading is faced first: a turn in place, then the first plan.
@@ -351,7 +348,7 @@ class Judge {
     while (!node_.stop_requested() && std::chrono::steady_clock::now() < end) {
       const auto s = status();
       const auto t = truth();
-      if (s && s->state() == PS::GOAL_REACHED && t && (t->position - goal).norm() < o_.goal_tolerance_m) {
+      if (s && s->state() == PS::GOAL_REACHED && t && (t->position_m - goal).norm() < o_.goal_tolerance_m) {
         reached = true;
         break;
       }
@@ -361,7 +358,7 @@ class Judge {
     const auto t = truth();
     const auto s = status();
     check(reached, "leg " + std::to_string(leg) + ": GOAL_REACHED and the vehicle within " + three_digits(o_.goal_tolerance_m) +
-                       " m of the goal (" + three_digits((t->position - goal).norm()) + " m; status " +
+                       " m of the goal (" + three_digits((t->position_m - goal).norm()) + " m; status " +
                        std::to_string(s->state()) + " '" + s->last_failure() + "')");
     check(s->replans() > replans_before, "leg " + std::to_string(leg) + ": replans rose (" +
                                              std::to_string(replans_before) + " -> " + std::to_string(s->replans()) + ")");
@@ -372,20 +369,20 @@ class Judge {
   // back: recover.
   bool stale_phase(const Vector3d& goal, int leg) {
     const std::string l = "leg " + std::to_string(leg) + ": ";
-    if (!wait([&] { return truth()->speed >= 1.0; }, 10.0, "the vehicle flying the leg at >= 1 m/s")) return false;
+    if (!wait([&] { return truth()->velocity_mps.norm() >= 1.0; }, 10.0, "the vehicle flying the leg at >= 1 m/s")) return false;
     const std::size_t before = trajectory_count(), status_before = status_count();
     const auto moving = truth();
     std::ofstream(o_.stop_file) << "stop\n";
     const int64_t stop_ns = now_ns();
-    spdlog::info("{}obstacles stopped at {:.1f} m/s", l, moving ? moving->speed : -1.0);
+    spdlog::info("{}obstacles stopped at {:.1f} m/s", l, moving ? moving->velocity_mps.norm() : -1.0);
     const bool braked = wait([&] {
       const auto s = status();
       return s && s->state() == PS::EMERGENCY_STOP && s->last_failure() == kStaleReason;
     }, 3.0, "EMERGENCY_STOP for stale obstacles");
     check(braked, l + "EMERGENCY_STOP with 'moving obstacles missing or stale' after the obstacles stopped");
     const int64_t braked_ns = now_ns();
-    const bool stopped = wait([&] { return truth()->speed < 0.1; }, 5.0, "the vehicle to stop");
-    const double d_goal = (truth()->position - goal).norm();
+    const bool stopped = wait([&] { return truth()->velocity_mps.norm() < 0.1; }, 5.0, "the vehicle to stop");
+    const double d_goal = (truth()->position_m - goal).norm();
     check(stopped && d_goal > 0.5, l + "the vehicle stopped short of the goal (" + three_digits(d_goal) + " m from it)");
     const bool degraded = wait([&] {
       const auto h = health("planner");
@@ -450,7 +447,7 @@ class Judge {
         break;
       }
       // The next leg starts from a hover, as the first did.
-      if (leg < static_cast<int>(o_.goals.size()) && !wait([&] { return truth()->speed < 0.2; }, 10.0, "a hover at the goal")) {
+      if (leg < static_cast<int>(o_.goals.size()) && !wait([&] { return truth()->velocity_mps.norm() < 0.2; }, 10.0, "a hover at the goal")) {
         failed_ = true;
         break;
       }
@@ -482,7 +479,7 @@ class Judge {
   Publisher<geometry_msgs::msg::PoseStamped> goal_pub_;
   Latest<kestrel_msgs::msg::VehicleStatus> vehicle_;
   std::mutex mutex_;
-  std::vector<TruthSample> truth_;
+  kestrel::evaluation::TruthTrack truth_;
   std::vector<kestrel_msgs::msg::VehicleCommandAck> acks_;
   std::vector<Received> trajectories_;
   std::vector<kestrel_msgs::msg::PlannerStatus> statuses_;

@@ -58,7 +58,9 @@ struct FrameMatch {
 
 class MotEvaluator {
  public:
-  explicit MotEvaluator(double gate_m) : gate_m_(gate_m) {}
+  // continuity false: step 1 is skipped, every frame is matched greedily alone (for hypotheses
+  // without stable track ids).
+  explicit MotEvaluator(double gate_m, bool continuity = true) : gate_m_(gate_m), continuity_(continuity) {}
 
   // Returns, per agent (same order), the matched track id or 0; *match (optional) gets the details.
   std::vector<std::uint32_t> add_frame(const std::vector<TruthAgent>& agents, const std::vector<Hypothesis>& hypotheses,
@@ -67,9 +69,13 @@ class MotEvaluator {
   void add_static_clusters(std::uint64_t clusters, std::uint64_t called_dynamic);
 
   MotSummary summary() const;
+  // Of the matched eligible agent-frames, in order: |hypothesis - agent| for position and velocity.
+  const std::vector<double>& position_errors() const { return position_errors_; }
+  const std::vector<double>& velocity_errors() const { return velocity_errors_; }
 
  private:
   double gate_m_;
+  bool continuity_;
   std::map<std::uint32_t, std::uint32_t> last_track_of_agent_;
   std::uint64_t frames_ = 0, gt_ = 0, tp_ = 0, fn_ = 0, fp_ = 0, idsw_ = 0, visible_ = 0, visible_matched_ = 0;
   std::uint64_t static_clusters_ = 0, static_dynamic_ = 0;

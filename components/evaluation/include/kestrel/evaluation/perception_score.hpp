@@ -2,7 +2,8 @@
 // obstacle perception reported as dynamic is matched to the nearest true agent at the
 // obstacle's own time (within a gate); matched ones give position and velocity errors,
 // unmatched ones are false dynamic detections. Per-frame, greedy nearest first, one agent per
-// obstacle. Not thread safe.
+// obstacle: the CLEAR-MOT matcher (mot_eval.hpp) without its frame-to-frame continuity, every
+// agent counted. Not thread safe.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "kestrel/common/stats.hpp"
+#include "kestrel/evaluation/mot_eval.hpp"
 
 namespace kestrel::evaluation {
 
@@ -33,14 +35,13 @@ struct PerceptionScoreSummary {
 
 class PerceptionScore {
  public:
-  explicit PerceptionScore(double gate_m = 1.0) : gate_m_(gate_m) {}
+  explicit PerceptionScore(double gate_m = 1.0) : mot_(gate_m, /*continuity=*/false) {}
   void add_frame(const std::vector<ObservedObstacle>& obstacles, const std::vector<TrueAgent>& agents);
   PerceptionScoreSummary summary() const;
 
  private:
-  double gate_m_;
-  uint64_t frames_ = 0, reports_ = 0, false_ = 0;
-  std::vector<double> pos_err_, vel_err_;
+  MotEvaluator mot_;
+  uint64_t reports_ = 0;
 };
 
 }  // namespace kestrel::evaluation
