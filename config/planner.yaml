@@ -94,6 +94,9 @@ emergency:
 odometry:
   timeout_s: 0.2                # odometry (its stamp) older than this stops planning (brake if moving); also the age limit of vehicle/setpoint, s; range [0.01, 10]
 
+vehicle:                        # the bridge's vehicle/status: on the ground or landing, the planner rests
+  status_timeout_s: 2.0         # a vehicle/status older than this is unknown (the bridge sends one at least every 0.5 s): the planner then plans as without it, s; range [0.1, 60]
+
 obstacles:                      # the moving ellipsoids (perception/obstacles)
   timeout_s: 0.3                # an obstacle list whose depth stamp is older than this is stale (not used; with process.obstacles_required it stops planning), s; range [0.01, 60]
   inflation_m: 0.35             # every semi-axis is inflated by this (vehicle radius + margin), or by the message's inflation_m when larger; a centre keeps (semi-axis - this) from the map bounds, m; range [0, 5]

@@ -182,6 +182,11 @@ void declare_inputs(ParameterDeclarations& d, ReplanConfig& r) {
            "odometry (its stamp) older than this stops planning (brake if moving); also the age limit of "
            "vehicle/setpoint");
 
+  d.section("vehicle", "the bridge's vehicle/status: on the ground or landing, the planner rests");
+  d.number("vehicle.status_timeout_s", &r.vehicle_status_timeout_s, {0.1, 60.0}, "s",
+           "a vehicle/status older than this is unknown (the bridge sends one at least every 0.5 s): the planner then "
+           "plans as without it");
+
   d.section("obstacles", "the moving ellipsoids (perception/obstacles)");
   d.number("obstacles.timeout_s", &r.obstacles_timeout_s, {0.01, 60.0}, "s",
            "an obstacle list whose depth stamp is older than this is stale (not used; with process.obstacles_required "

@@ -38,8 +38,7 @@ struct ReplanConfig {
   bool obstacles_required = false;
   double obstacles_timeout_s = 0.3;
   // The vehicle's state (FsmInputs::vehicle, kestrel-fc-bridge's vehicle/status, published at
-  // least every 0.5 s) older than this is unknown: the machine then behaves as without it. Not a
-  // planner.yaml key (yet): configurations written before it load unchanged.
+  // least every 0.5 s) older than this is unknown: the machine then behaves as without it.
   double vehicle_status_timeout_s = 2.0;
   // A periodic replan is due this much before period_s has passed: absorbs the jitter of a
   // caller that steps on a timer (kestrel-planner: half its step interval). 0: exact.
