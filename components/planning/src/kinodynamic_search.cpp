@@ -6,6 +6,7 @@
 #include <queue>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "primitive_checker.hpp"
 
@@ -107,6 +108,8 @@ struct KinodynamicSearch::Impl {
       }
     }
   }
+
+  struct Pass;
 };
 
 KinodynamicSearch::KinodynamicSearch(const KinodynamicSearchConfig& config)
@@ -142,19 +145,43 @@ bool KinodynamicSearch::primitive_free(const SearchRequest& request, double t_re
   return r == 0;
 }
 
-SearchResult KinodynamicSearch::search(const SearchRequest& req) {
-  SearchResult result;
-  Impl& m = *impl_;
-  m.reset();
-  const KinodynamicSearchConfig& cfg = config_;
-  const detail::Checker checker{cfg, req};
-  const double inv_res = 1.0 / cfg.resolution_m;
-  const double inv_time_res = cfg.time_resolution_s > 0.0 ? 1.0 / cfg.time_resolution_s : 0.0;
-  const double tau_max = *std::max_element(cfg.primitive_durations_s.begin(), cfg.primitive_durations_s.end());
-  const double horizon = req.horizon_m > 0.0 ? req.horizon_m : cfg.horizon_m;
-  const int max_expansions = req.max_expansions > 0 ? std::min(req.max_expansions, cfg.max_expansions) : cfg.max_expansions;
+// One search: the request's constants, the open list and the best complete path so far, with
+// the steps of the A* loop as members (the node pool and its table stay in Impl, reused).
+struct KinodynamicSearch::Impl::Pass {
+  using Entry = std::pair<double, int>;
 
-  auto key_of = [&](const Eigen::Vector3d& p, double t) {
+  Impl& m;
+  const KinodynamicSearchConfig& cfg;
+  const SearchRequest& req;
+  const detail::Checker checker;
+  const double inv_res;
+  const double inv_time_res;
+  const double tau_max;
+  const double horizon;
+  const int max_expansions;
+
+  SearchResult result;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  double best_total = std::numeric_limits<double>::infinity();
+  int best_node = -1;
+  ObvpCubic best_shot;
+  bool best_has_shot = false;
+  int refine_left = -1;  // expansions left to look for a cheaper complete path (-1: none found yet)
+
+  Pass(Impl& pool, const KinodynamicSearchConfig& c, const SearchRequest& r)
+      : m(pool),
+        cfg(c),
+        req(r),
+        checker{c, r},
+        inv_res(1.0 / c.resolution_m),
+        inv_time_res(c.time_resolution_s > 0.0 ? 1.0 / c.time_resolution_s : 0.0),
+        tau_max(*std::max_element(c.primitive_durations_s.begin(), c.primitive_durations_s.end())),
+        horizon(r.horizon_m > 0.0 ? r.horizon_m : c.horizon_m),
+        max_expansions(r.max_expansions > 0 ? std::min(r.max_expansions, c.max_expansions) : c.max_expansions) {}
+
+  SearchResult run();
+
+  uint64_t key_of(const Eigen::Vector3d& p, double t) const {
     const Eigen::Vector3d r = (p - req.start_position) * inv_res;
     const auto ix = static_cast<int64_t>(std::floor(r.x()));
     const auto iy = static_cast<int64_t>(std::floor(r.y()));
@@ -162,155 +189,232 @@ SearchResult KinodynamicSearch::search(const SearchRequest& req) {
     const auto it = static_cast<int64_t>(std::floor(t * inv_time_res));
     return (static_cast<uint64_t>(ix & 0xFFFF) << 48) | (static_cast<uint64_t>(iy & 0xFFFF) << 32) |
            (static_cast<uint64_t>(iz & 0xFFFF) << 16) | static_cast<uint64_t>(it & 0xFFFF);
-  };
-  auto heuristic = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
-    const double t_min = (req.goal_position - p).norm() / cfg.max_velocity_mps;
-    if (req.free_end_velocity) {
-      const double t = obvp_free_end_optimal_duration(p, v, req.goal_position, cfg.rho, t_min);
-      if (!(t > 0.0)) return 0.0;
-      return cfg.heuristic_weight * (obvp_free_end_effort(p, v, req.goal_position, t) + cfg.rho * t);
-    }
-    const double t = obvp_optimal_duration(p, v, req.goal_position, req.goal_velocity, cfg.rho, t_min);
-    if (!(t > 0.0)) return 0.0;
-    return cfg.heuristic_weight *
-           (obvp_control_effort(p, v, req.goal_position, req.goal_velocity, t) + cfg.rho * t);
-  };
-  // The analytic expansion: the OBVP cubic to the goal, with the limits honoured (longer
-  // durations are tried when the optimal one is too fast) and every sample checked.
-  auto try_shot = [&](const Impl::Node& n, ObvpCubic* out) {
-    const double t_min = (req.goal_position - n.p).norm() / cfg.max_velocity_mps;
-    double t = req.free_end_velocity
-                   ? obvp_free_end_optimal_duration(n.p, n.v, req.goal_position, cfg.rho, t_min)
-                   : obvp_optimal_duration(n.p, n.v, req.goal_position, req.goal_velocity, cfg.rho, t_min);
-    if (!(t > 1e-3)) return false;
-    auto cubic = [&](double dur) {
-      return req.free_end_velocity ? obvp_free_end_fixed_duration(n.p, n.v, req.goal_position, dur, cfg.rho)
-                                   : obvp_fixed_duration(n.p, n.v, req.goal_position, req.goal_velocity, dur, cfg.rho);
-    };
-    // |a| is linear in time (its ends bound it); |v| is sampled.
-    auto within_limits = [&](const ObvpCubic& c) {
-      const double dur = c.duration_s;
-      if (c.acceleration(0.0).norm() > cfg.max_acceleration_mps2 * 1.05 ||
-          c.acceleration(dur).norm() > cfg.max_acceleration_mps2 * 1.05)
-        return false;
-      const int k_max = std::max(8, static_cast<int>(std::ceil(dur * cfg.max_velocity_mps / cfg.check_step_m)));
-      for (int k = 1; k <= k_max; ++k)
-        if (c.velocity(dur * k / k_max).norm() > cfg.max_velocity_mps * (1.0 + 1e-6)) return false;
-      return true;
-    };
-    // Slower cubics until one respects the limits (up to ~2.5x the optimal duration), then
-    // bisection back toward the fastest one that does.
-    double t_bad = 0.0;
-    bool found = false;
-    for (int attempt = 0; attempt < 20 && !found; ++attempt) {
-      found = within_limits(cubic(t));
-      if (!found) {
-        t_bad = t;
-        t *= 1.05;
-      }
-    }
-    if (!found) return false;
-    if (t_bad > 0.0) {
-      for (int k = 0; k < 5; ++k) {
-        const double mid = 0.5 * (t_bad + t);
-        if (within_limits(cubic(mid)))
-          t = mid;
-        else
-          t_bad = mid;
-      }
-    }
-    {
-      const ObvpCubic c = cubic(t);
-      const double length_bound = t * std::max({n.v.norm(), c.velocity(t).norm(), cfg.max_velocity_mps});
-      const int k_max = std::max(4, static_cast<int>(std::ceil(length_bound / cfg.check_step_m)));
-      if (cfg.check_dynamic && req.obstacles) {
-        const Eigen::Vector3d mid = 0.5 * (n.p + req.goal_position);
-        const double radius = 0.5 * (req.goal_position - n.p).norm() + length_bound;
-        req.obstacles->near(mid, radius, req.start_time_s + n.t, req.start_time_s + n.t + t, &m.shot_subset);
-      }
-      bool free = true;
-      Eigen::Vector3d prev = n.p;
-      Eigen::Vector3i prev_idx(0, 0, 0), idx(0, 0, 0);
-      if (req.grid) checker.view.index(n.p, &prev_idx);
-      StaticStart leaving = checker.leaving_from(n.t);
-      for (int k = 1; k <= k_max && free; ++k) {
-        const double s = t * k / k_max;
-        const Eigen::Vector3d p = c.position(s);
-        free = checker.static_step(&leaving, prev, prev_idx, p, req.start_time_s + n.t + s, &idx) &&
-               checker.dynamic_free(p, req.start_time_s + n.t + s, &m.shot_subset);
-        prev = p;
-        prev_idx = idx;
-      }
-      if (!free) return false;  // a slower cubic runs along nearly the same curve: give up here
-      *out = c;
-      return true;
-    }
-  };
-  auto extract = [&](int idx, KinodynamicPath* path) {
-    std::vector<int> chain;
-    for (int i = idx; m.nodes[i].parent >= 0; i = m.nodes[i].parent) chain.push_back(i);
-    std::reverse(chain.begin(), chain.end());
-    path->primitives.clear();
-    for (int i : chain) {
-      const Impl::Node& parent = m.nodes[m.nodes[i].parent];
-      path->primitives.push_back({parent.p, parent.v, m.nodes[i].a_in, m.nodes[i].tau_in});
-    }
-    path->start_acceleration = req.start_acceleration;
-  };
-
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  double best_total = std::numeric_limits<double>::infinity();
-  int best_node = -1;
-  ObvpCubic best_shot;
-  bool best_has_shot = false;
-  int refine_left = -1;  // expansions left to look for a cheaper complete path (-1: none found yet)
-  {
-    Impl::Node start;
-    start.p = req.start_position;
-    start.v = req.start_velocity;
-    start.a_in.setZero();
-    start.t = 0.0;  // time origin of every search, dynamic or not
-    start.g = 0.0;
-    start.f = heuristic(start.p, start.v);
-    start.key = key_of(start.p, 0.0);
-    m.nodes.push_back(start);
-    m.insert(start.key, 0);
-    open.push({start.f, 0});
   }
+  double heuristic(const Eigen::Vector3d& p, const Eigen::Vector3d& v) const;
+  ObvpCubic shot_cubic(const Node& n, double duration_s) const;
+  bool shot_within_limits(const ObvpCubic& c) const;
+  bool shot_duration(const Node& n, double* t) const;
+  bool shot_free(const Node& n, const ObvpCubic& c, double t);
+  bool try_shot(const Node& n, ObvpCubic* out);
+  void extract(int idx, KinodynamicPath* path) const;
+  void push_start();
+  bool note_complete(int idx, const Node& cur);
+  void expand(int idx, const Node& cur);
+};
 
+double KinodynamicSearch::Impl::Pass::heuristic(const Eigen::Vector3d& p, const Eigen::Vector3d& v) const {
+  const double t_min = (req.goal_position - p).norm() / cfg.max_velocity_mps;
+  if (req.free_end_velocity) {
+    const double t = obvp_free_end_optimal_duration(p, v, req.goal_position, cfg.rho, t_min);
+    if (!(t > 0.0)) return 0.0;
+    return cfg.heuristic_weight * (obvp_free_end_effort(p, v, req.goal_position, t) + cfg.rho * t);
+  }
+  const double t = obvp_optimal_duration(p, v, req.goal_position, req.goal_velocity, cfg.rho, t_min);
+  if (!(t > 0.0)) return 0.0;
+  return cfg.heuristic_weight * (obvp_control_effort(p, v, req.goal_position, req.goal_velocity, t) + cfg.rho * t);
+}
+
+ObvpCubic KinodynamicSearch::Impl::Pass::shot_cubic(const Node& n, double dur) const {
+  return req.free_end_velocity ? obvp_free_end_fixed_duration(n.p, n.v, req.goal_position, dur, cfg.rho)
+                               : obvp_fixed_duration(n.p, n.v, req.goal_position, req.goal_velocity, dur, cfg.rho);
+}
+
+// |a| is linear in time (its ends bound it); |v| is sampled.
+bool KinodynamicSearch::Impl::Pass::shot_within_limits(const ObvpCubic& c) const {
+  const double dur = c.duration_s;
+  if (c.acceleration(0.0).norm() > cfg.max_acceleration_mps2 * 1.05 ||
+      c.acceleration(dur).norm() > cfg.max_acceleration_mps2 * 1.05)
+    return false;
+  const int k_max = std::max(8, static_cast<int>(std::ceil(dur * cfg.max_velocity_mps / cfg.check_step_m)));
+  for (int k = 1; k <= k_max; ++k)
+    if (c.velocity(dur * k / k_max).norm() > cfg.max_velocity_mps * (1.0 + 1e-6)) return false;
+  return true;
+}
+
+// The shot's duration from n: the optimal one, else slower cubics until one respects the limits
+// (up to ~2.5x the optimal duration), then bisection back toward the fastest one that does.
+bool KinodynamicSearch::Impl::Pass::shot_duration(const Node& n, double* t_out) const {
+  const double t_min = (req.goal_position - n.p).norm() / cfg.max_velocity_mps;
+  double t = req.free_end_velocity
+                 ? obvp_free_end_optimal_duration(n.p, n.v, req.goal_position, cfg.rho, t_min)
+                 : obvp_optimal_duration(n.p, n.v, req.goal_position, req.goal_velocity, cfg.rho, t_min);
+  if (!(t > 1e-3)) return false;
+  double t_bad = 0.0;
+  bool found = false;
+  for (int attempt = 0; attempt < 20 && !found; ++attempt) {
+    found = shot_within_limits(shot_cubic(n, t));
+    if (!found) {
+      t_bad = t;
+      t *= 1.05;
+    }
+  }
+  if (!found) return false;
+  if (t_bad > 0.0) {
+    for (int k = 0; k < 5; ++k) {
+      const double mid = 0.5 * (t_bad + t);
+      if (shot_within_limits(shot_cubic(n, mid)))
+        t = mid;
+      else
+        t_bad = mid;
+    }
+  }
+  *t_out = t;
+  return true;
+}
+
+// The cubic c (duration t) from n sampled every check_step_m against the map and the moving
+// obstacles near its path.
+bool KinodynamicSearch::Impl::Pass::shot_free(const Node& n, const ObvpCubic& c, double t) {
+  const double length_bound = t * std::max({n.v.norm(), c.velocity(t).norm(), cfg.max_velocity_mps});
+  const int k_max = std::max(4, static_cast<int>(std::ceil(length_bound / cfg.check_step_m)));
+  if (cfg.check_dynamic && req.obstacles) {
+    const Eigen::Vector3d mid = 0.5 * (n.p + req.goal_position);
+    const double radius = 0.5 * (req.goal_position - n.p).norm() + length_bound;
+    req.obstacles->near(mid, radius, req.start_time_s + n.t, req.start_time_s + n.t + t, &m.shot_subset);
+  }
+  bool free = true;
+  Eigen::Vector3d prev = n.p;
+  Eigen::Vector3i prev_idx(0, 0, 0), idx(0, 0, 0);
+  if (req.grid) checker.view.index(n.p, &prev_idx);
+  StaticStart leaving = checker.leaving_from(n.t);
+  for (int k = 1; k <= k_max && free; ++k) {
+    const double s = t * k / k_max;
+    const Eigen::Vector3d p = c.position(s);
+    free = checker.static_step(&leaving, prev, prev_idx, p, req.start_time_s + n.t + s, &idx) &&
+           checker.dynamic_free(p, req.start_time_s + n.t + s, &m.shot_subset);
+    prev = p;
+    prev_idx = idx;
+  }
+  return free;
+}
+
+// The analytic expansion: the OBVP cubic to the goal, with the limits honoured (longer
+// durations are tried when the optimal one is too fast) and every sample checked.
+bool KinodynamicSearch::Impl::Pass::try_shot(const Node& n, ObvpCubic* out) {
+  double t = 0.0;
+  if (!shot_duration(n, &t)) return false;
+  const ObvpCubic c = shot_cubic(n, t);
+  if (!shot_free(n, c, t)) return false;  // a slower cubic runs along nearly the same curve: give up here
+  *out = c;
+  return true;
+}
+
+void KinodynamicSearch::Impl::Pass::extract(int idx, KinodynamicPath* path) const {
+  std::vector<int> chain;
+  for (int i = idx; m.nodes[i].parent >= 0; i = m.nodes[i].parent) chain.push_back(i);
+  std::reverse(chain.begin(), chain.end());
+  path->primitives.clear();
+  for (int i : chain) {
+    const Node& parent = m.nodes[m.nodes[i].parent];
+    path->primitives.push_back({parent.p, parent.v, m.nodes[i].a_in, m.nodes[i].tau_in});
+  }
+  path->start_acceleration = req.start_acceleration;
+}
+
+void KinodynamicSearch::Impl::Pass::push_start() {
+  Node start;
+  start.p = req.start_position;
+  start.v = req.start_velocity;
+  start.a_in.setZero();
+  start.t = 0.0;  // time origin of every search, dynamic or not
+  start.g = 0.0;
+  start.f = heuristic(start.p, start.v);
+  start.key = key_of(start.p, 0.0);
+  m.nodes.push_back(start);
+  m.insert(start.key, 0);
+  open.push({start.f, 0});
+}
+
+// Complete paths: a local target reached within tolerance, or the analytic expansion. The
+// first one found need not be the cheapest (a single cubic cannot accelerate hard and then
+// cruise), so up to shot_refinement_expansions more nodes are expanded for a cheaper one.
+// Returns whether cur completes a path; keeps the cheapest.
+bool KinodynamicSearch::Impl::Pass::note_complete(int idx, const Node& cur) {
+  const double to_goal = (cur.p - req.goal_position).norm();
+  if (req.free_end_velocity && to_goal <= cfg.goal_tolerance_m && idx != 0) {
+    if (cur.g < best_total) {
+      best_total = cur.g;
+      best_node = idx;
+      best_has_shot = false;
+    }
+    return true;
+  }
+  ObvpCubic shot;
+  if ((req.free_end_velocity || to_goal <= cfg.shot_distance_m) && try_shot(cur, &shot)) {
+    if (cur.g + shot.cost < best_total) {
+      best_total = cur.g + shot.cost;
+      best_node = idx;
+      best_shot = shot;
+      best_has_shot = true;
+    }
+    return true;
+  }
+  return false;
+}
+
+// Every sampled input for every duration from the popped node cur (index idx): new nodes, or
+// cheaper arrivals at open ones, when the primitive is within |v| and free.
+void KinodynamicSearch::Impl::Pass::expand(int idx, const Node& cur) {
+  const std::vector<int>* subset = nullptr;
+  if (cfg.check_dynamic && req.obstacles) {
+    const double reach = cur.v.norm() * tau_max + 0.5 * cfg.max_acceleration_mps2 * tau_max * tau_max;
+    req.obstacles->near(cur.p, reach, req.start_time_s + cur.t, req.start_time_s + cur.t + tau_max, &m.subset);
+    subset = &m.subset;
+  }
+  for (const Eigen::Vector3d& a : m.inputs) {
+    for (double tau : cfg.primitive_durations_s) {
+      const Eigen::Vector3d v1 = cur.v + a * tau;
+      if (v1.norm() > cfg.max_velocity_mps) continue;  // |v| is convex in time: the ends bound it
+      const Eigen::Vector3d p1 = cur.p + cur.v * tau + 0.5 * a * tau * tau;
+      const double t1 = cur.t + tau;
+      const uint64_t key = key_of(p1, t1);
+      if (key == cur.key) continue;
+      const int existing = m.find(key);
+      if (existing >= 0 && m.nodes[existing].closed) continue;
+      const double g1 = cur.g + (a.squaredNorm() + cfg.rho) * tau;
+      if (existing >= 0 && g1 >= m.nodes[existing].g) continue;
+      const int hit = checker.primitive(cur.t, cur.p, cur.v, a, tau, subset);
+      if (hit == 1) {
+        ++result.rejected_static;
+        continue;
+      }
+      if (hit == 2) {
+        ++result.rejected_dynamic;
+        continue;
+      }
+      int target = existing;
+      if (target < 0) {
+        if (static_cast<int>(m.nodes.size()) >= cfg.max_nodes) continue;  // pool full: no new nodes
+        target = static_cast<int>(m.nodes.size());
+        m.nodes.emplace_back();
+        m.nodes[target].key = key;
+        m.insert(key, target);
+      }
+      Node& n = m.nodes[target];
+      n.p = p1;
+      n.v = v1;
+      n.a_in = a;
+      n.tau_in = tau;
+      n.t = t1;
+      n.g = g1;
+      n.f = g1 + heuristic(p1, v1);
+      n.parent = idx;
+      open.push({n.f, target});
+    }
+  }
+}
+
+SearchResult KinodynamicSearch::Impl::Pass::run() {
+  push_start();
   while (!open.empty()) {
     const auto [f, idx] = open.top();
     open.pop();
     if (m.nodes[idx].closed || f > m.nodes[idx].f + 1e-9) continue;  // stale entry
     m.nodes[idx].closed = true;
     ++result.expansions;
-    const Impl::Node cur = m.nodes[idx];
+    const Node cur = m.nodes[idx];
 
-    const double to_goal = (cur.p - req.goal_position).norm();
-    // Complete paths: a local target reached within tolerance, or the analytic expansion. The
-    // first one found need not be the cheapest (a single cubic cannot accelerate hard and then
-    // cruise), so up to shot_refinement_expansions more nodes are expanded for a cheaper one.
-    bool complete_here = false;
-    if (req.free_end_velocity && to_goal <= cfg.goal_tolerance_m && idx != 0) {
-      complete_here = true;
-      if (cur.g < best_total) {
-        best_total = cur.g;
-        best_node = idx;
-        best_has_shot = false;
-      }
-    } else {
-      ObvpCubic shot;
-      if ((req.free_end_velocity || to_goal <= cfg.shot_distance_m) && try_shot(cur, &shot)) {
-        complete_here = true;
-        if (cur.g + shot.cost < best_total) {
-          best_total = cur.g + shot.cost;
-          best_node = idx;
-          best_shot = shot;
-          best_has_shot = true;
-        }
-      }
-    }
+    const bool complete_here = note_complete(idx, cur);
     if (complete_here && refine_left < 0) refine_left = cfg.shot_refinement_expansions;
     if (refine_left == 0) break;
     if (refine_left > 0) {
@@ -321,59 +425,7 @@ SearchResult KinodynamicSearch::search(const SearchRequest& req) {
       break;
     }
     if (result.expansions >= max_expansions) break;
-
-    const std::vector<int>* subset = nullptr;
-    if (cfg.check_dynamic && req.obstacles) {
-      const double reach = cur.v.norm() * tau_max + 0.5 * cfg.max_acceleration_mps2 * tau_max * tau_max;
-      req.obstacles->near(cur.p, reach, req.start_time_s + cur.t, req.start_time_s + cur.t + tau_max, &m.subset);
-      subset = &m.subset;
-    }
-    bool full = false;
-    for (const Eigen::Vector3d& a : m.inputs) {
-      for (double tau : cfg.primitive_durations_s) {
-        const Eigen::Vector3d v1 = cur.v + a * tau;
-        if (v1.norm() > cfg.max_velocity_mps) continue;  // |v| is convex in time: the ends bound it
-        const Eigen::Vector3d p1 = cur.p + cur.v * tau + 0.5 * a * tau * tau;
-        const double t1 = cur.t + tau;
-        const uint64_t key = key_of(p1, t1);
-        if (key == cur.key) continue;
-        const int existing = m.find(key);
-        if (existing >= 0 && m.nodes[existing].closed) continue;
-        const double g1 = cur.g + (a.squaredNorm() + cfg.rho) * tau;
-        if (existing >= 0 && g1 >= m.nodes[existing].g) continue;
-        const int hit = checker.primitive(cur.t, cur.p, cur.v, a, tau, subset);
-        if (hit == 1) {
-          ++result.rejected_static;
-          continue;
-        }
-        if (hit == 2) {
-          ++result.rejected_dynamic;
-          continue;
-        }
-        int target = existing;
-        if (target < 0) {
-          if (static_cast<int>(m.nodes.size()) >= cfg.max_nodes) {
-            full = true;
-            continue;
-          }
-          target = static_cast<int>(m.nodes.size());
-          m.nodes.emplace_back();
-          m.nodes[target].key = key;
-          m.insert(key, target);
-        }
-        Impl::Node& n = m.nodes[target];
-        n.p = p1;
-        n.v = v1;
-        n.a_in = a;
-        n.tau_in = tau;
-        n.t = t1;
-        n.g = g1;
-        n.f = g1 + heuristic(p1, v1);
-        n.parent = idx;
-        open.push({n.f, target});
-      }
-    }
-    (void)full;
+    expand(idx, cur);
   }
   if (best_node >= 0) {
     extract(best_node, &result.path);
@@ -381,7 +433,13 @@ SearchResult KinodynamicSearch::search(const SearchRequest& req) {
     result.status = SearchStatus::kReachedGoal;
   }
   result.nodes = static_cast<int>(m.nodes.size());
-  return result;
+  return std::move(result);
+}
+
+SearchResult KinodynamicSearch::search(const SearchRequest& req) {
+  impl_->reset();
+  Impl::Pass pass(*impl_, config_, req);
+  return pass.run();
 }
 
 }  // namespace kestrel::planning
