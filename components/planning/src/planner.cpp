@@ -25,8 +25,7 @@ std::string start_in_map(const mapping::LocalGrid* grid, const Eigen::Vector3d& 
   return buf;
 }
 
-}  // namespace
-namespace {
+
 
 double ms_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
@@ -34,6 +33,70 @@ double ms_between(std::chrono::steady_clock::time_point a, std::chrono::steady_c
 
 void require(bool ok, const char* field, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("PlannerConfig.") + field + ": " + what);
+}
+
+// One prediction of the request's ellipsoids (shrunk by obstacle_shrink_m when asked), at three
+// clearances: the search's, J_d's and the final check's.
+struct Predictions {
+  PredictedObstacles search, cost, check;
+};
+
+Predictions predict(const PlanRequest& req, const PlannerConfig& config) {
+  const double horizon_end = req.now_s + config.prediction_horizon_s;
+  static const std::vector<MovingEllipsoid> kNone;
+  std::vector<MovingEllipsoid> shrunk;
+  if (req.obstacle_shrink_m > 0.0 && req.obstacles) {
+    shrunk = *req.obstacles;
+    for (MovingEllipsoid& e : shrunk) e.semi_axes = (e.semi_axes.array() - req.obstacle_shrink_m).max(0.05);
+  }
+  const std::vector<MovingEllipsoid>& ellipsoids =
+      req.obstacle_shrink_m > 0.0 && req.obstacles ? shrunk : (req.obstacles ? *req.obstacles : kNone);
+  const double g = config.prediction_growth_mps;
+  const Eigen::Vector3d& blo = req.prediction_bounds_min;
+  const Eigen::Vector3d& bhi = req.prediction_bounds_max;
+  const double infl = req.obstacle_inflation_m - req.obstacle_shrink_m;
+  const PredictionBounds bounds{blo, bhi, infl, config.bound_growth_max_m, config.bound_reflect};
+  auto predicted = [&](double clearance_m) {
+    return PredictedObstacles(ellipsoids, clearance_m, horizon_end, g, bounds, config.uncertainty);
+  };
+  return {predicted(config.search_clearance_m), predicted(config.cost_clearance_m),
+          predicted(config.check_clearance_m)};
+}
+
+SearchRequest search_request(const PlanRequest& req, const PredictedObstacles* obstacles) {
+  SearchRequest sreq;
+  sreq.start_time_s = req.start_time_s;
+  sreq.start_position = req.start.position;
+  sreq.start_velocity = req.start.velocity;
+  sreq.start_acceleration = req.start.acceleration;
+  sreq.goal_position = req.goal_position;
+  sreq.goal_velocity = req.goal_velocity;
+  sreq.free_end_velocity = req.free_end_velocity;
+  sreq.horizon_m = req.search_horizon_m;
+  sreq.max_expansions = req.search_max_expansions;
+  sreq.grid = req.grid;
+  sreq.obstacles = obstacles;
+  return sreq;
+}
+
+std::string search_failure(const SearchResult& sres, const PlanRequest& req) {
+  return "search found no path (" + std::to_string(sres.expansions) + " expansions, " +
+         std::to_string(sres.rejected_static) + " primitives hit the map, " + std::to_string(sres.rejected_dynamic) +
+         " a moving obstacle" + start_in_map(req.grid, req.start.position) + ")";
+}
+
+OptimizerInput optimizer_input(const FittedBspline& fit, const PlanRequest& req, const PlannerConfig& config,
+                               const Predictions& predictions) {
+  OptimizerInput oin;
+  oin.control_points = fit.control_points;
+  oin.knot_span_s = fit.knot_span_s;
+  oin.start_time_s = req.start_time_s;
+  oin.grid = req.grid;
+  oin.cost_obstacles = &predictions.cost;
+  oin.check_obstacles = &predictions.check;
+  oin.check = config.check;
+  oin.hold_check_s = config.hold_check_s;  // a trajectory ending at rest holds there: check the hold too
+  return oin;
 }
 
 }  // namespace
@@ -63,50 +126,15 @@ PlanResult Planner::plan(const PlanRequest& req) {
   using clock = std::chrono::steady_clock;
   const auto t_begin = clock::now();
   PlanResult out;
-  const double horizon_end = req.now_s + config_.prediction_horizon_s;
-  static const std::vector<MovingEllipsoid> kNone;
-  std::vector<MovingEllipsoid> shrunk;
-  if (req.obstacle_shrink_m > 0.0 && req.obstacles) {
-    shrunk = *req.obstacles;
-    for (MovingEllipsoid& e : shrunk) e.semi_axes = (e.semi_axes.array() - req.obstacle_shrink_m).max(0.05);
-  }
-  const std::vector<MovingEllipsoid>& ellipsoids =
-      req.obstacle_shrink_m > 0.0 && req.obstacles ? shrunk : (req.obstacles ? *req.obstacles : kNone);
-  const double g = config_.prediction_growth_mps;
-  const Eigen::Vector3d& blo = req.prediction_bounds_min;
-  const Eigen::Vector3d& bhi = req.prediction_bounds_max;
-  const double infl = req.obstacle_inflation_m - req.obstacle_shrink_m;
-  // One prediction, three clearances (search, J_d, final check).
-  const PredictionBounds bounds{blo, bhi, infl, config_.bound_growth_max_m, config_.bound_reflect};
-  auto predicted = [&](double clearance_m) {
-    return PredictedObstacles(ellipsoids, clearance_m, horizon_end, g, bounds, config_.uncertainty);
-  };
-  const PredictedObstacles search_obstacles = predicted(config_.search_clearance_m);
-  const PredictedObstacles cost_obstacles = predicted(config_.cost_clearance_m);
-  const PredictedObstacles check_obstacles = predicted(config_.check_clearance_m);
+  const Predictions predictions = predict(req, config_);
 
-  SearchRequest sreq;
-  sreq.start_time_s = req.start_time_s;
-  sreq.start_position = req.start.position;
-  sreq.start_velocity = req.start.velocity;
-  sreq.start_acceleration = req.start.acceleration;
-  sreq.goal_position = req.goal_position;
-  sreq.goal_velocity = req.goal_velocity;
-  sreq.free_end_velocity = req.free_end_velocity;
-  sreq.horizon_m = req.search_horizon_m;
-  sreq.max_expansions = req.search_max_expansions;
-  sreq.grid = req.grid;
-  sreq.obstacles = &search_obstacles;
-  const SearchResult sres = search_.search(sreq);
+  const SearchResult sres = search_.search(search_request(req, &predictions.search));
   const auto t_search = clock::now();
   out.search_ms = ms_between(t_begin, t_search);
   out.search_status = sres.status;
   out.search_expansions = sres.expansions;
   if (sres.status == SearchStatus::kNoPath || sres.path.empty()) {
-    out.failure = "search found no path (" + std::to_string(sres.expansions) + " expansions, " +
-                  std::to_string(sres.rejected_static) + " primitives hit the map, " +
-                  std::to_string(sres.rejected_dynamic) + " a moving obstacle" + start_in_map(req.grid, req.start.position) +
-                  ")";
+    out.failure = search_failure(sres, req);
     out.total_ms = ms_between(t_begin, clock::now());
     return out;
   }
@@ -117,16 +145,7 @@ PlanResult Planner::plan(const PlanRequest& req) {
   }
 
   const FittedBspline fit = fit_path(sres.path, req.start, config_.num_control_points, config_.min_knot_span_s);
-  OptimizerInput oin;
-  oin.control_points = fit.control_points;
-  oin.knot_span_s = fit.knot_span_s;
-  oin.start_time_s = req.start_time_s;
-  oin.grid = req.grid;
-  oin.cost_obstacles = &cost_obstacles;
-  oin.check_obstacles = &check_obstacles;
-  oin.check = config_.check;
-  oin.hold_check_s = config_.hold_check_s;  // a trajectory ending at rest holds there: check the hold too
-  const OptimizerResult ores = optimizer_.optimize(oin);
+  const OptimizerResult ores = optimizer_.optimize(optimizer_input(fit, req, config_, predictions));
   out.optimizer_rounds = ores.rounds;
   out.optimizer_iterations = ores.iterations;
   out.optimizer_evaluations = ores.evaluations;
