@@ -33,6 +33,34 @@ struct Stamp {
   static Stamp now() { return {Clock::now(), thread_cpu_ms()}; }
 };
 
+// The stage times of one frame from its stamps (t2 to t2b is the voting, part of classify).
+void record_stage_times(const Stamp& t0, const Stamp& t1, const Stamp& t2, const Stamp& t2b, const Stamp& t3,
+                        const Stamp& t4, const Stamp& t5, const Stamp& t6, PerceptionHealth* health) {
+  StageTimes& s = health->last;
+  s.project_ms = ms_between(t0.wall, t1.wall);
+  s.filter_ms = ms_between(t1.wall, t2.wall);
+  s.cluster_ms = ms_between(t2b.wall, t3.wall);
+  s.track_ms = ms_between(t3.wall, t4.wall);
+  s.classify_ms = ms_between(t2.wall, t2b.wall) + ms_between(t4.wall, t5.wall);
+  s.output_ms = ms_between(t5.wall, t6.wall);
+  s.total_ms = ms_between(t0.wall, t6.wall);
+  StageTimes& c = health->last_cpu;
+  c.project_ms = t1.cpu_ms - t0.cpu_ms;
+  c.filter_ms = t2.cpu_ms - t1.cpu_ms;
+  c.cluster_ms = t3.cpu_ms - t2b.cpu_ms;
+  c.track_ms = t4.cpu_ms - t3.cpu_ms;
+  c.classify_ms = (t2b.cpu_ms - t2.cpu_ms) + (t5.cpu_ms - t4.cpu_ms);
+  c.output_ms = t6.cpu_ms - t5.cpu_ms;
+  c.total_ms = t6.cpu_ms - t0.cpu_ms;
+  health->project.add(s.project_ms);
+  health->filter.add(s.filter_ms);
+  health->cluster.add(s.cluster_ms);
+  health->track.add(s.track_ms);
+  health->classify.add(s.classify_ms);
+  health->output.add(s.output_ms);
+  health->total.add(s.total_ms);
+}
+
 bool camera_ok(const PinholeCamera& c) {
   return c.width > 0 && c.height > 0 && c.width <= 16384 && c.height <= 16384 && std::isfinite(c.fx) &&
          std::isfinite(c.fy) && std::isfinite(c.cx) && std::isfinite(c.cy) && c.fx > 0.0 && c.fy > 0.0;
@@ -102,17 +130,7 @@ FrameStatus Perception::check(const DepthImageView& depth, const PinholeCamera& 
 FrameStatus Perception::process(const DepthImageView& depth, const PinholeCamera& camera) {
   const Stamp t0 = Stamp::now();
   ++health_.frames_received;
-  FrameStatus status = check(depth, camera);
-  ProjectionStats projection;
-  if (status == FrameStatus::kOk) {
-    projection = project_depth(depth, camera, T_world_camera_, config_.projection, &raw_points_);
-    if (projection.no_return == projection.sampled) {
-      status = FrameStatus::kNoDepth;
-    } else if (projection.neighbour_pairs >= static_cast<std::size_t>(config_.frame.min_pairs_for_garbage_test) &&
-               projection.rough_fraction() > config_.frame.max_garbage_rough_fraction) {
-      status = FrameStatus::kGarbageDepth;
-    }
-  }
+  const FrameStatus status = project_frame(depth, camera);
   if (status != FrameStatus::kOk) {
     ++health_.dropped[static_cast<int>(status)];
     return status;
@@ -124,8 +142,50 @@ FrameStatus Perception::process(const DepthImageView& depth, const PinholeCamera
   voxel_filter_.filter(raw_points_, &voxels_, &voxel_counts_, &voxel_z_);
   const Stamp t2 = Stamp::now();
 
-  // Every filtered point votes once against the frame delta earlier (paper §III-B); clusters
-  // tally their points' votes after tracking.
+  vote_points(stamp);
+  const Stamp t2b = Stamp::now();
+
+  form_clusters(stamp);
+  measure_clusters(depth, camera, stamp);
+  const Stamp t3 = Stamp::now();
+
+  tracker_.update(stamp, measurements_, &track_of_cluster_);
+  const int n_clusters = static_cast<int>(clusters_.size());
+  for (int c = 0; c < n_clusters; ++c) clusters_[c].track_id = tracker_.tracks()[track_of_cluster_[c]].id;
+  health_.tracks_created = tracker_.tracks_created();
+  const Stamp t4 = Stamp::now();
+
+  if (config_.classify.enabled) classify(stamp);
+  const Stamp t5 = Stamp::now();
+
+  build_outputs(stamp);
+  const Stamp t6 = Stamp::now();
+
+  have_stamp_ = true;
+  last_stamp_s_ = stamp;
+  ++frame_index_;
+  ++health_.frames_processed;
+  record_stage_times(t0, t1, t2, t2b, t3, t4, t5, t6, &health_);
+  return FrameStatus::kOk;
+}
+
+// The frame's checks, then its projection into raw_points_: kOk, or why the frame is dropped
+// (no return at all, or a rough surface that is sensor garbage).
+FrameStatus Perception::project_frame(const DepthImageView& depth, const PinholeCamera& camera) {
+  const FrameStatus status = check(depth, camera);
+  if (status != FrameStatus::kOk) return status;
+  const ProjectionStats projection = project_depth(depth, camera, T_world_camera_, config_.projection, &raw_points_);
+  if (projection.no_return == projection.sampled) return FrameStatus::kNoDepth;
+  if (projection.neighbour_pairs >= static_cast<std::size_t>(config_.frame.min_pairs_for_garbage_test) &&
+      projection.rough_fraction() > config_.frame.max_garbage_rough_fraction) {
+    return FrameStatus::kGarbageDepth;
+  }
+  return FrameStatus::kOk;
+}
+
+// Every filtered point votes once against the frame delta earlier (paper §III-B); clusters
+// tally their points' votes after tracking.
+void Perception::vote_points(double stamp) {
   reference_ = config_.classify.enabled ? find_reference(stamp) : nullptr;
   if (reference_ != nullptr) {
     voter_.set_reference(reference_);
@@ -134,15 +194,17 @@ FrameStatus Perception::process(const DepthImageView& depth, const PinholeCamera
     point_votes_.assign(voxels_.size(), PointVote::kOutside);
     if (config_.classify.enabled) ++health_.frames_without_reference;
   }
-  const Stamp t2b = Stamp::now();
+}
 
+// DBSCAN's clusters of the filtered points, with dynamic tracks seen last frame claiming their
+// bodies out of merged ones, into clusters_ (members only; measured next).
+void Perception::form_clusters(double stamp) {
   const int n_found = dbscan_.cluster(voxels_, &labels_);
   member_lists_.resize(n_found);
   for (auto& m : member_lists_) m.clear();
   for (std::uint32_t i = 0; i < labels_.size(); ++i) {
     if (labels_[i] >= 0) member_lists_[labels_[i]].push_back(i);
   }
-  // Dynamic tracks seen last frame claim their bodies out of merged clusters.
   bodies_.clear();
   for (const Track& t : tracker_.tracks()) {
     // Lost tracks too, for a while: the merge itself is what lost them (a merged cluster fits
@@ -163,6 +225,12 @@ FrameStatus Perception::process(const DepthImageView& depth, const PinholeCamera
     clusters_[c].votes = VoteResult{};
     clusters_[c].vote = PointClass::kUnknown;
   }
+}
+
+// Each cluster's measurement (centre, size, footprint; silhouette checks against the depth image)
+// with its points' static and dynamic votes tallied, into measurements_ and clusters_.
+void Perception::measure_clusters(const DepthImageView& depth, const PinholeCamera& camera, double stamp) {
+  const int n_clusters = static_cast<int>(clusters_.size());
   measurements_.resize(n_clusters);
   const Eigen::Vector3d origin = T_world_camera_.translation();
   ViewContext view;
@@ -178,47 +246,6 @@ FrameStatus Perception::process(const DepthImageView& depth, const PinholeCamera
     }
     clusters_[c].measurement = measurements_[c];
   }
-  const Stamp t3 = Stamp::now();
-
-  tracker_.update(stamp, measurements_, &track_of_cluster_);
-  for (int c = 0; c < n_clusters; ++c) clusters_[c].track_id = tracker_.tracks()[track_of_cluster_[c]].id;
-  health_.tracks_created = tracker_.tracks_created();
-  const Stamp t4 = Stamp::now();
-
-  if (config_.classify.enabled) classify(stamp);
-  const Stamp t5 = Stamp::now();
-
-  build_outputs(stamp);
-  const Stamp t6 = Stamp::now();
-
-  have_stamp_ = true;
-  last_stamp_s_ = stamp;
-  ++frame_index_;
-  ++health_.frames_processed;
-  StageTimes& s = health_.last;
-  s.project_ms = ms_between(t0.wall, t1.wall);
-  s.filter_ms = ms_between(t1.wall, t2.wall);
-  s.cluster_ms = ms_between(t2b.wall, t3.wall);
-  s.track_ms = ms_between(t3.wall, t4.wall);
-  s.classify_ms = ms_between(t2.wall, t2b.wall) + ms_between(t4.wall, t5.wall);
-  s.output_ms = ms_between(t5.wall, t6.wall);
-  s.total_ms = ms_between(t0.wall, t6.wall);
-  StageTimes& c = health_.last_cpu;
-  c.project_ms = t1.cpu_ms - t0.cpu_ms;
-  c.filter_ms = t2.cpu_ms - t1.cpu_ms;
-  c.cluster_ms = t3.cpu_ms - t2b.cpu_ms;
-  c.track_ms = t4.cpu_ms - t3.cpu_ms;
-  c.classify_ms = (t2b.cpu_ms - t2.cpu_ms) + (t5.cpu_ms - t4.cpu_ms);
-  c.output_ms = t6.cpu_ms - t5.cpu_ms;
-  c.total_ms = t6.cpu_ms - t0.cpu_ms;
-  health_.project.add(s.project_ms);
-  health_.filter.add(s.filter_ms);
-  health_.cluster.add(s.cluster_ms);
-  health_.track.add(s.track_ms);
-  health_.classify.add(s.classify_ms);
-  health_.output.add(s.output_ms);
-  health_.total.add(s.total_ms);
-  return FrameStatus::kOk;
 }
 
 void Perception::keep_reference(const DepthImageView& depth, const PinholeCamera& camera) {

@@ -37,54 +37,63 @@ bool Tracker::size_consistent(const Track& t, const ClusterMeasurement& m) const
 }
 
 void Tracker::update(double stamp, const std::vector<ClusterMeasurement>& clusters, std::vector<int>* track_of_cluster) {
-  const bool propagated = config_.association == TrackerConfig::Association::kPropagated;
-
   // 1. Propagate every filter to now (lost ones too: that is what finds them again).
   for (Track& t : tracks_) {
     t.filter.predict(stamp);
     t.cluster = -1;
   }
+  associate(stamp, clusters, track_of_cluster);  // 2.
+  update_associated(stamp, clusters);            // 3.
+  drop_expired(stamp, track_of_cluster);         // 4.
+  start_tracks(stamp, clusters, track_of_cluster);  // 5.
+}
 
-  // 2. Every (cluster, track) pair inside the gate, closest first, taken greedily. A cluster
-  // cut off by the border or an occluder is measured with the track's size (its centroid
-  // alone can be half a body off), and an axis it says nothing about does not count.
-  pairs_.clear();
+// Every cluster inside track k's gate goes into pairs_ with its distance. A cluster cut off by
+// the border or an occluder is measured with the track's size (its centroid alone can be half a
+// body off), and an axis it says nothing about does not count.
+void Tracker::gate_track(int k, double stamp, const std::vector<ClusterMeasurement>& clusters) {
+  const bool propagated = config_.association == TrackerConfig::Association::kPropagated;
   const double unseen_var = 0.25 * config_.measurement.unobserved_noise_m * config_.measurement.unobserved_noise_m;
-  for (int k = 0; k < static_cast<int>(tracks_.size()); ++k) {
-    const Track& t = tracks_[k];
-    const Eigen::Vector3d reference = propagated ? t.filter.position() : t.last_measured;
-    const double lost_s = stamp - t.last_seen_s;
-    const double gate = config_.gate_m + (propagated ? config_.gate_growth_mps * lost_s : 0.0);
-    // A lost track may also have turned: anywhere within max_speed of where it was last seen.
-    const double reacquire_gate = config_.gate_m + config_.max_speed_mps * lost_s;
-    const bool mature = t.size_known(config_.min_hits_for_prior, config_.min_whole_views);
-    // Only a lost track is held to it: a walker half hidden at an occluder's edge can vote
-    // static (its visible sliver lies where its body was), but a track found again after a gap
-    // must be found on something that moves.
-    const bool moving = t.lost && config_.motion_gate_speed_mps > 0.0 &&
-                        t.filter.velocity().head<2>().norm() > config_.motion_gate_speed_mps;
-    for (int c = 0; c < static_cast<int>(clusters.size()); ++c) {
-      const ClusterMeasurement* m = &clusters[c];
-      if (propagated && mature && !size_consistent(t, *m)) continue;
-      if (propagated && moving && m->voters >= 20 && m->dynamic_votes < 0.1 * m->voters) continue;
-      ClusterMeasurement with_prior;
-      if (propagated && mature && !(m->radius_valid && m->height_valid)) {
-        with_prior = *m;
-        const Eigen::Vector2d prior = t.size.size();
-        estimate_center(config_.measurement, &prior, &with_prior);
-        m = &with_prior;
-      }
-      Eigen::Vector3d delta = m->center - reference;
-      if (m->covariance(2, 2) >= unseen_var) delta.z() = 0.0;
-      double d = delta.norm();
-      if (propagated && t.lost) {
-        Eigen::Vector3d from_last = m->center - t.last_measured;
-        if (m->covariance(2, 2) >= unseen_var) from_last.z() = 0.0;
-        if (from_last.norm() <= reacquire_gate) d = std::min(d, std::max(from_last.norm(), gate));
-      }
-      if (d <= gate || (propagated && t.lost && d <= reacquire_gate)) pairs_.push_back({d, c, k});
+  const Track& t = tracks_[k];
+  const Eigen::Vector3d reference = propagated ? t.filter.position() : t.last_measured;
+  const double lost_s = stamp - t.last_seen_s;
+  const double gate = config_.gate_m + (propagated ? config_.gate_growth_mps * lost_s : 0.0);
+  // A lost track may also have turned: anywhere within max_speed of where it was last seen.
+  const double reacquire_gate = config_.gate_m + config_.max_speed_mps * lost_s;
+  const bool mature = t.size_known(config_.min_hits_for_prior, config_.min_whole_views);
+  // Only a lost track is held to it: a walker half hidden at an occluder's edge can vote
+  // static (its visible sliver lies where its body was), but a track found again after a gap
+  // must be found on something that moves.
+  const bool moving = t.lost && config_.motion_gate_speed_mps > 0.0 &&
+                      t.filter.velocity().head<2>().norm() > config_.motion_gate_speed_mps;
+  for (int c = 0; c < static_cast<int>(clusters.size()); ++c) {
+    const ClusterMeasurement* m = &clusters[c];
+    if (propagated && mature && !size_consistent(t, *m)) continue;
+    if (propagated && moving && m->voters >= 20 && m->dynamic_votes < 0.1 * m->voters) continue;
+    ClusterMeasurement with_prior;
+    if (propagated && mature && !(m->radius_valid && m->height_valid)) {
+      with_prior = *m;
+      const Eigen::Vector2d prior = t.size.size();
+      estimate_center(config_.measurement, &prior, &with_prior);
+      m = &with_prior;
     }
+    Eigen::Vector3d delta = m->center - reference;
+    if (m->covariance(2, 2) >= unseen_var) delta.z() = 0.0;
+    double d = delta.norm();
+    if (propagated && t.lost) {
+      Eigen::Vector3d from_last = m->center - t.last_measured;
+      if (m->covariance(2, 2) >= unseen_var) from_last.z() = 0.0;
+      if (from_last.norm() <= reacquire_gate) d = std::min(d, std::max(from_last.norm(), gate));
+    }
+    if (d <= gate || (propagated && t.lost && d <= reacquire_gate)) pairs_.push_back({d, c, k});
   }
+}
+
+// 2. Every (cluster, track) pair inside the gate, closest first, taken greedily.
+void Tracker::associate(double stamp, const std::vector<ClusterMeasurement>& clusters,
+                        std::vector<int>* track_of_cluster) {
+  pairs_.clear();
+  for (int k = 0; k < static_cast<int>(tracks_.size()); ++k) gate_track(k, stamp, clusters);
   std::sort(pairs_.begin(), pairs_.end(), [](const Pair& a, const Pair& b) {
     if (a.distance != b.distance) return a.distance < b.distance;
     if (a.track != b.track) return a.track < b.track;  // deterministic ties
@@ -96,8 +105,10 @@ void Tracker::update(double stamp, const std::vector<ClusterMeasurement>& cluste
     (*track_of_cluster)[p.cluster] = p.track;
     tracks_[p.track].cluster = p.cluster;
   }
+}
 
-  // 3. Update the associated tracks; mark the others lost.
+// 3. Update the associated tracks; mark the others lost.
+void Tracker::update_associated(double stamp, const std::vector<ClusterMeasurement>& clusters) {
   for (Track& t : tracks_) {
     if (t.cluster < 0) {
       t.lost = true;
@@ -121,8 +132,12 @@ void Tracker::update(double stamp, const std::vector<ClusterMeasurement>& cluste
     if (whole) ++t.whole_views;
     t.history.push_back(m.footprint);
   }
+}
 
-  // 4. Drop tracks lost too long (the baseline drops them at once), and old footprints.
+// 4. Drop tracks lost too long (the baseline drops them at once), and old footprints; the
+// cluster-to-track indices follow the tracks that stay.
+void Tracker::drop_expired(double stamp, std::vector<int>* track_of_cluster) {
+  const bool propagated = config_.association == TrackerConfig::Association::kPropagated;
   std::vector<int> new_index(tracks_.size(), -1);
   std::size_t kept = 0;
   for (std::size_t k = 0; k < tracks_.size(); ++k) {
@@ -138,8 +153,11 @@ void Tracker::update(double stamp, const std::vector<ClusterMeasurement>& cluste
   for (int& k : *track_of_cluster) {
     if (k >= 0) k = new_index[k];
   }
+}
 
-  // 5. A new track for every cluster nobody claimed.
+// 5. A new track for every cluster nobody claimed.
+void Tracker::start_tracks(double stamp, const std::vector<ClusterMeasurement>& clusters,
+                           std::vector<int>* track_of_cluster) {
   for (int c = 0; c < static_cast<int>(clusters.size()); ++c) {
     if ((*track_of_cluster)[c] != -1) continue;
     const ClusterMeasurement& m = clusters[c];

@@ -68,6 +68,11 @@ class Perception {
 
  private:
   FrameStatus check(const DepthImageView& depth, const PinholeCamera& camera);
+  // The steps of process(), in order.
+  FrameStatus project_frame(const DepthImageView& depth, const PinholeCamera& camera);
+  void vote_points(double stamp_s);
+  void form_clusters(double stamp_s);
+  void measure_clusters(const DepthImageView& depth, const PinholeCamera& camera, double stamp_s);
   void keep_reference(const DepthImageView& depth, const PinholeCamera& camera);
   const ReferenceFrame* find_reference(double stamp_s) const;
   void classify(double stamp_s);

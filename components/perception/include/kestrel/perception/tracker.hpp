@@ -107,6 +107,12 @@ class Tracker {
     int cluster;
     int track;
   };
+  // The steps of update(), in order.
+  void gate_track(int k, double stamp_s, const std::vector<ClusterMeasurement>& clusters);
+  void associate(double stamp_s, const std::vector<ClusterMeasurement>& clusters, std::vector<int>* track_of_cluster);
+  void update_associated(double stamp_s, const std::vector<ClusterMeasurement>& clusters);
+  void drop_expired(double stamp_s, std::vector<int>* track_of_cluster);
+  void start_tracks(double stamp_s, const std::vector<ClusterMeasurement>& clusters, std::vector<int>* track_of_cluster);
   TrackerConfig config_;
   std::vector<Track> tracks_;
   std::vector<Pair> pairs_;
