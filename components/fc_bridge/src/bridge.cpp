@@ -390,7 +390,7 @@ void Bridge::Impl::tick(double now_s) {
   if (monitor.link_up() && config.request_streams && !streams_requested) {
     // Fire and forget (acks are not waited for): PX4 sends ODOMETRY; ArduPilot does not, so ask it
     // for the position + attitude pair instead. Landed state at 5 Hz for both.
-    const CommandTarget target{config.fc.system_id, config.fc.component_id};
+    const CommandTarget target = fc_target();
     if (config.fc.autopilot == Autopilot::Px4) {
       send(message_interval_command(ml::Odometry::kMessageId, config.odometry_rate_hz, target));
     } else {

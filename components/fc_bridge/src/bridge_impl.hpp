@@ -53,6 +53,17 @@ struct Bridge::Impl {
   void step_accepted(std::size_t step, double now_s);
   void start_land(const CommandRequest& request, bool internal, double now_s);
   void start_internal_control_mode(double now_s);
+  // on_command's checks passed: one handler per command kind.
+  void command_arm(const CommandRequest& c, double now_s);
+  void command_disarm(const CommandRequest& c, double now_s);
+  void command_takeoff(const CommandRequest& c, double now_s);
+  void command_land(const CommandRequest& c, double now_s);
+  void command_hold(const CommandRequest& c, double now_s);
+  void command_start_following(const CommandRequest& c, double now_s);
+  void command_stop_following(const CommandRequest& c, double now_s);
+  void cancel_running(const char* by);
+  void start_control_mode(const CommandRequest& c, double now_s);
+  CommandTarget fc_target() const { return {config.fc.system_id, config.fc.component_id}; }
 
   BridgeConfig config;
   BridgeOutputs out;
