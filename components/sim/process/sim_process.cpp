@@ -6,7 +6,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include "kestrel/sim/realtime_stamps.hpp"
 #include "kestrel/sim/truth.hpp"
 #include "kestrel/sim/vehicle_params.hpp"
 
@@ -93,89 +92,91 @@ void SimProcess::physics_loop() {
   const double dt = 1.0 / params_.physics_rate_hz;
   const int64_t period_ns = static_cast<int64_t>(std::llround(1e9 * dt));
   const int64_t start_ns = monotonic_ns();
-  RealtimeStamps stamps(system_now_ns(), start_ns);  // sim time t -> the stack's clock
-  std::vector<uint8_t> buffer(65536);
-  std::vector<mavlink::EncodedFrame> out;
-  uint64_t steps = 0, late_steps = 0;
-  double min_clearance = std::numeric_limits<double>::infinity();
-  uint32_t collisions = 0;
-  bool was_in_collision = false;
-  std::optional<double> agents_origin_s;  // sim time at which the agents' clock started
+  PhysicsState ps(start_ns, system_now_ns());
   while (!stop_) {
     // Sim time is wall time: after a stall (the machine did not schedule us) the steps that are
     // due run back to back, so time_boot, agents and stamps never fall behind the wall clock.
     const uint64_t due = static_cast<uint64_t>((monotonic_ns() - start_ns) / period_ns);
-    if (due > steps + 1) late_steps += due - steps - 1;
+    if (due > ps.steps + 1) ps.late_steps += due - ps.steps - 1;
     {
       const int64_t before = monotonic_ns(), realtime = system_now_ns();
-      if (const int64_t step = stamps.measure(before, realtime, monotonic_ns())) {
+      if (const int64_t step = ps.stamps.measure(before, realtime, monotonic_ns())) {
         spdlog::warn("system clock stepped by {:+.3f} s against the monotonic clock: stamps follow it ({} step(s))",
-                     1e-9 * static_cast<double>(step), stamps.steps());
+                     1e-9 * static_cast<double>(step), ps.stamps.steps());
       }
     }
-    while (steps < due && !stop_) {
-      while (std::size_t n = link_.receive(buffer.data(), buffer.size(), 0.0)) {
-        endpoint_.handle_datagram(buffer.data(), n, out);
-      }
-      autopilot_.step(dt);
-      endpoint_.poll(out);
-      for (const auto& f : out) link_.send(f.data(), f.size);
-      out.clear();
-      ++steps;
-
-      // Judge the step against the true world: the vehicle as a sphere, every agent where it is now.
-      const double t = autopilot_.time_s();
-      if (!agents_origin_s && (params_.agents_start == SimProcessParams::AgentsStart::kAtStart ||
-                               autopilot_.mode() == FlightMode::kOffboard)) {
-        agents_origin_s = t;
-        spdlog::info("agents start walking at t={:.2f} s", t);
-      }
-      const double agents_t = agents_origin_s ? t - *agents_origin_s : 0.0;
-      const QuadrotorState& s = autopilot_.quadrotor().state();
-      SphereClearance c = sphere_clearance(world_, s.position_m, agents_t, params_.vehicle_radius_m);
-      min_clearance = std::min(min_clearance, c.min_m);
-      if (c.in_collision && !was_in_collision) {
-        ++collisions;
-        spdlog::warn("collision at t={:.2f} s at ({:.2f}, {:.2f}, {:.2f}) with {} (clearance {:.3f} m)", t,
-                     s.position_m.x(), s.position_m.y(), s.position_m.z(),
-                     c.static_m <= c.agents_m ? "static obstacle " + std::to_string(c.static_index)
-                                              : "agent " + std::to_string(c.agent_index),
-                     c.min_m);
-      }
-      was_in_collision = c.in_collision;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        truth_.t_s = t;
-        truth_.agents_t_s = agents_t;
-        truth_.agents_moving = agents_origin_s.has_value();
-        truth_.stamp_ns = stamps.stamp_ns(t);
-        truth_.position_m = s.position_m;
-        truth_.velocity_mps = s.velocity_mps;
-        truth_.acceleration_mps2 = s.acceleration_mps2;
-        truth_.q_world_body = s.q_world_body;
-        truth_.armed = autopilot_.armed();
-        truth_.clearance_m = c.min_m;
-        truth_.min_clearance_m = min_clearance;
-        truth_.in_collision = c.in_collision;
-        truth_.collisions = collisions;
-        truth_.goal_reached = (s.position_m - world_.goal()).norm() <= params_.goal_tolerance_m;
-      }
-      if (steps % static_cast<uint64_t>(params_.physics_rate_hz) == 0) {  // once a second
-        const auto k = endpoint_.counters();
-        auto& h = node_.health();
-        h.set_counter("mavlink_bytes_dropped", k.parser.bytes_dropped);
-        h.set_counter("mavlink_bad_crc", k.parser.bad_crc);
-        h.set_counter("mavlink_frames_in", k.parser.frames_ok);
-        h.set_counter("mavlink_frames_out", k.frames_out);
-        h.set_counter("commands_refused", k.commands_refused);
-        h.set_counter("setpoints_accepted", k.setpoints_accepted);
-        h.set_counter("physics_late_steps", late_steps);
-        h.set_counter("collisions", collisions);
-        h.set_counter("realtime_clock_steps", stamps.steps());
-      }
+    while (ps.steps < due && !stop_) {
+      physics_step(dt, ps);
+      if (ps.steps % static_cast<uint64_t>(params_.physics_rate_hz) == 0) publish_physics_counters(ps);  // once a second
     }
-    sleep_until_monotonic(start_ns + static_cast<int64_t>(steps + 1) * period_ns);
+    sleep_until_monotonic(start_ns + static_cast<int64_t>(ps.steps + 1) * period_ns);
   }
+}
+
+// One physics step: the MAVLink that arrived, the autopilot, the telemetry due, then the judge.
+void SimProcess::physics_step(double dt, PhysicsState& ps) {
+  while (std::size_t n = link_.receive(ps.buffer.data(), ps.buffer.size(), 0.0)) {
+    endpoint_.handle_datagram(ps.buffer.data(), n, ps.out);
+  }
+  autopilot_.step(dt);
+  endpoint_.poll(ps.out);
+  for (const auto& f : ps.out) link_.send(f.data(), f.size);
+  ps.out.clear();
+  ++ps.steps;
+  judge_step(ps);
+}
+
+// Judge the step against the true world: the vehicle as a sphere, every agent where it is now;
+// the result goes into truth_ for sim/truth and the camera.
+void SimProcess::judge_step(PhysicsState& ps) {
+  const double t = autopilot_.time_s();
+  if (!ps.agents_origin_s && (params_.agents_start == SimProcessParams::AgentsStart::kAtStart ||
+                              autopilot_.mode() == FlightMode::kOffboard)) {
+    ps.agents_origin_s = t;
+    spdlog::info("agents start walking at t={:.2f} s", t);
+  }
+  const double agents_t = ps.agents_origin_s ? t - *ps.agents_origin_s : 0.0;
+  const QuadrotorState& s = autopilot_.quadrotor().state();
+  SphereClearance c = sphere_clearance(world_, s.position_m, agents_t, params_.vehicle_radius_m);
+  ps.min_clearance = std::min(ps.min_clearance, c.min_m);
+  if (c.in_collision && !ps.was_in_collision) {
+    ++ps.collisions;
+    spdlog::warn("collision at t={:.2f} s at ({:.2f}, {:.2f}, {:.2f}) with {} (clearance {:.3f} m)", t,
+                 s.position_m.x(), s.position_m.y(), s.position_m.z(),
+                 c.static_m <= c.agents_m ? "static obstacle " + std::to_string(c.static_index)
+                                          : "agent " + std::to_string(c.agent_index),
+                 c.min_m);
+  }
+  ps.was_in_collision = c.in_collision;
+  std::lock_guard<std::mutex> lock(mutex_);
+  truth_.t_s = t;
+  truth_.agents_t_s = agents_t;
+  truth_.agents_moving = ps.agents_origin_s.has_value();
+  truth_.stamp_ns = ps.stamps.stamp_ns(t);
+  truth_.position_m = s.position_m;
+  truth_.velocity_mps = s.velocity_mps;
+  truth_.acceleration_mps2 = s.acceleration_mps2;
+  truth_.q_world_body = s.q_world_body;
+  truth_.armed = autopilot_.armed();
+  truth_.clearance_m = c.min_m;
+  truth_.min_clearance_m = ps.min_clearance;
+  truth_.in_collision = c.in_collision;
+  truth_.collisions = ps.collisions;
+  truth_.goal_reached = (s.position_m - world_.goal()).norm() <= params_.goal_tolerance_m;
+}
+
+void SimProcess::publish_physics_counters(const PhysicsState& ps) {
+  const auto k = endpoint_.counters();
+  auto& h = node_.health();
+  h.set_counter("mavlink_bytes_dropped", k.parser.bytes_dropped);
+  h.set_counter("mavlink_bad_crc", k.parser.bad_crc);
+  h.set_counter("mavlink_frames_in", k.parser.frames_ok);
+  h.set_counter("mavlink_frames_out", k.frames_out);
+  h.set_counter("commands_refused", k.commands_refused);
+  h.set_counter("setpoints_accepted", k.setpoints_accepted);
+  h.set_counter("physics_late_steps", ps.late_steps);
+  h.set_counter("collisions", ps.collisions);
+  h.set_counter("realtime_clock_steps", ps.stamps.steps());
 }
 
 void SimProcess::camera_loop() {

@@ -11,11 +11,14 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "kestrel/common/config.hpp"
 #include "kestrel/mavlink/udp_link.hpp"
@@ -23,6 +26,7 @@
 #include "kestrel/runtime/pubsub.hpp"
 #include "kestrel/sim/depth_camera.hpp"
 #include "kestrel/sim/fc_endpoint.hpp"
+#include "kestrel/sim/realtime_stamps.hpp"
 #include "kestrel/sim/vehicle_autopilot.hpp"
 #include "kestrel/sim/world.hpp"
 #include "sim_messages.hpp"
@@ -36,7 +40,24 @@ class SimProcess {
   ~SimProcess();
 
  private:
+  // The physics thread's own state (no other thread touches it).
+  struct PhysicsState {
+    PhysicsState(int64_t start_monotonic_ns, int64_t start_realtime_ns)
+        : stamps(start_realtime_ns, start_monotonic_ns), buffer(65536) {}
+    RealtimeStamps stamps;  // sim time t -> the stack's clock
+    std::vector<uint8_t> buffer;
+    std::vector<mavlink::EncodedFrame> out;
+    uint64_t steps = 0, late_steps = 0;
+    double min_clearance = std::numeric_limits<double>::infinity();
+    uint32_t collisions = 0;
+    bool was_in_collision = false;
+    std::optional<double> agents_origin_s;  // sim time at which the agents' clock started
+  };
+
   void physics_loop();
+  void physics_step(double dt, PhysicsState& ps);
+  void judge_step(PhysicsState& ps);
+  void publish_physics_counters(const PhysicsState& ps);
   void camera_loop();
   void publish_truth();
   TruthSample snapshot() const;
