@@ -101,96 +101,105 @@ std::string num(double v, const char* f = "%.1f") {
   return buf;
 }
 
-}  // namespace
+// The picture and its two canvases in the same map coordinates: map draws into a view a few
+// pixels larger than the bounds, so anything leaving the bounds (an arrow, a marker) is clipped
+// there, not over the legend; page is the whole picture (title, legend, bars).
+struct Layout {
+  cv::Mat full;
+  Canvas map, page;
+  int map_w = 0, map_h = 0;
+};
 
-RgbImage draw_top_down(const World& world, const TopDownOverlays& ov, const TopDownStyle& style) {
-  const Aabb& b = world.bounds();
+Layout lay_out(const Aabb& b, double ppm, bool time_colored) {
   const double ex = b.max.x() - b.min.x(), ey = b.max.y() - b.min.y();
-  Canvas cv_;
-  cv_.ppm = style.pixels_per_m > 0.0 ? style.pixels_per_m : style.max_side_px / std::max(ex, ey);
-  const bool time_colored = !ov.flown_path.empty() && ov.flown_stamps_s.size() == ov.flown_path.size();
-  // The map is drawn into a view of the picture a few pixels larger than the bounds, so
-  // anything leaving the bounds (an arrow, a marker) is clipped there, not over the legend.
+  Layout l;
+  l.map.ppm = ppm;
   const int map_left = 50, map_top = 64, pad = 14;
-  const int map_w = static_cast<int>(std::ceil(ex * cv_.ppm)), map_h = static_cast<int>(std::ceil(ey * cv_.ppm));
+  l.map_w = static_cast<int>(std::ceil(ex * ppm));
+  l.map_h = static_cast<int>(std::ceil(ey * ppm));
   const int right = time_colored ? 110 : 30, bottom = 56;
-  const int width = std::max(map_left + map_w + right, 760);
-  cv::Mat full(map_top + map_h + bottom, width, CV_8UC3, cv::Scalar(255, 255, 255));
-  cv_.img = full(cv::Rect(map_left - pad, map_top - pad, map_w + 2 * pad, map_h + 2 * pad));
-  cv_.left = pad;
-  cv_.top = pad;
-  cv_.x0 = b.min.x();
-  cv_.y1 = b.max.y();
-  Canvas page = cv_;  // the whole picture, in the same map coordinates
-  page.img = full;
-  page.left = map_left;
-  page.top = map_top;
+  const int width = std::max(map_left + l.map_w + right, 760);
+  l.full = cv::Mat(map_top + l.map_h + bottom, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  l.map.img = l.full(cv::Rect(map_left - pad, map_top - pad, l.map_w + 2 * pad, l.map_h + 2 * pad));
+  l.map.left = pad;
+  l.map.top = pad;
+  l.map.x0 = b.min.x();
+  l.map.y1 = b.max.y();
+  l.page = l.map;
+  l.page.img = l.full;
+  l.page.left = map_left;
+  l.page.top = map_top;
+  return l;
+}
 
-  // Grid: 1 m (when it is at least 8 px) and 5 m lines, labelled every 5 m on the axes.
-  const double step_minor = cv_.ppm >= 8.0 ? 1.0 : 5.0;
+// Grid: 1 m (when it is at least 8 px) and 5 m lines, labelled every 5 m on the axes; the bounds.
+void draw_grid(Canvas& map, Canvas& page, const Aabb& b) {
+  const double step_minor = map.ppm >= 8.0 ? 1.0 : 5.0;
   for (double x = std::ceil(b.min.x() / step_minor) * step_minor; x <= b.max.x() + 1e-9; x += step_minor) {
     const bool major = std::fmod(std::abs(x), 5.0) < 1e-9;
-    cv::line(cv_.img, cv_.px(x, b.min.y()), cv_.px(x, b.max.y()), major ? cv::Scalar(215, 215, 215) : cv::Scalar(238, 238, 238), 1);
+    cv::line(map.img, map.px(x, b.min.y()), map.px(x, b.max.y()), major ? cv::Scalar(215, 215, 215) : cv::Scalar(238, 238, 238), 1);
     if (major) page.text(num(x, "%.0f"), page.px(x, b.min.y()) + cv::Point(-8, 16), 0.4);
   }
   for (double y = std::ceil(b.min.y() / step_minor) * step_minor; y <= b.max.y() + 1e-9; y += step_minor) {
     const bool major = std::fmod(std::abs(y), 5.0) < 1e-9;
-    cv::line(cv_.img, cv_.px(b.min.x(), y), cv_.px(b.max.x(), y), major ? cv::Scalar(215, 215, 215) : cv::Scalar(238, 238, 238), 1);
+    cv::line(map.img, map.px(b.min.x(), y), map.px(b.max.x(), y), major ? cv::Scalar(215, 215, 215) : cv::Scalar(238, 238, 238), 1);
     if (major) page.text(num(y, "%.0f"), page.px(b.min.x(), y) + cv::Point(-34, 5), 0.4);
   }
-  cv::rectangle(cv_.img, cv_.px(b.min.x(), b.max.y()), cv_.px(b.max.x(), b.min.y()), cv::Scalar(0, 0, 0), 2);
+  cv::rectangle(map.img, map.px(b.min.x(), b.max.y()), map.px(b.max.x(), b.min.y()), cv::Scalar(0, 0, 0), 2);
+}
 
-  for (const auto& o : world.static_obstacles()) draw_obstacle(cv_, o, b.max.z() - b.min.z());
-
-  // Agents: path over the window, hollow at its start, filled with a 1 s velocity arrow at its end.
+// Agents: path over the window, hollow at its start, filled with a 1 s velocity arrow at its end.
+void draw_agents(Canvas& map, const World& world, const TopDownOverlays& ov) {
   for (std::size_t i = 0; i < world.agent_count(); ++i) {
     const Agent& a = world.agent(i);
     const Rgb color = kAgentPalette[i % (sizeof kAgentPalette / sizeof kAgentPalette[0])];
     if (ov.agent_paths && ov.window_end_s > ov.window_begin_s) {
       std::vector<cv::Point> pts;
-      for (const auto& p : a.path(ov.window_begin_s, ov.window_end_s)) pts.push_back(cv_.px(p));
-      cv::polylines(cv_.img, pts, false, bgr(color), 1, cv::LINE_AA);
+      for (const auto& p : a.path(ov.window_begin_s, ov.window_end_s)) pts.push_back(map.px(p));
+      cv::polylines(map.img, pts, false, bgr(color), 1, cv::LINE_AA);
     }
-    draw_agent_body(cv_, a.state(ov.window_begin_s), color, false);
+    draw_agent_body(map, a.state(ov.window_begin_s), color, false);
     const AgentState end = a.state(ov.window_end_s);
-    draw_agent_body(cv_, end, color, true);
+    draw_agent_body(map, end, color, true);
     const Eigen::Vector3d tip = end.position + end.velocity;
     if (end.velocity.head<2>().norm() > 1e-3)
-      cv::arrowedLine(cv_.img, cv_.px(end.position), cv_.px(tip), cv::Scalar(30, 30, 30), 1, cv::LINE_AA, 0, 0.25);
+      cv::arrowedLine(map.img, map.px(end.position), map.px(tip), cv::Scalar(30, 30, 30), 1, cv::LINE_AA, 0, 0.25);
   }
+}
 
+// The caller's ellipses and polylines, then the flown path coloured by time over [t_lo, t_hi],
+// the replan and collision markers.
+void draw_overlays(Canvas& map, const TopDownOverlays& ov, bool time_colored, double t_lo, double t_hi) {
   for (const auto& e : ov.ellipses) {
-    const cv::Size axes(std::max(1, static_cast<int>(std::lround(e.semi_axes.x() * cv_.ppm))),
-                        std::max(1, static_cast<int>(std::lround(e.semi_axes.y() * cv_.ppm))));
-    cv::ellipse(cv_.img, cv_.px(e.center.x(), e.center.y()), axes, 0, 0, 360, bgr(e.color), 2, cv::LINE_AA);
+    const cv::Size axes(std::max(1, static_cast<int>(std::lround(e.semi_axes.x() * map.ppm))),
+                        std::max(1, static_cast<int>(std::lround(e.semi_axes.y() * map.ppm))));
+    cv::ellipse(map.img, map.px(e.center.x(), e.center.y()), axes, 0, 0, 360, bgr(e.color), 2, cv::LINE_AA);
   }
   for (const auto& pl : ov.polylines) {
     std::vector<cv::Point> pts;
-    for (const auto& p : pl.points) pts.push_back(cv_.px(p));
-    cv::polylines(cv_.img, pts, false, bgr(pl.color), pl.width_px, cv::LINE_AA);
-  }
-
-  // The flown path, coloured by time.
-  double t_lo = 0.0, t_hi = 1.0;
-  if (time_colored) {
-    t_lo = *std::min_element(ov.flown_stamps_s.begin(), ov.flown_stamps_s.end());
-    t_hi = std::max(t_lo + 1e-9, *std::max_element(ov.flown_stamps_s.begin(), ov.flown_stamps_s.end()));
+    for (const auto& p : pl.points) pts.push_back(map.px(p));
+    cv::polylines(map.img, pts, false, bgr(pl.color), pl.width_px, cv::LINE_AA);
   }
   for (std::size_t i = 1; i < ov.flown_path.size(); ++i) {
     const Rgb c = time_colored ? time_color((ov.flown_stamps_s[i] - t_lo) / (t_hi - t_lo)) : Rgb{20, 20, 20};
-    cv::line(cv_.img, cv_.px(ov.flown_path[i - 1]), cv_.px(ov.flown_path[i]), bgr(c), 3, cv::LINE_AA);
+    cv::line(map.img, map.px(ov.flown_path[i - 1]), map.px(ov.flown_path[i]), bgr(c), 3, cv::LINE_AA);
   }
-  for (const auto& p : ov.replan_markers) draw_marker_triangle(cv_, cv_.px(p), cv::Scalar(20, 20, 20), 4);
-  for (const auto& p : ov.collision_markers) draw_cross(cv_, cv_.px(p), bgr(kCollision), 7, 3);
+  for (const auto& p : ov.replan_markers) draw_marker_triangle(map, map.px(p), cv::Scalar(20, 20, 20), 4);
+  for (const auto& p : ov.collision_markers) draw_cross(map, map.px(p), bgr(kCollision), 7, 3);
+}
 
-  // Start and goal.
-  const int mark = std::max(5, static_cast<int>(0.3 * cv_.ppm));
-  cv::circle(cv_.img, cv_.px(world.start()), mark, bgr(kStart), cv::FILLED, cv::LINE_AA);
-  cv_.text("S", cv_.px(world.start()) + cv::Point(mark + 2, -mark), 0.5, kStart);
-  draw_cross(cv_, cv_.px(world.goal()), bgr(kGoal), mark, 3);
-  cv_.text("G", cv_.px(world.goal()) + cv::Point(mark + 2, -mark), 0.5, kGoal);
+void draw_start_goal(Canvas& map, const World& world) {
+  const int mark = std::max(5, static_cast<int>(0.3 * map.ppm));
+  cv::circle(map.img, map.px(world.start()), mark, bgr(kStart), cv::FILLED, cv::LINE_AA);
+  map.text("S", map.px(world.start()) + cv::Point(mark + 2, -mark), 0.5, kStart);
+  draw_cross(map, map.px(world.goal()), bgr(kGoal), mark, 3);
+  map.text("G", map.px(world.goal()) + cv::Point(mark + 2, -mark), 0.5, kGoal);
+}
 
-  // Title and legend above the map.
+// Title and legend above the map.
+void draw_title_and_legend(Canvas& page, const World& world, const TopDownOverlays& ov) {
+  const Aabb& b = world.bounds();
+  const double ex = b.max.x() - b.min.x(), ey = b.max.y() - b.min.y();
   std::string title = ov.title;
   if (title.empty()) {
     title = world.spec().name + "  seed " + std::to_string(world.seed()) + "  " +
@@ -225,29 +234,52 @@ RgbImage draw_top_down(const World& world, const TopDownOverlays& ov, const TopD
     cv::line(page.img, {lx, ly}, {lx + 12, ly}, bgr(pl.color), pl.width_px, cv::LINE_AA);
     legend(pl.label);
   }
+}
 
-  // Scale bar below the map.
+// Scale bar below the map, and (when the path is coloured by time) the colour bar beside it.
+void draw_bars(Canvas& page, const Layout& l, double ex, bool time_colored, double t_lo, double t_hi) {
+  const double ppm = l.map.ppm;
   const double bar_m = ex >= 20.0 ? 5.0 : 1.0;
-  const cv::Point bar0(page.left, page.top + map_h + 40);
-  cv::line(page.img, bar0, bar0 + cv::Point(static_cast<int>(bar_m * cv_.ppm), 0), cv::Scalar(0, 0, 0), 3);
-  page.text(num(bar_m, "%.0f") + " m", bar0 + cv::Point(static_cast<int>(bar_m * cv_.ppm) + 8, 5), 0.45);
-  page.text("x [m] right, y [m] up", bar0 + cv::Point(static_cast<int>(bar_m * cv_.ppm) + 70, 5), 0.4);
+  const cv::Point bar0(page.left, page.top + l.map_h + 40);
+  cv::line(page.img, bar0, bar0 + cv::Point(static_cast<int>(bar_m * ppm), 0), cv::Scalar(0, 0, 0), 3);
+  page.text(num(bar_m, "%.0f") + " m", bar0 + cv::Point(static_cast<int>(bar_m * ppm) + 8, 5), 0.45);
+  page.text("x [m] right, y [m] up", bar0 + cv::Point(static_cast<int>(bar_m * ppm) + 70, 5), 0.4);
+  if (!time_colored) return;
+  const int x = page.left + l.map_w + 30, y0 = page.top, h = std::max(60, l.map_h);
+  for (int i = 0; i < h; ++i)
+    cv::line(page.img, {x, y0 + i}, {x + 16, y0 + i}, bgr(time_color(1.0 - static_cast<double>(i) / (h - 1))), 1);
+  page.text(num(t_hi) + " s", {x + 20, y0 + 10}, 0.4);
+  page.text(num(t_lo) + " s", {x + 20, y0 + h}, 0.4);
+  page.text("time", {x - 4, y0 - 8}, 0.4);
+}
 
-  // Colour bar for time along the flown path.
+}  // namespace
+
+RgbImage draw_top_down(const World& world, const TopDownOverlays& ov, const TopDownStyle& style) {
+  const Aabb& b = world.bounds();
+  const double ex = b.max.x() - b.min.x(), ey = b.max.y() - b.min.y();
+  const double ppm = style.pixels_per_m > 0.0 ? style.pixels_per_m : style.max_side_px / std::max(ex, ey);
+  const bool time_colored = !ov.flown_path.empty() && ov.flown_stamps_s.size() == ov.flown_path.size();
+  Layout l = lay_out(b, ppm, time_colored);
+
+  draw_grid(l.map, l.page, b);
+  for (const auto& o : world.static_obstacles()) draw_obstacle(l.map, o, b.max.z() - b.min.z());
+  draw_agents(l.map, world, ov);
+  double t_lo = 0.0, t_hi = 1.0;
   if (time_colored) {
-    const int x = page.left + map_w + 30, y0 = page.top, h = std::max(60, map_h);
-    for (int i = 0; i < h; ++i)
-      cv::line(page.img, {x, y0 + i}, {x + 16, y0 + i}, bgr(time_color(1.0 - static_cast<double>(i) / (h - 1))), 1);
-    page.text(num(t_hi) + " s", {x + 20, y0 + 10}, 0.4);
-    page.text(num(t_lo) + " s", {x + 20, y0 + h}, 0.4);
-    page.text("time", {x - 4, y0 - 8}, 0.4);
+    t_lo = *std::min_element(ov.flown_stamps_s.begin(), ov.flown_stamps_s.end());
+    t_hi = std::max(t_lo + 1e-9, *std::max_element(ov.flown_stamps_s.begin(), ov.flown_stamps_s.end()));
   }
+  draw_overlays(l.map, ov, time_colored, t_lo, t_hi);
+  draw_start_goal(l.map, world);
+  draw_title_and_legend(l.page, world, ov);
+  draw_bars(l.page, l, ex, time_colored, t_lo, t_hi);
 
   RgbImage out;
-  out.width = full.cols;
-  out.height = full.rows;
+  out.width = l.full.cols;
+  out.height = l.full.rows;
   cv::Mat rgb;
-  cv::cvtColor(full, rgb, cv::COLOR_BGR2RGB);
+  cv::cvtColor(l.full, rgb, cv::COLOR_BGR2RGB);
   out.rgb.assign(rgb.data, rgb.data + rgb.total() * rgb.elemSize());
   return out;
 }
