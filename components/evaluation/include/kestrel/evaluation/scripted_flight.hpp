@@ -61,6 +61,8 @@ class ScriptedFlight {
   double heading_at_arc(double s, double leg_start, double leg_end) const;
 
   void plan(const sim::World& world, double clearance_m);
+  void time_legs(const std::vector<Eigen::Vector2d>& leg);
+  void measure_min_clearance(const sim::World& world);
 
   FlightOptions options_;
   double clearance_m_ = 0.0;
