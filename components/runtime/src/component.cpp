@@ -26,15 +26,20 @@ std::string env_or(const char* name, const std::string& fallback) {
   return (v != nullptr && *v) ? std::string(v) : fallback;
 }
 
+sigset_t stop_signals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  return set;
+}
+
 // SIGINT/SIGTERM are blocked in every thread (Fast DDS's included, since they inherit the
 // mask) and taken here with sigwait, so stopping is ordinary code, not a signal handler.
 // A second signal while stopping exits at once.
 void start_signal_thread(Node* node) {
   std::thread([node] {
-    sigset_t set;
-    sigemptyset(&set);
-    sigaddset(&set, SIGINT);
-    sigaddset(&set, SIGTERM);
+    const sigset_t set = stop_signals();
     int count = 0;
     while (true) {
       int sig = 0;
@@ -46,80 +51,66 @@ void start_signal_thread(Node* node) {
   }).detach();
 }
 
-}  // namespace
-
-int run_component(int argc, char** argv, const ComponentSpec& spec) {
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &set, nullptr);
-
-  const std::string binary = spec.binary.empty() ? "kestrel-" + spec.name : spec.binary;
-  CLI::App app{spec.summary, binary};
+// What the common flags (and their environment variables) ask for.
+struct CommandLine {
   std::string config_file;
   std::vector<std::string> overrides;
   NodeOptions options;
-  options.component = spec.name;
-  options.vehicle = env_or("KESTREL_VEHICLE", "uav1");
-  options.dds_profile = env_or("KESTREL_DDS_PROFILE", "shm");
-  std::string domain = env_or("ROS_DOMAIN_ID", "0");
+  std::string domain;
   std::string log_level = "info";
   std::string print_params;
+};
+
+void add_common_flags(CLI::App& app, const ComponentSpec& spec, CommandLine* cl) {
+  cl->options.component = spec.name;
+  cl->options.vehicle = env_or("KESTREL_VEHICLE", "uav1");
+  cl->options.dds_profile = env_or("KESTREL_DDS_PROFILE", "shm");
+  cl->domain = env_or("ROS_DOMAIN_ID", "0");
   if (spec.has_config) {
-    app.add_option("--config", config_file, "parameter file (default <config dir>/" + spec.name + ".yaml)");
-    app.add_option("--set", overrides, "override a parameter: key=value (repeatable)");
+    app.add_option("--config", cl->config_file, "parameter file (default <config dir>/" + spec.name + ".yaml)");
+    app.add_option("--set", cl->overrides, "override a parameter: key=value (repeatable)");
   }
   if (spec.parameters) {
-    app.add_option("--print-params", print_params,
+    app.add_option("--print-params", cl->print_params,
                    "print the declared parameters (defaults, units, ranges, meanings) as the shipped YAML file or "
                    "as the README's Markdown table, and exit")
         ->check(CLI::IsMember({"yaml", "markdown"}));
   }
-  app.add_option("--vehicle", options.vehicle, "vehicle namespace: topics are rt/<vehicle>/... (env KESTREL_VEHICLE)");
-  app.add_option("--domain", domain, "DDS domain id (env ROS_DOMAIN_ID)");
-  app.add_option("--dds-profile", options.dds_profile, "shm, udp or a Fast DDS XML file (env KESTREL_DDS_PROFILE)");
-  app.add_option("--name", options.instance, "instance name in system/health (default " + spec.name + ")");
-  app.add_option("--log-level", log_level, "trace, debug, info, warning, error");
+  app.add_option("--vehicle", cl->options.vehicle, "vehicle namespace: topics are rt/<vehicle>/... (env KESTREL_VEHICLE)");
+  app.add_option("--domain", cl->domain, "DDS domain id (env ROS_DOMAIN_ID)");
+  app.add_option("--dds-profile", cl->options.dds_profile, "shm, udp or a Fast DDS XML file (env KESTREL_DDS_PROFILE)");
+  app.add_option("--name", cl->options.instance, "instance name in system/health (default " + spec.name + ")");
+  app.add_option("--log-level", cl->log_level, "trace, debug, info, warning, error");
   for (const auto& f : spec.extra_flags) app.add_option(f.name, *f.value, f.help);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << binary << ": " << e.what() << " (see --help)\n";
-    return 2;
-  }
+}
 
-  if (!print_params.empty()) {
-    const ParameterDocs docs = spec.parameters();
-    std::cout << (print_params == "yaml" ? render_parameters_yaml(docs) : render_parameters_markdown(docs));
-    return 0;
-  }
-  init_logging(options.instance.empty() ? spec.name : options.instance, log_level);
+// The DDS domain id: an integer in [0, 232], all of the text.
+bool parse_domain(const std::string& domain, int* id) {
   try {
     std::size_t used = 0;
-    options.domain_id = std::stoi(domain, &used);
-    if (used != domain.size() || options.domain_id < 0 || options.domain_id > 232) throw std::invalid_argument("");
+    *id = std::stoi(domain, &used);
+    return used == domain.size() && *id >= 0 && *id <= 232;
   } catch (const std::exception&) {
-    std::cerr << binary << ": domain id '" << domain << "' is not an integer in [0, 232]\n";
-    return 2;
+    return false;
   }
-  options.config_dir = find_config_dir();
+}
 
+// Loads the parameters, joins DDS, starts the component and spins until stopped; every
+// start-up failure becomes one line on stderr and the exit code component.hpp lists.
+int run_node(const ComponentSpec& spec, CommandLine& cl, const std::string& binary) {
   try {
     Config config = Config::from_string("{}", "(no parameters)");
     if (spec.has_config) {
-      if (config_file.empty()) config_file = (fs::path(options.config_dir) / (spec.name + ".yaml")).string();
-      config = Config::from_file(config_file);
-      for (const auto& o : overrides) config.apply_override(o);
+      if (cl.config_file.empty()) cl.config_file = (fs::path(cl.options.config_dir) / (spec.name + ".yaml")).string();
+      config = Config::from_file(cl.config_file);
+      for (const auto& o : cl.overrides) config.apply_override(o);
     }
-    Node node(options);
+    Node node(cl.options);
     start_signal_thread(&node);
     std::shared_ptr<void> component = spec.start(node, config);
     config.finish();
-    spdlog::info("started (vehicle {}, domain {}, dds profile {})", options.vehicle, options.domain_id,
-                 options.dds_profile);
+    spdlog::info("started (vehicle {}, domain {}, dds profile {})", cl.options.vehicle, cl.options.domain_id,
+                 cl.options.dds_profile);
     int code = node.spin();
     component.reset();
     spdlog::info("stopped");
@@ -134,6 +125,39 @@ int run_component(int argc, char** argv, const ComponentSpec& spec) {
     std::cerr << binary << ": error: " << e.what() << "\n";
     return 1;
   }
+}
+
+}  // namespace
+
+int run_component(int argc, char** argv, const ComponentSpec& spec) {
+  const sigset_t set = stop_signals();
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+
+  const std::string binary = spec.binary.empty() ? "kestrel-" + spec.name : spec.binary;
+  CLI::App app{spec.summary, binary};
+  CommandLine cl;
+  add_common_flags(app, spec, &cl);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << binary << ": " << e.what() << " (see --help)\n";
+    return 2;
+  }
+
+  if (!cl.print_params.empty()) {
+    const ParameterDocs docs = spec.parameters();
+    std::cout << (cl.print_params == "yaml" ? render_parameters_yaml(docs) : render_parameters_markdown(docs));
+    return 0;
+  }
+  init_logging(cl.options.instance.empty() ? spec.name : cl.options.instance, cl.log_level);
+  if (!parse_domain(cl.domain, &cl.options.domain_id)) {
+    std::cerr << binary << ": domain id '" << cl.domain << "' is not an integer in [0, 232]\n";
+    return 2;
+  }
+  cl.options.config_dir = find_config_dir();
+  return run_node(spec, cl, binary);
 }
 
 }  // namespace kestrel::runtime
