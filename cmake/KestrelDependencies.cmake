@@ -11,6 +11,18 @@ find_package(fastrtps REQUIRED)
 
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
+# OpenCV's core, imgproc and imgcodecs (PNG coding, the simulator's pictures) as one target,
+# kestrel_opencv_draw: Debian ships their -dev packages without OpenCVConfig.cmake (that comes
+# with the full libopencv-dev), so the three libraries are found directly.
+find_path(KESTREL_OPENCV_INCLUDE_DIR opencv2/imgproc.hpp PATH_SUFFIXES opencv4 REQUIRED)
+find_library(KESTREL_OPENCV_CORE opencv_core REQUIRED)
+find_library(KESTREL_OPENCV_IMGPROC opencv_imgproc REQUIRED)
+find_library(KESTREL_OPENCV_IMGCODECS opencv_imgcodecs REQUIRED)
+add_library(kestrel_opencv_draw INTERFACE)
+target_include_directories(kestrel_opencv_draw SYSTEM INTERFACE ${KESTREL_OPENCV_INCLUDE_DIR})
+target_link_libraries(kestrel_opencv_draw INTERFACE
+  ${KESTREL_OPENCV_IMGCODECS} ${KESTREL_OPENCV_IMGPROC} ${KESTREL_OPENCV_CORE})
+
 if(KESTREL_BUILD_TESTS)
   find_package(GTest REQUIRED)
   find_program(KESTREL_NODE node)

@@ -1,20 +1,7 @@
 # kestrel_capture: depth sources for kestrel-capture (no DDS): the backend interface, the replay
 # backend (TUM RGB-D / Bonn layout and Kestrel's own recordings), the recorder, and the librealsense
-# D455 backend when CMake finds realsense2. OpenCV (PNG coding) stays private.
+# D455 backend when CMake finds realsense2. OpenCV (PNG coding, kestrel_opencv_draw) stays private.
 # kestrel-capture (main.cpp + process/) is the DDS shell around it.
-
-# Debian ships OpenCV's core/imgproc/imgcodecs -dev packages without OpenCVConfig.cmake; the
-# simulator's world.cmake finds them as kestrel_opencv_draw. The same, if that has not run.
-if(NOT TARGET kestrel_opencv_draw)
-  find_path(KESTREL_OPENCV_INCLUDE_DIR opencv2/imgproc.hpp PATH_SUFFIXES opencv4 REQUIRED)
-  find_library(KESTREL_OPENCV_CORE opencv_core REQUIRED)
-  find_library(KESTREL_OPENCV_IMGPROC opencv_imgproc REQUIRED)
-  find_library(KESTREL_OPENCV_IMGCODECS opencv_imgcodecs REQUIRED)
-  add_library(kestrel_opencv_draw INTERFACE)
-  target_include_directories(kestrel_opencv_draw SYSTEM INTERFACE ${KESTREL_OPENCV_INCLUDE_DIR})
-  target_link_libraries(kestrel_opencv_draw INTERFACE
-    ${KESTREL_OPENCV_IMGCODECS} ${KESTREL_OPENCV_IMGPROC} ${KESTREL_OPENCV_CORE})
-endif()
 
 # realsense2_FOUND comes from cmake/KestrelDependencies.cmake (KESTREL_WITH_REALSENSE=AUTO|ON|OFF).
 if(realsense2_FOUND)

@@ -1,19 +1,6 @@
 # kestrel_sim_world: scenarios, static obstacles, moving agents, the BVH, the D455 depth renderer,
 # ground truth and top-down pictures (README.md, "Simulator world"). No DDS, no OpenCV in headers.
 
-# Debian ships OpenCV's core/imgproc/imgcodecs -dev packages without OpenCVConfig.cmake
-# (that comes with the full libopencv-dev), so the three libraries are found directly.
-if(NOT TARGET kestrel_opencv_draw)
-  find_path(KESTREL_OPENCV_INCLUDE_DIR opencv2/imgproc.hpp PATH_SUFFIXES opencv4 REQUIRED)
-  find_library(KESTREL_OPENCV_CORE opencv_core REQUIRED)
-  find_library(KESTREL_OPENCV_IMGPROC opencv_imgproc REQUIRED)
-  find_library(KESTREL_OPENCV_IMGCODECS opencv_imgcodecs REQUIRED)
-  add_library(kestrel_opencv_draw INTERFACE)
-  target_include_directories(kestrel_opencv_draw SYSTEM INTERFACE ${KESTREL_OPENCV_INCLUDE_DIR})
-  target_link_libraries(kestrel_opencv_draw INTERFACE
-    ${KESTREL_OPENCV_IMGCODECS} ${KESTREL_OPENCV_IMGPROC} ${KESTREL_OPENCV_CORE})
-endif()
-
 set(_sim_src ${CMAKE_CURRENT_SOURCE_DIR}/src)
 kestrel_library(NAME kestrel_sim_world
   SOURCES
