@@ -13,6 +13,18 @@ function(kestrel_library)
   target_link_libraries(${K_NAME} PUBLIC ${K_PUBLIC_LIBS} PRIVATE ${K_PRIVATE_LIBS})
 endfunction()
 
+# kestrel_msgs_library(NAME <target> SOURCES ... INCLUDE_DIR <dir> LIBS ... [PRIVATE_LIBS ...])
+# A component's conversions between its types and the DDS messages, a library of their own on
+# kestrel_runtime so its process, the tests and the tools share them; headers in INCLUDE_DIR
+# (relative to the component).
+function(kestrel_msgs_library)
+  cmake_parse_arguments(K "" "NAME;INCLUDE_DIR" "SOURCES;LIBS;PRIVATE_LIBS" ${ARGN})
+  add_library(${K_NAME} STATIC ${K_SOURCES})
+  target_include_directories(${K_NAME} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${K_INCLUDE_DIR})
+  target_compile_options(${K_NAME} PRIVATE ${KESTREL_WARNINGS})
+  target_link_libraries(${K_NAME} PUBLIC ${K_LIBS} kestrel_runtime PRIVATE ${K_PRIVATE_LIBS})
+endfunction()
+
 # kestrel_executable(NAME <binary> SOURCES ... [LIBS ...])
 function(kestrel_executable)
   cmake_parse_arguments(K "" "NAME" "SOURCES;LIBS" ${ARGN})

@@ -39,10 +39,7 @@ endif()
 # The process: message conversions (a library: the unit and integration tests use them too) and
 # the thin shell around a DepthBackend.
 if(TARGET kestrel_runtime)
-  add_library(kestrel_capture_msgs STATIC process/capture_messages.cpp)
-  target_include_directories(kestrel_capture_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/process)
-  target_compile_options(kestrel_capture_msgs PRIVATE ${KESTREL_WARNINGS})
-  target_link_libraries(kestrel_capture_msgs PUBLIC kestrel_capture kestrel_runtime)
+  kestrel_msgs_library(NAME kestrel_capture_msgs SOURCES process/capture_messages.cpp INCLUDE_DIR process LIBS kestrel_capture)
   kestrel_executable(NAME kestrel-capture
     SOURCES main.cpp process/capture_process.cpp process/step_input.cpp
     LIBS kestrel_capture_msgs kestrel_runtime spdlog::spdlog)

@@ -13,10 +13,7 @@ kestrel_library(NAME kestrel_evaluation
 
 # kestrel_evaluation_msgs: sim/truth as TruthSample (truth_msg.hpp), for judges that read DDS.
 if(TARGET kestrel_runtime)
-  add_library(kestrel_evaluation_msgs STATIC msgs/truth_msg.cpp)
-  target_include_directories(kestrel_evaluation_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/msgs/include)
-  target_compile_options(kestrel_evaluation_msgs PRIVATE ${KESTREL_WARNINGS})
-  target_link_libraries(kestrel_evaluation_msgs PUBLIC kestrel_evaluation kestrel_runtime)
+  kestrel_msgs_library(NAME kestrel_evaluation_msgs SOURCES msgs/truth_msg.cpp INCLUDE_DIR msgs/include LIBS kestrel_evaluation)
 endif()
 
 # kestrel-mission: flies the simulator's scenario with the mission sequencer (components/mission)

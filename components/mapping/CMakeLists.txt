@@ -15,10 +15,7 @@ target_include_directories(kestrel_mapping PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/s
 # The process kestrel-map: message conversions (a library: the integration test's programs and
 # the unit tests use them too) and the thin shell around MapServer.
 if(TARGET kestrel_runtime)
-  add_library(kestrel_mapping_msgs STATIC process/map_messages.cpp)
-  target_include_directories(kestrel_mapping_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/process)
-  target_compile_options(kestrel_mapping_msgs PRIVATE ${KESTREL_WARNINGS})
-  target_link_libraries(kestrel_mapping_msgs PUBLIC kestrel_mapping kestrel_runtime)
+  kestrel_msgs_library(NAME kestrel_mapping_msgs SOURCES process/map_messages.cpp INCLUDE_DIR process LIBS kestrel_mapping)
   kestrel_executable(NAME kestrel-map
     SOURCES main.cpp process/map_process.cpp
     LIBS kestrel_mapping_msgs kestrel_runtime spdlog::spdlog)

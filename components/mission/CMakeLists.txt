@@ -9,8 +9,5 @@ kestrel_library(NAME kestrel_mission
 
 # kestrel_mission_msgs: its types <-> the topics (vehicle/status, vehicle/odometry, commands, goal).
 if(TARGET kestrel_runtime)
-  add_library(kestrel_mission_msgs STATIC msgs/mission_msgs.cpp)
-  target_include_directories(kestrel_mission_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/msgs/include)
-  target_compile_options(kestrel_mission_msgs PRIVATE ${KESTREL_WARNINGS})
-  target_link_libraries(kestrel_mission_msgs PUBLIC kestrel_mission kestrel_runtime)
+  kestrel_msgs_library(NAME kestrel_mission_msgs SOURCES msgs/mission_msgs.cpp INCLUDE_DIR msgs/include LIBS kestrel_mission)
 endif()

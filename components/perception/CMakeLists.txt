@@ -20,10 +20,7 @@ kestrel_library(NAME kestrel_perception
 
 if(TARGET kestrel_runtime)
   # Message conversions: a library of their own so the integration test's programs use them too.
-  add_library(kestrel_perception_msgs STATIC process/perception_messages.cpp)
-  target_include_directories(kestrel_perception_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/process)
-  target_compile_options(kestrel_perception_msgs PRIVATE ${KESTREL_WARNINGS})
-  target_link_libraries(kestrel_perception_msgs PUBLIC kestrel_perception kestrel_runtime)
+  kestrel_msgs_library(NAME kestrel_perception_msgs SOURCES process/perception_messages.cpp INCLUDE_DIR process LIBS kestrel_perception)
   kestrel_executable(NAME kestrel-perception
     SOURCES main.cpp process/perception_process.cpp
     LIBS kestrel_perception_msgs kestrel_runtime spdlog::spdlog Threads::Threads)

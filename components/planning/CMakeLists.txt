@@ -30,10 +30,7 @@ kestrel_library(NAME kestrel_planning
 # The process kestrel-planner: message conversions (a library: the integration test's programs
 # and tests use them too) and the thin shell around ReplanFsm.
 if(TARGET kestrel_runtime)
-  add_library(kestrel_planning_msgs STATIC process/planner_messages.cpp)
-  target_include_directories(kestrel_planning_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/process)
-  target_compile_options(kestrel_planning_msgs PRIVATE ${KESTREL_WARNINGS})
-  target_link_libraries(kestrel_planning_msgs PUBLIC kestrel_planning kestrel_runtime PRIVATE kestrel_trajectory_msgs)
+  kestrel_msgs_library(NAME kestrel_planning_msgs SOURCES process/planner_messages.cpp INCLUDE_DIR process LIBS kestrel_planning PRIVATE_LIBS kestrel_trajectory_msgs)
   kestrel_executable(NAME kestrel-planner
     SOURCES main.cpp process/planner_process.cpp
     LIBS kestrel_planning_msgs kestrel_runtime spdlog::spdlog)

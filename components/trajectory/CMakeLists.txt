@@ -8,8 +8,5 @@ kestrel_library(NAME kestrel_trajectory
 
 # kestrel_trajectory_msgs: the one conversion from and to kestrel_msgs/BsplineTrajectory.
 if(TARGET kestrel_runtime)
-  add_library(kestrel_trajectory_msgs STATIC msgs/trajectory_msg.cpp)
-  target_include_directories(kestrel_trajectory_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/msgs/include)
-  target_compile_options(kestrel_trajectory_msgs PRIVATE ${KESTREL_WARNINGS})
-  target_link_libraries(kestrel_trajectory_msgs PUBLIC kestrel_trajectory kestrel_runtime)
+  kestrel_msgs_library(NAME kestrel_trajectory_msgs SOURCES msgs/trajectory_msg.cpp INCLUDE_DIR msgs/include LIBS kestrel_trajectory)
 endif()
