@@ -1,6 +1,7 @@
 # kestrel_common: what every library and process shares and that needs no DDS:
 # strict YAML configuration and the one declaration of each parameter (parameters.hpp) with the
-# shipped file and README table rendered from it, statistics, logging set-up, camera and ellipsoid geometry.
+# shipped file and README table rendered from it, statistics, clocks (clock.hpp), logging set-up, camera and
+# ellipsoid geometry.
 kestrel_library(NAME kestrel_common
   SOURCES src/config.cpp src/parameters.cpp src/parameter_docs.cpp src/paths.cpp src/stats.cpp src/log.cpp src/camera.cpp src/ellipsoid.cpp src/process_stats.cpp
   PUBLIC_LIBS Eigen3::Eigen

@@ -5,19 +5,15 @@
 #include <spdlog/spdlog.h>
 
 #include "capture_messages.hpp"
+#include "kestrel/common/clock.hpp"
 #include "kestrel/runtime/topics.hpp"
 
 namespace kestrel::capture::process {
 namespace {
 
-constexpr double kErrorClearS = 10.0;  // s without problems before health says running again
 constexpr double kReportPeriodS = 1.0; // problems are all counted, reported (and logged) at most this often
 constexpr double kMatchSettleS = 0.5;  // after the readers matched: time for them to match this writer back
 constexpr double kExitLingerS = 0.5;   // replay.at_end exit: time for the last samples to reach the readers
-
-double steady_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 bool is_frame_drop(const std::string& counter) {
   return counter == "frames_dropped_device" || counter.rfind("frames_skipped_", 0) == 0;
@@ -130,12 +126,12 @@ void CaptureProcess::capture_loop() {
 }
 
 void CaptureProcess::on_frame(const DepthFrame& frame) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = SteadyClock::now();
   fill_image(frame, config_.frame_id, &image_);
   const bool image_ok = image_pub_.publish(image_);
   const bool info_ok = info_pub_.publish(make_camera_info(frame.camera, frame.stamp_ns, config_.frame_id));
   runtime::Health& h = node_.health();
-  h.record_ms("publish", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  h.record_ms("publish", ms_since(t0));
   if (live_stamps_) h.record_ms("latency", 1e-6 * static_cast<double>(runtime::now_ns() - frame.stamp_ns));
   if (config_.backend == BackendKind::kReplay && config_.replay.pacing == ReplayPacing::kRecorded) {
     h.record_ms("late", 1e-6 * static_cast<double>(frame.late_ns));
@@ -146,7 +142,7 @@ void CaptureProcess::on_frame(const DepthFrame& frame) {
   }
   ++frames_published_;
   if (recorder_) recorder_->push(frame);
-  h.clear_data_error_if_quiet(steady_s(), kErrorClearS);
+  h.clear_data_error_if_quiet(steady_s());  // running again after 10 s without problems
 }
 
 void CaptureProcess::on_pose(const PoseSample& pose) {

@@ -14,6 +14,7 @@
 #include <memory>
 #include <string>
 
+#include "kestrel/common/clock.hpp"
 #include "kestrel/common/config.hpp"
 #include "kestrel/mapping_export/scan_pcd_writer.hpp"
 #include "kestrel/runtime/component.hpp"
@@ -36,7 +37,7 @@ class ScanPcdTool {
   void on_scan(const kestrel_msgs::msg::Scan& msg) {
     std::string path;
     const std::string error = writer_.write(msg, &path);
-    const double now_s = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    const double now_s = steady_s();
     node_.health().clear_data_error_if_quiet(now_s);
     if (!error.empty()) {  // counted every time, logged and reported at most once a second
       node_.health().data_error(error.rfind("scan ", 0) == 0 ? "scans_refused" : "write_errors", error, now_s);

@@ -8,6 +8,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "kestrel/common/clock.hpp"
 #include "kestrel/runtime/convert.hpp"
 #include "kestrel/runtime/topics.hpp"
 #include "map_messages.hpp"
@@ -15,22 +16,14 @@
 namespace kestrel::mapping {
 namespace {
 
-double steady_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 class Stopwatch {
  public:
-  Stopwatch() : t0_(std::chrono::steady_clock::now()) {}
-  double ms() const {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_).count();
-  }
+  Stopwatch() : t0_(SteadyClock::now()) {}
+  double ms() const { return ms_since(t0_); }
 
  private:
-  std::chrono::steady_clock::time_point t0_;
+  SteadyClock::time_point t0_;
 };
-
-constexpr double kErrorClearS = 10.0;  // s without errors before the health state is Running again
 
 MapServerConfig read_config(const Config& config) { return read_map_server_config(config); }
 
@@ -234,7 +227,7 @@ void MapProcess::publish_octomap() {
 
 void MapProcess::update_counters() {
   runtime::Health& h = node_.health();
-  h.clear_data_error_if_quiet(steady_s(), kErrorClearS);
+  h.clear_data_error_if_quiet(steady_s());  // Running again after 10 s without errors
   const MapServerCounters c = server_.counters();
   h.set_counter("scans", c.scans);
   h.set_counter("scans_refused", c.scans_refused);

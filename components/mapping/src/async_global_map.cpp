@@ -1,3 +1,4 @@
+#include "kestrel/common/clock.hpp"
 #include "kestrel/mapping/async_global_map.hpp"
 
 #include <chrono>
@@ -43,9 +44,9 @@ void AsyncGlobalMap::push(bool is_scan, std::function<void(GlobalMap&)> fn) {
 void AsyncGlobalMap::submit(std::shared_ptr<const Scan> scan) {
   if (!scan) return;
   push(true, [this, scan = std::move(scan)](GlobalMap& m) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = SteadyClock::now();
     const ScanResult r = m.integrate(*scan);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms = ms_since(t0);
     (r.accepted ? scans_integrated_ : scans_refused_)++;
     {
       std::lock_guard<std::mutex> lock(timing_mutex_);

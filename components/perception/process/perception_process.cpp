@@ -2,11 +2,11 @@
 
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <sstream>
 
 #include <spdlog/spdlog.h>
 
+#include "kestrel/common/clock.hpp"
 #include "kestrel/perception/perception_config.hpp"
 #include "kestrel/runtime/convert.hpp"
 #include "kestrel/runtime/topics.hpp"
@@ -14,18 +14,6 @@
 
 namespace kestrel::perception {
 namespace {
-
-double steady_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-double thread_cpu_ms() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
-}
-
-constexpr double kErrorClearS = 10.0;  // s without errors before the health state is Running again
 
 std::string stamp_text(std::int64_t ns) {
   std::ostringstream os;
@@ -265,14 +253,14 @@ void PerceptionProcess::process_frame(const Frame& f) {
   }
 
   const double cpu0 = thread_cpu_ms();
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = SteadyClock::now();
   msgs::to_msg(perception_.obstacles(), f.stamp_ns, &obstacles_msg_);
   // The planner waits for obstacles; the map pairs them with the scan by frame_index in either order.
   const bool obstacles_ok = obstacles_pub_.publish(obstacles_msg_);
   msgs::to_msg(perception_.scan(), f.stamp_ns,
                msgs::max_ray_length_m(f.camera, perception_.config().projection.max_depth_m) + 0.01, &scan_msg_);
   const bool scan_ok = scan_pub_.publish(scan_msg_);
-  const double publish_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double publish_ms = ms_since(t0);
   const double publish_cpu_ms = thread_cpu_ms() - cpu0;
   if (!obstacles_ok || !scan_ok) error("publish_failed", "DDS refused to write perception/obstacles or perception/scan");
 
@@ -305,7 +293,7 @@ void PerceptionProcess::error(const std::string& counter, const std::string& mes
 }
 
 void PerceptionProcess::clear_stale_error() {
-  node_.health().clear_data_error_if_quiet(steady_s(), kErrorClearS);
+  node_.health().clear_data_error_if_quiet(steady_s());  // Running again after 10 s without errors
 }
 
 }  // namespace kestrel::perception

@@ -1,9 +1,9 @@
+#include "kestrel/common/clock.hpp"
 #include "kestrel/perception/perception.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <ctime>
 #include <stdexcept>
 
 #include "kestrel/perception/cluster_measurement.hpp"
@@ -13,24 +13,12 @@
 namespace kestrel::perception {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double ms_between(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-// This thread's CPU time: on a shared machine the wall clock also counts time the thread
+// Wall and CPU time together: on a shared machine the wall clock also counts time the thread
 // spent waiting for a core.
-double thread_cpu_ms() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
-}
-
 struct Stamp {
-  Clock::time_point wall;
+  SteadyClock::time_point wall;
   double cpu_ms;
-  static Stamp now() { return {Clock::now(), thread_cpu_ms()}; }
+  static Stamp now() { return {SteadyClock::now(), thread_cpu_ms()}; }
 };
 
 // The stage times of one frame from its stamps (t2 to t2b is the voting, part of classify).

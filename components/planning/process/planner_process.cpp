@@ -5,18 +5,14 @@
 
 #include <spdlog/spdlog.h>
 
+#include "kestrel/common/clock.hpp"
 #include "kestrel/runtime/convert.hpp"
 #include "kestrel/runtime/topics.hpp"
 
 namespace kestrel::planning {
 namespace {
 
-constexpr double kErrorClearS = 10.0;          // s without input problems before health is Running again
 constexpr std::size_t kMaxMapVoxels = 64u << 20;  // LocalGrid's own limit
-
-double steady_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 // The health counter of a failed plan, by the stage that gave up.
 const char* failure_counter(const PlanResult& r) {
@@ -160,7 +156,7 @@ void PlannerProcess::on_vehicle_status(const kestrel_msgs::msg::VehicleStatus& m
 
 void PlannerProcess::step(const char* trigger) {
   const double now = runtime::now_s();
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = SteadyClock::now();
   FsmInputs in;
   in.now_s = now;
   in.odometry = odometry_;
@@ -180,7 +176,7 @@ void PlannerProcess::step(const char* trigger) {
   const StepOutput out = fsm_.step(in);
   inputs_ = out.inputs;
   runtime::Health& h = node_.health();
-  h.record_ms("step", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  h.record_ms("step", ms_since(t0));
 
   if (out.trajectory) {
     msgs::to_msg(*out.trajectory, out.inputs.obstacles_fresh ? *obstacles_stamp_s_ : 0.0, &trajectory_msg_);
@@ -262,7 +258,7 @@ void PlannerProcess::update_health() {
   if (!problem.empty()) {
     h.report_error(problem);
   } else {
-    h.clear_data_error_if_quiet(steady_s(), kErrorClearS);
+    h.clear_data_error_if_quiet(steady_s());  // Running again after 10 s without input problems
   }
 }
 

@@ -1,3 +1,4 @@
+#include "kestrel/common/clock.hpp"
 #include "kestrel/planning/bspline_optimizer.hpp"
 
 #include "kestrel/planning/bspline_fit.hpp"
@@ -15,10 +16,6 @@ namespace kestrel::planning {
 namespace {
 
 constexpr int kDegree = 3;  // p_b = 3 (paper §V); the fixed boundary triples assume it
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 void require(bool ok, const char* field, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("BsplineOptimizerConfig.") + field + ": " + what);
@@ -233,7 +230,7 @@ OptimizerResult BsplineOptimizer::optimize(const OptimizerInput& in) {
 
   for (int round = 0; round < cfg.max_rounds; ++round) {
     out.rounds = round + 1;
-    auto t0 = std::chrono::steady_clock::now();
+    auto t0 = SteadyClock::now();
     // Anchors for whatever the control polygon now crosses.
     const std::size_t anchors_before = anchors.size();
     if (in.grid) build_static_anchors(q, kDegree, kDegree, *in.grid, cfg.anchors, astar_.get(), &anchors);
@@ -247,7 +244,7 @@ OptimizerResult BsplineOptimizer::optimize(const OptimizerInput& in) {
     minimize_round(&q, dt, cfg, w, anchors, pairs, first, last, param, &out);
     out.optimize_ms += ms_since(t0);
 
-    t0 = std::chrono::steady_clock::now();
+    t0 = SteadyClock::now();
     const UniformBspline curve(q, kDegree, dt, in.start_time_s);
     // A trajectory that ends at rest holds its end point: that hold is checked too. One that ends
     // moving (a local target) is replaced long before its end, or braked out of.

@@ -1,3 +1,4 @@
+#include "kestrel/common/clock.hpp"
 #include "kestrel/planning/planner.hpp"
 
 #include <chrono>
@@ -26,10 +27,6 @@ std::string start_in_map(const mapping::LocalGrid* grid, const Eigen::Vector3d& 
 }
 
 
-
-double ms_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
 
 void require(bool ok, const char* field, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("PlannerConfig.") + field + ": " + what);
@@ -123,7 +120,7 @@ Planner::Planner(const PlannerConfig& config)
     : config_(config), search_((config.validate(), config.search)), optimizer_(config.optimizer) {}
 
 PlanResult Planner::plan(const PlanRequest& req) {
-  using clock = std::chrono::steady_clock;
+  using clock = SteadyClock;
   const auto t_begin = clock::now();
   PlanResult out;
   const Predictions predictions = predict(req, config_);

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "kestrel/common/clock.hpp"
 #include "kestrel/capture/depth_png.hpp"
 #include "kestrel/capture/depth_units.hpp"
 #include "kestrel/common/json.hpp"
@@ -35,9 +36,9 @@ Percentiles time_ms(int reps, const std::function<void()>& fn) {
   std::vector<double> ms;
   fn();  // warm-up: page cache, allocations
   for (int i = 0; i < reps; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = SteadyClock::now();
     fn();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(ms_since(t0));
   }
   return summarize(ms);
 }

@@ -27,10 +27,12 @@
 #include <vector>
 
 #include "kestrel/cli/supervisor.hpp"
+#include "kestrel/common/clock.hpp"
 #include "kestrel/common/stats.hpp"
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
+using Clock = kestrel::SteadyClock;
+using kestrel::ms_since;
 
 namespace {
 
@@ -45,7 +47,6 @@ Scripts scripts(const std::string& ready, bool server_ignores_sigint) {
           "while [ ! -e " + ready + " ]; do sleep 0.01; done; exit 7"};
 }
 
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 double with_supervisor(const Scripts& s, double timeout_s) {
   kestrel::cli::LaunchFile f;

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "kestrel/common/clock.hpp"
 #include "kestrel/common/json.hpp"
 #include "kestrel/common/stats.hpp"
 #include "kestrel/mapping/global_map.hpp"
@@ -35,15 +36,8 @@
 
 using namespace kestrel;
 using namespace kestrel::mapping;
-using Clock = std::chrono::steady_clock;
 
 namespace {
-
-double thread_cpu_ms() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
 
 struct Series {
   std::string name;
@@ -55,19 +49,18 @@ struct Series {
 // Times one call into a series (wall and thread CPU time).
 class Stopwatch {
  public:
-  explicit Stopwatch(Series* s) : s_(s), wall_(Clock::now()), cpu_(thread_cpu_ms()) {}
+  explicit Stopwatch(Series* s) : s_(s), wall_(SteadyClock::now()), cpu_(thread_cpu_ms()) {}
   ~Stopwatch() {
-    s_->ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - wall_).count());
+    s_->ms.push_back(ms_since(wall_));
     s_->cpu_ms.push_back(thread_cpu_ms() - cpu_);
   }
 
  private:
   Series* s_;
-  Clock::time_point wall_;
+  SteadyClock::time_point wall_;
   double cpu_;
 };
 
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 // Six significant digits, as the committed results files have them.
 double fig(double v) { return kestrel::json::significant(v, 6); }
@@ -264,7 +257,7 @@ int main(int argc, char** argv) {
 
   // Save cost.
   const std::string bt_path = (std::filesystem::temp_directory_path() / "kestrel_bench_map.bt").string();
-  auto t0 = Clock::now();
+  auto t0 = SteadyClock::now();
   const IoResult saved = global.save_bt(bt_path);
   const double save_ms = ms_since(t0);
   const auto bt_bytes = saved.ok ? std::filesystem::file_size(bt_path) : 0;

@@ -20,6 +20,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
+#include "kestrel/common/clock.hpp"
 #include "kestrel/common/stats.hpp"
 #include "kestrel/perception/depth_projection.hpp"
 #include "kestrel/perception/perception_config.hpp"
@@ -38,20 +39,14 @@ using Json = nlohmann::ordered_json;  // keys in the order written
 // Figures to 4 decimals (0.1 µs in ms): what a person reads, and diffs stay small between runs.
 double fig(double v) { return std::round(v * 1e4) / 1e4; }
 
-double thread_cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
 // Wall and CPU time of one call, appended to the two series.
 struct Timed {
   std::vector<double> wall_ms, cpu_ms;
   void run(const std::function<void()>& fn) {
     const double c0 = thread_cpu_ms();
-    const auto w0 = std::chrono::steady_clock::now();
+    const auto w0 = SteadyClock::now();
     fn();
-    wall_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count());
+    wall_ms.push_back(ms_since(w0));
     cpu_ms.push_back(thread_cpu_ms() - c0);
   }
   Json json() const {

@@ -6,6 +6,7 @@
 #include <ctime>
 #include <memory>
 
+#include "kestrel/common/clock.hpp"
 #include "kestrel/mapping/local_grid.hpp"
 #include "kestrel/planning/replan_fsm.hpp"
 #include "kestrel/sim/position_controller.hpp"
@@ -16,13 +17,6 @@ namespace kestrel::bench {
 namespace {
 
 using Eigen::Vector3d;
-
-// CPU time of this thread: what a replan costs on one core, whatever else the machine runs.
-double thread_cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
 
 // The local grid around `center`, rasterised from the world's static obstacles.
 std::unique_ptr<mapping::LocalGrid> make_grid(const sim::World& world, const Vector3d& center,

@@ -16,6 +16,7 @@
 #include <fstream>
 #include <string>
 
+#include "kestrel/common/clock.hpp"
 #include "kestrel/common/config.hpp"
 #include "kestrel/common/json.hpp"
 #include "kestrel/common/stats.hpp"
@@ -46,7 +47,11 @@ agents:
     - {count: 20, shape: cylinder, size: [0.5, 0.5, 1.7], motion: constant_velocity, speed_mps: [0.5, 2.0], keep_clear_m: 1.0}
 )";
 
-using Clock = std::chrono::steady_clock;
+using kestrel::SteadyClock;
+using kestrel::ms_since;
+// CPU time of this thread: unlike wall time it leaves out the time other processes on this
+// shared machine hold the core, though not their effect on caches.
+using kestrel::thread_cpu_ms;
 
 // Camera pose at frame k: along the world's length at 1.2 m, weaving, 30 frames per second.
 Eigen::Isometry3d pose_at(const World& w, int k, const DepthCamera& cam) {
@@ -58,14 +63,6 @@ Eigen::Isometry3d pose_at(const World& w, int k, const DepthCamera& cam) {
                                     cy + 0.25 * span * std::sin(2 * M_PI * s), 1.2);
   T.linear() = Eigen::AngleAxisd(0.6 * std::sin(6 * M_PI * s), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return T * cam.config().T_body_camera;
-}
-
-// CPU time of this thread: unlike wall time it leaves out the time other processes on this
-// shared machine hold the core, though not their effect on caches.
-double thread_cpu_ms() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
 struct Result {
@@ -83,11 +80,11 @@ Result time_frames(const std::string& name, const World& w, const DepthCamera& c
   r.name = name;
   for (int k = -warmup; k < frames; ++k) {
     const int i = k >= 0 ? k : -k;  // warm-up frames reuse the first poses
-    const auto t0 = Clock::now();
+    const auto t0 = SteadyClock::now();
     const double c0 = thread_cpu_ms();
     cam.render(pose_at(w, i, cam), i / 30.0, &f, false, method);
     const double dc = thread_cpu_ms() - c0;
-    const double dt = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    const double dt = ms_since(t0);
     if (k < 0) continue;
     ms.push_back(dt);
     cpu.push_back(dc);
