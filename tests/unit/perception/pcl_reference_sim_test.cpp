@@ -63,13 +63,7 @@ TEST(PclReferenceSim, VoxelGridAndClustersAgreeOnSimulatedD455Frames) {
       const Eigen::Isometry3d T_world_body = body_at({site.x(), site.y(), 1.2}, k * M_PI / 4);
       sim::DepthFrame frame;
       camera.render_from_body(T_world_body, t, &frame);
-      DepthImageView view;
-      view.stamp_s = t;
-      view.width = frame.width;
-      view.height = frame.height;
-      view.step_bytes = 2 * static_cast<std::size_t>(frame.width);
-      view.data = frame.depth_mm.data();
-      view.size_bytes = 2 * frame.depth_mm.size();
+      const DepthImageView view = DepthImageView::dense(frame.depth_mm, frame.width, frame.height, t);
       std::vector<Eigen::Vector3f> raw, voxels;
       project_depth(view, camera_config.intrinsics, T_world_body * camera_config.T_body_camera, config.projection,
                     &raw);

@@ -35,14 +35,7 @@ struct Scene {
 
 // A view of a rendered image.
 inline DepthImageView view_of(const std::vector<std::uint16_t>& pixels, const PinholeCamera& cam, double stamp_s) {
-  DepthImageView v;
-  v.stamp_s = stamp_s;
-  v.width = cam.width;
-  v.height = cam.height;
-  v.step_bytes = 2 * static_cast<std::size_t>(cam.width);
-  v.data = pixels.data();
-  v.size_bytes = 2 * pixels.size();
-  return v;
+  return DepthImageView::dense(pixels, cam.width, cam.height, stamp_s);
 }
 
 // A camera on a level, forward-looking vehicle at `position` with heading yaw_rad.

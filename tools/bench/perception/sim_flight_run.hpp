@@ -55,14 +55,7 @@ class SimFlightRun {
   DepthImageView render(int k) {
     const double t = stamp(k);
     camera_->render_from_body(flight_.pose(t), t, &frame_);
-    DepthImageView v;
-    v.stamp_s = t;
-    v.width = frame_.width;
-    v.height = frame_.height;
-    v.step_bytes = 2 * static_cast<std::size_t>(frame_.width);
-    v.data = frame_.depth_mm.data();
-    v.size_bytes = 2 * frame_.depth_mm.size();
-    return v;
+    return DepthImageView::dense(frame_.depth_mm, frame_.width, frame_.height, t);
   }
 
  private:

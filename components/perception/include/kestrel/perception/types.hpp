@@ -35,6 +35,19 @@ struct DepthImageView {
   const std::uint16_t* data = nullptr;
   std::size_t size_bytes = 0;
 
+  // A view of a dense row-major image of width x height pixels (rows not padded), e.g. a
+  // rendered or decoded frame.
+  static DepthImageView dense(const std::vector<std::uint16_t>& pixels, int width, int height, double stamp_s) {
+    DepthImageView v;
+    v.stamp_s = stamp_s;
+    v.width = width;
+    v.height = height;
+    v.step_bytes = 2 * static_cast<std::size_t>(width);
+    v.data = pixels.data();
+    v.size_bytes = 2 * pixels.size();
+    return v;
+  }
+
   std::uint16_t at(int u, int v) const {
     return *reinterpret_cast<const std::uint16_t*>(reinterpret_cast<const std::uint8_t*>(data) +
                                                    static_cast<std::size_t>(v) * step_bytes +
