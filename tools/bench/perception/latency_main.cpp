@@ -5,7 +5,6 @@
 // kd-tree reference index, measured in the same run, for the ratio.
 //
 //   bench_perception_latency [--scenario paper_table1] [--seed 1] [--frames 0] [--cpu 0] [--out report/perception]
-#include <sched.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +16,7 @@
 #include "kestrel/common/json.hpp"
 #include "kestrel/common/stats.hpp"
 #include "kestrel/perception/perception.hpp"
+#include "pin_cpu.hpp"
 #include "sim_flight_run.hpp"
 
 using namespace kestrel;
@@ -71,12 +71,7 @@ int main(int argc, char** argv) {
   app.add_option("--config", config_path);
   CLI11_PARSE(app, argc, argv);
 
-  if (cpu >= 0) {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    CPU_SET(cpu, &set);
-    if (sched_setaffinity(0, sizeof set, &set) != 0) std::perror("sched_setaffinity");
-  }
+  pin_to_cpu(cpu);
   kestrel::Config file = kestrel::Config::from_file(config_path);
   PerceptionConfig config = load_perception_config(file);
   file.finish();

@@ -7,7 +7,6 @@
 //
 //   bench_perception_pcl [--scenario paper_table1] [--seed 1] [--frames 0] [--cpu 0]
 //                        [--out tools/bench/perception/results]
-#include <sched.h>
 #include <time.h>
 
 #include <CLI/CLI.hpp>
@@ -26,6 +25,7 @@
 #include "kestrel/perception/perception_config.hpp"
 #include "kestrel/perception_pcl/agreement.hpp"
 #include "kestrel/perception_pcl/reference.hpp"
+#include "pin_cpu.hpp"
 #include "sim_flight_run.hpp"
 
 using namespace kestrel;
@@ -188,12 +188,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "directory for pcl_reference.json");
   app.add_option("--config", config_path);
   CLI11_PARSE(app, argc, argv);
-  if (cpu >= 0) {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    CPU_SET(cpu, &set);
-    if (sched_setaffinity(0, sizeof set, &set) != 0) std::perror("sched_setaffinity");
-  }
+  pin_to_cpu(cpu);
   kestrel::Config file = kestrel::Config::from_file(config_path);
   const PerceptionConfig config = load_perception_config(file);
   file.finish();
