@@ -6,6 +6,8 @@
 #include <string>
 #include <utility>
 
+#include "kestrel/sim/vehicle_loop.hpp"
+
 namespace kestrel::sim {
 namespace {
 
@@ -273,19 +275,10 @@ void VehicleAutopilot::step(double dt_s) {
     controller_.set_speed_limits(c.max_speed_xy_mps,
                                  mode_ == FlightMode::kAutoTakeoff ? p.takeoff_speed_mps : c.max_speed_up_mps,
                                  c.max_speed_down_mps);
-    ControllerInput input;
-    input.position_m = s.position_m;
-    input.velocity_mps = s.velocity_mps;
-    input.acceleration_mps2 = s.acceleration_mps2;
-    input.yaw_rad = s.yaw_rad;
     ControllerOutput output;
     // Every setpoint reaching here was validated, so update() cannot refuse it.
-    controller_.update(input, active_setpoint_, dt_s, output);
-    const double thrust = output.thrust_world.norm();
-    command.thrust = thrust;
-    if (thrust > 1e-9) command.thrust_direction_world = output.thrust_world / thrust;
-    command.yaw_rad = output.yaw_rad;
-    command.yaw_rate_radps = output.yaw_rate_radps;
+    controller_.update(controller_input(s), active_setpoint_, dt_s, output);
+    command = quadrotor_command(output);
   }
   quadrotor_.set_command(command);
   quadrotor_.step(dt_s);

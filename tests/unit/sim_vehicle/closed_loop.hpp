@@ -4,6 +4,7 @@
 
 #include "kestrel/sim/position_controller.hpp"
 #include "kestrel/sim/quadrotor.hpp"
+#include "kestrel/sim/vehicle_loop.hpp"
 
 namespace kestrel::sim::test {
 
@@ -18,20 +19,9 @@ struct ClosedLoop {
 
   // One control + physics step; returns what the controller commanded.
   ControllerOutput step(const TrajectorySetpoint& setpoint, double dt_s) {
-    const QuadrotorState& s = quadrotor.state();
-    ControllerInput in;
-    in.position_m = s.position_m;
-    in.velocity_mps = s.velocity_mps;
-    in.acceleration_mps2 = s.acceleration_mps2;
-    in.yaw_rad = s.yaw_rad;
     ControllerOutput out;
-    ok = controller.update(in, setpoint, dt_s, out) && ok;
-    QuadrotorCommand cmd;
-    cmd.thrust = out.thrust_world.norm();
-    if (cmd.thrust > 1e-9) cmd.thrust_direction_world = out.thrust_world / cmd.thrust;
-    cmd.yaw_rad = out.yaw_rad;
-    cmd.yaw_rate_radps = out.yaw_rate_radps;
-    quadrotor.set_command(cmd);
+    ok = controller.update(controller_input(quadrotor.state()), setpoint, dt_s, out) && ok;
+    quadrotor.set_command(quadrotor_command(out));
     quadrotor.step(dt_s);
     return out;
   }

@@ -12,6 +12,7 @@
 #include "kestrel/sim/position_controller.hpp"
 #include "kestrel/sim/quadrotor.hpp"
 #include "kestrel/sim/truth.hpp"
+#include "kestrel/sim/vehicle_loop.hpp"
 
 namespace kestrel::bench {
 namespace {
@@ -89,21 +90,9 @@ class Vehicle {
         }
         sample_due_ += kSetpointDt;
       }
-      const sim::QuadrotorState& st = quad_->state();
-      sim::ControllerInput in;
-      in.position_m = st.position_m;
-      in.velocity_mps = st.velocity_mps;
-      in.acceleration_mps2 = st.acceleration_mps2;
-      in.yaw_rad = st.yaw_rad;
       sim::ControllerOutput out;
-      if (ctrl_->update(in, setpoint_, dt, out)) {
-        sim::QuadrotorCommand cmd;
-        cmd.thrust = out.thrust_world.norm();
-        cmd.thrust_direction_world =
-            cmd.thrust > 1e-9 ? Eigen::Vector3d(out.thrust_world / cmd.thrust) : Eigen::Vector3d::UnitZ();
-        cmd.yaw_rad = out.yaw_rad;
-        cmd.yaw_rate_radps = out.yaw_rate_radps;
-        quad_->set_command(cmd);
+      if (ctrl_->update(sim::controller_input(quad_->state()), setpoint_, dt, out)) {
+        quad_->set_command(sim::quadrotor_command(out));
       }
       quad_->step(dt);
       t_ += dt;
