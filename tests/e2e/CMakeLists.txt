@@ -1,6 +1,6 @@
 # Closed-loop end-to-end tests (label e2e): the whole stack as separate processes over DDS,
 # judged by the simulator's ground truth. Each runs one flight through tools/demo's launch file.
-kestrel_executable(NAME kestrel-test-truth-judge SOURCES truth_judge.cpp LIBS kestrel_runtime kestrel_json spdlog::spdlog)
+kestrel_executable(NAME kestrel-test-truth-judge SOURCES truth_judge.cpp LIBS kestrel_test_program kestrel_runtime kestrel_json spdlog::spdlog)
 
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
 # Hovering in corridor_person: the person walks down the corridor at the vehicle at 1.6 m/s

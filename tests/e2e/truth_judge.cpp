@@ -24,6 +24,7 @@
 #include "kestrel/runtime/convert.hpp"
 #include "kestrel/runtime/pubsub.hpp"
 #include "kestrel_msgs/msg/SimTruth.h"
+#include "test_program.hpp"
 
 using namespace kestrel::runtime;
 
@@ -143,17 +144,16 @@ class TruthJudge {
 
 int main(int argc, char** argv) {
   std::string expect = "goal", min_clearance = "0.0", approach = "1.5", timeout = "300", json;
-  ComponentSpec spec{"test-truth-judge", "Judges one simulated flight by sim/truth",
-                     [&](Node& node, const kestrel::Config&) {
-                       Expectations e{expect, std::stod(min_clearance), std::stod(approach), std::stod(timeout), json};
-                       return std::make_shared<TruthJudge>(node, e);
-                     },
-                     false,
-                     {{"--expect", "goal (reach the scenario's goal) or hold (an agent walks at the hovering vehicle)", &expect},
-                      {"--min-clearance", "smallest clearance allowed while airborne, m", &min_clearance},
-                      {"--approach", "hold: an agent's centre must come this close to the hold point (horizontally), m", &approach},
-                      {"--timeout", "give up after this many seconds", &timeout},
-                      {"--json", "write the verdict here", &json}},
-                     "kestrel-test-truth-judge"};
-  return run_component(argc, argv, spec);
+  return kestrel::test::run_program(
+      argc, argv, "test-truth-judge",
+      "Judges one simulated flight by sim/truth",
+      {{"--expect", "goal (reach the scenario's goal) or hold (an agent walks at the hovering vehicle)", &expect},
+       {"--min-clearance", "smallest clearance allowed while airborne, m", &min_clearance},
+       {"--approach", "hold: an agent's centre must come this close to the hold point (horizontally), m", &approach},
+       {"--timeout", "give up after this many seconds", &timeout},
+       {"--json", "write the verdict here", &json}},
+      [&](Node& node) {
+        Expectations e{expect, std::stod(min_clearance), std::stod(approach), std::stod(timeout), json};
+        return std::make_shared<TruthJudge>(node, e);
+      });
 }

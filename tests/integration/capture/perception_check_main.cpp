@@ -23,6 +23,7 @@
 #include "kestrel/runtime/pubsub.hpp"
 #include "kestrel_msgs/msg/Health.h"
 #include "kestrel_msgs/msg/ObstacleArray.h"
+#include "test_program.hpp"
 
 using namespace kestrel::runtime;
 
@@ -174,24 +175,21 @@ class Checker {
 
 int main(int argc, char** argv) {
   std::string dir, min_answered = "0.9", min_recall = "0.7", settle = "1.5", idle = "20";
-  ComponentSpec spec;
-  spec.name = "test-capture-perception-check";
-  spec.binary = "kestrel-test-capture-perception-check";
-  spec.summary = "Judges kestrel-perception on kestrel-capture's replay of a kestrel-test-capture-tum folder";
-  spec.start = [&](Node& node, const kestrel::Config&) {
-    Options o;
-    o.dir = dir;
-    o.min_answered = std::stod(min_answered);
-    o.min_recall = std::stod(min_recall);
-    o.settle_s = std::stod(settle);
-    o.idle_timeout_s = std::stod(idle);
-    return std::make_shared<Checker>(node, o);
-  };
-  spec.has_config = false;
-  spec.extra_flags = {{"--expect", "folder written by kestrel-test-capture-tum", &dir},
-                      {"--min-answered", "share of replayed frames perception must answer", &min_answered},
-                      {"--min-recall", "share of judged frames with the walker found", &min_recall},
-                      {"--settle-s", "seconds from the first frame before the walker is judged", &settle},
-                      {"--idle-timeout", "give up after this many seconds without obstacles", &idle}};
-  return run_component(argc, argv, spec);
+  return kestrel::test::run_program(
+      argc, argv, "test-capture-perception-check",
+      "Judges kestrel-perception on kestrel-capture's replay of a kestrel-test-capture-tum folder",
+      {{"--expect", "folder written by kestrel-test-capture-tum", &dir},
+       {"--min-answered", "share of replayed frames perception must answer", &min_answered},
+       {"--min-recall", "share of judged frames with the walker found", &min_recall},
+       {"--settle-s", "seconds from the first frame before the walker is judged", &settle},
+       {"--idle-timeout", "give up after this many seconds without obstacles", &idle}},
+      [&](Node& node) {
+        Options o;
+        o.dir = dir;
+        o.min_answered = std::stod(min_answered);
+        o.min_recall = std::stod(min_recall);
+        o.settle_s = std::stod(settle);
+        o.idle_timeout_s = std::stod(idle);
+        return std::make_shared<Checker>(node, o);
+      });
 }

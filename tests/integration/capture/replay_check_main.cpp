@@ -25,6 +25,7 @@
 #include "nav_msgs/msg/Odometry.h"
 #include "sensor_msgs/msg/CameraInfo.h"
 #include "sensor_msgs/msg/Image.h"
+#include "test_program.hpp"
 
 using namespace kestrel::runtime;
 
@@ -256,26 +257,23 @@ class Checker {
 
 int main(int argc, char** argv) {
   std::string dir, odometry = "0", skipped = "-1", first = "-1", quiet = "1.5", idle = "20";
-  ComponentSpec spec;
-  spec.name = "test-capture-check";
-  spec.binary = "kestrel-test-capture-check";
-  spec.summary = "Judges kestrel-capture's topics against a kestrel-test-capture-tum folder";
-  spec.start = [&](Node& node, const kestrel::Config&) {
-    Options o;
-    o.dir = dir;
-    o.odometry = odometry == "1";
-    o.skipped = std::stoi(skipped);
-    o.first = std::stoi(first);
-    o.quiet_s = std::stod(quiet);
-    o.idle_timeout_s = std::stod(idle);
-    return std::make_shared<Checker>(node, o);
-  };
-  spec.has_config = false;
-  spec.extra_flags = {{"--expect", "folder written by kestrel-test-capture-tum", &dir},
-                      {"--odometry", "1: expect every ground-truth pose on vehicle/odometry", &odometry},
-                      {"--skipped", "frames_skipped_corrupt that capture's health must report (-1: not checked)", &skipped},
-                      {"--first", "expect exactly the first N good frames (stepped replay; -1: all)", &first},
-                      {"--quiet-s", "with --first: seconds without a further frame", &quiet},
-                      {"--idle-timeout", "give up after this many seconds without data", &idle}};
-  return run_component(argc, argv, spec);
+  return kestrel::test::run_program(
+      argc, argv, "test-capture-check",
+      "Judges kestrel-capture's topics against a kestrel-test-capture-tum folder",
+      {{"--expect", "folder written by kestrel-test-capture-tum", &dir},
+       {"--odometry", "1: expect every ground-truth pose on vehicle/odometry", &odometry},
+       {"--skipped", "frames_skipped_corrupt that capture's health must report (-1: not checked)", &skipped},
+       {"--first", "expect exactly the first N good frames (stepped replay; -1: all)", &first},
+       {"--quiet-s", "with --first: seconds without a further frame", &quiet},
+       {"--idle-timeout", "give up after this many seconds without data", &idle}},
+      [&](Node& node) {
+        Options o;
+        o.dir = dir;
+        o.odometry = odometry == "1";
+        o.skipped = std::stoi(skipped);
+        o.first = std::stoi(first);
+        o.quiet_s = std::stod(quiet);
+        o.idle_timeout_s = std::stod(idle);
+        return std::make_shared<Checker>(node, o);
+      });
 }

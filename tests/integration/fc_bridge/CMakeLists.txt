@@ -3,7 +3,7 @@
 # sim/truth and vehicle/status; kestrel-test-udp-relay sits on the MAVLink link to cut it.
 # Enabled by `add_subdirectory(fc_bridge)` in tests/integration/CMakeLists.txt.
 kestrel_executable(NAME kestrel-test-udp-relay SOURCES udp_relay_main.cpp)
-kestrel_executable(NAME kestrel-test-fc-pilot SOURCES pilot_main.cpp LIBS kestrel_trajectory_msgs kestrel_planning kestrel_test_wait kestrel_runtime spdlog::spdlog)
+kestrel_executable(NAME kestrel-test-fc-pilot SOURCES pilot_main.cpp LIBS kestrel_test_program kestrel_trajectory_msgs kestrel_planning kestrel_test_wait kestrel_runtime spdlog::spdlog)
 target_include_directories(kestrel-test-fc-pilot PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit/fc_bridge)
 
 set(kestrel ${CMAKE_BINARY_DIR}/bin/kestrel)

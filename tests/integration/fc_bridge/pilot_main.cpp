@@ -43,6 +43,7 @@
 #include "kestrel_msgs/msg/VehicleStatus.h"
 #include "nav_msgs/msg/Odometry.h"
 #include "wait_until.hpp"
+#include "test_program.hpp"
 
 using namespace kestrel::runtime;
 namespace VC = kestrel_msgs::msg::VehicleCommand_Constants;
@@ -306,25 +307,23 @@ class Pilot {
 
 int main(int argc, char** argv) {
   std::string scenario = "figure8", rms = "0.10", hold = "0.5", hold_s = "10", kill = "6", trigger;
-  ComponentSpec spec;
-  spec.name = "test-fc-pilot";
-  spec.summary = "Flies kestrel-fc-bridge through its topics (issue scenarios, no planner)";
-  spec.has_config = false;
-  spec.extra_flags = {{"--scenario", "figure8 | kill-source | kill-check | linkdrop", &scenario},
-                      {"--rms-limit-m", "figure-eight RMS tracking error target", &rms},
-                      {"--hold-limit-m", "kill-check: hold radius target", &hold},
-                      {"--hold-s", "kill-check: how long to watch the hold", &hold_s},
-                      {"--kill-after-s", "kill-source: seconds of following before dying", &kill},
-                      {"--drop-trigger", "linkdrop: file that makes kestrel-test-udp-relay cut the link", &trigger}};
-  spec.start = [&](Node& node, const kestrel::Config&) {
-    Options o;
-    o.scenario = scenario;
-    o.rms_limit_m = std::stod(rms);
-    o.hold_limit_m = std::stod(hold);
-    o.hold_s = std::stod(hold_s);
-    o.kill_after_s = std::stod(kill);
-    o.drop_trigger = trigger;
-    return std::make_shared<Pilot>(node, o);
-  };
-  return run_component(argc, argv, spec);
+  return kestrel::test::run_program(
+      argc, argv, "test-fc-pilot",
+      "Flies kestrel-fc-bridge through its topics (issue scenarios, no planner)",
+      {{"--scenario", "figure8 | kill-source | kill-check | linkdrop", &scenario},
+       {"--rms-limit-m", "figure-eight RMS tracking error target", &rms},
+       {"--hold-limit-m", "kill-check: hold radius target", &hold},
+       {"--hold-s", "kill-check: how long to watch the hold", &hold_s},
+       {"--kill-after-s", "kill-source: seconds of following before dying", &kill},
+       {"--drop-trigger", "linkdrop: file that makes kestrel-test-udp-relay cut the link", &trigger}},
+      [&](Node& node) {
+        Options o;
+        o.scenario = scenario;
+        o.rms_limit_m = std::stod(rms);
+        o.hold_limit_m = std::stod(hold);
+        o.hold_s = std::stod(hold_s);
+        o.kill_after_s = std::stod(kill);
+        o.drop_trigger = trigger;
+        return std::make_shared<Pilot>(node, o);
+      });
 }

@@ -10,9 +10,9 @@ target_include_directories(kestrel_test_truth_depth_feed PUBLIC ${CMAKE_CURRENT_
 target_compile_options(kestrel_test_truth_depth_feed PRIVATE ${KESTREL_WARNINGS})
 target_link_libraries(kestrel_test_truth_depth_feed PUBLIC kestrel_evaluation_msgs kestrel_runtime)
 kestrel_executable(NAME kestrel-test-truth-scan-pub SOURCES truth_scan_pub.cpp
-  LIBS kestrel_test_truth_depth_feed kestrel_mapping_msgs kestrel_evaluation kestrel_runtime spdlog::spdlog)
-kestrel_executable(NAME kestrel-test-local-map-check SOURCES local_map_check.cpp LIBS kestrel_mapping_msgs kestrel_runtime)
-kestrel_executable(NAME kestrel-test-map-poke SOURCES map_poke.cpp LIBS kestrel_mapping_msgs kestrel_runtime)
+  LIBS kestrel_test_program kestrel_test_truth_depth_feed kestrel_mapping_msgs kestrel_evaluation kestrel_runtime spdlog::spdlog)
+kestrel_executable(NAME kestrel-test-local-map-check SOURCES local_map_check.cpp LIBS kestrel_test_program kestrel_mapping_msgs kestrel_runtime)
+kestrel_executable(NAME kestrel-test-map-poke SOURCES map_poke.cpp LIBS kestrel_test_program kestrel_mapping_msgs kestrel_runtime)
 
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
 kestrel_script_test(NAME integration_map_sim DOMAIN 140 TIMEOUT 120
@@ -23,6 +23,6 @@ kestrel_script_test(NAME integration_map_bad_input DOMAIN 141 TIMEOUT 180 COMMAN
 # kestrel-scan-pcd (components/mapping/pcd_export): perception/scan -> PCD files, over DDS.
 if(TARGET kestrel-scan-pcd)
   kestrel_executable(NAME kestrel-test-scan-pcd-feed SOURCES scan_pcd_feed.cpp
-    LIBS kestrel_scan_pcd kestrel_pcl_io kestrel_runtime)
+    LIBS kestrel_test_program kestrel_scan_pcd kestrel_pcl_io kestrel_runtime)
   kestrel_script_test(NAME integration_scan_pcd DOMAIN 142 TIMEOUT 120 COMMAND ${here}/scan_pcd.sh)
 endif()

@@ -23,6 +23,7 @@
 #include "kestrel/runtime/topics.hpp"
 #include "kestrel_msgs/msg/LocalMap.h"
 #include "map_messages.hpp"
+#include "test_program.hpp"
 
 namespace {
 
@@ -37,14 +38,6 @@ Eigen::Vector3d parse3(const std::string& s, const char* flag) {
     throw ConfigError(std::string(flag) + " " + s + ": expected x,y,z");
   }
   return v;
-}
-
-double parse_double(const std::string& s, const char* flag) {
-  try {
-    return std::stod(s);
-  } catch (const std::exception&) {
-    throw ConfigError(std::string(flag) + " " + s + ": expected a number");
-  }
 }
 
 struct Options {
@@ -194,23 +187,21 @@ class Checker {
 
 int main(int argc, char** argv) {
   std::string timeout = "60", settle = "100", box_min, box_max, camera;
-  runtime::ComponentSpec spec{
-      "test-local-map-check", "Judges map/local: a known box occupied, free space in front, stamps in order (tests)",
-      [&](runtime::Node& node, const Config&) {
-        Options o;
-        o.timeout_s = parse_double(timeout, "--timeout");
-        o.settle = static_cast<int>(parse_double(settle, "--settle"));
-        o.box_min = parse3(box_min, "--box-min");
-        o.box_max = parse3(box_max, "--box-max");
-        o.camera = parse3(camera, "--camera");
-        return std::make_shared<Checker>(node, o);
-      },
-      false,
+  return kestrel::test::run_program(
+      argc, argv, "test-local-map-check",
+      "Judges map/local: a known box occupied, free space in front, stamps in order (tests)",
       {{"--timeout", "seconds to wait for a grid showing the box, and --settle more (default 60)", &timeout},
        {"--settle", "grids judged after the first showing the box (default 100)", &settle},
        {"--box-min", "the static box's lower corner x,y,z (m)", &box_min},
        {"--box-max", "its upper corner x,y,z (m)", &box_max},
        {"--camera", "the camera's optical centre x,y,z (m)", &camera}},
-      "kestrel-test-local-map-check"};
-  return runtime::run_component(argc, argv, spec);
+      [&](runtime::Node& node) {
+        Options o;
+        o.timeout_s = kestrel::test::number_flag(timeout, "--timeout");
+        o.settle = static_cast<int>(kestrel::test::number_flag(settle, "--settle"));
+        o.box_min = parse3(box_min, "--box-min");
+        o.box_max = parse3(box_max, "--box-max");
+        o.camera = parse3(camera, "--camera");
+        return std::make_shared<Checker>(node, o);
+      });
 }

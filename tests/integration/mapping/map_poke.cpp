@@ -28,6 +28,7 @@
 #include "kestrel_msgs/msg/MapCommand.h"
 #include "kestrel_msgs/msg/Scan.h"
 #include "map_messages.hpp"
+#include "test_program.hpp"
 
 namespace {
 
@@ -213,14 +214,13 @@ class Poke {
 
 int main(int argc, char** argv) {
   std::string mode = "feed", save_path = "/tmp/kestrel-map-poke.bt";
-  runtime::ComponentSpec spec{
-      "test-map-poke", "Feeds kestrel-map good and bad input and judges its health (tests)",
-      [&](runtime::Node& node, const Config&) {
+  return kestrel::test::run_program(
+      argc, argv, "test-map-poke",
+      "Feeds kestrel-map good and bad input and judges its health (tests)",
+      {{"--mode", "feed (default) or prior", &mode},
+       {"--save-path", "where the good SAVE writes", &save_path}},
+      [&](runtime::Node& node) {
         if (mode != "feed" && mode != "prior") throw ConfigError("--mode " + mode + ": expected feed or prior");
         return std::make_shared<Poke>(node, mode == "prior", save_path);
-      },
-      false,
-      {{"--mode", "feed (default) or prior", &mode}, {"--save-path", "where the good SAVE writes", &save_path}},
-      "kestrel-test-map-poke"};
-  return runtime::run_component(argc, argv, spec);
+      });
 }

@@ -16,6 +16,7 @@
 #include "kestrel/runtime/pubsub.hpp"
 #include "kestrel/runtime/topics.hpp"
 #include "map_messages.hpp"
+#include "test_program.hpp"
 
 namespace {
 
@@ -117,15 +118,13 @@ class Feed {
 
 int main(int argc, char** argv) {
   std::string dir = "scans", count = "3", timeout = "30";
-  runtime::ComponentSpec spec{"test-scan-pcd-feed",
-                              "Feeds kestrel-scan-pcd known scans and checks its PCD files (tests)",
-                              [&](runtime::Node& node, const Config&) {
-                                return std::make_shared<Feed>(node, dir, std::stoi(count), std::stod(timeout));
-                              },
-                              false,
-                              {{"--dir", "kestrel-scan-pcd's --out-dir", &dir},
-                               {"--count", "scans to send", &count},
-                               {"--timeout-s", "give up after this long", &timeout}},
-                              "kestrel-test-scan-pcd-feed"};
-  return runtime::run_component(argc, argv, spec);
+  return kestrel::test::run_program(
+      argc, argv, "test-scan-pcd-feed",
+      "Feeds kestrel-scan-pcd known scans and checks its PCD files (tests)",
+      {{"--dir", "kestrel-scan-pcd's --out-dir", &dir},
+       {"--count", "scans to send", &count},
+       {"--timeout-s", "give up after this long", &timeout}},
+      [&](runtime::Node& node) {
+        return std::make_shared<Feed>(node, dir, std::stoi(count), std::stod(timeout));
+      });
 }

@@ -22,6 +22,7 @@
 #include "kestrel_msgs/msg/Scan.h"
 #include "map_messages.hpp"
 #include "truth_depth_feed.hpp"
+#include "test_program.hpp"
 
 namespace {
 
@@ -57,18 +58,16 @@ class TruthScanPublisher {
 int main(int argc, char** argv) {
   std::string sim_config = kestrel::find_config_dir() + "/sim.yaml";
   std::string sim_set;
-  runtime::ComponentSpec spec{
-      "test-truth-scan-pub", "Truth-fed perception/scan from kestrel-sim's depth and truth (tests)",
-      [&](runtime::Node& node, const Config&) {
+  return kestrel::test::run_program(
+      argc, argv, "test-truth-scan-pub",
+      "Truth-fed perception/scan from kestrel-sim's depth and truth (tests)",
+      {{"--sim-config", "kestrel-sim's parameter file (its camera: section gives the mount)", &sim_config},
+       {"--sim-set", "one override of that file, as kestrel-sim's --set (e.g. camera.extrinsic.translation_m=[0.1,0,1])",
+        &sim_set}},
+      [&](runtime::Node& node) {
         Config c = Config::from_file(sim_config);
         if (!sim_set.empty()) c.apply_override(sim_set);
         const sim::DepthCameraConfig camera = sim::DepthCameraConfig::from_config(c.child("camera"));
         return std::make_shared<TruthScanPublisher>(node, camera);
-      },
-      false,
-      {{"--sim-config", "kestrel-sim's parameter file (its camera: section gives the mount)", &sim_config},
-       {"--sim-set", "one override of that file, as kestrel-sim's --set (e.g. camera.extrinsic.translation_m=[0.1,0,1])",
-        &sim_set}},
-      "kestrel-test-truth-scan-pub"};
-  return runtime::run_component(argc, argv, spec);
+      });
 }

@@ -9,9 +9,9 @@
 #                                     NaN odometry, stamps backwards, odometry gaps, bad intrinsics
 #                                     (kestrel-test-perception-poke): counted, reported, survived
 kestrel_executable(NAME kestrel-test-perception-check SOURCES perception_check.cpp
-  LIBS kestrel_mapping_msgs kestrel_evaluation_msgs kestrel_test_wait kestrel_runtime spdlog::spdlog)
+  LIBS kestrel_test_program kestrel_mapping_msgs kestrel_evaluation_msgs kestrel_test_wait kestrel_runtime spdlog::spdlog)
 kestrel_executable(NAME kestrel-test-perception-poke SOURCES perception_poke.cpp
-  LIBS kestrel_test_wait kestrel_runtime spdlog::spdlog)
+  LIBS kestrel_test_program kestrel_test_wait kestrel_runtime spdlog::spdlog)
 
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
 kestrel_script_test(NAME integration_perception_sim DOMAIN 133 TIMEOUT 120

@@ -63,6 +63,7 @@
 #include "sensor_msgs/msg/CameraInfo.h"
 #include "sensor_msgs/msg/Image.h"
 #include "wait_until.hpp"
+#include "test_program.hpp"
 
 using namespace kestrel::runtime;
 namespace VC = kestrel_msgs::msg::VehicleCommand_Constants;
@@ -624,43 +625,32 @@ class Checker {
   std::thread thread_;
 };
 
-double parse(const std::string& s, const char* flag) {
-  try {
-    return std::stod(s);
-  } catch (const std::exception&) {
-    throw kestrel::ConfigError(std::string(flag) + " " + s + ": expected a number");
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string takeoff = "1.2", duration = "12", recall = "0.95", mean_err = "0.10", p95_err = "0.3", vel_err = "0.3",
               camera = "0.1,0.0,0.0";
-  ComponentSpec spec;
-  spec.name = "test-perception-check";
-  spec.binary = "kestrel-test-perception-check";
-  spec.summary = "Judges kestrel-perception's topics against sim/truth (integration test)";
-  spec.has_config = false;
-  spec.extra_flags = {{"--takeoff-m", "hover height; 0: stay on the ground (default 1.2)", &takeoff},
-                      {"--duration", "seconds of depth stamps watched while hovering (default 12)", &duration},
-                      {"--min-recall", "share of in-view agent-frames reported as dynamic (default 0.95)", &recall},
-                      {"--max-mean-error-m", "mean position error bound (default 0.10)", &mean_err},
-                      {"--max-p95-error-m", "95th percentile position error bound (default 0.3)", &p95_err},
-                      {"--max-velocity-error-mps", "mean steady velocity error bound (default 0.3)", &vel_err},
-                      {"--camera", "camera optical centre in the body frame x,y,z (default 0.1,0.0,0.0)", &camera}};
-  spec.start = [&](Node& node, const kestrel::Config&) {
-    Options o;
-    o.takeoff_m = parse(takeoff, "--takeoff-m");
-    o.duration_s = parse(duration, "--duration");
-    o.min_recall = parse(recall, "--min-recall");
-    o.max_mean_error_m = parse(mean_err, "--max-mean-error-m");
-    o.max_p95_error_m = parse(p95_err, "--max-p95-error-m");
-    o.max_velocity_error_mps = parse(vel_err, "--max-velocity-error-mps");
-    double x = 0, y = 0, z = 0;
-    if (std::sscanf(camera.c_str(), "%lf,%lf,%lf", &x, &y, &z) != 3) throw kestrel::ConfigError("--camera: expected x,y,z");
-    o.camera_translation_m = Eigen::Vector3d(x, y, z);
-    return std::make_shared<Checker>(node, o);
-  };
-  return run_component(argc, argv, spec);
+  return kestrel::test::run_program(
+      argc, argv, "test-perception-check",
+      "Judges kestrel-perception's topics against sim/truth (integration test)",
+      {{"--takeoff-m", "hover height; 0: stay on the ground (default 1.2)", &takeoff},
+       {"--duration", "seconds of depth stamps watched while hovering (default 12)", &duration},
+       {"--min-recall", "share of in-view agent-frames reported as dynamic (default 0.95)", &recall},
+       {"--max-mean-error-m", "mean position error bound (default 0.10)", &mean_err},
+       {"--max-p95-error-m", "95th percentile position error bound (default 0.3)", &p95_err},
+       {"--max-velocity-error-mps", "mean steady velocity error bound (default 0.3)", &vel_err},
+       {"--camera", "camera optical centre in the body frame x,y,z (default 0.1,0.0,0.0)", &camera}},
+      [&](Node& node) {
+        Options o;
+        o.takeoff_m = kestrel::test::number_flag(takeoff, "--takeoff-m");
+        o.duration_s = kestrel::test::number_flag(duration, "--duration");
+        o.min_recall = kestrel::test::number_flag(recall, "--min-recall");
+        o.max_mean_error_m = kestrel::test::number_flag(mean_err, "--max-mean-error-m");
+        o.max_p95_error_m = kestrel::test::number_flag(p95_err, "--max-p95-error-m");
+        o.max_velocity_error_mps = kestrel::test::number_flag(vel_err, "--max-velocity-error-mps");
+        double x = 0, y = 0, z = 0;
+        if (std::sscanf(camera.c_str(), "%lf,%lf,%lf", &x, &y, &z) != 3) throw kestrel::ConfigError("--camera: expected x,y,z");
+        o.camera_translation_m = Eigen::Vector3d(x, y, z);
+        return std::make_shared<Checker>(node, o);
+      });
 }

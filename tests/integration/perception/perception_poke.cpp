@@ -48,6 +48,7 @@
 #include "sensor_msgs/msg/Image.h"
 #include "health_topics.hpp"
 #include "wait_until.hpp"
+#include "test_program.hpp"
 
 using namespace kestrel::runtime;
 
@@ -419,11 +420,9 @@ class Poke {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ComponentSpec spec;
-  spec.name = "test-perception-poke";
-  spec.binary = "kestrel-test-perception-poke";
-  spec.summary = "Feeds kestrel-perception bad input and judges its health (integration test)";
-  spec.has_config = false;
-  spec.start = [](Node& node, const kestrel::Config&) { return std::make_shared<Poke>(node); };
-  return run_component(argc, argv, spec);
+  return kestrel::test::run_program(
+      argc, argv, "test-perception-poke",
+      "Feeds kestrel-perception bad input and judges its health (integration test)",
+      {},
+      [](Node& node) { return std::make_shared<Poke>(node); });
 }

@@ -65,6 +65,7 @@
 #include "kestrel_msgs/msg/VehicleStatus.h"
 #include "stale_window.hpp"
 #include "wait_until.hpp"
+#include "test_program.hpp"
 
 using namespace kestrel::runtime;
 namespace VC = kestrel_msgs::msg::VehicleCommand_Constants;
@@ -522,32 +523,30 @@ std::vector<Vector3d> parse_points(const std::string& s) {
 int main(int argc, char** argv) {
   std::string goals = "7,0,1.2", takeoff = "1.2", timeout = "25", band = "0.5,2.0", obstacles = "no",
               stale_leg = "0", stop_file;
-  ComponentSpec spec;
-  spec.name = "test-planner-flight";
-  spec.summary = "Flies kestrel-planner's goals through the stack's topics and judges them (integration test)";
-  spec.has_config = false;
-  spec.extra_flags = {{"--goals", "goals flown in turn, \"x,y,z;x,y,z\" (world, m)", &goals},
-                      {"--takeoff-m", "take-off altitude, m", &takeoff},
-                      {"--goal-timeout-s", "time to reach each goal, s", &timeout},
-                      {"--altitude-band", "the planner's altitude band \"min,max\", m", &band},
-                      {"--obstacles", "yes: perception/obstacles is published (trajectory stamps are checked)", &obstacles},
-                      {"--stale-leg", "the leg (1-based) during which the obstacles are stopped (0: none)", &stale_leg},
-                      {"--stop-file", "the file that stops kestrel-test-truth-perception-pub's obstacle lists", &stop_file}};
-  spec.start = [&](Node& node, const kestrel::Config&) {
-    Options o;
-    o.goals = parse_points(goals);
-    o.takeoff_m = std::stod(takeoff);
-    o.goal_timeout_s = std::stod(timeout);
-    const auto comma = band.find(',');
-    if (comma == std::string::npos) throw kestrel::ConfigError("--altitude-band: not min,max");
-    o.min_altitude_m = std::stod(band.substr(0, comma));
-    o.max_altitude_m = std::stod(band.substr(comma + 1));
-    o.obstacles = obstacles == "yes";
-    o.stale_leg = std::stoi(stale_leg);
-    o.stop_file = stop_file;
-    if (o.stale_leg > 0 && o.stop_file.empty()) throw kestrel::ConfigError("--stale-leg needs --stop-file");
-    if (!o.stop_file.empty()) std::filesystem::remove(o.stop_file);
-    return std::make_shared<Judge>(node, o);
-  };
-  return run_component(argc, argv, spec);
+  return kestrel::test::run_program(
+      argc, argv, "test-planner-flight",
+      "Flies kestrel-planner's goals through the stack's topics and judges them (integration test)",
+      {{"--goals", "goals flown in turn, \"x,y,z;x,y,z\" (world, m)", &goals},
+       {"--takeoff-m", "take-off altitude, m", &takeoff},
+       {"--goal-timeout-s", "time to reach each goal, s", &timeout},
+       {"--altitude-band", "the planner's altitude band \"min,max\", m", &band},
+       {"--obstacles", "yes: perception/obstacles is published (trajectory stamps are checked)", &obstacles},
+       {"--stale-leg", "the leg (1-based) during which the obstacles are stopped (0: none)", &stale_leg},
+       {"--stop-file", "the file that stops kestrel-test-truth-perception-pub's obstacle lists", &stop_file}},
+      [&](Node& node) {
+        Options o;
+        o.goals = parse_points(goals);
+        o.takeoff_m = std::stod(takeoff);
+        o.goal_timeout_s = std::stod(timeout);
+        const auto comma = band.find(',');
+        if (comma == std::string::npos) throw kestrel::ConfigError("--altitude-band: not min,max");
+        o.min_altitude_m = std::stod(band.substr(0, comma));
+        o.max_altitude_m = std::stod(band.substr(comma + 1));
+        o.obstacles = obstacles == "yes";
+        o.stale_leg = std::stoi(stale_leg);
+        o.stop_file = stop_file;
+        if (o.stale_leg > 0 && o.stop_file.empty()) throw kestrel::ConfigError("--stale-leg needs --stop-file");
+        if (!o.stop_file.empty()) std::filesystem::remove(o.stop_file);
+        return std::make_shared<Judge>(node, o);
+      });
 }

@@ -44,6 +44,7 @@
 #include "stale_window.hpp"
 #include "wall_world.hpp"
 #include "wait_until.hpp"
+#include "test_program.hpp"
 
 using namespace kestrel::runtime;
 namespace PS = kestrel_msgs::msg::PlannerStatus_Constants;
@@ -352,10 +353,9 @@ class Poke {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ComponentSpec spec;
-  spec.name = "test-planner-poke";
-  spec.summary = "Feeds kestrel-planner good and bad input and judges its answers (integration test)";
-  spec.has_config = false;
-  spec.start = [](Node& node, const kestrel::Config&) { return std::make_shared<Poke>(node); };
-  return run_component(argc, argv, spec);
+  return kestrel::test::run_program(
+      argc, argv, "test-planner-poke",
+      "Feeds kestrel-planner good and bad input and judges its answers (integration test)",
+      {},
+      [](Node& node) { return std::make_shared<Poke>(node); });
 }

@@ -35,6 +35,7 @@
 #include "kestrel_msgs/msg/Scan.h"
 #include "map_messages.hpp"
 #include "truth_depth_feed.hpp"
+#include "test_program.hpp"
 
 namespace {
 
@@ -99,25 +100,23 @@ class TruthPerception {
 int main(int argc, char** argv) {
   std::string sim_config = kestrel::find_config_dir() + "/sim.yaml";
   std::string scenario, seed, inflation = "0.2", stop_file;
-  runtime::ComponentSpec spec;
-  spec.name = "test-truth-perception-pub";
-  spec.summary = "Truth-fed perception/scan and perception/obstacles at kestrel-sim's depth stamps (tests)";
-  spec.has_config = false;
-  spec.extra_flags = {{"--scenario", "kestrel-sim's scenario (name or file)", &scenario},
-                      {"--seed", "kestrel-sim's seed (default: the scenario's)", &seed},
-                      {"--sim-config", "kestrel-sim's parameter file (its camera: section gives the mount)", &sim_config},
-                      {"--inflation-m", "inflation_m of every obstacle (perception's output.inflation_m), m", &inflation},
-                      {"--stop-file", "publish no obstacle list while this file exists", &stop_file}};
-  spec.start = [&](runtime::Node& node, const Config&) {
-    if (scenario.empty()) throw ConfigError("--scenario is required");
-    Options o;
-    o.scenario = scenario;
-    if (!seed.empty() && seed != "0") o.seed = static_cast<uint32_t>(std::stoul(seed));
-    o.inflation_m = std::stod(inflation);
-    o.stop_file = stop_file;
-    Config c = Config::from_file(sim_config);
-    const sim::DepthCameraConfig camera = sim::DepthCameraConfig::from_config(c.child("camera"));
-    return std::make_shared<TruthPerception>(node, camera, o);
-  };
-  return runtime::run_component(argc, argv, spec);
+  return kestrel::test::run_program(
+      argc, argv, "test-truth-perception-pub",
+      "Truth-fed perception/scan and perception/obstacles at kestrel-sim's depth stamps (tests)",
+      {{"--scenario", "kestrel-sim's scenario (name or file)", &scenario},
+       {"--seed", "kestrel-sim's seed (default: the scenario's)", &seed},
+       {"--sim-config", "kestrel-sim's parameter file (its camera: section gives the mount)", &sim_config},
+       {"--inflation-m", "inflation_m of every obstacle (perception's output.inflation_m), m", &inflation},
+       {"--stop-file", "publish no obstacle list while this file exists", &stop_file}},
+      [&](runtime::Node& node) {
+        if (scenario.empty()) throw ConfigError("--scenario is required");
+        Options o;
+        o.scenario = scenario;
+        if (!seed.empty() && seed != "0") o.seed = static_cast<uint32_t>(std::stoul(seed));
+        o.inflation_m = std::stod(inflation);
+        o.stop_file = stop_file;
+        Config c = Config::from_file(sim_config);
+        const sim::DepthCameraConfig camera = sim::DepthCameraConfig::from_config(c.child("camera"));
+        return std::make_shared<TruthPerception>(node, camera, o);
+      });
 }

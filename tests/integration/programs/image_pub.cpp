@@ -18,6 +18,7 @@
 #include "kestrel_msgs/msg/Health.h"
 #include "sensor_msgs/msg/Image.h"
 #include "test_image.hpp"
+#include "test_program.hpp"
 
 using namespace kestrel::runtime;
 
@@ -98,19 +99,18 @@ struct ImagePublisher {
 
 int main(int argc, char** argv) {
   std::string frames = "300", rate = "30", width = "848", height = "480", match_timeout = "20", wait_reader;
-  ComponentSpec spec{"test-image-pub", "Publishes synthetic depth frames for transport tests",
-                     [&](Node& node, const kestrel::Config&) {
-                       return std::make_shared<ImagePublisher>(node, std::stoi(frames), std::stod(rate),
-                                                               std::stoul(width), std::stoul(height),
-                                                               std::stod(match_timeout), wait_reader);
-                     },
-                     false,
-                     {{"--frames", "frames to send", &frames},
-                      {"--rate-hz", "frames per second", &rate},
-                      {"--width", "image width", &width},
-                      {"--height", "image height", &height},
-                      {"--match-timeout", "seconds to wait for a subscriber (and for it to leave at the end)", &match_timeout},
-                      {"--wait-reader", "component whose health must report image_publishers_matched first", &wait_reader}},
-      "kestrel-test-image-pub"};
-  return run_component(argc, argv, spec);
+  return kestrel::test::run_program(
+      argc, argv, "test-image-pub",
+      "Publishes synthetic depth frames for transport tests",
+      {{"--frames", "frames to send", &frames},
+       {"--rate-hz", "frames per second", &rate},
+       {"--width", "image width", &width},
+       {"--height", "image height", &height},
+       {"--match-timeout", "seconds to wait for a subscriber (and for it to leave at the end)", &match_timeout},
+       {"--wait-reader", "component whose health must report image_publishers_matched first", &wait_reader}},
+      [&](Node& node) {
+        return std::make_shared<ImagePublisher>(node, std::stoi(frames), std::stod(rate),
+                                                std::stoul(width), std::stoul(height),
+                                                std::stod(match_timeout), wait_reader);
+      });
 }

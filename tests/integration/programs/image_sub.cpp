@@ -21,6 +21,7 @@
 #include "kestrel/runtime/pubsub.hpp"
 #include "sensor_msgs/msg/Image.h"
 #include "test_image.hpp"
+#include "test_program.hpp"
 
 using namespace kestrel::runtime;
 
@@ -107,14 +108,13 @@ struct ImageSubscriber {
 
 int main(int argc, char** argv) {
   std::string frames = "300", idle_timeout = "15", json;
-  ComponentSpec spec{"test-image-sub", "Receives and verifies synthetic depth frames",
-                     [&](Node& node, const kestrel::Config&) {
-                       return std::make_shared<ImageSubscriber>(node, std::stoi(frames), std::stod(idle_timeout), json);
-                     },
-                     false,
-                     {{"--frames", "frames expected", &frames},
-                      {"--idle-timeout", "give up after this many seconds without a frame", &idle_timeout},
-                      {"--json", "write a JSON summary here", &json}},
-      "kestrel-test-image-sub"};
-  return run_component(argc, argv, spec);
+  return kestrel::test::run_program(
+      argc, argv, "test-image-sub",
+      "Receives and verifies synthetic depth frames",
+      {{"--frames", "frames expected", &frames},
+       {"--idle-timeout", "give up after this many seconds without a frame", &idle_timeout},
+       {"--json", "write a JSON summary here", &json}},
+      [&](Node& node) {
+        return std::make_shared<ImageSubscriber>(node, std::stoi(frames), std::stod(idle_timeout), json);
+      });
 }

@@ -12,5 +12,5 @@ kestrel_benchmark(NAME kestrel-bench-planner
 # kestrel-bench-goal-latency: a running kestrel-planner's goal -> first trajectory, p50/p99 against
 # its own replan time in the same run (launch: goal_latency.yaml). Never run by ctest.
 kestrel_benchmark(NAME kestrel-bench-goal-latency SOURCES goal_latency_main.cpp
-  LIBS kestrel_mapping_msgs kestrel_test_wait kestrel_runtime kestrel_common spdlog::spdlog)
+  LIBS kestrel_test_program kestrel_mapping_msgs kestrel_test_wait kestrel_runtime kestrel_common spdlog::spdlog)
 target_include_directories(kestrel-bench-goal-latency PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration/planner)

@@ -40,6 +40,7 @@
 #include "recording.hpp"
 #include "wait_until.hpp"
 #include "wall_world.hpp"
+#include "test_program.hpp"
 
 using namespace kestrel::runtime;
 using Eigen::Vector3d;
@@ -172,17 +173,14 @@ class GoalLatency {
 
 int main(int argc, char** argv) {
   std::string goals = "40", out = "build/bench/goal_latency.json";
-  ComponentSpec spec;
-  spec.name = "bench-goal-latency";
-  spec.binary = "kestrel-bench-goal-latency";
-  spec.summary = "Goal -> first trajectory of a running kestrel-planner, p50/p99 against its replan time (benchmark)";
-  spec.has_config = false;
-  spec.extra_flags = {{"--goals", "goals sent, one at a time (default 40)", &goals},
-                      {"--out", "JSON result file (default build/bench/goal_latency.json; empty: none)", &out}};
-  spec.start = [&](Node& node, const kestrel::Config&) {
-    const int n = std::stoi(goals);
-    if (n < 1) throw kestrel::ConfigError("--goals: at least 1");
-    return std::make_shared<GoalLatency>(node, n, out);
-  };
-  return run_component(argc, argv, spec);
+  return kestrel::test::run_program(
+      argc, argv, "bench-goal-latency",
+      "Goal -> first trajectory of a running kestrel-planner, p50/p99 against its replan time (benchmark)",
+      {{"--goals", "goals sent, one at a time (default 40)", &goals},
+       {"--out", "JSON result file (default build/bench/goal_latency.json; empty: none)", &out}},
+      [&](Node& node) {
+        const int n = std::stoi(goals);
+        if (n < 1) throw kestrel::ConfigError("--goals: at least 1");
+        return std::make_shared<GoalLatency>(node, n, out);
+      });
 }
