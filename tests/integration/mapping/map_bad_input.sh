@@ -8,30 +8,20 @@
 set -uo pipefail
 bin=${KESTREL_BIN_DIR:?}
 . "$(cd "$(dirname "$0")/.." && pwd)/wait.sh"
-tmp=$(mktemp -d)
-trap 'kill $(jobs -p) 2>/dev/null; rm -rf "$tmp"' EXIT
-fail=0
-ok() { echo "ok   $*"; }
-bad() { echo "FAIL $*"; fail=1; }
+. "$(cd "$(dirname "$0")/.." && pwd)/checks.sh"
 
 echo "== unreadable prior maps are refused at start-up"
 printf 'not an octree at all\n' > "$tmp/garbage.bt"
 for prior in "$tmp/garbage.bt" "$tmp/missing.bt"; do
-  err=$("$bin/kestrel-map" --name map-prior-test --set "persistence.prior_map=$prior" --set persistence.save_on_exit=false 2>&1 >/dev/null)
-  code=$?
-  lines=$(grep -c . <<<"$err")
-  if [ "$code" -eq 2 ] && [ "$lines" -eq 1 ] && grep -qF "$prior" <<<"$err"; then
-    ok "prior $(basename "$prior"): exit 2, one line: $err"
-  else
-    bad "prior $(basename "$prior"): exit $code, $lines lines: $err"
-  fi
+  refused_naming "$prior" "prior $(basename "$prior")" "$bin/kestrel-map" --name map-prior-test \
+    --set "persistence.prior_map=$prior" --set persistence.save_on_exit=false
 done
 
 echo "== bad input while running"
 "$bin/kestrel-map" --set "persistence.save_path=$tmp/exit.bt" > "$tmp/map.log" 2>&1 &
 map_pid=$!
 "$bin/kestrel-test-map-poke" --save-path "$tmp/command.bt" || fail=1
-kill -0 $map_pid 2>/dev/null && ok "kestrel-map still running" || bad "kestrel-map died"
+still_running $map_pid kestrel-map
 
 echo "== SIGUSR1 saves to persistence.save_path"
 kill -USR1 $map_pid
@@ -41,10 +31,7 @@ wait_for 30 "kestrel-map to log the SIGUSR1 save" has_line "$tmp/map.log" "SIGUS
 rm -f "$tmp/exit.bt"
 
 echo "== SIGTERM: clean stop and the exit save"
-kill -TERM $map_pid
-wait $map_pid
-code=$?
-[ "$code" -eq 0 ] && ok "exit code 0" || bad "exit code $code"
+stops_cleanly $map_pid
 [ -s "$tmp/exit.bt" ] && ok "saved at exit ($(stat -c %s "$tmp/exit.bt") bytes)" || bad "no save at exit"
 grep -q "SIGUSR1: wrote\|SIGUSR1: saved\|SIGUSR1" "$tmp/map.log" || bad "no SIGUSR1 line in the log"
 
@@ -54,5 +41,4 @@ map_pid=$!
 "$bin/kestrel-test-map-poke" --mode prior || fail=1
 kill -TERM $map_pid
 wait $map_pid || bad "second kestrel-map exited non-zero"
-[ $fail -eq 0 ] || { echo "--- kestrel-map log"; cat "$tmp/map.log"; }
-exit $fail
+finish kestrel-map "$tmp/map.log"

@@ -9,26 +9,14 @@
 set -uo pipefail
 bin=${KESTREL_BIN_DIR:?}
 src=${KESTREL_SOURCE_DIR:?}
-tmp=$(mktemp -d)
-trap 'kill $(jobs -p) 2>/dev/null; rm -rf "$tmp"' EXIT
-fail=0
-ok() { echo "ok   $*"; }
-bad() { echo "FAIL $*"; fail=1; }
+. "$(cd "$(dirname "$0")/.." && pwd)/checks.sh"
 
 echo "== configuration errors stop start-up, naming the key"
 cp "$src/config/perception.yaml" "$tmp/unknown_key.yaml"
 printf 'classify_extra: 1\n' >> "$tmp/unknown_key.yaml"
 check_config() {  # key-to-find, then the arguments
   local key=$1; shift
-  local err code lines
-  err=$(timeout 20 "$bin/kestrel-perception" --name perception-config-test "$@" 2>&1 >/dev/null)
-  code=$?
-  lines=$(grep -c . <<<"$err")
-  if [ "$code" -eq 2 ] && [ "$lines" -eq 1 ] && grep -qF "$key" <<<"$err"; then
-    ok "$*: exit 2, one line: $err"
-  else
-    bad "$*: exit $code, $lines lines (want 2, 1 naming $key): $err"
-  fi
+  refused_naming "$key" "$*" timeout 20 "$bin/kestrel-perception" --name perception-config-test "$@"
 }
 check_config "classify.votes_rel" --set classify.votes_rel=1.5
 check_config "cluster.eps_m" --set cluster.eps_m=0.05
@@ -41,13 +29,9 @@ echo "== bad input while running"
 "$bin/kestrel-perception" > "$tmp/perception.log" 2>&1 &
 pid=$!
 "$bin/kestrel-test-perception-poke" || fail=1
-if kill -0 $pid 2>/dev/null; then ok "kestrel-perception still running"; else bad "kestrel-perception died"; fi
+still_running $pid kestrel-perception
 
 echo "== SIGTERM: clean stop"
-kill -TERM $pid
-wait $pid
-code=$?
-[ "$code" -eq 0 ] && ok "exit code 0" || bad "exit code $code"
+stops_cleanly $pid
 grep -q "at exit:" "$tmp/perception.log" && ok "$(grep -o 'at exit:.*' "$tmp/perception.log" | head -c 300)" || bad "no exit summary in the log"
-[ $fail -eq 0 ] || { echo "--- kestrel-perception log"; cat "$tmp/perception.log"; }
-exit $fail
+finish kestrel-perception "$tmp/perception.log"
