@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "kestrel/common/hash.hpp"
+
 namespace kestrel::evaluation {
 namespace {
 
@@ -14,14 +16,6 @@ constexpr int kKeyOffset = 1 << (kKeyBits - 1);  // keys in [-2^20, 2^20): +-100
 std::uint64_t pack(const Eigen::Vector3i& k) {
   return static_cast<std::uint64_t>(k.x() + kKeyOffset) | (static_cast<std::uint64_t>(k.y() + kKeyOffset) << kKeyBits) |
          (static_cast<std::uint64_t>(k.z() + kKeyOffset) << (2 * kKeyBits));
-}
-
-std::uint64_t mix(std::uint64_t x) {  // SplitMix64's finaliser
-  x ^= x >> 30;
-  x *= 0xbf58476d1ce4e5b9ULL;
-  x ^= x >> 27;
-  x *= 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
 }
 
 }  // namespace
@@ -51,7 +45,7 @@ std::uint32_t DepthScanBuilder::cell_of(const Eigen::Vector3i& key) {
     std::vector<std::uint32_t> used;
     used.reserve(used_slots_.size());
     for (std::uint32_t s : used_slots_) {
-      std::size_t i = mix(slot_keys_[s]) & mask;
+      std::size_t i = splitmix64_mix(slot_keys_[s]) & mask;
       while (keys[i] != 0) i = (i + 1) & mask;
       keys[i] = slot_keys_[s];
       cells[i] = slot_cells_[s];
@@ -63,7 +57,7 @@ std::uint32_t DepthScanBuilder::cell_of(const Eigen::Vector3i& key) {
   }
   const std::uint64_t k = pack(key) + 1;
   const std::size_t mask = slot_keys_.size() - 1;
-  std::size_t i = mix(k) & mask;
+  std::size_t i = splitmix64_mix(k) & mask;
   while (slot_keys_[i] != 0) {
     if (slot_keys_[i] == k) return slot_cells_[i];
     i = (i + 1) & mask;

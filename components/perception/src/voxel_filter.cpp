@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "kestrel/common/hash.hpp"
+
 namespace kestrel::perception {
 namespace {
 
@@ -13,14 +15,6 @@ constexpr std::int64_t kOffset = 1 << 20;
 inline std::uint64_t pack(std::int64_t ix, std::int64_t iy, std::int64_t iz) {
   return (static_cast<std::uint64_t>(ix + kOffset) << 42) | (static_cast<std::uint64_t>(iy + kOffset) << 21) |
          static_cast<std::uint64_t>(iz + kOffset);
-}
-
-inline std::uint64_t mix(std::uint64_t k) {  // splitmix64 finaliser
-  k ^= k >> 30;
-  k *= 0xbf58476d1ce4e5b9ULL;
-  k ^= k >> 27;
-  k *= 0x94d049bb133111ebULL;
-  return k ^ (k >> 31);
 }
 
 }  // namespace
@@ -61,7 +55,7 @@ void VoxelFilter::filter(const std::vector<Eigen::Vector3f>& points, std::vector
     if (key == last_key) {
       cell = last_cell;
     } else {
-      std::size_t s = mix(key) & mask;
+      std::size_t s = splitmix64_mix(key) & mask;
       while (true) {
         Slot& slot = table_[s];
         if (slot.generation != generation_) {

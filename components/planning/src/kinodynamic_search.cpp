@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "kestrel/common/hash.hpp"
 #include "primitive_checker.hpp"
 
 namespace kestrel::planning {
@@ -15,15 +16,6 @@ namespace {
 
 void require(bool ok, const char* field, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("KinodynamicSearchConfig.") + field + ": " + what);
-}
-
-uint64_t mix(uint64_t x) {  // splitmix64 finaliser
-  x ^= x >> 30;
-  x *= 0xbf58476d1ce4e5b9ULL;
-  x ^= x >> 27;
-  x *= 0x94d049bb133111ebULL;
-  x ^= x >> 31;
-  return x;
 }
 
 }  // namespace
@@ -93,13 +85,13 @@ struct KinodynamicSearch::Impl {
     }
   }
   int find(uint64_t key) const {
-    for (uint64_t h = mix(key) & mask;; h = (h + 1) & mask) {
+    for (uint64_t h = splitmix64_mix(key) & mask;; h = (h + 1) & mask) {
       if (slot_gen[h] != generation) return -1;
       if (slot_key[h] == key) return slot_node[h];
     }
   }
   void insert(uint64_t key, int node) {
-    for (uint64_t h = mix(key) & mask;; h = (h + 1) & mask) {
+    for (uint64_t h = splitmix64_mix(key) & mask;; h = (h + 1) & mask) {
       if (slot_gen[h] != generation || slot_key[h] == key) {
         slot_gen[h] = generation;
         slot_key[h] = key;
