@@ -2,7 +2,7 @@
 # profile, typed pub/sub on the topic registry, parameters, health, the component entry point.
 kestrel_library(NAME kestrel_runtime
   SOURCES src/participant.cpp src/type_support.cpp src/endpoint.cpp src/node.cpp src/health.cpp
-          src/health_publisher.cpp src/qos.cpp src/topics.cpp src/convert.cpp src/discovery.cpp
+          src/health_publisher.cpp src/qos.cpp src/topics.cpp src/convert.cpp src/depth_image.cpp src/discovery.cpp
           src/component.cpp
   PUBLIC_LIBS kestrel_common kestrel_msgs Threads::Threads
   PRIVATE_LIBS spdlog::spdlog CLI11::CLI11)

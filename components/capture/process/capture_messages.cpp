@@ -1,38 +1,19 @@
 #include "capture_messages.hpp"
 
-#include <cstring>
 
 #include "kestrel/runtime/convert.hpp"
+#include "kestrel/runtime/depth_image.hpp"
 
 namespace kestrel::capture::process {
 
 void fill_image(const DepthFrame& frame, const std::string& frame_id, sensor_msgs::msg::Image* msg) {
   const PinholeCamera& c = frame.camera.pinhole;
-  msg->header().stamp(runtime::to_time_msg(frame.stamp_ns));
-  msg->header().frame_id(frame_id);
-  msg->height(static_cast<uint32_t>(c.height));
-  msg->width(static_cast<uint32_t>(c.width));
-  msg->encoding("16UC1");
-  msg->is_bigendian(0);
-  msg->step(static_cast<uint32_t>(c.width * 2));
-  auto& data = msg->data();
-  data.resize(frame.depth_mm.size() * 2);
-  std::memcpy(data.data(), frame.depth_mm.data(), data.size());
+  runtime::fill_depth_image(frame.depth_mm, c.width, c.height, frame.stamp_ns, frame_id, msg);
 }
 
 sensor_msgs::msg::CameraInfo make_camera_info(const CameraModel& camera, int64_t stamp_ns, const std::string& frame_id) {
-  const PinholeCamera& c = camera.pinhole;
-  sensor_msgs::msg::CameraInfo info;
-  info.header().stamp(runtime::to_time_msg(stamp_ns));
-  info.header().frame_id(frame_id);
-  info.height(static_cast<uint32_t>(c.height));
-  info.width(static_cast<uint32_t>(c.width));
-  info.distortion_model(camera.distortion_model);
-  info.d(std::vector<double>(camera.distortion.begin(), camera.distortion.end()));
-  info.k({c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1});
-  info.r({1, 0, 0, 0, 1, 0, 0, 0, 1});
-  info.p({c.fx, 0, c.cx, 0, 0, c.fy, c.cy, 0, 0, 0, 1, 0});
-  return info;
+  return runtime::make_camera_info(camera.pinhole, stamp_ns, frame_id, camera.distortion_model,
+                                   std::vector<double>(camera.distortion.begin(), camera.distortion.end()));
 }
 
 nav_msgs::msg::Odometry make_odometry(const PoseSample& p) {

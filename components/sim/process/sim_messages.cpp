@@ -1,8 +1,8 @@
 #include "sim_messages.hpp"
 
-#include <cstring>
 
 #include "kestrel/runtime/convert.hpp"
+#include "kestrel/runtime/depth_image.hpp"
 
 namespace kestrel::sim {
 
@@ -11,31 +11,11 @@ using runtime::to_time_msg;
 using runtime::to_vector3;
 
 void fill_depth_image(const DepthFrame& frame, int64_t stamp_ns, sensor_msgs::msg::Image* msg) {
-  msg->header().stamp(to_time_msg(stamp_ns));
-  msg->header().frame_id(kCameraFrame);
-  msg->height(static_cast<uint32_t>(frame.height));
-  msg->width(static_cast<uint32_t>(frame.width));
-  msg->encoding("16UC1");
-  msg->is_bigendian(0);
-  msg->step(static_cast<uint32_t>(frame.width * 2));
-  auto& data = msg->data();
-  data.resize(frame.depth_mm.size() * 2);
-  // x86-64 and aarch64 are little endian, as the message says.
-  std::memcpy(data.data(), frame.depth_mm.data(), data.size());
+  runtime::fill_depth_image(frame.depth_mm, frame.width, frame.height, stamp_ns, kCameraFrame, msg);
 }
 
 sensor_msgs::msg::CameraInfo make_camera_info(const PinholeCamera& c, int64_t stamp_ns) {
-  sensor_msgs::msg::CameraInfo info;
-  info.header().stamp(to_time_msg(stamp_ns));
-  info.header().frame_id(kCameraFrame);
-  info.height(static_cast<uint32_t>(c.height));
-  info.width(static_cast<uint32_t>(c.width));
-  info.distortion_model("plumb_bob");
-  info.d({0.0, 0.0, 0.0, 0.0, 0.0});
-  info.k({c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1});
-  info.r({1, 0, 0, 0, 1, 0, 0, 0, 1});
-  info.p({c.fx, 0, c.cx, 0, 0, c.fy, c.cy, 0, 0, 0, 1, 0});
-  return info;
+  return runtime::make_camera_info(c, stamp_ns, kCameraFrame, "plumb_bob", {0.0, 0.0, 0.0, 0.0, 0.0});
 }
 
 void fill_truth(const World& world, const TruthSample& s, double vehicle_radius_m, const std::string& scenario,
