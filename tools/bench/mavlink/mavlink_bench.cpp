@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "block_timing.hpp"
 #include "kestrel/common/json.hpp"
 #include "kestrel/common/stats.hpp"
 #include "kestrel/mavlink/crc.hpp"
@@ -18,24 +19,11 @@
 #include "kestrel/mavlink/parser.hpp"
 
 namespace km = kestrel::mavlink;
-using Clock = std::chrono::steady_clock;
+using kestrel::bench::time_blocks;
 
 namespace {
 
 volatile std::uint64_t g_sink = 0;  // keeps the optimiser from deleting the work
-
-template <class F>
-kestrel::Percentiles time_blocks(int blocks, double per_block_units, F&& work) {
-  std::vector<double> ns_per_unit;
-  work();  // warm-up
-  for (int b = 0; b < blocks; ++b) {
-    const auto t0 = Clock::now();
-    work();
-    const double ns = std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
-    ns_per_unit.push_back(ns / per_block_units);
-  }
-  return kestrel::summarize(ns_per_unit);
-}
 
 km::Odometry sample_odometry(int i) {
   km::Odometry o;

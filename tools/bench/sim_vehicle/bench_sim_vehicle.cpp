@@ -12,6 +12,7 @@
 #include <cstring>
 #include <vector>
 
+#include "block_timing.hpp"
 #include "kestrel/common/json.hpp"
 #include "kestrel/common/stats.hpp"
 #include "kestrel/mavlink/enums.hpp"
@@ -21,25 +22,13 @@
 
 namespace ks = kestrel::sim;
 namespace km = kestrel::mavlink;
-using Clock = std::chrono::steady_clock;
+using kestrel::bench::time_blocks;
 
 namespace {
 
 constexpr double kDt = 0.002;
 constexpr int kStepsPerBlock = 5000;  // 10 simulated seconds
 volatile double g_sink = 0.0;
-
-template <class F>
-kestrel::Percentiles time_blocks(int blocks, double units_per_block, F&& work) {
-  std::vector<double> ns_per_unit;
-  work();  // warm-up
-  for (int b = 0; b < blocks; ++b) {
-    const auto t0 = Clock::now();
-    work();
-    ns_per_unit.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / units_per_block);
-  }
-  return kestrel::summarize(ns_per_unit);
-}
 
 ks::TrajectorySetpoint circle(double t) {
   const double r = 2.0, w = 0.75;
