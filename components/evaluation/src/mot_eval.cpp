@@ -6,6 +6,9 @@
 
 namespace kestrel::evaluation {
 
+// One function (86 lines) on purpose: CLEAR-MOT's per-frame steps (1. keep last frame's
+// correspondences, 2. greedy nearest pairs, 3. count) all read and write the same two
+// correspondence vectors, and the order of the steps is the metric's definition.
 std::vector<std::uint32_t> MotEvaluator::add_frame(const std::vector<TruthAgent>& agents,
                                                    const std::vector<Hypothesis>& hyps, FrameMatch* match) {
   ++frames_;

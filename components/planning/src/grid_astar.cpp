@@ -6,6 +6,9 @@
 
 namespace kestrel::planning {
 
+// One function (84 lines): a textbook A* (window, open list, expansion over 26 neighbours,
+// path back-tracking) whose loop shares the window's flat index arrays; it reads as the
+// algorithm does.
 bool GridAstar::search(const mapping::LocalGrid& grid, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                        double margin_m, bool unknown_is_occupied, int max_expansions,
                        std::vector<Eigen::Vector3d>* path) {

@@ -109,6 +109,10 @@ void PositionController::reset() {
   held_yaw_rad_ = kAbsent;
 }
 
+// One function (95 lines) on purpose: the cascade (position P -> velocity PID -> acceleration
+// limits -> thrust and saturation -> anti-windup -> yaw) reads top to bottom as PX4's does, and
+// its stages share the intermediate setpoints, the pre-limit acceleration and the saturation
+// flags that the anti-windup needs; split, each stage would take and return most of them.
 bool PositionController::update(const ControllerInput& state, const TrajectorySetpoint& sp, double dt_s,
                                 ControllerOutput& out) {
   if (!(dt_s > 0.0)) throw std::invalid_argument("position controller: dt must be positive");
