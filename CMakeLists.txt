@@ -29,7 +29,7 @@ add_subdirectory(idl)
 
 # Components in dependency order. Each is a plain C++ library (no DDS) plus a
 # thin process; only components/runtime includes Fast DDS headers.
-set(KESTREL_COMPONENTS common runtime mavlink trajectory sim perception mapping planning fc_bridge capture mission evaluation cli)
+set(KESTREL_COMPONENTS common runtime recording mavlink trajectory sim perception mapping planning fc_bridge capture mission evaluation cli)
 foreach(component IN LISTS KESTREL_COMPONENTS)
   if(EXISTS ${CMAKE_SOURCE_DIR}/components/${component}/CMakeLists.txt)
     add_subdirectory(components/${component})

@@ -23,6 +23,13 @@ target_include_directories(kestrel_opencv_draw SYSTEM INTERFACE ${KESTREL_OPENCV
 target_link_libraries(kestrel_opencv_draw INTERFACE
   ${KESTREL_OPENCV_IMGCODECS} ${KESTREL_OPENCV_IMGPROC} ${KESTREL_OPENCV_CORE})
 
+# MCAP recordings: chunk compression (zstd, lz4) and CRC-32 (zlib). Debian's liblz4-dev ships no
+# CMake package, so both compressors are found through pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(KESTREL_ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(KESTREL_LZ4 REQUIRED IMPORTED_TARGET liblz4)
+find_package(ZLIB REQUIRED)
+
 if(KESTREL_BUILD_TESTS)
   find_package(GTest REQUIRED)
   find_program(KESTREL_NODE node)
