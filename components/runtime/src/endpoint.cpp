@@ -10,6 +10,7 @@
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <spdlog/spdlog.h>
 
+#include "endpoint_qos.hpp"
 #include "kestrel/runtime/node.hpp"
 #include "participant.hpp"
 #include "type_support.hpp"
@@ -17,27 +18,6 @@
 namespace kestrel::runtime::detail {
 
 using namespace eprosima::fastdds::dds;
-
-namespace {
-
-int64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t) {
-  return static_cast<int64_t>(t.seconds()) * 1000000000LL + static_cast<int64_t>(t.nanosec());
-}
-
-template <class EndpointQos>
-void apply(const Qos& q, EndpointQos* qos) {
-  qos->reliability().kind =
-      q.reliability == Qos::Reliability::Reliable ? RELIABLE_RELIABILITY_QOS : BEST_EFFORT_RELIABILITY_QOS;
-  qos->durability().kind =
-      q.durability == Qos::Durability::TransientLocal ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
-  qos->history().kind = KEEP_LAST_HISTORY_QOS;
-  qos->history().depth = q.depth;
-  // Kestrel's types are unbounded (strings, sequences): samples are sized per write.
-  qos->endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
-  qos->data_sharing().off();
-}
-
-}  // namespace
 
 class Writer {
  public:

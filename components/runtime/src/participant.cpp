@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "raw_type.hpp"
 #include "type_support.hpp"
 
 namespace kestrel::runtime::detail {
@@ -139,20 +140,28 @@ Participant::~Participant() {
   }
 }
 
-TypeSupport Participant::type(const TopicInfo& info) {
+TypeSupport Participant::type(const TopicInfo& info, bool raw) {
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = types_.find(info.dds_type_name);
-  if (it != types_.end()) return it->second;
-  TypeSupport ts = make_type_support(info.dds_type_name);
+  if (it != types_.end()) {
+    if (raw_[info.dds_type_name] != raw) {
+      throw std::runtime_error("type " + info.dds_type_name + " is already used " + (raw ? "typed" : "raw") +
+                               " on this participant: a " + (raw ? "raw" : "typed") +
+                               " endpoint for it needs a node of its own");
+    }
+    return it->second;
+  }
+  TypeSupport ts = raw ? TypeSupport(new RawType(info.dds_type_name)) : make_type_support(info.dds_type_name);
   if (ts.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("cannot register type " + info.dds_type_name);
   }
   types_.emplace(info.dds_type_name, ts);
+  raw_[info.dds_type_name] = raw;
   return ts;
 }
 
-eprosima::fastdds::dds::Topic* Participant::topic(const TopicInfo& info) {
-  type(info);
+eprosima::fastdds::dds::Topic* Participant::topic(const TopicInfo& info, bool raw) {
+  type(info, raw);
   std::lock_guard<std::mutex> lock(mutex_);
   const std::string name = wire_name(vehicle_, info.name);
   auto it = topics_.find(name);

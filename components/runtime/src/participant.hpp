@@ -31,9 +31,10 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant* dds() { return participant_; }
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
-  // The topic on the wire (rt/<vehicle>/<name>), its type registered on first use.
-  eprosima::fastdds::dds::Topic* topic(const TopicInfo& info);
-  eprosima::fastdds::dds::TypeSupport type(const TopicInfo& info);
+  // The topic on the wire (rt/<vehicle>/<name>), its type registered on first use: the generated
+  // type, or with raw the CDR-bytes type of raw_endpoint.hpp (one of the two per type name).
+  eprosima::fastdds::dds::Topic* topic(const TopicInfo& info, bool raw = false);
+  eprosima::fastdds::dds::TypeSupport type(const TopicInfo& info, bool raw = false);
   const std::string& vehicle() const { return vehicle_; }
 
   std::vector<DiscoveredEndpoint> endpoints() const;
@@ -48,6 +49,7 @@ class Participant {
   std::mutex mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, eprosima::fastdds::dds::TypeSupport> types_;
+  std::map<std::string, bool> raw_;  // type name -> registered as the raw type
   std::string vehicle_;
 };
 

@@ -1,0 +1,32 @@
+// What typed and raw endpoints share (internal): the registry's QoS on Fast DDS endpoint QoS, and
+// RTPS times in nanoseconds.
+#pragma once
+
+#include <fastdds/dds/core/policy/QosPolicies.hpp>
+#include <fastdds/rtps/common/Time_t.h>
+
+#include <cstdint>
+
+#include "kestrel/runtime/qos.hpp"
+
+namespace kestrel::runtime::detail {
+
+inline int64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t) {
+  return static_cast<int64_t>(t.seconds()) * 1000000000LL + static_cast<int64_t>(t.nanosec());
+}
+
+template <class EndpointQos>
+void apply(const Qos& q, EndpointQos* qos) {
+  using namespace eprosima::fastdds::dds;
+  qos->reliability().kind =
+      q.reliability == Qos::Reliability::Reliable ? RELIABLE_RELIABILITY_QOS : BEST_EFFORT_RELIABILITY_QOS;
+  qos->durability().kind =
+      q.durability == Qos::Durability::TransientLocal ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
+  qos->history().kind = KEEP_LAST_HISTORY_QOS;
+  qos->history().depth = q.depth;
+  // Kestrel's types are unbounded (strings, sequences): samples are sized per write.
+  qos->endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  qos->data_sharing().off();
+}
+
+}  // namespace kestrel::runtime::detail
