@@ -59,6 +59,7 @@ struct CommandLine {
   std::string domain;
   std::string log_level = "info";
   std::string print_params;
+  std::string clock;  // system or recorded
 };
 
 void add_common_flags(CLI::App& app, const ComponentSpec& spec, CommandLine* cl) {
@@ -80,6 +81,10 @@ void add_common_flags(CLI::App& app, const ComponentSpec& spec, CommandLine* cl)
   app.add_option("--domain", cl->domain, "DDS domain id (env ROS_DOMAIN_ID)");
   app.add_option("--dds-profile", cl->options.dds_profile, "shm, udp or a Fast DDS XML file (env KESTREL_DDS_PROFILE)");
   app.add_option("--name", cl->options.instance, "instance name in system/health (default " + spec.name + ")");
+  cl->clock = env_or("KESTREL_CLOCK", "system");
+  app.add_option("--clock", cl->clock,
+                 "system, or recorded: run on the clock a replay publishes (kestrel play --clock; env KESTREL_CLOCK)")
+      ->check(CLI::IsMember({"system", "recorded"}));
   app.add_option("--log-level", cl->log_level, "trace, debug, info, warning, error");
   for (const auto& f : spec.extra_flags) app.add_option(f.name, *f.value, f.help);
 }
@@ -157,6 +162,7 @@ int run_component(int argc, char** argv, const ComponentSpec& spec) {
     return 2;
   }
   cl.options.config_dir = find_config_dir();
+  cl.options.recorded_clock = cl.clock == "recorded";
   return run_node(spec, cl, binary);
 }
 

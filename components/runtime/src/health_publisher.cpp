@@ -15,9 +15,11 @@ std::string this_host() {
   if (gethostname(buf, sizeof(buf) - 1) != 0) return "unknown";
   return buf;
 }
+// Uptimes are process time (system clock), also when the node follows a replay's clock.
+double uptime_clock_s() { return 1e-9 * static_cast<double>(system_now_ns()); }
 }  // namespace
 
-Node::HealthPublisher::HealthPublisher(Node& node) : node_(node), host_(this_host()), start_s_(now_s()) {
+Node::HealthPublisher::HealthPublisher(Node& node) : node_(node), host_(this_host()), start_s_(uptime_clock_s()) {
   writer_ = detail::make_writer(node, topics::health.info);
   if (node.options().exclusive) {
     // Another host may run a process under this name: its health names it.
@@ -32,7 +34,7 @@ Node::HealthPublisher::HealthPublisher(Node& node) : node_(node), host_(this_hos
       if (h->state() == kestrel_msgs::msg::Health_Constants::STATE_STOPPING) return;
       // Both see each other; the one that started later yields (uptimes, not clocks, are
       // compared, so hosts need not agree on the time).
-      const double my_uptime = now_s() - start_s;
+      const double my_uptime = uptime_clock_s() - start_s;
       if (h->uptime_s() < my_uptime ||
           (h->uptime_s() == my_uptime && std::make_pair(h->host(), h->pid()) < std::make_pair(host, pid))) {
         return;
@@ -84,7 +86,7 @@ void Node::HealthPublisher::publish_once(double period_s) {
   msg.host(host_);
   msg.pid(static_cast<uint32_t>(getpid()));
   msg.state(static_cast<uint8_t>(report.state));
-  msg.uptime_s(now_s() - start_s_);
+  msg.uptime_s(uptime_clock_s() - start_s_);
   msg.loop_latency_p50_ms(report.loop_ms.p50);
   msg.loop_latency_p99_ms(report.loop_ms.p99);
   msg.cpu_percent(static_cast<float>(process_.cpu_percent()));

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <filesystem>
@@ -16,14 +17,25 @@
 #include <spdlog/spdlog.h>
 
 #include "health_publisher.hpp"
+#include "kestrel/runtime/convert.hpp"
+#include "kestrel/runtime/endpoint.hpp"
 #include "participant.hpp"
+#include "rosgraph_msgs/msg/Clock.h"
 
 namespace kestrel::runtime {
 
-int64_t now_ns() {
+namespace {
+// The recorded clock (NodeOptions::recorded_clock): one per process, as the time is.
+std::atomic<bool> g_recorded_clock{false};
+std::atomic<int64_t> g_recorded_clock_ns{0};
+}  // namespace
+
+int64_t system_now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
       .count();
 }
+
+int64_t now_ns() { return g_recorded_clock.load() ? g_recorded_clock_ns.load() : system_now_ns(); }
 double now_s() { return 1e-9 * static_cast<double>(now_ns()); }
 
 struct Node::Loop {
@@ -80,8 +92,15 @@ Node::Node(NodeOptions options) : options_(std::move(options)), health_(std::mak
     participant_ = std::make_unique<detail::Participant>(options_, "kestrel");
     // A CLI watching discovery must see host-local topics too.
     if (options_.track_discovery) participant_for(TopicInfo{"", "", "", {}, true});
+    if (options_.recorded_clock) {
+      g_recorded_clock = true;
+      clock_reader_ = detail::make_reader(*this, topics::clock.info, [](std::shared_ptr<void> s, const SampleMeta&) {
+        g_recorded_clock_ns = to_ns(static_cast<rosgraph_msgs::msg::Clock*>(s.get())->clock());
+      });
+    }
     if (options_.publish_health) health_publisher_ = std::make_unique<HealthPublisher>(*this);
   } catch (...) {
+    clock_reader_.reset();
     health_publisher_.reset();
     participant_.reset();
     if (lock_fd_ >= 0) ::close(lock_fd_);
@@ -93,6 +112,8 @@ Node::~Node() {
   // Stop publishing health (with a last "stopping" sample) before the participant goes.
   if (health_publisher_) health_publisher_->stop();
   health_publisher_.reset();
+  clock_reader_.reset();
+  if (options_.recorded_clock) g_recorded_clock = false;
   local_participant_.reset();
   participant_.reset();
   if (lock_fd_ >= 0) ::close(lock_fd_);

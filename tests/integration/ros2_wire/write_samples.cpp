@@ -15,6 +15,7 @@
 #include "kestrel/runtime/endpoint.hpp"
 #include "kestrel/runtime/topics.hpp"
 #include "nav_msgs/msg/Odometry.h"
+#include "rosgraph_msgs/msg/Clock.h"
 #include "sensor_msgs/msg/CameraInfo.h"
 #include "sensor_msgs/msg/Image.h"
 #include "sensor_msgs/msg/PointCloud2.h"
@@ -27,6 +28,7 @@ using kestrel::json::Json;
 // back exactly (nlohmann's shortest round-trip form); byte arrays as arrays of numbers.
 Json json(const builtin_interfaces::msg::Time& t) { return {{"sec", t.sec()}, {"nanosec", t.nanosec()}}; }
 Json json(const builtin_interfaces::msg::Duration& t) { return {{"sec", t.sec()}, {"nanosec", t.nanosec()}}; }
+Json json(const rosgraph_msgs::msg::Clock& c) { return {{"clock", json(c.clock())}}; }
 Json json(const std_msgs::msg::Header& h) { return {{"stamp", json(h.stamp())}, {"frame_id", h.frame_id()}}; }
 Json json(const geometry_msgs::msg::Point& p) { return {{"x", p.x()}, {"y", p.y()}, {"z", p.z()}}; }
 Json json(const geometry_msgs::msg::Vector3& p) { return {{"x", p.x()}, {"y", p.y()}, {"z", p.z()}}; }
@@ -134,6 +136,10 @@ int main(int argc, char** argv) {
   d.sec(3);
   d.nanosec(5u);
   emit(d);
+  rosgraph_msgs::msg::Clock clock;
+  clock.clock().sec(1700000042);
+  clock.clock().nanosec(7u);
+  emit(clock);
   std_msgs::msg::Header h;
   header(h, 1700000000, "world");
   emit(h);

@@ -21,7 +21,8 @@ namespace kestrel::runtime {
 
 namespace detail {
 class Participant;
-}
+class Reader;
+}  // namespace detail
 
 struct NodeOptions {
   std::string component;         // "perception"; the binary is kestrel-<component>
@@ -33,6 +34,9 @@ struct NodeOptions {
   bool publish_health = true;       // false for CLI tools
   bool exclusive = true;            // one instance per name: lock file + health check
   bool track_discovery = false;     // keep a table of discovered endpoints (CLI)
+  // now_s()/now_ns() follow rt/<vehicle>/clock (a replay's time, `kestrel play --clock`) instead
+  // of the system clock; 0 until the first clock sample. Timers keep running on the steady clock.
+  bool recorded_clock = false;
 };
 
 // Thrown for start-up failures that are not configuration errors (a second instance,
@@ -85,11 +89,15 @@ class Node {
   int local_profile_ = -1;  // -1 not looked up yet, 0 none in the profile, 1 defined
   struct HealthPublisher;
   std::unique_ptr<HealthPublisher> health_publisher_;
+  std::shared_ptr<detail::Reader> clock_reader_;
   int lock_fd_ = -1;
 };
 
-// Seconds since the Unix epoch, system clock (DESIGN.md §4: stamps come from it).
+// Seconds since the Unix epoch, system clock (DESIGN.md §4: stamps come from it), or the replay's
+// recorded clock in a process whose node was made with recorded_clock.
 double now_s();
 int64_t now_ns();
+// The system clock always (process uptimes, wall-time measurements).
+int64_t system_now_ns();
 
 }  // namespace kestrel::runtime
