@@ -16,7 +16,7 @@ add_custom_command(
 
 kestrel_library(NAME kestrel_recording
   SOURCES src/record_codec.cpp src/compression.cpp src/mcap_writer.cpp src/mcap_reader.cpp src/mcap_verify.cpp src/mcap_recover.cpp
-          src/ros2_schema.cpp src/qos_metadata.cpp src/recorder.cpp
+          src/ros2_schema.cpp src/qos_metadata.cpp src/recorder.cpp src/playback.cpp src/bag_info.cpp
           ${ros2msg_embedded}
   PUBLIC_LIBS Threads::Threads
   PRIVATE_LIBS kestrel_idl_sources yaml-cpp PkgConfig::KESTREL_ZSTD PkgConfig::KESTREL_LZ4 ZLIB::ZLIB)
