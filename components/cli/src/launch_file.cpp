@@ -87,6 +87,14 @@ LaunchFile load_launch_file(const std::string& path, const std::map<std::string,
     spec.delay_s = p.has("delay_s") ? p.get_double("delay_s", 0.0, 600.0) : 0.0;
     spec.env = common_env;
     for (const auto& kv : read_env(p, "env", vars)) spec.env[kv.first] = kv.second;
+    spec.ready_when = p.has("ready_when") ? substitute(p.get<std::string>("ready_when"), vars, p, "ready_when") : "";
+    spec.ready_timeout_s = p.has("ready_timeout_s") ? p.get_double("ready_timeout_s", 0.1, 600.0) : 30.0;
+    spec.stop_last = p.has("stop_last") ? p.get<bool>("stop_last") : false;
+    if (p.has("enabled")) {
+      const std::string enabled = substitute(p.get<std::string>("enabled"), vars, p, "enabled");
+      if (enabled != "true" && enabled != "false") p.fail("enabled", "expected true or false, got '" + enabled + "'");
+      if (enabled == "false") continue;
+    }
     file.processes.push_back(std::move(spec));
   }
   if (file.processes.empty()) throw ConfigError(path + ": key 'processes': no processes to launch");

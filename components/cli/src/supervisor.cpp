@@ -31,6 +31,7 @@ struct Child {
   std::string out_buf;
   std::string err_buf;
   bool running = false;
+  bool ready = false;  // printed its ready_when line
   int status = 0;
 };
 
@@ -75,6 +76,7 @@ class Runner {
         result = 1;
         break;
       }
+      if (!spec.ready_when.empty()) result = wait_ready(i);
     }
     while (result < 0) {
       if (none_running()) {
@@ -141,6 +143,26 @@ class Runner {
     c.err_fd = err[0];
     c.running = true;
     return true;
+  }
+
+  // Pumps until child i printed its ready_when line; an exit code if the launch must end instead.
+  int wait_ready(std::size_t i) {
+    const ProcessSpec& spec = file_.processes[i];
+    const auto deadline = Clock::now() + std::chrono::duration<double>(spec.ready_timeout_s);
+    while (!children_[i].ready) {
+      if (!children_[i].running) {
+        say("'" + spec.name + "' ended before it was ready (it never printed \"" + spec.ready_when + "\")");
+        return 1;
+      }
+      if (Clock::now() >= deadline) {
+        say("'" + spec.name + "' did not print \"" + spec.ready_when + "\" within " +
+            std::to_string(static_cast<int>(spec.ready_timeout_s)) + " s; stopping");
+        return 1;
+      }
+      const int code = pump_for(0.05);
+      if (code >= 0) return code;
+    }
+    return -1;
   }
 
   bool none_running() const {
@@ -214,6 +236,8 @@ class Runner {
     std::string prefix = "[" + name + "]" + std::string(width_ - name.size() + 1, ' ');
     if (options_.color) prefix = std::string(kColors[i % 6]) + prefix + "\033[0m";
     (is_err ? std::cerr : std::cout) << prefix << line << '\n' << std::flush;
+    const std::string& ready_when = file_.processes[i].ready_when;
+    if (!ready_when.empty() && line.find(ready_when) != std::string::npos) children_[i].ready = true;
     if (options_.on_line) options_.on_line(name, line);
   }
 
@@ -270,27 +294,32 @@ class Runner {
     }
   }
 
+  // SIGINT to every process group, those marked stop_last only once the others have ended; what
+  // is left after stop_timeout_s (per round) gets SIGKILL.
   void stop_all() {
     stopping_ = true;
-    for (auto& c : children_)
-      if (c.running) kill(-c.pid, SIGINT);
-    auto deadline = Clock::now() + std::chrono::duration<double>(options_.stop_timeout_s);
-    while (Clock::now() < deadline) {
-      bool any = false;
-      for (auto& c : children_) any = any || c.running;
-      if (!any) break;
-      pump_for(0.05);
-      reap();
-    }
-    for (auto& c : children_) {
-      if (!c.running) continue;
-      say("'" + c.spec->name + "' did not stop within " + std::to_string(static_cast<int>(options_.stop_timeout_s)) +
-          " s; killing it");
-      kill(-c.pid, SIGKILL);
-      int status = 0;
-      waitpid(c.pid, &status, 0);
-      c.running = false;
-      drain(c);
+    for (const bool last : {false, true}) {
+      for (auto& c : children_) {
+        if (c.running && c.spec->stop_last == last) kill(-c.pid, SIGINT);
+      }
+      auto deadline = Clock::now() + std::chrono::duration<double>(options_.stop_timeout_s);
+      while (Clock::now() < deadline) {
+        bool any = false;
+        for (auto& c : children_) any = any || (c.running && c.spec->stop_last == last);
+        if (!any) break;
+        pump_for(0.05);
+        reap();
+      }
+      for (auto& c : children_) {
+        if (!c.running || c.spec->stop_last != last) continue;
+        say("'" + c.spec->name + "' did not stop within " + std::to_string(static_cast<int>(options_.stop_timeout_s)) +
+            " s; killing it");
+        kill(-c.pid, SIGKILL);
+        int status = 0;
+        waitpid(c.pid, &status, 0);
+        c.running = false;
+        drain(c);
+      }
     }
   }
 

@@ -72,3 +72,29 @@ TEST(LaunchFile, MissingBinaryIsNamedBeforeAnythingStarts) {
             path + ": process 'gone': binary 'kestrel-no-such-binary' not found in /nonexistent-bin or PATH (is it built? run tools/setup)");
   EXPECT_EQ(f.processes[0].command[0].find('/'), 0u);  // sh was resolved to an absolute path
 }
+
+TEST(LaunchFile, EnabledReadyWhenAndStopLast) {
+  auto path = write_file("l_rec.yaml", R"(
+args: {record: "true"}
+processes:
+  - name: recorder
+    command: [/bin/true]
+    enabled: "${record}"
+    ready_when: "recording"
+    ready_timeout_s: 5
+    stop_last: true
+  - name: sim
+    command: [/bin/true]
+)");
+  auto f = load_launch_file(path, {}, "/cfg", "/bin");
+  ASSERT_EQ(f.processes.size(), 2u);
+  EXPECT_EQ(f.processes[0].ready_when, "recording");
+  EXPECT_DOUBLE_EQ(f.processes[0].ready_timeout_s, 5.0);
+  EXPECT_TRUE(f.processes[0].stop_last);
+  EXPECT_FALSE(f.processes[1].stop_last);
+  f = load_launch_file(path, {{"record", "false"}}, "/cfg", "/bin");
+  ASSERT_EQ(f.processes.size(), 1u);
+  EXPECT_EQ(f.processes[0].name, "sim");
+  EXPECT_THAT(error_of([&] { load_launch_file(path, {{"record", "maybe"}}, "/cfg", "/bin"); }),
+              HasSubstr("l_rec.yaml: key 'processes[0].enabled': expected true or false, got 'maybe'"));
+}

@@ -169,3 +169,41 @@ TEST(Supervisor, SigintStopsEverything) {
   EXPECT_EQ(r.code, 130);
   EXPECT_GE(r.index("forever", "interrupted"), 0);  // the child was stopped with SIGINT
 }
+
+// A recorder-like process (stop_last) outlives the others when the launch stops: it still sees
+// what they print (here: write) while stopping.
+TEST(Supervisor, StopLastProcessGetsSigintOnlyAfterTheOthersEnded) {
+  const std::string marker = ::testing::TempDir() + "stop_last_" + std::to_string(getpid());
+  std::remove(marker.c_str());
+  ProcessSpec last = sh("recorder", "trap 'if [ -e " + marker + " ]; then echo saw-it; fi; exit 0' INT; "
+                                    "while true; do sleep 0.02; done", false);
+  last.stop_last = true;
+  ProcessSpec worker = sh("worker", "trap 'sleep 0.3; touch " + marker + "; exit 0' INT; while true; do sleep 0.02; done");
+  auto r = run({last, worker, sh("main", "sleep 0.3; exit 0", true, true)});
+  EXPECT_EQ(r.code, 0);
+  auto it = r.lines.find("recorder");
+  ASSERT_NE(it, r.lines.end());
+  EXPECT_EQ(it->second, "saw-it");  // the worker had finished (and written) before the recorder was asked to stop
+  std::remove(marker.c_str());
+}
+
+TEST(Supervisor, ProcessesAfterAReadyWhenWaitForItsLine) {
+  const std::string marker = ::testing::TempDir() + "ready_" + std::to_string(getpid());
+  std::remove(marker.c_str());
+  ProcessSpec slow = sh("slow", "sleep 0.4; touch " + marker + "; echo 'listening now'; while true; do sleep 0.02; done");
+  slow.ready_when = "listening";
+  // Started only once "listening" was printed, so the marker exists when it looks.
+  auto r = run({slow, sh("next", "if [ -e " + marker + " ]; then echo after; else echo before; fi; exit 0", true, true)});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.lines.find("next")->second, "after");
+  std::remove(marker.c_str());
+}
+
+TEST(Supervisor, AReadyWhenProcessThatEndsFirstStopsTheLaunch) {
+  ProcessSpec early = sh("early", "echo nope; exit 0");
+  early.ready_when = "listening";
+  ProcessSpec never = sh("never", "echo started; exit 0", true, true);
+  auto r = run({early, never});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.lines.count("never"), 0u);
+}

@@ -10,6 +10,11 @@
 //       exit_with: false   # exits -> everything stops, launch exits with its code (tests, demo)
 //       delay_s: 0.0       # wait this long before starting it
 //       env: {}            # (optional) added to this process's environment
+//       enabled: "true"    # "false" (after substitution, e.g. "${record}"): not started at all
+//       ready_when: "text" # the processes after it start once it printed a line containing this
+//       ready_timeout_s: 30  # ... within this many seconds, or the launch stops (exit 1)
+//       stop_last: false   # when stopping, this one gets SIGINT only once every other has ended
+//                          # (a recorder that must keep the others' last messages)
 //
 // Built-in substitutions: ${config_dir}, ${bin_dir}. Anything else in ${...} must be an arg.
 #pragma once
@@ -27,6 +32,9 @@ struct ProcessSpec {
   bool exit_with = false;
   double delay_s = 0.0;
   std::map<std::string, std::string> env;
+  std::string ready_when;
+  double ready_timeout_s = 30.0;
+  bool stop_last = false;
 };
 
 struct LaunchFile {
