@@ -2,6 +2,9 @@
 //   kestrel topic list | echo TOPIC | hz TOPIC     what DDS carries
 //   kestrel top                                    one row per live component (system/health)
 //   kestrel launch FILE.yaml [--arg k=v]           start a set of processes
+//   kestrel record [-o FILE] [--topics a,b]        every registry topic into one MCAP file
+//   kestrel play FILE [--rate R] [--clock]         republish a recording with its timing and QoS
+//   kestrel bag info FILE | recover FILE           what a recording holds; repair a damaged one
 #include <CLI/CLI.hpp>
 
 #include <cstdlib>
@@ -70,6 +73,55 @@ int main(int argc, char** argv) {
   launch->add_option("--stop-timeout", stop_timeout_s, "seconds a process gets to stop before SIGKILL")
       ->capture_default_str();
 
+  kestrel::cli::RecordArgs rec;
+  auto* record = app.add_subcommand("record", "record registry topics into an MCAP file (Foxglove, ros2 bag read it)");
+  record->add_option("-o,--output", rec.output, "the file (with --split-*: FILE_0.mcap, FILE_1.mcap, ...)")
+      ->capture_default_str();
+  record->add_option("--topics", rec.topics, "only these topics (registry names, comma separated; default: all)")
+      ->delimiter(',');
+  record->add_option("--exclude", rec.exclude, "leave these out (comma separated)")->delimiter(',');
+  record->add_option("--compression", rec.compression, "chunk compression: zstd, lz4 or none")->capture_default_str();
+  record->add_option("--chunk-size", rec.chunk_size_mb, "MiB of messages per chunk (uncompressed)")->capture_default_str();
+  record->add_option("--chunk-duration", rec.chunk_duration_s,
+                     "seconds a chunk stays open at most: what a crash can lose")->capture_default_str();
+  record->add_option("--split-size", rec.split_size_mb, "start a new file past this many MiB (0: never)");
+  record->add_option("--split-duration", rec.split_duration_s, "start a new file past this many seconds (0: never)");
+  record->add_option("--duration", rec.duration_s, "stop after this many seconds (default: at SIGINT/SIGTERM)");
+  record->add_flag("--overwrite", rec.overwrite, "replace an existing file");
+  record->add_option("--stats", rec.stats_json, "write counts, bytes, CPU and memory as JSON here at the end");
+  add_dds(record);
+
+  kestrel::cli::PlayArgs pl;
+  std::string play_vehicle;
+  auto* play = app.add_subcommand("play", "republish a recording with its recorded timing and QoS");
+  play->add_option("file", pl.file, "an MCAP file")->required();
+  play->add_option("--rate", pl.rate, "playback speed (2: twice as fast)")->capture_default_str()->check(CLI::PositiveNumber);
+  play->add_option("--start", pl.start_s, "skip this many seconds of the recording")->check(CLI::NonNegativeNumber);
+  play->add_option("--topics", pl.topics, "only these (registry or recorded names, comma separated)")->delimiter(',');
+  play->add_option("--exclude", pl.exclude, "leave these out (comma separated)")->delimiter(',');
+  play->add_flag("--loop", pl.loop, "start again at the end, until Ctrl-C");
+  play->add_option("--clock", pl.clock_hz, "publish the recorded clock on rt/<vehicle>/clock at this rate (Hz)")
+      ->expected(0, 1)
+      ->default_str("100");
+  play->add_option("--wait-for-subscribers", pl.wait_subscribers_s,
+                   "first wait up to this many seconds until every played topic has a subscriber");
+  play->add_option("--stats", pl.stats_json, "write counts and timing errors as JSON here at the end");
+  play->add_option("--vehicle", play_vehicle, "publish under this vehicle name (default: the recording's)");
+  play->add_option("--domain", dds.domain, "DDS domain id (env ROS_DOMAIN_ID)");
+  play->add_option("--dds-profile", dds.profile, "shm, udp or a Fast DDS XML file (env KESTREL_DDS_PROFILE)");
+
+  auto* bag = app.add_subcommand("bag", "inspect and repair recordings");
+  bag->require_subcommand(1);
+  std::string bag_file, recover_out, recover_compression = "zstd";
+  bool verify = false;
+  auto* info = bag->add_subcommand("info", "duration, messages and rate per topic, schemas, compression, size");
+  info->add_option("file", bag_file, "an MCAP file")->required();
+  info->add_flag("--verify", verify, "also read every chunk: CRCs, records, message indexes, statistics");
+  auto* recover = bag->add_subcommand("recover", "an indexed copy of what a damaged recording still holds");
+  recover->add_option("file", bag_file, "an MCAP file")->required();
+  recover->add_option("-o,--output", recover_out, "the copy (default FILE.recovered.mcap)");
+  recover->add_option("--compression", recover_compression, "zstd, lz4 or none")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -83,5 +135,13 @@ int main(int argc, char** argv) {
   if (*hz) return kestrel::cli::topic_hz(dds, name, duration_s, window);
   if (*top) return kestrel::cli::top(dds, top_once, wait_s);
   if (*launch) return kestrel::cli::launch(launch_file, launch_args, stop_timeout_s);
+  if (*record) return kestrel::cli::record(dds, rec);
+  if (*play) {
+    pl.vehicle = play_vehicle;
+    if (play->count("--clock") > 0 && pl.clock_hz <= 0) pl.clock_hz = 100.0;
+    return kestrel::cli::play(dds, pl);
+  }
+  if (*info) return kestrel::cli::bag_info(bag_file, verify);
+  if (*recover) return kestrel::cli::bag_recover(bag_file, recover_out, recover_compression);
   return 2;
 }
