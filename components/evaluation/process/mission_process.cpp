@@ -399,12 +399,24 @@ std::string MissionProcess::draw_flight(const MissionReport& r, const std::strin
   }
 }
 
+// "flight.mcap" when the folder holds a recording made during this flight (the launch file's
+// recorder writes it there; an older one left from an earlier flight is not this flight's).
+std::string MissionProcess::recording_in(const std::string& dir) const {
+  std::error_code ec;
+  const fs::path file = fs::path(dir) / "flight.mcap";
+  if (!fs::exists(file, ec)) return "";
+  const auto modified = fs::last_write_time(file, ec);
+  if (ec || modified < started_) return "";
+  return "flight.mcap";
+}
+
 void MissionProcess::write_report() {
-  const MissionReport r = build_report();
+  MissionReport r = build_report();
   std::error_code ec;
   const std::string dir = params_.report_dir + "/" + r.scenario + "_seed" + std::to_string(r.seed);
   fs::create_directories(dir, ec);
   const std::string picture = draw_flight(r, dir);
+  r.recording = recording_in(dir);
   std::ofstream(dir + "/report.json") << to_json(r);
   std::ofstream(dir + "/report.md") << to_markdown(r, picture);
   std::printf("\n%s\nreport: %s/report.md, %s/report.json%s\n", one_line(r).c_str(), dir.c_str(), dir.c_str(),

@@ -13,6 +13,7 @@
 // Everything runs on the node's loop thread.
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -84,6 +85,7 @@ class MissionProcess {
   void write_report();
   MissionReport build_report() const;
   std::string draw_flight(const MissionReport& r, const std::string& dir) const;
+  std::string recording_in(const std::string& dir) const;
   double now() const;  // the system clock, s: the stamps' clock
 
   runtime::Node& node_;
@@ -92,6 +94,8 @@ class MissionProcess {
   mission::ComponentWatch watch_;
   bool done_ = false;
   double started_s_ = 0.0;
+  // When this process started, on the file system's clock (is a flight.mcap this flight's?).
+  std::filesystem::file_time_type started_ = std::filesystem::file_time_type::clock::now();
 
   // What the stack and the simulator say.
   std::optional<kestrel_msgs::msg::SimTruth> truth_;

@@ -62,6 +62,7 @@ std::string to_json(const MissionReport& r) {
         {"since_emergency_stop_s", rounded(c->since_emergency_stop_s, 3)},
         {"description", describe(*c)}};
   }
+  if (!r.recording.empty()) j["recording"] = r.recording;
   return json::to_text(j);
 }
 
@@ -88,6 +89,11 @@ std::string to_markdown(const MissionReport& r, const std::string& picture_file)
   o << "| mean speed / max speed | " << num(f.mean_speed_mps, 2) << " / " << num(f.max_speed_mps, 2) << " m/s |\n";
   o << "| replans (failures) | " << r.replans << " (" << r.planner_failures << ") |\n\n";
   if (r.first_collision) o << "First collision: " << describe(*r.first_collision) << ".\n\n";
+  if (!r.recording.empty()) {
+    o << "Recording: [" << r.recording << "](" << r.recording
+      << ") - every topic of the flight (MCAP: Foxglove opens it; `kestrel bag info " << r.recording
+      << "`, `kestrel play " << r.recording << "`).\n\n";
+  }
   const auto& p = r.perception;
   o << "## Perception against truth\n\n";
   o << "Dynamic obstacles reported: " << p.dynamic_reports << " over " << p.frames << " frames; matched to an agent: "

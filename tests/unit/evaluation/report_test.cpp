@@ -47,6 +47,18 @@ TEST(Report, JsonAndMarkdownCarryTheFigures) {
   EXPECT_NE(md.find("| path length | 29.5 m |"), std::string::npos);
   EXPECT_NE(md.find("![top-down view of the flight](flight.png)"), std::string::npos);
   EXPECT_EQ(one_line(r), "SUCCESS (goal reached): 0 collisions, min clearance 0.42 m, 13.1 s, 29.5 m at 0.00 m/s");
+  EXPECT_EQ(md.find("Recording:"), std::string::npos);  // no recording: not named
+}
+
+TEST(Report, NamesTheFlightsRecording) {
+  MissionReport r;
+  r.scenario = "crossing";
+  r.recording = "flight.mcap";
+  const ordered_json parsed = ordered_json::parse(to_json(r));
+  EXPECT_EQ(parsed["recording"], "flight.mcap");
+  EXPECT_NE(to_markdown(r, "").find("Recording: [flight.mcap](flight.mcap) - every topic of the flight (MCAP: Foxglove "
+                                    "opens it; `kestrel bag info flight.mcap`, `kestrel play flight.mcap`)."),
+            std::string::npos);
 }
 
 // A failed flight's first collision: written as a sentence in report.md and report.json, with

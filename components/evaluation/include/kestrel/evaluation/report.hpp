@@ -41,6 +41,9 @@ struct MissionReport {
   std::map<std::string, double> cpu_percent;  // mean per component
   std::map<std::string, double> rss_mb;       // max per component
   std::optional<CollisionContext> first_collision;
+  // The flight's recording beside the report ("flight.mcap", every topic; `kestrel record` in
+  // config/launch/sim_flight.yaml writes it), "" when there is none.
+  std::string recording;
 };
 
 std::string to_json(const MissionReport& r);
