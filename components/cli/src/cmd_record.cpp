@@ -159,8 +159,10 @@ int record(const DdsFlags& dds, const RecordArgs& a) {
       std::vector<std::shared_ptr<RawReader>> readers;
       for (std::size_t i = 0; i < topics.size(); ++i) {
         const int ch = channels[i];
+        // A burst waits in the reader's history rather than being replaced there; host-local
+        // topics keep their own depth, which config/dds/shm.xml sizes the shared memory for.
         RawReaderOptions ro;
-        ro.depth = std::max(topics[i]->qos.depth, 32);  // a burst waits in DDS, not on the floor
+        ro.depth = topics[i]->host_local ? topics[i]->qos.depth : std::max(topics[i]->qos.depth, 32);
         readers.push_back(make_raw_reader(
             node, *topics[i],
             [&recorder, ch](std::vector<uint8_t>&& cdr, const SampleMeta& m) {

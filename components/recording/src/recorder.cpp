@@ -1,5 +1,10 @@
 #include "kestrel/recording/recorder.hpp"
 
+#include <sys/resource.h>
+#include <cerrno>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <filesystem>
 
 namespace kestrel::recording {
@@ -166,6 +171,16 @@ void Recorder::split_if_due(uint64_t log_time) {
 }
 
 void Recorder::run() {
+  // Below the DDS threads that feed the queue: under load they must keep up with discovery and
+  // reception, the writer catches up when the CPU is free (the queue holds the difference).
+  if (options_.writer_nice > 0) {
+    errno = 0;
+    const int base = ::getpriority(PRIO_PROCESS, 0);  // the process's nice value (-1 is a valid one)
+    const int nice = std::min(19, (errno == 0 ? base : 0) + options_.writer_nice);
+    if (::setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), nice) != 0) {
+      // Not allowed? Then the thread runs at the process's priority: slower under load, not wrong.
+    }
+  }
   const auto chunk_duration = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(options_.chunk_duration_s));
   std::unique_lock<std::mutex> lock(mutex_);

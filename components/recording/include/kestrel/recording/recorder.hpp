@@ -37,6 +37,7 @@ struct RecorderOptions {
   uint64_t split_size_bytes = 0;  // start a new file past this size (0: never)
   double split_duration_s = 0.0;  // ... or past this span of log time (0: never)
   uint64_t max_queue_bytes = 512u << 20;
+  int writer_nice = 10;  // the writer thread's nice value above the process's (0: the same)
 };
 
 struct RecorderChannel {
