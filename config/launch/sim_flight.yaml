@@ -10,7 +10,20 @@ args:
   refree: "true"         # false: the map keeps everything it sees (with obstacles=none: no dynamic handling at all)
   fc_port: "14580"       # the simulated autopilot's MAVLink port (PX4 SITL's)
   bridge_port: "14540"   # the bridge's MAVLink port
+  record: "true"         # false: no flight.mcap
+  record_exclude: ""     # topics left out of flight.mcap, comma separated (kestrel-bench-system: camera/depth/image_rect_raw)
 processes:
+  - name: recorder
+    # Every topic of the flight into flight.mcap beside report.md (seed 0 would name the folder
+    # seed0: tools/demo passes the scenario's own seed). Started first and stopped last, so it
+    # holds every message, the processes' final health included; a recorder that fails (a full
+    # disk) does not end the flight.
+    command: [kestrel, record, -o, "${report_dir}/${scenario}_seed${seed}/flight.mcap", --overwrite,
+              --exclude, "${record_exclude}"]
+    enabled: "${record}"
+    required: false
+    ready_when: "kestrel record: recording"
+    stop_last: true
   - name: sim
     command: [kestrel-sim, --scenario, "${scenario}", --seed, "${seed}",
               --set, "link.bind_port=${fc_port}", --set, "link.remote_port=${bridge_port}"]
