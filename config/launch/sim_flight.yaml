@@ -12,6 +12,9 @@ args:
   bridge_port: "14540"   # the bridge's MAVLink port
   record: "true"         # false: no flight.mcap
   record_exclude: ""     # topics left out of flight.mcap, comma separated (kestrel-bench-system: camera/depth/image_rect_raw)
+# Recording: each process waits, when it starts, until it knows the recorder's readers, so its
+# first samples are in flight.mcap too ("false" with record=false: no wait).
+env: {KESTREL_WAIT_FOR_RECORDER: "${record}"}
 processes:
   - name: recorder
     # Every topic of the flight into flight.mcap beside report.md (seed 0 would name the folder

@@ -3,6 +3,7 @@
 // QoS as rosbag2 writes it. The DDS side only copies bytes into the recorder's queue; the
 // recorder's thread compresses and writes (components/recording/include/kestrel/recording/recorder.hpp).
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -151,7 +152,17 @@ int record(const DdsFlags& dds, const RecordArgs& a) {
     rec::Recorder recorder(o);
     std::vector<int> channels;
     for (const TopicInfo* t : topics) channels.push_back(recorder.add_channel(channel_for(*t, dds.vehicle, idl)));
-    Node node(tool_node_options(dds, false));
+    // Processes started with KESTREL_WAIT_FOR_RECORDER wait until they know all these readers, so
+    // their writers reach the recording from the first sample: announce how many there are.
+    NodeOptions no = tool_node_options(dds, false);
+    no.component = "record";
+    const bool local = profile_has_local_participant(no);
+    int on_local = 0;
+    for (const TopicInfo* t : topics) on_local += (local && t->host_local) ? 1 : 0;
+    no.properties = {{kRecorderProperty, std::to_string(::getpid()) + "@" + no.vehicle},
+                     {std::string(kRecorderReadersProperty) + "kestrel", std::to_string(topics.size() - on_local)},
+                     {std::string(kRecorderReadersProperty) + "kestrel_local", std::to_string(on_local)}};
+    Node node(no);
     install_interrupt_handler();
     const auto start = std::chrono::steady_clock::now();
     const double cpu_start = cpu_seconds();

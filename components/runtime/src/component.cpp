@@ -163,6 +163,12 @@ int run_component(int argc, char** argv, const ComponentSpec& spec) {
   }
   cl.options.config_dir = find_config_dir();
   cl.options.recorded_clock = cl.clock == "recorded";
+  try {
+    cl.options.wait_for_recorder_s = parse_wait_for_recorder(env_or("KESTREL_WAIT_FOR_RECORDER", ""));
+  } catch (const StartupError& e) {
+    std::cerr << binary << ": " << e.what() << "\n";
+    return 2;
+  }
   return run_node(spec, cl, binary);
 }
 

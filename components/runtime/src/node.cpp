@@ -36,6 +36,22 @@ int64_t system_now_ns() {
 }
 
 int64_t now_ns() { return g_recorded_clock.load() ? g_recorded_clock_ns.load() : system_now_ns(); }
+
+bool profile_has_local_participant(const NodeOptions& options) {
+  return detail::Participant::profile_exists(options, "kestrel_local");
+}
+
+double parse_wait_for_recorder(const std::string& value) {
+  if (value.empty() || value == "false" || value == "0") return 0.0;
+  if (value == "true") return 10.0;
+  try {
+    std::size_t used = 0;
+    const double s = std::stod(value, &used);
+    if (used == value.size() && s >= 0.0 && s <= 600.0) return s;
+  } catch (const std::exception&) {
+  }
+  throw StartupError("KESTREL_WAIT_FOR_RECORDER='" + value + "': expected true, false or seconds in [0, 600]");
+}
 double now_s() { return 1e-9 * static_cast<double>(now_ns()); }
 
 struct Node::Loop {

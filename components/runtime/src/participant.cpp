@@ -9,8 +9,11 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include "raw_type.hpp"
 #include "type_support.hpp"
@@ -48,16 +51,33 @@ std::string profile_path(const NodeOptions& o) {
 
 class Participant::Listener : public DomainParticipantListener {
  public:
+  // What a recorder's participant announces (NodeOptions::properties of `kestrel record`).
+  struct Recorder {
+    std::string id;
+    std::map<std::string, int> readers;  // profile -> readers it has there
+    bool local = false;                  // its name ends with /kestrel_local
+  };
+
   void on_participant_discovery(DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
     std::lock_guard<std::mutex> lock(mutex);
     auto key = prefix_string(info.info.m_guid.guidPrefix);
     auto& p = participants[key];
     p.guid_prefix = key;
     p.name = info.info.m_participantName.to_string();
+    const std::string readers_prefix = kRecorderReadersProperty;
     for (auto it = info.info.m_properties.begin(); it != info.info.m_properties.end(); ++it) {
-      if (it->first() == "kestrel.component") p.component = it->second();
-      if (it->first() == "kestrel.host") p.host = it->second();
-      if (it->first() == "kestrel.pid") p.pid = it->second();
+      const std::string name = it->first();
+      if (name == "kestrel.component") p.component = it->second();
+      if (name == "kestrel.host") p.host = it->second();
+      if (name == "kestrel.pid") p.pid = it->second();
+      if (name == kRecorderProperty) recorders[key].id = it->second();
+      if (name.rfind(readers_prefix, 0) == 0) {
+        recorders[key].readers[name.substr(readers_prefix.size())] = std::atoi(it->second().c_str());
+      }
+    }
+    if (recorders.count(key)) {
+      const std::string suffix = "/kestrel_local";
+      recorders[key].local = p.name.size() > suffix.size() && p.name.compare(p.name.size() - suffix.size(), suffix.size(), suffix) == 0;
     }
     p.alive = info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT ||
               info.status == rtps::ParticipantDiscoveryInfo::CHANGED_QOS_PARTICIPANT;
@@ -83,9 +103,35 @@ class Participant::Listener : public DomainParticipantListener {
     e.alive = alive;
   }
 
+  // True when, for every recorder seen, a participant of this profile of it is known with all the
+  // readers it announced for this profile (and at least one recorder has been seen).
+  bool recorders_known(const std::string& profile) const {
+    std::lock_guard<std::mutex> lock(mutex);
+    std::map<std::string, bool> satisfied;  // recorder id -> all its readers of this profile are known
+    for (const auto& [guid, r] : recorders) {
+      if (r.id.empty()) continue;
+      satisfied.emplace(r.id, false);
+      auto want = r.readers.find(profile);
+      if (want == r.readers.end() || want->second <= 0) {  // no readers of this profile to wait for
+        satisfied[r.id] = true;
+        continue;
+      }
+      if (r.local != (profile == "kestrel_local")) continue;
+      int known = 0;
+      for (const auto& [g, e] : endpoints) known += (!e.writer && e.alive && e.participant_guid_prefix == guid) ? 1 : 0;
+      if (known >= want->second) satisfied[r.id] = true;
+    }
+    if (satisfied.empty()) return false;
+    for (const auto& [id, ok] : satisfied) {
+      if (!ok) return false;
+    }
+    return true;
+  }
+
   mutable std::mutex mutex;
   std::map<std::string, DiscoveredParticipant> participants;
   std::map<std::string, DiscoveredEndpoint> endpoints;
+  std::map<std::string, Recorder> recorders;  // by participant guid prefix
 };
 
 namespace {
@@ -109,7 +155,7 @@ bool Participant::profile_exists(const NodeOptions& o, const std::string& profil
          ReturnCode_t::RETCODE_OK;
 }
 
-Participant::Participant(const NodeOptions& o, const std::string& profile) : vehicle_(o.vehicle) {
+Participant::Participant(const NodeOptions& o, const std::string& profile) : vehicle_(o.vehicle), profile_(profile) {
   auto* factory = DomainParticipantFactory::get_instance();
   const std::string path = load_profiles(o);
   DomainParticipantQos qos;
@@ -121,8 +167,9 @@ Participant::Participant(const NodeOptions& o, const std::string& profile) : veh
   props.emplace_back("kestrel.component", o.component, true);
   props.emplace_back("kestrel.host", host_name(), true);
   props.emplace_back("kestrel.pid", std::to_string(getpid()), true);
+  for (const auto& [k, v] : o.properties) props.emplace_back(k, v, true);
 
-  if (o.track_discovery) listener_ = std::make_unique<Listener>();
+  if (o.track_discovery || o.wait_for_recorder_s > 0) listener_ = std::make_unique<Listener>();
   participant_ = factory->create_participant(o.domain_id, qos, listener_.get(), StatusMask::none());
   if (participant_ == nullptr) {
     throw StartupError("cannot create a DDS participant on domain " + std::to_string(o.domain_id) +
@@ -131,6 +178,20 @@ Participant::Participant(const NodeOptions& o, const std::string& profile) : veh
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) throw StartupError("cannot create DDS publisher/subscriber");
+  if (o.wait_for_recorder_s > 0 && !wait_for_recorders(o.wait_for_recorder_s)) {
+    spdlog::warn("participant {}: no recorder's readers known after {} s (KESTREL_WAIT_FOR_RECORDER); going on, its "
+                 "first samples may be missing from the recording", qos.name().to_string(), o.wait_for_recorder_s);
+  }
+}
+
+bool Participant::wait_for_recorders(double timeout_s) const {
+  if (!listener_) return false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!listener_->recorders_known(profile_)) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
 }
 
 Participant::~Participant() {

@@ -39,6 +39,9 @@ class Participant {
 
   std::vector<DiscoveredEndpoint> endpoints() const;
   std::vector<DiscoveredParticipant> participants() const;
+  // Waits until this participant knows every reader that each recorder announces for its profile
+  // (NodeOptions::wait_for_recorder_s); false after timeout_s without that.
+  bool wait_for_recorders(double timeout_s) const;
 
  private:
   class Listener;
@@ -51,6 +54,7 @@ class Participant {
   std::map<std::string, eprosima::fastdds::dds::TypeSupport> types_;
   std::map<std::string, bool> raw_;  // type name -> registered as the raw type
   std::string vehicle_;
+  std::string profile_;
 };
 
 }  // namespace kestrel::runtime::detail

@@ -37,7 +37,22 @@ struct NodeOptions {
   // now_s()/now_ns() follow rt/<vehicle>/clock (a replay's time, `kestrel play --clock`) instead
   // of the system clock; 0 until the first clock sample. Timers keep running on the steady clock.
   bool recorded_clock = false;
+  // Announced with the participants (discovery properties), e.g. a recorder's reader counts.
+  std::vector<std::pair<std::string, std::string>> properties;
+  // > 0: each participant, once created, waits up to this long until it knows every reader of
+  // every recorder on the domain (`kestrel record` announces how many it has), so the writers made
+  // afterwards reach the recorder from their first sample. Env KESTREL_WAIT_FOR_RECORDER.
+  double wait_for_recorder_s = 0.0;
 };
+
+// Properties `kestrel record` announces, and what KESTREL_WAIT_FOR_RECORDER means
+// ("true": 10 s, "false" / "" / "0": no wait, a number: seconds). Throws StartupError if neither.
+inline constexpr const char* kRecorderProperty = "kestrel.recorder";                // its id
+inline constexpr const char* kRecorderReadersProperty = "kestrel.recorder.readers.";  // + profile: count
+double parse_wait_for_recorder(const std::string& value);
+// True when the options' DDS profile defines the host-local participant ("kestrel_local"), which
+// then carries host-local topics; else the main one does. Throws StartupError (unusable profile).
+bool profile_has_local_participant(const NodeOptions& options);
 
 // Thrown for start-up failures that are not configuration errors (a second instance,
 // an unreadable DDS profile, a participant that cannot be created): one line.
