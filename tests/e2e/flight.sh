@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # One closed-loop flight of the whole stack, exactly as tools/demo runs it (config/launch/
-# sim_flight.yaml: sim, fc_bridge, perception, map, planner, mission), judged twice: by the
-# mission's own report and, independently, by kestrel-test-truth-judge reading sim/truth.
+# sim_flight.yaml: recorder, sim, fc_bridge, perception, map, planner, mission), judged twice: by the
+# mission's own report and, independently, by kestrel-test-truth-judge reading sim/truth; and its
+# flight.mcap checked by independent readers (tests/integration/recording/check_recording.js):
+# summary and indexes valid, every message decoded with its channel's schema, and per topic as
+# many messages as the publishers counted on their side.
 #   flight.sh NAME SCENARIO SEED EXPECT HOVER_S FC_PORT BRIDGE_PORT [judge options...]
 # EXPECT is goal or hold (see truth_judge.cpp). Output: $KESTREL_BINARY_DIR/e2e/NAME/.
 set -u
@@ -29,9 +32,20 @@ echo "--- sim/truth judge"
 cat "$out/judge.log"
 report=$(ls "$out"/*/report.md 2>/dev/null | head -1)
 [ -n "$report" ] && { echo "--- mission report $report"; cat "$report"; }
+recording=$(ls "$out"/*/flight.mcap 2>/dev/null | head -1)
+recording_rc=1
+if [ -n "$recording" ]; then
+  echo "--- recording $recording"
+  "$bin/kestrel" bag info --verify "$recording" && grep -q "Recording: \[flight.mcap\]" "$report" &&
+    node "$src/tests/integration/recording/check_recording.js" "$recording" "$src/tests/js/node_modules" \
+      --publisher-counts --json "$out/recording_check.json" \
+      --expect-topics camera/depth/image_rect_raw,vehicle/odometry,perception/obstacles,planner/trajectory,sim/truth
+  recording_rc=$?
+fi
 
 fail=0
 if [ "$launch_rc" != 0 ]; then echo "FAIL: the mission did not succeed (launch exit $launch_rc)"; fail=1; fi
 if [ "$judge_rc" != 0 ]; then echo "FAIL: sim/truth judge: $(cat "$out/verdict.json" 2>/dev/null || echo no verdict)"; fail=1; fi
+if [ "$recording_rc" != 0 ]; then echo "FAIL: the flight's recording (${recording:-no flight.mcap}), see above"; fail=1; fi
 [ $fail = 0 ] && echo "PASS: $name"
 exit $fail

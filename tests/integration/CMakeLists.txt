@@ -7,6 +7,7 @@ add_subdirectory(fc_bridge)
 add_subdirectory(perception)
 add_subdirectory(planner)
 add_subdirectory(capture)
+add_subdirectory(recording)
 
 set(kestrel ${CMAKE_BINARY_DIR}/bin/kestrel)
 set(here ${CMAKE_CURRENT_SOURCE_DIR})

@@ -188,6 +188,11 @@ int record(const DdsFlags& dds, const RecordArgs& a) {
       while (!interrupted() && !recorder.failed()) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
         if (a.duration_s > 0 && std::chrono::steady_clock::now() - start >= std::chrono::duration<double>(a.duration_s)) break;
+        if (a.max_messages > 0) {
+          uint64_t received = 0;
+          for (const auto& c : recorder.stats().channels) received += c.received;
+          if (received >= a.max_messages) break;
+        }
       }
     }  // readers gone: nothing more arrives
     const rec::RecorderStats s = recorder.stop();

@@ -1,6 +1,7 @@
 // The kestrel CLI's subcommands. Each returns the process exit code.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -34,6 +35,7 @@ struct RecordArgs {
   double split_size_mb = 0.0;
   double split_duration_s = 0.0;
   double duration_s = 0.0;  // 0: until SIGINT/SIGTERM
+  uint64_t max_messages = 0;  // > 0: stop once this many have arrived (tests: a known recording's size)
   bool overwrite = false;
   std::string stats_json;   // counts, MB, CPU and RSS at the end (benchmarks, tests)
 };

@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
   record->add_option("--split-size", rec.split_size_mb, "start a new file past this many MiB (0: never)");
   record->add_option("--split-duration", rec.split_duration_s, "start a new file past this many seconds (0: never)");
   record->add_option("--duration", rec.duration_s, "stop after this many seconds (default: at SIGINT/SIGTERM)");
+  record->add_option("--max-messages", rec.max_messages, "stop once this many messages have arrived");
   record->add_flag("--overwrite", rec.overwrite, "replace an existing file");
   record->add_option("--stats", rec.stats_json, "write counts, bytes, CPU and memory as JSON here at the end");
   add_dds(record);
