@@ -15,6 +15,8 @@
 //   ... --fold-only: fly nothing, fold the reports a stopped run left under --out into the table.
 //   ... --end-at-first-collision: a collision ends the flight (and lands) instead of flying on; for
 //       the dense worlds, whose failed flights otherwise fly out the mission's 120 s goal timeout.
+// Every flight keeps its recording, flight.mcap beside its report.md, without depth (with it a demo
+// flight takes ~7 MB/s even in zstd: 177 MB for 25 s; --record-depth keeps it too).
 // Every flight is launched from a copy of config/ taken at start (<out>/config, through
 // KESTREL_CONFIG_DIR and KESTREL_SCENARIO_DIR): editing the working tree's YAML during an
 // hour-long run changes none of its flights, and the folder records what was flown.
@@ -78,7 +80,9 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "output folder (system.json, system.md, one folder per flight)")->capture_default_str();
   app.add_option("--flight-timeout", flight_timeout_s, "a flight still running after this is stopped, s")->capture_default_str();
   app.add_option("--domain", domain, "ROS_DOMAIN_ID of the flights")->capture_default_str();
-  bool fold_only = false, end_at_first_collision = false;
+  bool fold_only = false, end_at_first_collision = false, record_depth = false;
+  app.add_flag("--record-depth", record_depth,
+               "flight.mcap keeps the depth images too (by default every topic but camera/depth/image_rect_raw)");
   app.add_flag("--end-at-first-collision", end_at_first_collision,
                "each flight ends at its first collision (success is judged the same; collisions then count one "
                "contact per failed flight): the dense worlds' failed flights do not fly on for 120 s");
@@ -150,6 +154,7 @@ int main(int argc, char** argv) {
                           " --arg seed=" + std::to_string(seed) + " --arg report_dir=" + dir;
         for (const auto& a : kVariants.at(variant)) cmd += " --arg " + a;
         if (end_at_first_collision) cmd += " --arg end_at_first_collision=true";
+        if (!record_depth) cmd += " --arg record_exclude=camera/depth/image_rect_raw";
         cmd += " > " + log + " 2>&1";
         ++n;
         std::fprintf(stderr, "[bench] %d/%d %s seed %d %s ... ", n, total, scenario.c_str(), seed, variant.c_str());
