@@ -20,7 +20,13 @@ double uptime_clock_s() { return 1e-9 * static_cast<double>(system_now_ns()); }
 }  // namespace
 
 Node::HealthPublisher::HealthPublisher(Node& node) : node_(node), host_(this_host()), start_s_(uptime_clock_s()) {
-  writer_ = detail::make_writer(node, topics::health.info);
+  // The writer keeps a few reports per component (readers keep the newest, as the registry says):
+  // a late joiner that takes more (a recorder) still gets the first one when it learned of this
+  // writer up to a few seconds late - seen with shared memory, the recorder's reader matching a
+  // process's writers ~1 s after they were made, when the second report had replaced the first.
+  TopicInfo health = topics::health.info;
+  health.qos.depth = kHealthWriterDepth;
+  writer_ = detail::make_writer(node, health);
   if (node.options().exclusive) {
     // Another host may run a process under this name: its health names it.
     const std::string me = node.instance();

@@ -14,6 +14,9 @@
 
 namespace kestrel::runtime {
 
+// Reports of one component the health writer keeps for late joiners (health_publisher.cpp says why).
+inline constexpr int kHealthWriterDepth = 5;
+
 struct Node::HealthPublisher {
   explicit HealthPublisher(Node& node);
   ~HealthPublisher();
