@@ -1,4 +1,4 @@
-description: The whole stack flying a simulated scenario - sim, perception, map server, planner, flight-controller bridge, and the mission that flies it and writes the report.
+description: The whole stack flying a simulated scenario - sim, perception, map server, planner, flight-controller bridge, and the mission that flies it and writes the report; or (tools/replay) a recorded flight's sensor data replayed into fresh perception, map and planner.
 args:
   scenario: crossing
   seed: "0"              # 0: the scenario file's own seed
@@ -12,17 +12,27 @@ args:
   bridge_port: "14540"   # the bridge's MAVLink port
   record: "true"         # false: no flight.mcap
   record_exclude: ""     # topics left out of flight.mcap, comma separated (kestrel-bench-system: camera/depth/image_rect_raw)
+  record_name: flight.mcap  # the recording's file name in the report folder
+  record_compression: zstd  # its chunks: zstd, lz4 or none
+  record_stats: ""       # a file for the recorder's counts, bytes, CPU and memory (tools/bench/recording)
+  # A replay (tools/replay sets these): no simulator, bridge or mission (fly false); kestrel play
+  # replays replay_file's depth, camera info, odometry, goal and setpoints (replay true) into
+  # perception, map and planner running on the recording's clock (clock recorded).
+  fly: "true"
+  replay: "false"
+  replay_file: ""
+  clock: system
 # Recording: each process waits, when it starts, until it knows the recorder's readers, so its
 # first samples are in flight.mcap too ("false" with record=false: no wait).
-env: {KESTREL_WAIT_FOR_RECORDER: "${record}"}
+env: {KESTREL_WAIT_FOR_RECORDER: "${record}", KESTREL_CLOCK: "${clock}"}
 processes:
   - name: recorder
     # Every topic of the flight into flight.mcap beside report.md (seed 0 would name the folder
     # seed0: tools/demo passes the scenario's own seed). Started first and stopped last, so it
     # holds every message, the processes' final health included; a recorder that fails (a full
     # disk) does not end the flight.
-    command: [kestrel, record, -o, "${report_dir}/${scenario}_seed${seed}/flight.mcap", --overwrite,
-              --exclude, "${record_exclude}"]
+    command: [kestrel, record, -o, "${report_dir}/${scenario}_seed${seed}/${record_name}", --overwrite,
+              --exclude, "${record_exclude}", --compression, "${record_compression}", --stats, "${record_stats}"]
     enabled: "${record}"
     required: false
     ready_when: "kestrel record: recording"
@@ -30,8 +40,10 @@ processes:
   - name: sim
     command: [kestrel-sim, --scenario, "${scenario}", --seed, "${seed}",
               --set, "link.bind_port=${fc_port}", --set, "link.remote_port=${bridge_port}"]
+    enabled: "${fly}"
   - name: fc_bridge
     command: [kestrel-fc-bridge, --set, "link.udp.bind_port=${bridge_port}", --set, "link.udp.remote_port=${fc_port}"]
+    enabled: "${fly}"
   - name: perception
     command: [kestrel-perception]
   - name: map
@@ -52,5 +64,13 @@ processes:
   - name: mission
     command: [kestrel-mission, --report-dir, "${report_dir}", --set, "hover_s=${hover_s}",
               --set, "end_at_first_collision=${end_at_first_collision}"]
+    enabled: "${fly}"
     exit_with: true
     delay_s: 1.0
+  - name: player
+    # The inputs perception, map and planner had from the simulator, the bridge and the mission;
+    # it waits until each has its subscriber, and the replay ends when it has played them all.
+    command: [kestrel, play, "${replay_file}", --clock, "100", --wait-for-subscribers, "30",
+              --topics, "camera/depth/image_rect_raw,camera/depth/camera_info,vehicle/odometry,planner/goal,vehicle/setpoint"]
+    enabled: "${replay}"
+    exit_with: true

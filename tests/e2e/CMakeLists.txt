@@ -15,4 +15,9 @@ kestrel_script_test(NAME e2e_corridor_person_dodge DOMAIN 150 TIMEOUT 240 LABELS
 # A crossing flight: 28 m among 40 static obstacles, a person crossing the course at 2 m/s.
 kestrel_script_test(NAME e2e_crossing_flight DOMAIN 151 TIMEOUT 240 LABELS e2e
   COMMAND ${here}/flight.sh crossing_flight crossing 1 goal 0 25581 25541)
-set_tests_properties(e2e_corridor_person_dodge e2e_crossing_flight PROPERTIES RUN_SERIAL TRUE)
+# Its flight.mcap replayed into fresh perception, map and planner (tools/replay): the same obstacles.
+kestrel_script_test(NAME e2e_replay_crossing DOMAIN 152 TIMEOUT 240 LABELS e2e
+  COMMAND ${here}/replay.sh crossing_flight crossing 1)
+set_tests_properties(e2e_crossing_flight PROPERTIES FIXTURES_SETUP crossing_flight_recording)
+set_tests_properties(e2e_replay_crossing PROPERTIES FIXTURES_REQUIRED crossing_flight_recording)
+set_tests_properties(e2e_corridor_person_dodge e2e_crossing_flight e2e_replay_crossing PROPERTIES RUN_SERIAL TRUE)

@@ -2,13 +2,17 @@
 // messages: per topic the same count, in the same order, with the same payload bytes; and across
 // topics the same order, except between messages A logged less than --same-time-ms apart (published
 // at the same moment by different writers, they reach a recorder by different DDS threads).
-//   node compare_recordings.js A.mcap B.mcap NODE_MODULES [--same-time-ms 2]
+//   node compare_recordings.js A.mcap B.mcap NODE_MODULES [--same-time-ms 2] [--timing-json OUT]
+// --timing-json: how far B's messages are from A's timing (each message's log time since the first
+// message of its file, B's minus A's, in ms: p50 / p99 / max of its size), for the benchmark.
 'use strict';
 const fs = require('fs');
 const path = require('path');
 
 const [a, b, modules, ...rest] = process.argv.slice(2);
-const sameTimeMs = rest[0] === '--same-time-ms' ? Number(rest[1]) : 2;
+const option = (name) => { const i = rest.indexOf(name); return i < 0 ? undefined : rest[i + 1]; };
+const sameTimeMs = option('--same-time-ms') !== undefined ? Number(option('--same-time-ms')) : 2;
+const timingJson = option('--timing-json');
 const mcap = require(path.resolve(modules, '@mcap/core'));
 const support = require(path.resolve(modules, '@mcap/support'));
 
@@ -49,6 +53,21 @@ async function messages(file, dh) {
     if (!ok) failures.push(topic);
   }
   for (const topic of tb.keys()) if (!ta.has(topic)) failures.push(`${topic} only in B`);
+  if (timingJson && A.length && B.length) {
+    const a0 = A[0].log, b0 = B[0].log;
+    const err = [];
+    for (const [topic, list] of ta) {
+      const other = tb.get(topic) || [];
+      for (let i = 0; i < Math.min(list.length, other.length); i++) {
+        err.push(Math.abs(Number((other[i].log - b0) - (list[i].log - a0)) / 1e6));
+      }
+    }
+    err.sort((x, y) => x - y);
+    const at = (q) => err[Math.min(err.length - 1, Math.ceil(q * err.length) - 1)];
+    const t = { messages: err.length, p50_ms: at(0.5), p99_ms: at(0.99), max_ms: err[err.length - 1] };
+    fs.writeFileSync(timingJson, JSON.stringify(t, null, 1));
+    console.log(`timing: B's messages from A's recorded times p50 ${t.p50_ms.toFixed(2)} / p99 ${t.p99_ms.toFixed(2)} ms`);
+  }
   // Across topics: B must list A's messages in A's order, up to swaps of messages A logged at
   // (nearly) the same time. Each message is identified by its topic and its index on that topic.
   const key = (x, counters) => {
