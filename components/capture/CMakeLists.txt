@@ -24,13 +24,14 @@ kestrel_library(NAME kestrel_capture
     src/groundtruth.cpp
     src/replay_timeline.cpp
     src/replay_backend.cpp
+    src/mcap_depth.cpp
     src/frame_clock.cpp
     src/stream_health.cpp
     src/realsense_config.cpp
     src/capture_config.cpp
     ${_capture_realsense}
   PUBLIC_LIBS kestrel_common Eigen3::Eigen Threads::Threads
-  PRIVATE_LIBS kestrel_opencv_draw)
+  PRIVATE_LIBS kestrel_opencv_draw kestrel_recording kestrel_msgs)
 if(realsense2_FOUND)
   target_link_libraries(kestrel_capture PRIVATE realsense2::realsense2)
   target_compile_definitions(kestrel_capture PUBLIC KESTREL_HAVE_REALSENSE=1)

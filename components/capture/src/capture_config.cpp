@@ -14,12 +14,17 @@ constexpr double kPi = 3.14159265358979323846;
 void declare_replay(ParameterDeclarations& d, CaptureConfig& c) {
   ReplayConfig& r = c.replay;
   d.section("replay", "");
-  d.text("replay.path", &r.path, "the folder to play: TUM RGB-D / Bonn layout, or a folder written by --record-dir");
+  d.text("replay.path", &r.path,
+         "what to play: an MCAP recording (kestrel record, a flight's flight.mcap), a TUM RGB-D / Bonn folder, or a "
+         "folder written by --record-dir");
   d.rule("replay.path", [&c] { return c.backend != BackendKind::kReplay || !c.replay.path.empty(); },
          "empty: give the folder to replay (--set replay.path=DIR)");
   d.choice("replay.format", &r.format,
-           {{"auto", ReplayFormat::kAuto}, {"tum", ReplayFormat::kTum}, {"kestrel", ReplayFormat::kKestrel}},
-           "the folder's layout; auto: depth.txt -> tum, kestrel_depth.yaml -> kestrel");
+           {{"auto", ReplayFormat::kAuto},
+            {"tum", ReplayFormat::kTum},
+            {"kestrel", ReplayFormat::kKestrel},
+            {"mcap", ReplayFormat::kMcap}},
+           "the layout; auto: an MCAP file -> mcap, depth.txt -> tum, kestrel_depth.yaml -> kestrel");
   d.choice("replay.pacing", &r.pacing, {{"recorded", ReplayPacing::kRecorded}, {"stepped", ReplayPacing::kStepped}},
            "recorded: at the recorded pace times rate_factor; stepped: one frame per line on stdin");
   d.number("replay.rate_factor", &r.rate_factor, {0.01, 100.0}, "", "2 plays twice as fast");
@@ -51,7 +56,8 @@ void declare_replay(ParameterDeclarations& d, CaptureConfig& c) {
   GroundtruthConfig& g = r.groundtruth;
   d.section("replay.odometry", "");
   d.flag("replay.odometry.publish", &r.publish_odometry,
-         "publish the trajectory (tum: groundtruth.txt, kestrel: odometry.csv) as vehicle/odometry");
+         "publish the trajectory (tum: groundtruth.txt, kestrel: odometry.csv, mcap: vehicle/odometry) as "
+         "vehicle/odometry");
   d.number("replay.odometry.lead_s", &r.odometry_lead_s, {0.0, 1.0}, "s",
            "each pose goes out this long before its due time, so a frame's pose bracket is there when it arrives");
   d.choice("replay.odometry.world", &g.world,

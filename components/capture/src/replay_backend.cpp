@@ -48,7 +48,13 @@ class SteadyWaiter : public ReplayWaiter {
 };
 
 const char* format_name(ReplayFormat f) {
-  return f == ReplayFormat::kTum ? "tum" : f == ReplayFormat::kKestrel ? "kestrel" : "auto";
+  switch (f) {
+    case ReplayFormat::kTum: return "tum";
+    case ReplayFormat::kKestrel: return "kestrel";
+    case ReplayFormat::kMcap: return "mcap";
+    case ReplayFormat::kAuto: break;
+  }
+  return "auto";
 }
 
 std::string first_problem(const std::vector<IndexProblem>& problems) {
@@ -79,8 +85,11 @@ ReplayBackend::ReplayBackend(ReplayConfig config, std::unique_ptr<ReplayWaiter> 
   const std::string& root = config_.path;
   std::error_code ec;
   if (!fs::exists(root, ec)) throw ReplayError("replay folder '" + root + "' does not exist");
-  if (!fs::is_directory(root, ec)) throw ReplayError("replay folder '" + root + "' is not a folder");
   format_ = config_.format;
+  if (format_ == ReplayFormat::kAuto && fs::is_regular_file(root, ec) && is_mcap_file(root)) format_ = ReplayFormat::kMcap;
+  if (format_ != ReplayFormat::kMcap && !fs::is_directory(root, ec)) {
+    throw ReplayError("replay folder '" + root + "' is not a folder");
+  }
   if (format_ == ReplayFormat::kAuto) {
     const bool tum = fs::exists(root + "/depth.txt", ec);
     const bool kestrel = fs::exists(root + "/" + kRecordingMetaFile, ec);
@@ -96,6 +105,8 @@ ReplayBackend::ReplayBackend(ReplayConfig config, std::unique_ptr<ReplayWaiter> 
   }
   if (format_ == ReplayFormat::kTum) {
     load_tum();
+  } else if (format_ == ReplayFormat::kMcap) {
+    load_mcap();
   } else {
     load_kestrel();
   }
@@ -153,6 +164,22 @@ void ReplayBackend::load_kestrel() {
   }
 }
 
+void ReplayBackend::load_mcap() {
+  try {
+    mcap_ = std::make_unique<McapDepthSource>(config_.path, config_.publish_odometry, &problems_);
+  } catch (const std::runtime_error& e) {
+    throw ReplayError(e.what());
+  }
+  const auto& frames = mcap_->frames();
+  if (frames.empty()) throw ReplayError(config_.path + ": no depth frame decodes (" + first_problem(problems_) + ")");
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    frames_.push_back({frames[i].stamp_ns, "", frames[i].where, frames[i].camera, i});
+  }
+  units_ = std::make_unique<DepthUnitConverter>(1000.0);  // recorded as published: millimetres
+  source_ = "vehicle/odometry";
+  if (config_.publish_odometry) poses_ = mcap_->poses();
+}
+
 void ReplayBackend::build_schedule() {
   const int64_t first_frame = frames_.front().recorded_ns;
   const int64_t last_frame = frames_.back().recorded_ns;
@@ -206,6 +233,16 @@ std::string ReplayBackend::describe() const {
 }
 
 bool ReplayBackend::load_frame(const Entry& e, DepthFrame* frame, CaptureSink& sink) {
+  if (mcap_) {
+    const std::string why = mcap_->load(e.mcap_frame, &frame->depth_mm);
+    if (!why.empty()) {
+      sink.on_event({"frames_skipped_corrupt", why});
+      return false;
+    }
+    frame->camera = e.camera;
+    frame->origin = e.where;
+    return true;
+  }
   const std::string path = config_.path + "/" + e.file;
   DepthPng png = read_depth_png(path);
   switch (png.status) {

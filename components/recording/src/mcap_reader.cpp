@@ -368,6 +368,22 @@ void McapReader::read_chunk(const McapChunkIndex& chunk, std::vector<uint8_t>* r
   }
 }
 
+McapMessageView McapReader::message_at(const McapChunkIndex& chunk, const std::vector<uint8_t>& records,
+                                       uint64_t offset_in_chunk) const {
+  ByteReader r = ByteReader::in_chunk(records.data(), records.size(), &path_, chunk.chunk_start_offset);
+  if (offset_in_chunk >= records.size()) r.fail("no record at +" + std::to_string(offset_in_chunk));
+  r.take(static_cast<std::size_t>(offset_in_chunk), "records");
+  const uint8_t op = r.u8();
+  const uint64_t len = r.u64();
+  if (op != static_cast<uint8_t>(Opcode::Message)) r.fail(opcode_name(op) + " record where a Message was expected");
+  if (len > r.left()) r.fail("Message record of " + std::to_string(len) + " bytes runs past the chunk");
+  ByteReader c = r.sub(static_cast<std::size_t>(len), "record");
+  McapMessageView m = detail::parse_message(c);
+  m.chunk_offset = chunk.chunk_start_offset;
+  m.offset_in_chunk = offset_in_chunk;
+  return m;
+}
+
 void McapReader::read_messages(const McapReadOptions& options,
                                const std::function<bool(const McapMessageView&)>& fn) const {
   for (const auto& chunk : chunks_) {

@@ -16,4 +16,7 @@ kestrel_gtest(NAME test_capture
   LIBS kestrel_capture kestrel_sim_world kestrel_opencv_draw)
 if(TARGET kestrel_capture_msgs)
   kestrel_gtest(NAME test_capture_messages SOURCES capture_messages_test.cpp LIBS kestrel_capture_msgs)
+  # MCAP replay on recordings of exactly what capture publishes (its message conversions).
+  kestrel_gtest(NAME test_capture_mcap SOURCES mcap_replay_test.cpp
+    LIBS kestrel_capture_msgs kestrel_recording kestrel_opencv_draw)
 endif()

@@ -1,5 +1,6 @@
 // The replay backend (capture issue, item 2): depth from a folder in the TUM RGB-D layout
-// (tum_dataset.hpp; also Bonn) or in Kestrel's own layout (recording_format.hpp), at the recorded
+// (tum_dataset.hpp; also Bonn), from an MCAP recording (mcap_depth.hpp: `kestrel record`, a
+// flight's flight.mcap) or from a folder in Kestrel's older layout (recording_format.hpp), at the recorded
 // speed times rate_factor or one frame per step(), once or in a loop (replay_timeline.hpp), with
 // the dataset's trajectory optionally handed on as odometry (groundtruth.hpp).
 //
@@ -23,16 +24,17 @@
 #include "kestrel/capture/depth_units.hpp"
 #include "kestrel/capture/groundtruth.hpp"
 #include "kestrel/capture/index_problem.hpp"
+#include "kestrel/capture/mcap_depth.hpp"
 #include "kestrel/capture/replay_timeline.hpp"
 
 namespace kestrel::capture {
 
-enum class ReplayFormat { kAuto, kTum, kKestrel };
+enum class ReplayFormat { kAuto, kTum, kKestrel, kMcap };
 enum class ReplayPacing { kRecorded, kStepped };
 
 struct ReplayConfig {
-  std::string path;                       // the folder
-  ReplayFormat format = ReplayFormat::kAuto;  // auto: depth.txt -> tum, kestrel_depth.yaml -> kestrel
+  std::string path;                       // the folder, or an .mcap file
+  ReplayFormat format = ReplayFormat::kAuto;  // auto: an MCAP file -> mcap, depth.txt -> tum, kestrel_depth.yaml -> kestrel
   ReplayPacing pacing = ReplayPacing::kRecorded;
   double rate_factor = 1.0;               // (0, 100]: 2 plays twice as fast
   bool loop = false;
@@ -41,7 +43,7 @@ struct ReplayConfig {
   // TUM folders carry no intrinsics (width/height must match the PNGs): TUM's "ROS default" set
   // for its pre-registered depth, 640 x 480 px, fx = fy = 525, cx = 319.5, cy = 239.5 px.
   CameraModel tum_camera{PinholeCamera{640, 480, 525.0, 525.0, 319.5, 239.5}};
-  bool publish_odometry = false;          // groundtruth.txt (tum) / odometry.csv (kestrel)
+  bool publish_odometry = false;          // groundtruth.txt (tum) / odometry.csv (kestrel) / vehicle/odometry (mcap)
   double odometry_lead_s = 0.1;           // [0, 1] s
   GroundtruthConfig groundtruth;          // tum only
 
@@ -90,8 +92,9 @@ class ReplayBackend : public DepthBackend {
   struct Entry {
     int64_t recorded_ns;
     std::string file;   // relative to the root
-    std::string where;  // index file and line
+    std::string where;  // index file and line (mcap: file, chunk and record offset)
     CameraModel camera;
+    std::size_t mcap_frame = 0;  // mcap: the source's frame
   };
   struct Item {
     bool is_pose;
@@ -100,6 +103,7 @@ class ReplayBackend : public DepthBackend {
   };
   void load_tum();
   void load_kestrel();
+  void load_mcap();
   void build_schedule();
   bool load_frame(const Entry& e, DepthFrame* frame, CaptureSink& sink);
   bool wait_for_step();
@@ -108,6 +112,7 @@ class ReplayBackend : public DepthBackend {
   ReplayFormat format_ = ReplayFormat::kAuto;
   std::unique_ptr<ReplayWaiter> waiter_;
   std::unique_ptr<DepthUnitConverter> units_;
+  std::unique_ptr<McapDepthSource> mcap_;
   std::vector<Entry> frames_;
   std::vector<PoseSample> poses_;  // recorded stamps
   std::vector<IndexProblem> problems_;

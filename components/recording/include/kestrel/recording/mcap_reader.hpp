@@ -63,6 +63,10 @@ class McapReader {
                            const std::function<bool(const McapMessageView&)>& fn) const;
   // The uncompressed records of one chunk, CRC checked. Throws McapError naming the chunk's offset.
   void read_chunk(const McapChunkIndex& chunk, std::vector<uint8_t>* records) const;
+  // The Message record at offset_in_chunk of a chunk's records (read_chunk's), as a view into them.
+  // Throws McapError when there is no Message record there.
+  McapMessageView message_at(const McapChunkIndex& chunk, const std::vector<uint8_t>& records,
+                             uint64_t offset_in_chunk) const;
   // Reads everything: each chunk's CRC and records, its message indexes against its messages, the
   // statistics against the counted messages, the data section CRC. Returns the problems found.
   std::vector<std::string> verify() const;
