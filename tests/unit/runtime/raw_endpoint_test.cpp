@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "kestrel/runtime/node.hpp"
+#include "test_nodes.hpp"
 #include "kestrel/runtime/pubsub.hpp"
 #include "kestrel_msgs/msg/Health.h"
 #include "nav_msgs/msg/Odometry.h"
@@ -16,26 +17,9 @@ using namespace kestrel::runtime;
 
 namespace {
 
-NodeOptions options(const std::string& name) {
-  NodeOptions o;
-  o.component = name;
-  o.domain_id = 102;
-  o.vehicle = "raw" + std::to_string(getpid());
-  o.config_dir = KESTREL_SOURCE_DIR "/config";
-  o.publish_health = false;
-  o.exclusive = false;
-  return o;
-}
+using test::wait_for;
 
-template <class Pred>
-bool wait_for(Pred p, double seconds = 10.0) {
-  auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (p()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return false;
-}
+NodeOptions options(const std::string& name) { return test::node_options(name, 102, "raw"); }
 
 nav_msgs::msg::Odometry odometry(double x) {
   nav_msgs::msg::Odometry m;

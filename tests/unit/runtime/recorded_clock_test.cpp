@@ -5,6 +5,7 @@
 
 #include "kestrel/runtime/convert.hpp"
 #include "kestrel/runtime/node.hpp"
+#include "test_nodes.hpp"
 #include "kestrel/runtime/pubsub.hpp"
 #include "rosgraph_msgs/msg/Clock.h"
 
@@ -13,13 +14,7 @@ using namespace kestrel::runtime;
 namespace {
 
 NodeOptions options(const std::string& name, bool recorded) {
-  NodeOptions o;
-  o.component = name;
-  o.domain_id = 103;
-  o.vehicle = "clock" + std::to_string(getpid());
-  o.config_dir = KESTREL_SOURCE_DIR "/config";
-  o.publish_health = false;
-  o.exclusive = false;
+  NodeOptions o = test::node_options(name, 103, "clock");
   o.recorded_clock = recorded;
   return o;
 }

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "kestrel/runtime/node.hpp"
+#include "test_nodes.hpp"
 #include "kestrel/runtime/pubsub.hpp"
 #include "kestrel/runtime/raw_endpoint.hpp"
 #include "nav_msgs/msg/Odometry.h"
@@ -15,14 +16,10 @@ using namespace kestrel::runtime;
 
 namespace {
 
+using test::wait_for;
+
 NodeOptions options(const std::string& name) {
-  NodeOptions o;
-  o.component = name;
-  o.domain_id = 104;
-  o.vehicle = "wait" + std::to_string(getpid());
-  o.config_dir = KESTREL_SOURCE_DIR "/config";
-  o.publish_health = false;
-  o.exclusive = false;
+  NodeOptions o = test::node_options(name, 104, "wait");
   o.dds_profile = "udp";  // one participant per node: the recorder's readers all on the main one
   return o;
 }
