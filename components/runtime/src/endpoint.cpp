@@ -43,6 +43,11 @@ class Writer {
     writer_->get_publication_matched_status(s);
     return s.current_count;
   }
+  bool wait_for_acknowledgments(double timeout_s) {
+    const auto sec = static_cast<int32_t>(timeout_s);
+    const auto nsec = static_cast<uint32_t>((timeout_s - sec) * 1e9);
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(sec, nsec)) == ReturnCode_t::RETCODE_OK;
+  }
 
  private:
   TopicInfo info_;
@@ -115,6 +120,7 @@ std::shared_ptr<Writer> make_writer(Node& node, const TopicInfo& topic) {
 }
 bool write(Writer& writer, const void* sample) { return writer.write(sample); }
 int matched_readers(const Writer& writer) { return writer.matched(); }
+bool wait_for_acknowledgments(Writer& writer, double timeout_s) { return writer.wait_for_acknowledgments(timeout_s); }
 
 std::shared_ptr<Reader> make_reader(Node& node, const TopicInfo& topic, SampleCallback on_sample,
                                     ReaderOptions options) {

@@ -65,6 +65,10 @@ void Node::HealthPublisher::stop() {
   if (thread_.joinable()) thread_.join();
   node_.health().set_state(HealthState::Stopping);
   publish_once(1.0);
+  // The participant goes right after this: let every reader acknowledge the last report first. In a
+  // loaded run a recorder missed the simulator's and perception's: they deleted their writers before
+  // the report had reached it. At most a second when a reader does not answer.
+  detail::wait_for_acknowledgments(*writer_, 1.0);
   watcher_.reset();
 }
 

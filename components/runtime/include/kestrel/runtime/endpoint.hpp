@@ -29,6 +29,8 @@ std::shared_ptr<Writer> make_writer(Node& node, const TopicInfo& topic);
 // Returns false (and counts a drop) if DDS refused the sample.
 bool write(Writer& writer, const void* sample);
 int matched_readers(const Writer& writer);
+// Reliable writers: waits until every matched reader acknowledged every sample (false on timeout).
+bool wait_for_acknowledgments(Writer& writer, double timeout_s);
 
 // The sample is a heap object of the topic's type owned by the shared_ptr.
 using SampleCallback = std::function<void(std::shared_ptr<void> sample, const SampleMeta& meta)>;
