@@ -3,6 +3,10 @@
 // topics the same order, except between messages A logged less than --same-time-ms apart (published
 // at the same moment by different writers, they reach a recorder by different DDS threads).
 //   node compare_recordings.js A.mcap B.mcap NODE_MODULES [--same-time-ms 2] [--timing-json OUT]
+//        [--a-topics a,b] [--a-start-s S] [--any-vehicle]
+// --a-topics / --a-start-s: only A's messages on these registry topics, logged at least S after A's
+// first message (what `kestrel play --topics ... --start S` plays); --any-vehicle compares topics by
+// registry name (`kestrel play --vehicle`).
 // --timing-json: how far B's messages are from A's timing (each message's log time since the first
 // message of its file, B's minus A's, in ms: p50 / p99 / max of its size), for the benchmark.
 'use strict';
@@ -13,6 +17,10 @@ const [a, b, modules, ...rest] = process.argv.slice(2);
 const option = (name) => { const i = rest.indexOf(name); return i < 0 ? undefined : rest[i + 1]; };
 const sameTimeMs = option('--same-time-ms') !== undefined ? Number(option('--same-time-ms')) : 2;
 const timingJson = option('--timing-json');
+const aTopics = option('--a-topics') ? option('--a-topics').split(',') : null;
+const aStartS = option('--a-start-s') !== undefined ? Number(option('--a-start-s')) : 0;
+const anyVehicle = rest.includes('--any-vehicle');
+const registryName = (topic) => topic.replace(/^\/[^/]+\//, '');
 const mcap = require(path.resolve(modules, '@mcap/core'));
 const support = require(path.resolve(modules, '@mcap/support'));
 
@@ -26,7 +34,8 @@ async function messages(file, dh) {
   for (let rec; (rec = r.nextRecord());) {
     if (rec.type === 'Channel') channels.set(rec.id, rec.topic);
     if (rec.type === 'Message') {
-      out.push({ topic: channels.get(rec.channelId), log: rec.logTime, data: Buffer.from(rec.data) });
+      const topic = channels.get(rec.channelId);
+      out.push({ topic: anyVehicle ? registryName(topic) : topic, log: rec.logTime, data: Buffer.from(rec.data) });
     }
   }
   if (!r.done()) throw new Error(`${file}: the stream reader did not reach the end`);
@@ -35,8 +44,13 @@ async function messages(file, dh) {
 
 (async () => {
   const dh = await support.loadDecompressHandlers();
-  const A = await messages(a, dh);
+  let A = await messages(a, dh);
   const B = await messages(b, dh);
+  if (A.length && (aTopics || aStartS > 0)) {
+    const first = A.reduce((m, x) => (x.log < m ? x.log : m), A[0].log);  // play's start counts from the earliest
+    const from = first + BigInt(Math.round(aStartS * 1e9));
+    A = A.filter((x) => x.log >= from && (!aTopics || aTopics.includes(registryName(x.topic))));
+  }
   const failures = [];
   const byTopic = (list) => {
     const m = new Map();

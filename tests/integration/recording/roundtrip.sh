@@ -25,4 +25,22 @@ cat "$work/record_b.log"
 [ "$rc" = 0 ] || fail "recorder B did not reach $n messages (exit $rc)"
 for f in a b; do node "$here/check_recording.js" "$work/$f.mcap" "$modules" || fail "$f.mcap"; done
 node "$here/compare_recordings.js" "$work/a.mcap" "$work/b.mcap" "$modules" --same-time-ms 50 || fail "A and B differ"
+# Part of it, faster, as another vehicle: play --topics sim/truth --start 2 --rate 4 --vehicle
+# uav7 gives exactly A's truth messages from 2 s on, with their bytes, on uav7's topics.
+truth=$(node -e "
+  const r = require('$modules/@mcap/core'); const s = require('$modules/@mcap/support');
+  (async () => { const st = new r.McapStreamReader({ decompressHandlers: await s.loadDecompressHandlers() });
+    st.append(require('fs').readFileSync('$work/a.mcap')); const ch = {}; let first, n = 0; const logs = [];
+    for (let x; (x = st.nextRecord());) { if (x.type === 'Channel') ch[x.id] = x.topic;
+      if (x.type === 'Message') { if (first === undefined || x.logTime < first) first = x.logTime; if (ch[x.channelId].endsWith('/sim/truth')) logs.push(x.logTime); } }
+    console.log(logs.filter((t) => t >= first + 2000000000n).length); })();")
+"$bin/kestrel" record -o "$work/c.mcap" --vehicle uav7 --topics sim/truth --max-messages "$truth" >"$work/record_c.log" 2>&1 &
+rec_c=$!
+pids+=("$rec_c")
+wait_for_line "$work/record_c.log" "kestrel record: recording" 30 || fail "recorder C did not start"
+"$bin/kestrel" play "$work/a.mcap" --topics sim/truth --start 2 --rate 4 --vehicle uav7 --wait-for-subscribers 30 \
+  >"$work/play_c.log" 2>&1 || fail "play --start --rate --vehicle"
+wait_exit "$rec_c" 60 || fail "recorder C did not reach $truth messages"
+node "$here/compare_recordings.js" "$work/a.mcap" "$work/c.mcap" "$modules" --a-topics sim/truth --a-start-s 2 --any-vehicle ||
+  fail "C is not A's truth from 2 s on"
 [ $failures = 0 ] && echo "PASS: round trip" || { echo "$failures failures"; exit 1; }

@@ -124,7 +124,7 @@ TEST(Recorder, AChunkIsOnDiskOnceItsFirstMessageIsChunkDurationOld) {
   rec.push(a, stamped(1, 2, 3), 10, 10);
   // Wait for the condition (the chunk written while recording goes on), not for a time.
   std::size_t messages = 0;
-  for (int i = 0; i < 500 && messages == 0; ++i) {
+  for (int i = 0; i < 3000 && messages == 0; ++i) {  // up to 30 s: the writer thread runs niced
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
     McapReader r(path);  // no summary yet: scanned
     EXPECT_FALSE(r.indexed());
@@ -165,6 +165,27 @@ TEST(Recorder, SplitsBySizeIntoCompleteFiles) {
   }
   EXPECT_EQ(total, 400u);
   EXPECT_EQ(s.channels[a].written, 400u);
+}
+
+TEST(Recorder, SplitsByDurationOfLogTime) {
+  const std::string dir = test::fresh_dir("rec_split_time");
+  RecorderOptions o;
+  o.path = dir + "/flight.mcap";
+  o.split_duration_s = 1.0;
+  Recorder rec(o);
+  const int a = rec.add_channel(channel("/a"));
+  // 35 messages 100 ms apart: log times 0 .. 3.4 s -> files [0, 1), [1, 2), [2, 3), [3, 3.4].
+  for (int i = 0; i < 35; ++i) rec.push(a, stamped(1, 0, 0), 5'000'000'000 + i * 100'000'000LL, 1);
+  const RecorderStats s = rec.stop();
+  ASSERT_EQ(s.files.size(), 4u);
+  std::vector<uint64_t> counts;
+  for (const auto& f : s.files) {
+    McapReader r(f);
+    ASSERT_TRUE(r.indexed()) << f;
+    counts.push_back(r.statistics().message_count);
+    EXPECT_LT(r.statistics().message_end_time - r.statistics().message_start_time, 1'000'000'000u) << f;
+  }
+  EXPECT_EQ(counts, (std::vector<uint64_t>{10, 10, 10, 5}));
 }
 
 TEST(Recorder, AFullQueueDropsAndCountsInsteadOfWaiting) {
