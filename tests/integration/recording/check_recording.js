@@ -190,7 +190,7 @@ async function main() {
     const { published, unchecked } = publisherCounts(health);
     for (const [topic, sent] of [...published].sort()) {
       const recorded = [...counts].filter(([k]) => k.endsWith('/' + topic)).reduce((a, [, n]) => a + n, 0);
-      report[topic] = { recorded, published: sent };
+      report[topic] = { recorded, published: sent, unchecked: unchecked.has(topic) };
       if (unchecked.has(topic)) {
         console.log(`  --   ${topic}: recorded ${recorded}; published by ${unchecked.get(topic)} without a final health`);
         continue;
