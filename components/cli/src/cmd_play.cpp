@@ -75,6 +75,37 @@ class ClockThread {
   std::thread thread_;
 };
 
+// A raw writer per played channel, offering the recorded QoS (the topic's keyed flag kept).
+std::map<uint16_t, Output> make_outputs(Node& node, const rec::PlayPlan& plan) {
+  std::map<uint16_t, Output> outputs;
+  for (const auto& c : plan.channels) {
+    Output o;
+    o.topic = find_topic(c.name);
+    Qos q = o.topic->qos;
+    q.reliability = c.qos.reliable ? Qos::Reliability::Reliable : Qos::Reliability::BestEffort;
+    q.durability = c.qos.transient_local ? Qos::Durability::TransientLocal : Qos::Durability::Volatile;
+    q.depth = c.qos.depth;
+    o.reliable = c.qos.reliable;
+    o.writer = make_raw_writer(node, *o.topic, q);
+    outputs[c.channel_id] = o;
+  }
+  return outputs;
+}
+
+// The closing line: messages, time, lateness, what did not decode. Returns the undecodable count.
+uint64_t print_summary(const std::map<uint16_t, Output>& outputs, const std::vector<double>& late_ms, double elapsed) {
+  uint64_t published = 0, undecodable = 0;
+  for (const auto& [id, o] : outputs) {
+    published += o.published;
+    undecodable += o.undecodable;
+  }
+  const Percentiles p = summarize(late_ms);
+  std::printf("kestrel play: %llu messages in %.1f s, behind their recorded times by p50 %.2f / p99 %.2f ms%s\n",
+              static_cast<unsigned long long>(published), elapsed, p.p50, p.p99,
+              undecodable > 0 ? (", " + std::to_string(undecodable) + " not decodable (not published)").c_str() : "");
+  return undecodable;
+}
+
 void wait_for_subscribers(const std::map<uint16_t, Output>& outputs, double timeout_s) {
   const auto deadline = Steady::now() + std::chrono::duration<double>(timeout_s);
   while (Steady::now() < deadline && !interrupted()) {
@@ -107,8 +138,8 @@ void write_stats(const std::string& path, const std::map<uint16_t, Output>& outp
 
 }  // namespace
 
-// Long because it is the whole command's sequence (open, check, set up, pace, report); each step
-// is a few lines and reads in order.
+// The command's sequence: open and check the file, set up the writers and the clock, pace the
+// messages, report. Long because each step reads in order here; the pieces are above.
 int play(const DdsFlags& dds, const PlayArgs& a) {
   std::unique_ptr<rec::McapReader> file;
   try {
@@ -140,18 +171,7 @@ int play(const DdsFlags& dds, const PlayArgs& a) {
   try {
     Node node(tool_node_options(target, false));
     install_interrupt_handler();
-    std::map<uint16_t, Output> outputs;
-    for (const auto& c : plan.channels) {
-      Output o;
-      o.topic = find_topic(c.name);
-      Qos q = o.topic->qos;
-      q.reliability = c.qos.reliable ? Qos::Reliability::Reliable : Qos::Reliability::BestEffort;
-      q.durability = c.qos.transient_local ? Qos::Durability::TransientLocal : Qos::Durability::Volatile;
-      q.depth = c.qos.depth;
-      o.reliable = c.qos.reliable;
-      o.writer = make_raw_writer(node, *o.topic, q);
-      outputs[c.channel_id] = o;
-    }
+    std::map<uint16_t, Output> outputs = make_outputs(node, plan);
     if (a.wait_subscribers_s > 0) wait_for_subscribers(outputs, a.wait_subscribers_s);
 
     const rec::McapStatistics& st = file->statistics();
@@ -199,15 +219,7 @@ int play(const DdsFlags& dds, const PlayArgs& a) {
     }
     clock.reset();
     const double elapsed = std::chrono::duration<double>(Steady::now() - started).count();
-    uint64_t published = 0, undecodable = 0;
-    for (const auto& [id, o] : outputs) {
-      published += o.published;
-      undecodable += o.undecodable;
-    }
-    const Percentiles p = summarize(late_ms);
-    std::printf("kestrel play: %llu messages in %.1f s, behind their recorded times by p50 %.2f / p99 %.2f ms%s\n",
-                static_cast<unsigned long long>(published), elapsed, p.p50, p.p99,
-                undecodable > 0 ? (", " + std::to_string(undecodable) + " not decodable (not published)").c_str() : "");
+    const uint64_t undecodable = print_summary(outputs, late_ms, elapsed);
     if (!a.stats_json.empty()) write_stats(a.stats_json, outputs, late_ms, elapsed);
     return undecodable > 0 ? 1 : 0;
   } catch (const rec::McapError& e) {

@@ -87,6 +87,20 @@ double max_rss_mb() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
+// Processes started with KESTREL_WAIT_FOR_RECORDER wait until they know all the readers a recorder
+// has: it announces how many, per participant (host-local topics on kestrel_local where the profile has one).
+NodeOptions recorder_node_options(const DdsFlags& dds, const std::vector<const TopicInfo*>& topics) {
+  NodeOptions no = tool_node_options(dds, false);
+  no.component = "record";
+  const bool local = profile_has_local_participant(no);
+  int on_local = 0;
+  for (const TopicInfo* t : topics) on_local += (local && t->host_local) ? 1 : 0;
+  no.properties = {{kRecorderProperty, std::to_string(::getpid()) + "@" + no.vehicle},
+                   {std::string(kRecorderReadersProperty) + "kestrel", std::to_string(topics.size() - on_local)},
+                   {std::string(kRecorderReadersProperty) + "kestrel_local", std::to_string(on_local)}};
+  return no;
+}
+
 void print_summary(const rec::RecorderStats& s, double elapsed_s) {
   uint64_t messages = 0, dropped = 0, bytes = 0;
   for (const auto& c : s.channels) {
@@ -152,16 +166,7 @@ int record(const DdsFlags& dds, const RecordArgs& a) {
     rec::Recorder recorder(o);
     std::vector<int> channels;
     for (const TopicInfo* t : topics) channels.push_back(recorder.add_channel(channel_for(*t, dds.vehicle, idl)));
-    // Processes started with KESTREL_WAIT_FOR_RECORDER wait until they know all these readers, so
-    // their writers reach the recording from the first sample: announce how many there are.
-    NodeOptions no = tool_node_options(dds, false);
-    no.component = "record";
-    const bool local = profile_has_local_participant(no);
-    int on_local = 0;
-    for (const TopicInfo* t : topics) on_local += (local && t->host_local) ? 1 : 0;
-    no.properties = {{kRecorderProperty, std::to_string(::getpid()) + "@" + no.vehicle},
-                     {std::string(kRecorderReadersProperty) + "kestrel", std::to_string(topics.size() - on_local)},
-                     {std::string(kRecorderReadersProperty) + "kestrel_local", std::to_string(on_local)}};
+    NodeOptions no = recorder_node_options(dds, topics);
     Node node(no);
     install_interrupt_handler();
     const auto start = std::chrono::steady_clock::now();

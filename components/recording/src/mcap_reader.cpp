@@ -49,7 +49,7 @@ std::string opcode_name(uint8_t op) {
 McapReader::McapReader(const std::string& path) : path_(path) {
   fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd_ < 0) throw McapError(path, std::string("cannot open: ") + std::strerror(errno));
-  struct stat st{};
+  struct stat st {};
   if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd_);
     fd_ = -1;
@@ -87,7 +87,9 @@ void McapReader::pread_exact(uint64_t offset, std::size_t size, std::vector<uint
   while (done < size) {
     const ssize_t n = ::pread(fd_, out->data() + done, size - done, static_cast<off_t>(offset + done));
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw McapError(path_, offset + done, std::string("read failed: ") + (n < 0 ? std::strerror(errno) : "end of file"));
+    if (n <= 0)
+      throw McapError(path_, offset + done,
+                      std::string("read failed: ") + (n < 0 ? std::strerror(errno) : "end of file"));
     done += static_cast<std::size_t>(n);
   }
 }
@@ -99,16 +101,19 @@ void McapReader::check_magic() {
   std::vector<uint8_t> m;
   pread_exact(0, sizeof(kMcapMagic), &m, "magic");
   if (std::memcmp(m.data(), kMcapMagic, 5) != 0) {
-    throw McapError(path_, 0, "not an MCAP file: it starts with " + hex_bytes(m.data(), 8) +
-                                  " (an MCAP file starts with 89 4d 43 41 50 30 0d 0a)");
+    throw McapError(path_, 0,
+                    "not an MCAP file: it starts with " + hex_bytes(m.data(), 8) +
+                        " (an MCAP file starts with 89 4d 43 41 50 30 0d 0a)");
   }
   if (m[5] != static_cast<uint8_t>(kMcapMagic[5])) {
-    throw McapError(path_, 5, std::string("MCAP major version '") + static_cast<char>(m[5]) +
-                                  "' is not supported (this reader reads version '0')");
+    throw McapError(path_, 5,
+                    std::string("MCAP major version '") + static_cast<char>(m[5]) +
+                        "' is not supported (this reader reads version '0')");
   }
   if (m[6] != '\r' || m[7] != '\n') {
-    throw McapError(path_, 6, "wrong magic: it ends " + hex_bytes(m.data() + 6, 2) +
-                                  " instead of 0d 0a (line endings converted by a text-mode copy?)");
+    throw McapError(path_, 6,
+                    "wrong magic: it ends " + hex_bytes(m.data() + 6, 2) +
+                        " instead of 0d 0a (line endings converted by a text-mode copy?)");
   }
 }
 
@@ -170,53 +175,12 @@ bool McapReader::read_summary() {
     if (footer.summary_crc != 0) {
       const uint32_t crc = detail::crc32(s.data(), s.size());
       if (crc != footer.summary_crc) {
-        throw McapError(path_, footer.summary_start, "summary CRC " + hex32(crc) + " does not match the footer's " +
-                                                         hex32(footer.summary_crc) + " (the summary is corrupt)");
+        throw McapError(path_, footer.summary_start,
+                        "summary CRC " + hex32(crc) + " does not match the footer's " + hex32(footer.summary_crc) +
+                            " (the summary is corrupt)");
       }
     }
-    ByteReader r(s.data(), footer_at - footer.summary_start, &path_, footer.summary_start, "summary: ");
-    bool have_statistics = false;
-    while (r.left() > 0) {
-      const uint64_t record_at = r.offset();
-      const uint8_t rop = r.u8();
-      const uint64_t len = r.u64();
-      if (len > r.left()) r.fail(opcode_name(rop) + " record of " + std::to_string(len) + " bytes runs past the summary");
-      ByteReader c = r.sub(static_cast<std::size_t>(len), "record");
-      switch (static_cast<Opcode>(rop)) {
-        case Opcode::Schema: {
-          McapSchema sc = detail::parse_schema(c);
-          sc.record_offset = record_at;
-          if (sc.id != 0) schemas_[sc.id] = sc;
-          break;
-        }
-        case Opcode::Channel: {
-          McapChannel ch = detail::parse_channel(c);
-          ch.record_offset = record_at;
-          channels_[ch.id] = ch;
-          break;
-        }
-        case Opcode::ChunkIndex:
-          chunks_.push_back(detail::parse_chunk_index(c));
-          break;
-        case Opcode::Statistics:
-          stats_ = detail::parse_statistics(c);
-          have_statistics = true;
-          break;
-        default:
-          break;  // attachment / metadata indexes, summary offsets, extensions: not needed here
-      }
-    }
-    if (!have_statistics) {  // derive what the chunk indexes tell
-      stats_.chunk_count = static_cast<uint32_t>(chunks_.size());
-      for (const auto& c : chunks_) {
-        if (stats_.message_start_time == 0 || c.message_start_time < stats_.message_start_time) {
-          stats_.message_start_time = c.message_start_time;
-        }
-        stats_.message_end_time = std::max(stats_.message_end_time, c.message_end_time);
-      }
-      stats_.schema_count = static_cast<uint16_t>(schemas_.size());
-      stats_.channel_count = static_cast<uint32_t>(channels_.size());
-    }
+    parse_summary(s, footer.summary_start, footer_at);
   } catch (const McapError& e) {
     summary_problem_ = e.what();
     schemas_.clear();
@@ -227,6 +191,54 @@ bool McapReader::read_summary() {
   }
   summary_start_ = footer.summary_start;
   return true;
+}
+
+// The summary's records (schemas, channels, chunk indexes, statistics) from s, which holds the
+// file from `start` on; `end` is where the footer begins. Throws McapError.
+void McapReader::parse_summary(const std::vector<uint8_t>& s, uint64_t start, uint64_t end) {
+  ByteReader r(s.data(), end - start, &path_, start, "summary: ");
+  bool have_statistics = false;
+  while (r.left() > 0) {
+    const uint64_t record_at = r.offset();
+    const uint8_t rop = r.u8();
+    const uint64_t len = r.u64();
+    if (len > r.left()) r.fail(opcode_name(rop) + " record of " + std::to_string(len) + " bytes runs past the summary");
+    ByteReader c = r.sub(static_cast<std::size_t>(len), "record");
+    switch (static_cast<Opcode>(rop)) {
+      case Opcode::Schema: {
+        McapSchema sc = detail::parse_schema(c);
+        sc.record_offset = record_at;
+        if (sc.id != 0) schemas_[sc.id] = sc;
+        break;
+      }
+      case Opcode::Channel: {
+        McapChannel ch = detail::parse_channel(c);
+        ch.record_offset = record_at;
+        channels_[ch.id] = ch;
+        break;
+      }
+      case Opcode::ChunkIndex:
+        chunks_.push_back(detail::parse_chunk_index(c));
+        break;
+      case Opcode::Statistics:
+        stats_ = detail::parse_statistics(c);
+        have_statistics = true;
+        break;
+      default:
+        break;  // attachment / metadata indexes, summary offsets, extensions: not needed here
+    }
+  }
+  if (!have_statistics) {  // derive what the chunk indexes tell
+    stats_.chunk_count = static_cast<uint32_t>(chunks_.size());
+    for (const auto& c : chunks_) {
+      if (stats_.message_start_time == 0 || c.message_start_time < stats_.message_start_time) {
+        stats_.message_start_time = c.message_start_time;
+      }
+      stats_.message_end_time = std::max(stats_.message_end_time, c.message_end_time);
+    }
+    stats_.schema_count = static_cast<uint16_t>(schemas_.size());
+    stats_.channel_count = static_cast<uint32_t>(channels_.size());
+  }
 }
 
 // Reads records from the start, up to a Data End, a Footer, or the first record that is not
@@ -242,8 +254,9 @@ void McapReader::scan() {
   };
   while (true) {
     if (pos == size_) {
-      stop("the file ends after a complete record, without a Data End record or summary (truncated, or its "
-           "recorder was stopped before it finished the file)");
+      stop(
+          "the file ends after a complete record, without a Data End record or summary (truncated, or its "
+          "recorder was stopped before it finished the file)");
       break;
     }
     if (size_ - pos < kRecordHead) {
@@ -274,45 +287,10 @@ void McapReader::scan() {
           channels_[c.id] = c;
         }
       } else if (op == static_cast<uint8_t>(Opcode::Chunk)) {
-        McapChunkIndex index;
-        index.chunk_start_offset = pos;
-        index.chunk_length = kRecordHead + length;
-        pread_exact(pos, kRecordHead + length, &b, "Chunk record");
-        ByteReader r(b.data() + kRecordHead, length, &path_, pos + kRecordHead, "Chunk: ");
-        const detail::ChunkRecord chunk = detail::parse_chunk(r);
-        index.message_start_time = chunk.message_start_time;
-        index.message_end_time = chunk.message_end_time;
-        index.compression = chunk.compression;
-        index.compressed_size = chunk.records_size;
-        index.uncompressed_size = chunk.uncompressed_size;
-        try {
-          read_chunk(index, &records);
-        } catch (const McapError& e) {
-          scan_problems_.push_back(e.what());
-          pos += kRecordHead + length;
-          continue;
-        }
-        ByteReader rr = ByteReader::in_chunk(records.data(), records.size(), &path_, pos);
-        while (rr.left() > 0) {
-          const uint8_t rop = rr.u8();
-          const uint64_t len = rr.u64();
-          if (len > rr.left()) rr.fail(opcode_name(rop) + " record of " + std::to_string(len) + " bytes runs past the chunk");
-          ByteReader c = rr.sub(static_cast<std::size_t>(len), "record");
-          if (rop == static_cast<uint8_t>(Opcode::Message)) {
-            const McapMessageView m = detail::parse_message(c);
-            ++stats_.channel_message_counts[m.channel_id];
-            ++stats_.message_count;
-          } else if (rop == static_cast<uint8_t>(Opcode::Schema)) {
-            McapSchema s = detail::parse_schema(c);
-            if (s.id != 0) schemas_[s.id] = s;
-          } else if (rop == static_cast<uint8_t>(Opcode::Channel)) {
-            McapChannel ch = detail::parse_channel(c);
-            channels_[ch.id] = ch;
-          }
-        }
-        chunks_.push_back(index);
+        scan_chunk(pos, length, &b, &records);
       } else if (op == static_cast<uint8_t>(Opcode::MessageIndex) && !chunks_.empty() &&
-                 chunks_.back().chunk_start_offset + chunks_.back().chunk_length + chunks_.back().message_index_length ==
+                 chunks_.back().chunk_start_offset + chunks_.back().chunk_length +
+                         chunks_.back().message_index_length ==
                      pos) {
         pread_exact(pos + kRecordHead, std::min<uint64_t>(length, 2), &b, "Message Index record");
         if (b.size() == 2) chunks_.back().message_index_offsets[static_cast<uint16_t>(b[0] | (b[1] << 8))] = pos;
@@ -340,6 +318,47 @@ void McapReader::scan() {
   }
 }
 
+// One Chunk record found by scan(): its index entry, and the schemas, channels and message counts
+// in it. A chunk that cannot be read is a scan problem (the records around it stay framed).
+void McapReader::scan_chunk(uint64_t pos, uint64_t length, std::vector<uint8_t>* b, std::vector<uint8_t>* records) {
+  McapChunkIndex index;
+  index.chunk_start_offset = pos;
+  index.chunk_length = kRecordHead + length;
+  pread_exact(pos, kRecordHead + length, b, "Chunk record");
+  ByteReader r(b->data() + kRecordHead, length, &path_, pos + kRecordHead, "Chunk: ");
+  const detail::ChunkRecord chunk = detail::parse_chunk(r);
+  index.message_start_time = chunk.message_start_time;
+  index.message_end_time = chunk.message_end_time;
+  index.compression = chunk.compression;
+  index.compressed_size = chunk.records_size;
+  index.uncompressed_size = chunk.uncompressed_size;
+  try {
+    read_chunk(index, records);
+  } catch (const McapError& e) {
+    scan_problems_.push_back(e.what());
+    return;
+  }
+  ByteReader rr = ByteReader::in_chunk(records->data(), records->size(), &path_, pos);
+  while (rr.left() > 0) {
+    const uint8_t rop = rr.u8();
+    const uint64_t len = rr.u64();
+    if (len > rr.left()) rr.fail(opcode_name(rop) + " record of " + std::to_string(len) + " bytes runs past the chunk");
+    ByteReader c = rr.sub(static_cast<std::size_t>(len), "record");
+    if (rop == static_cast<uint8_t>(Opcode::Message)) {
+      const McapMessageView m = detail::parse_message(c);
+      ++stats_.channel_message_counts[m.channel_id];
+      ++stats_.message_count;
+    } else if (rop == static_cast<uint8_t>(Opcode::Schema)) {
+      McapSchema s = detail::parse_schema(c);
+      if (s.id != 0) schemas_[s.id] = s;
+    } else if (rop == static_cast<uint8_t>(Opcode::Channel)) {
+      McapChannel ch = detail::parse_channel(c);
+      channels_[ch.id] = ch;
+    }
+  }
+  chunks_.push_back(index);
+}
+
 void McapReader::read_chunk(const McapChunkIndex& chunk, std::vector<uint8_t>* records) const {
   std::vector<uint8_t> b;
   const uint64_t at = chunk.chunk_start_offset;
@@ -351,8 +370,9 @@ void McapReader::read_chunk(const McapChunkIndex& chunk, std::vector<uint8_t>* r
     throw McapError(path_, at, "a chunk index points here, but the record is " + opcode_name(op) + ", not a Chunk");
   }
   if (length != chunk.chunk_length - kRecordHead) {
-    throw McapError(path_, at, "the Chunk record is " + std::to_string(length + kRecordHead) +
-                                   " bytes long, its chunk index says " + std::to_string(chunk.chunk_length));
+    throw McapError(path_, at,
+                    "the Chunk record is " + std::to_string(length + kRecordHead) +
+                        " bytes long, its chunk index says " + std::to_string(chunk.chunk_length));
   }
   ByteReader r(b.data() + kRecordHead, length, &path_, at + kRecordHead, "Chunk: ");
   const detail::ChunkRecord c = detail::parse_chunk(r);
@@ -362,8 +382,9 @@ void McapReader::read_chunk(const McapChunkIndex& chunk, std::vector<uint8_t>* r
   if (c.uncompressed_crc != 0) {
     const uint32_t crc = detail::crc32(records->data(), records->size());
     if (crc != c.uncompressed_crc) {
-      throw McapError(path_, at, "chunk CRC " + hex32(crc) + " does not match the recorded " + hex32(c.uncompressed_crc) +
-                                     " (the chunk's data is corrupt)");
+      throw McapError(path_, at,
+                      "chunk CRC " + hex32(crc) + " does not match the recorded " + hex32(c.uncompressed_crc) +
+                          " (the chunk's data is corrupt)");
     }
   }
 }

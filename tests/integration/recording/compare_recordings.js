@@ -92,11 +92,12 @@ async function messages(file, dh) {
   const ca = new Map(), cb = new Map();
   const posA = new Map(A.map((x, i) => [key(x, ca), i]));
   const orderB = B.map((x) => posA.get(key(x, cb)));
-  let swaps = 0, late = 0;
+  let swaps = 0, late = 0, largest = 0;
   for (let i = 1; i < orderB.length; i++) {
     const p = orderB[i - 1], q = orderB[i];
     if (p === undefined || q === undefined || q > p) continue;
     const gapMs = Number(A[p].log - A[q].log) / 1e6;
+    largest = Math.max(largest, gapMs);
     if (gapMs < sameTimeMs) swaps++;
     else {
       late++;
@@ -104,7 +105,7 @@ async function messages(file, dh) {
     }
   }
   console.log(`${A.length} messages in A, ${B.length} in B; across topics the same order except ${swaps} neighbours ` +
-              `A logged less than ${sameTimeMs} ms apart`);
+              `A logged less than ${sameTimeMs} ms apart (the largest swap: ${largest.toFixed(1)} ms)`);
   if (failures.length) {
     for (const f of failures) console.log(`FAIL ${f}`);
     process.exit(1);

@@ -3,10 +3,11 @@
 # order with the same payload bytes (compare_recordings.js). A: the simulator for 5 s (depth,
 # camera info, truth, obstacles, health), lz4 chunks. B: uncompressed chunks (the flights' are
 # zstd: every compression is read by @mcap/core, check_recording.js), recording a playback of A, stopped once it has as many
-# messages as A; play waits until every topic it plays has B's reader. Across topics B may swap
-# messages A logged less than 50 ms apart: different writers reach a recorder through different
-# DDS threads, and a shared-memory writer's first sample waits for the reader to map the writer's
-# segment (10-25 ms measured here).
+# messages as A; play waits until every topic it plays has B's reader. Across topics DDS keeps no
+# order: different writers reach a recorder through different threads (a shared-memory writer's
+# first sample waits for the reader to map the writer's segment, 10-25 ms), and a loaded machine
+# (the recording tests side by side under ctest -j2) delays one stream against another by up to
+# ~0.3 s; so across topics B may swap messages A logged up to 1 s apart (the largest is printed).
 source "$(dirname "$0")/lib.sh"
 start_sim 27580
 "$bin/kestrel" record -o "$work/a.mcap" --compression lz4 --duration 5 >"$work/record_a.log" 2>&1 || { fail "record A"; cat "$work/record_a.log"; }
@@ -24,7 +25,7 @@ rc=$?
 cat "$work/record_b.log"
 [ "$rc" = 0 ] || fail "recorder B did not reach $n messages (exit $rc)"
 for f in a b; do node "$here/check_recording.js" "$work/$f.mcap" "$modules" || fail "$f.mcap"; done
-node "$here/compare_recordings.js" "$work/a.mcap" "$work/b.mcap" "$modules" --same-time-ms 50 || fail "A and B differ"
+node "$here/compare_recordings.js" "$work/a.mcap" "$work/b.mcap" "$modules" --same-time-ms 1000 || fail "A and B differ"
 # Part of it, faster, as another vehicle: play --topics sim/truth --start 2 --rate 4 --vehicle
 # uav7 gives exactly A's truth messages from 2 s on, with their bytes, on uav7's topics.
 truth=$(node -e "

@@ -75,7 +75,9 @@ class McapReader {
   void check_magic();
   void read_header();
   bool read_summary();  // false: summary_problem_ says why
+  void parse_summary(const std::vector<uint8_t>& s, uint64_t start, uint64_t end);
   void scan();
+  void scan_chunk(uint64_t pos, uint64_t length, std::vector<uint8_t>* b, std::vector<uint8_t>* records);
   void pread_exact(uint64_t offset, std::size_t size, std::vector<uint8_t>* out, const char* what) const;
   void verify_chunk(const McapChunkIndex& chunk, std::map<uint16_t, uint64_t>* counts, uint64_t* total,
                     std::vector<std::string>* problems) const;
