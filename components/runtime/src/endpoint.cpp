@@ -38,16 +38,8 @@ class Writer {
     health_->topic_event(*counters_, !ok);
     return ok;
   }
-  int matched() const {
-    PublicationMatchedStatus s;
-    writer_->get_publication_matched_status(s);
-    return s.current_count;
-  }
-  bool wait_for_acknowledgments(double timeout_s) {
-    const auto sec = static_cast<int32_t>(timeout_s);
-    const auto nsec = static_cast<uint32_t>((timeout_s - sec) * 1e9);
-    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(sec, nsec)) == ReturnCode_t::RETCODE_OK;
-  }
+  int matched() const { return detail::matched_readers(writer_); }
+  bool wait_for_acknowledgments(double timeout_s) { return detail::wait_for_acknowledgments(writer_, timeout_s); }
 
  private:
   TopicInfo info_;

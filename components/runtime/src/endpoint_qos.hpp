@@ -1,8 +1,9 @@
-// What typed and raw endpoints share (internal): the registry's QoS on Fast DDS endpoint QoS, and
-// RTPS times in nanoseconds.
+// What typed and raw endpoints share (internal): the registry's QoS on Fast DDS endpoint QoS,
+// RTPS times in nanoseconds, and a writer's matched readers and wait for their acknowledgments.
 #pragma once
 
 #include <fastdds/dds/core/policy/QosPolicies.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/rtps/common/Time_t.h>
 
 #include <cstdint>
@@ -27,6 +28,19 @@ void apply(const Qos& q, EndpointQos* qos) {
   // Kestrel's types are unbounded (strings, sequences): samples are sized per write.
   qos->endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   qos->data_sharing().off();
+}
+
+inline int matched_readers(eprosima::fastdds::dds::DataWriter* writer) {
+  eprosima::fastdds::dds::PublicationMatchedStatus s;
+  writer->get_publication_matched_status(s);
+  return s.current_count;
+}
+
+inline bool wait_for_acknowledgments(eprosima::fastdds::dds::DataWriter* writer, double timeout_s) {
+  const auto sec = static_cast<int32_t>(timeout_s);
+  const auto nsec = static_cast<uint32_t>((timeout_s - sec) * 1e9);
+  return writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(sec, nsec)) ==
+         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
 }
 
 }  // namespace kestrel::runtime::detail

@@ -13,6 +13,7 @@
 #include "kestrel/runtime/component.hpp"
 #include "kestrel_msgs/msg/Health.h"
 #include "nav_msgs/msg/Odometry.h"
+#include "test_nodes.hpp"
 
 using namespace kestrel::runtime;
 
@@ -27,15 +28,7 @@ NodeOptions options(const std::string& name) {
   return o;
 }
 
-template <class Pred>
-bool wait_for(Pred p, double seconds = 10.0) {
-  auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (p()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return false;
-}
+using kestrel::runtime::test::wait_for;
 
 // Samples that have reached the node's subscription of `topic`, queued or dropped from its full
 // queue (its health counters, cumulative).
