@@ -181,9 +181,7 @@ TEST(Supervisor, StopLastProcessGetsSigintOnlyAfterTheOthersEnded) {
   ProcessSpec worker = sh("worker", "trap 'sleep 0.3; touch " + marker + "; exit 0' INT; while true; do sleep 0.02; done");
   auto r = run({last, worker, sh("main", "sleep 0.3; exit 0", true, true)});
   EXPECT_EQ(r.code, 0);
-  auto it = r.lines.find("recorder");
-  ASSERT_NE(it, r.lines.end());
-  EXPECT_EQ(it->second, "saw-it");  // the worker had finished (and written) before the recorder was asked to stop
+  EXPECT_EQ(r.first_line("recorder"), "saw-it");  // the worker had finished (and written) before the recorder was asked to stop
   std::remove(marker.c_str());
 }
 
@@ -195,7 +193,7 @@ TEST(Supervisor, ProcessesAfterAReadyWhenWaitForItsLine) {
   // Started only once "listening" was printed, so the marker exists when it looks.
   auto r = run({slow, sh("next", "if [ -e " + marker + " ]; then echo after; else echo before; fi; exit 0", true, true)});
   EXPECT_EQ(r.code, 0);
-  EXPECT_EQ(r.lines.find("next")->second, "after");
+  EXPECT_EQ(r.first_line("next"), "after");
   std::remove(marker.c_str());
 }
 
@@ -205,5 +203,5 @@ TEST(Supervisor, AReadyWhenProcessThatEndsFirstStopsTheLaunch) {
   ProcessSpec never = sh("never", "echo started; exit 0", true, true);
   auto r = run({early, never});
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.lines.count("never"), 0u);
+  EXPECT_EQ(r.first_line("never"), "");
 }
