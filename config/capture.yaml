@@ -8,8 +8,8 @@ backend: replay                 # where depth comes from (realsense needs a buil
 frame_id: camera_depth_optical_frame # header.frame_id of the image and camera_info (the optical frame)
 
 replay:
-  path: ""                      # the folder to play: TUM RGB-D / Bonn layout, or a folder written by --record-dir
-  format: auto                  # the folder's layout; auto: depth.txt -> tum, kestrel_depth.yaml -> kestrel; one of auto, tum, kestrel
+  path: ""                      # what to play: an MCAP recording (kestrel record, a flight's flight.mcap), a TUM RGB-D / Bonn folder, or a folder written by --record-dir
+  format: auto                  # the layout; auto: an MCAP file -> mcap, depth.txt -> tum, kestrel_depth.yaml -> kestrel; one of auto, tum, kestrel, mcap
   pacing: recorded              # recorded: at the recorded pace times rate_factor; stepped: one frame per line on stdin; one of recorded, stepped
   rate_factor: 1.0              # 2 plays twice as fast; range [0.01, 100]
   loop: false                   # start again after the last frame
@@ -27,7 +27,7 @@ replay:
       cy: 239.5                 # principal point, y, px; range [-100000, 100000]
       distortion: [0.0, 0.0, 0.0, 0.0, 0.0] # plumb_bob k1 k2 t1 t2 k3, carried into camera_info
   odometry:
-    publish: false              # publish the trajectory (tum: groundtruth.txt, kestrel: odometry.csv) as vehicle/odometry
+    publish: false              # publish the trajectory (tum: groundtruth.txt, kestrel: odometry.csv, mcap: vehicle/odometry) as vehicle/odometry
     lead_s: 0.1                 # each pose goes out this long before its due time, so a frame's pose bracket is there when it arrives, s; range [0, 1]
     world: dataset              # tum: dataset (world = the motion-capture frame) or first_body (world = body frame of the first pose, lifted by first_body_height_m); one of dataset, first_body
     first_body_height_m: 0.0    # height of the first pose above the world origin (first_body only), m; range [-100, 100]
