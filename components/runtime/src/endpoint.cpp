@@ -92,11 +92,7 @@ class Reader : public DataReaderListener {
     }
   }
 
-  int matched() const {
-    SubscriptionMatchedStatus s;
-    reader_->get_subscription_matched_status(s);
-    return s.current_count;
-  }
+  int matched() const { return detail::matched_writers(reader_); }
 
  private:
   TopicInfo info_;

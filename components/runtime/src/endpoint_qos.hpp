@@ -1,9 +1,11 @@
 // What typed and raw endpoints share (internal): the registry's QoS on Fast DDS endpoint QoS,
-// RTPS times in nanoseconds, and a writer's matched readers and wait for their acknowledgments.
+// RTPS times in nanoseconds, a reader's matched writers, a writer's matched readers and its wait
+// for their acknowledgments.
 #pragma once
 
 #include <fastdds/dds/core/policy/QosPolicies.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/rtps/common/Time_t.h>
 
 #include <cstdint>
@@ -28,6 +30,12 @@ void apply(const Qos& q, EndpointQos* qos) {
   // Kestrel's types are unbounded (strings, sequences): samples are sized per write.
   qos->endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   qos->data_sharing().off();
+}
+
+inline int matched_writers(eprosima::fastdds::dds::DataReader* reader) {
+  eprosima::fastdds::dds::SubscriptionMatchedStatus s;
+  reader->get_subscription_matched_status(s);
+  return s.current_count;
 }
 
 inline int matched_readers(eprosima::fastdds::dds::DataWriter* writer) {

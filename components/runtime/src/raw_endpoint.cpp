@@ -61,11 +61,7 @@ class RawReader : public DataReaderListener {
     }
   }
 
-  int matched() const {
-    SubscriptionMatchedStatus s;
-    reader_->get_subscription_matched_status(s);
-    return s.current_count;
-  }
+  int matched() const { return detail::matched_writers(reader_); }
 
  private:
   TopicInfo info_;
