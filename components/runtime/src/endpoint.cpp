@@ -10,6 +10,7 @@
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <spdlog/spdlog.h>
 
+#include "endpoint_qos.hpp"
 #include "kestrel/runtime/node.hpp"
 #include "participant.hpp"
 #include "type_support.hpp"
@@ -17,27 +18,6 @@
 namespace kestrel::runtime::detail {
 
 using namespace eprosima::fastdds::dds;
-
-namespace {
-
-int64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t) {
-  return static_cast<int64_t>(t.seconds()) * 1000000000LL + static_cast<int64_t>(t.nanosec());
-}
-
-template <class EndpointQos>
-void apply(const Qos& q, EndpointQos* qos) {
-  qos->reliability().kind =
-      q.reliability == Qos::Reliability::Reliable ? RELIABLE_RELIABILITY_QOS : BEST_EFFORT_RELIABILITY_QOS;
-  qos->durability().kind =
-      q.durability == Qos::Durability::TransientLocal ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
-  qos->history().kind = KEEP_LAST_HISTORY_QOS;
-  qos->history().depth = q.depth;
-  // Kestrel's types are unbounded (strings, sequences): samples are sized per write.
-  qos->endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
-  qos->data_sharing().off();
-}
-
-}  // namespace
 
 class Writer {
  public:
@@ -58,11 +38,8 @@ class Writer {
     health_->topic_event(*counters_, !ok);
     return ok;
   }
-  int matched() const {
-    PublicationMatchedStatus s;
-    writer_->get_publication_matched_status(s);
-    return s.current_count;
-  }
+  int matched() const { return detail::matched_readers(writer_); }
+  bool wait_for_acknowledgments(double timeout_s) { return detail::wait_for_acknowledgments(writer_, timeout_s); }
 
  private:
   TopicInfo info_;
@@ -115,11 +92,7 @@ class Reader : public DataReaderListener {
     }
   }
 
-  int matched() const {
-    SubscriptionMatchedStatus s;
-    reader_->get_subscription_matched_status(s);
-    return s.current_count;
-  }
+  int matched() const { return detail::matched_writers(reader_); }
 
  private:
   TopicInfo info_;
@@ -135,6 +108,7 @@ std::shared_ptr<Writer> make_writer(Node& node, const TopicInfo& topic) {
 }
 bool write(Writer& writer, const void* sample) { return writer.write(sample); }
 int matched_readers(const Writer& writer) { return writer.matched(); }
+bool wait_for_acknowledgments(Writer& writer, double timeout_s) { return writer.wait_for_acknowledgments(timeout_s); }
 
 std::shared_ptr<Reader> make_reader(Node& node, const TopicInfo& topic, SampleCallback on_sample,
                                     ReaderOptions options) {

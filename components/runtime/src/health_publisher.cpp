@@ -15,10 +15,18 @@ std::string this_host() {
   if (gethostname(buf, sizeof(buf) - 1) != 0) return "unknown";
   return buf;
 }
+// Uptimes are process time (system clock), also when the node follows a replay's clock.
+double uptime_clock_s() { return 1e-9 * static_cast<double>(system_now_ns()); }
 }  // namespace
 
-Node::HealthPublisher::HealthPublisher(Node& node) : node_(node), host_(this_host()), start_s_(now_s()) {
-  writer_ = detail::make_writer(node, topics::health.info);
+Node::HealthPublisher::HealthPublisher(Node& node) : node_(node), host_(this_host()), start_s_(uptime_clock_s()) {
+  // The writer keeps a few reports per component (readers keep the newest, as the registry says):
+  // a late joiner that takes more (a recorder) still gets the first one when it learned of this
+  // writer up to a few seconds late - seen with shared memory, the recorder's reader matching a
+  // process's writers ~1 s after they were made, when the second report had replaced the first.
+  TopicInfo health = topics::health.info;
+  health.qos.depth = kHealthWriterDepth;
+  writer_ = detail::make_writer(node, health);
   if (node.options().exclusive) {
     // Another host may run a process under this name: its health names it.
     const std::string me = node.instance();
@@ -32,7 +40,7 @@ Node::HealthPublisher::HealthPublisher(Node& node) : node_(node), host_(this_hos
       if (h->state() == kestrel_msgs::msg::Health_Constants::STATE_STOPPING) return;
       // Both see each other; the one that started later yields (uptimes, not clocks, are
       // compared, so hosts need not agree on the time).
-      const double my_uptime = now_s() - start_s;
+      const double my_uptime = uptime_clock_s() - start_s;
       if (h->uptime_s() < my_uptime ||
           (h->uptime_s() == my_uptime && std::make_pair(h->host(), h->pid()) < std::make_pair(host, pid))) {
         return;
@@ -57,6 +65,10 @@ void Node::HealthPublisher::stop() {
   if (thread_.joinable()) thread_.join();
   node_.health().set_state(HealthState::Stopping);
   publish_once(1.0);
+  // The participant goes right after this: let every reader acknowledge the last report first. In a
+  // loaded run a recorder missed the simulator's and perception's: they deleted their writers before
+  // the report had reached it. At most a second when a reader does not answer.
+  detail::wait_for_acknowledgments(*writer_, 1.0);
   watcher_.reset();
 }
 
@@ -84,7 +96,7 @@ void Node::HealthPublisher::publish_once(double period_s) {
   msg.host(host_);
   msg.pid(static_cast<uint32_t>(getpid()));
   msg.state(static_cast<uint8_t>(report.state));
-  msg.uptime_s(now_s() - start_s_);
+  msg.uptime_s(uptime_clock_s() - start_s_);
   msg.loop_latency_p50_ms(report.loop_ms.p50);
   msg.loop_latency_p99_ms(report.loop_ms.p99);
   msg.cpu_percent(static_cast<float>(process_.cpu_percent()));

@@ -31,13 +31,17 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant* dds() { return participant_; }
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
-  // The topic on the wire (rt/<vehicle>/<name>), its type registered on first use.
-  eprosima::fastdds::dds::Topic* topic(const TopicInfo& info);
-  eprosima::fastdds::dds::TypeSupport type(const TopicInfo& info);
+  // The topic on the wire (rt/<vehicle>/<name>), its type registered on first use: the generated
+  // type, or with raw the CDR-bytes type of raw_endpoint.hpp (one of the two per type name).
+  eprosima::fastdds::dds::Topic* topic(const TopicInfo& info, bool raw = false);
+  eprosima::fastdds::dds::TypeSupport type(const TopicInfo& info, bool raw = false);
   const std::string& vehicle() const { return vehicle_; }
 
   std::vector<DiscoveredEndpoint> endpoints() const;
   std::vector<DiscoveredParticipant> participants() const;
+  // Waits until this participant knows every reader that each recorder announces for its profile
+  // (NodeOptions::wait_for_recorder_s); false after timeout_s without that.
+  bool wait_for_recorders(double timeout_s) const;
 
  private:
   class Listener;
@@ -48,7 +52,9 @@ class Participant {
   std::mutex mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, eprosima::fastdds::dds::TypeSupport> types_;
+  std::map<std::string, bool> raw_;  // type name -> registered as the raw type
   std::string vehicle_;
+  std::string profile_;
 };
 
 }  // namespace kestrel::runtime::detail
