@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
                               {{"--out-dir", "directory for the PCD files (created if needed)", &out_dir},
                                {"--encoding", "binary (default) or ascii", &encoding},
                                {"--count", "exit after this many files (0: until SIGINT/SIGTERM)", &count}},
-                              "kestrel-scan-pcd"};
+                              "kestrel-scan-pcd",
+                              {}};
   return runtime::run_component(argc, argv, spec);
 }

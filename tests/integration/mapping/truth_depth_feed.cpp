@@ -19,8 +19,8 @@ TruthDepthFeed::TruthDepthFeed(runtime::Node& node, const Eigen::Isometry3d& T_b
     : node_(node),
       T_body_camera_(T_body_camera),
       on_frame_(std::move(on_frame)),
-      truth_(kMaxBracket_s),
       info_(node, topics::depth_camera_info),
+      truth_(kMaxBracket_s),
       truth_sub_(node, topics::sim_truth, [this](const kestrel_msgs::msg::SimTruth& m) { on_truth(m); }),
       image_sub_(node, topics::depth_image, [this](const sensor_msgs::msg::Image& m) { on_image(m); }) {}
 

@@ -14,6 +14,6 @@ int main(int argc, char** argv) {
                        node.every(std::chrono::duration<double>(1.0 / rate), [] {});
                        return std::shared_ptr<void>();
                      },
-                     true, {}, "kestrel-test-params"};
+                     true, {}, "kestrel-test-params", {}};
   return run_component(argc, argv, spec);
 }
